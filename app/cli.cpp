@@ -1,0 +1,73 @@
+#include "cli.h"
+
+#include <charconv>
+
+#include <fmt/format.h>
+
+#include "scene/gltf_loader.h"
+
+namespace lucent::app {
+
+Args::Args(int argc, char** argv, int first) {
+  for (int i = first; i < argc; ++i) args_.emplace_back(argv[i]);
+  used_.assign(args_.size(), false);
+}
+
+bool Args::flag(const std::string& name) {
+  bool found = false;
+  for (size_t i = 0; i < args_.size(); ++i)
+    if (!used_[i] && args_[i] == name) used_[i] = found = true;
+  return found;
+}
+
+std::vector<std::string> Args::values(const std::string& name) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < args_.size(); ++i) {
+    if (used_[i] || args_[i] != name) continue;
+    if (i + 1 >= args_.size()) throw UsageError{name + " needs a value"};
+    used_[i] = used_[i + 1] = true;
+    out.push_back(args_[i + 1]);
+    ++i;
+  }
+  return out;
+}
+
+std::optional<std::string> Args::value(const std::string& name) {
+  auto all = values(name);
+  if (all.empty()) return std::nullopt;
+  return all.back();
+}
+
+std::optional<int> Args::intValue(const std::string& name, int min, int max) {
+  auto text = value(name);
+  if (!text) return std::nullopt;
+  int result = 0;
+  auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), result);
+  if (error != std::errc() || end != text->data() + text->size() || result < min || result > max)
+    throw UsageError{fmt::format("{} must be an integer in [{}, {}], not '{}'", name, min, max, *text)};
+  return result;
+}
+
+std::vector<std::string> Args::positional() {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < args_.size(); ++i) {
+    if (used_[i]) continue;
+    if (args_[i].size() > 1 && args_[i][0] == '-') throw UsageError{"unknown option " + args_[i]};
+    out.push_back(args_[i]);
+  }
+  return out;
+}
+
+Settings settingsFromArgs(Args& args) {
+  Settings settings;
+  if (auto file = args.value("--settings")) loadSettingsFile(settings, *file);
+  for (const std::string& assignment : args.values("--set")) applySetting(settings, assignment);
+  return settings;
+}
+
+Scene sceneFromArgs(const std::vector<std::string>& positional) {
+  if (positional.size() > 1) throw UsageError{"expected at most one scene file"};
+  return positional.empty() ? loadDefaultScene() : loadGltf(positional[0]);
+}
+
+}  // namespace lucent::app

@@ -1,0 +1,40 @@
+// Command-line plumbing shared by the lucent commands.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/settings.h"
+#include "scene/scene.h"
+
+namespace lucent::app {
+
+// Thrown for bad command lines (exit code 2); lucent::Error is for bad input files and runtime failures (exit 1).
+struct UsageError {
+  std::string message;
+};
+
+class Args {
+ public:
+  Args(int argc, char** argv, int first);
+  bool flag(const std::string& name);                          // --name
+  std::optional<std::string> value(const std::string& name);   // --name VALUE (last one wins)
+  std::vector<std::string> values(const std::string& name);    // every --name VALUE, in order
+  std::optional<int> intValue(const std::string& name, int min, int max);
+  std::vector<std::string> positional();                       // what is left; rejects unknown options
+ private:
+  std::vector<std::string> args_;
+  std::vector<bool> used_;
+};
+
+// Options every rendering command takes: --settings FILE (applied first) and --set key=value (then, in order).
+Settings settingsFromArgs(Args& args);
+// The scene named on the command line, or the built-in default scene.
+Scene sceneFromArgs(const std::vector<std::string>& positional);
+
+int runRender(int argc, char** argv);
+int runInfo(int argc, char** argv);
+int runView(int argc, char** argv);
+
+}  // namespace lucent::app

@@ -1,0 +1,117 @@
+// lucent render: headless rendering to PNG (tone-mapped) and EXR (linear HDR), with per-pass GPU times and memory.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli.h"
+#include "core/error.h"
+#include "gl/debug.h"
+#include "platform/gl_context.h"
+#include "platform/gl_info.h"
+#include "render/renderer.h"
+#include "scene/image_io.h"
+
+namespace lucent::app {
+
+static const char* kRenderHelp = R"(usage: lucent render [SCENE] [OPTIONS]
+
+Renders SCENE (.gltf or .glb; the built-in Cornell box when omitted) offscreen through EGL and writes
+out/<scene>.png (tone-mapped sRGB) and out/<scene>.exr (linear HDR radiance), then prints per-pass GPU
+times (medians over the frames drawn) and GPU memory per resource.
+
+options:
+  -o FILE              write only FILE (.png or .exr) instead of both default outputs
+  --width W            image width in pixels (default 1280)
+  --height H           image height in pixels (default 720)
+  --camera N           use the scene's N-th camera (default 0; a framing camera if the scene has none)
+  --frames N           frames to draw (default: render.frames); times are medians over them
+  --settings FILE      settings JSON (the same keys as --set and the viewer's panel)
+  --set KEY=VALUE      change one setting, e.g. --set tonemap.exposure=1.5 (repeatable)
+  --print-settings     print every setting as JSON, with its current value, and exit
+  --quiet              print only the output paths
+)";
+
+int runRender(int argc, char** argv) {
+  Args args(argc, argv, 2);
+  if (args.flag("--help") || args.flag("-h")) {
+    std::fputs(kRenderHelp, stdout);
+    return 0;
+  }
+  Settings settings = settingsFromArgs(args);
+  if (args.flag("--print-settings")) {
+    std::fputs(settingsToJson(settings).c_str(), stdout);
+    return 0;
+  }
+  auto output = args.value("-o");
+  int width = args.intValue("--width", 1, 16384).value_or(1280);
+  int height = args.intValue("--height", 1, 16384).value_or(720);
+  int camera = args.intValue("--camera", 0, 1 << 20).value_or(-1);
+  if (auto frames = args.intValue("--frames", 1, 10000)) settings.render.frames = *frames;
+  bool quiet = args.flag("--quiet");
+  std::vector<std::string> positional = args.positional();
+  if (output) {
+    std::string extension = std::filesystem::path(*output).extension().string();
+    if (extension != ".png" && extension != ".exr") throw UsageError{"-o must name a .png or .exr file"};
+  }
+
+  Scene scene = sceneFromArgs(positional);
+  HeadlessContext context;
+  Renderer renderer(scene, settings);
+  CameraView view = sceneCamera(scene, camera, static_cast<float>(width) / static_cast<float>(height));
+  for (int frame = 0; frame < settings.render.frames; ++frame) renderer.render(view, width, height);
+  renderer.timers().finish();
+  checkGlError("render");
+
+  std::vector<std::filesystem::path> written;
+  auto writeOutput = [&](const std::filesystem::path& path) {
+    if (path.extension() == ".exr")
+      writeExr(path, renderer.readHdr());
+    else
+      writePng(path, renderer.readLdr());
+    written.push_back(path);
+  };
+  if (output) {
+    writeOutput(*output);
+  } else {
+    writeOutput(std::filesystem::path("out") / (scene.name + ".png"));
+    writeOutput(std::filesystem::path("out") / (scene.name + ".exr"));
+  }
+
+  if (!quiet) {
+    GlInfo info = queryGlInfo();
+    std::printf("scene     %s (%zu triangles, %zu materials, %zu lights, %zu cameras)\n", scene.source.c_str(),
+                scene.triangleCount(), scene.materials.size(), scene.lightNodes.size(), scene.cameraNodes.size());
+    std::printf("device    %s | %s | %s (%s)\n", info.renderer.c_str(), info.vendor.c_str(), info.version.c_str(),
+                context.platform().c_str());
+    std::printf("image     %dx%d, %d frame(s)\n\n", width, height, settings.render.frames);
+    std::printf("GPU time per pass (ms; median, min, max over the frames it ran in)\n");
+    double total = 0;
+    for (const std::string& pass : renderer.timers().passOrder()) {
+      const auto& samples = renderer.timers().samples(pass);
+      double median = gl::median(samples);
+      total += median;
+      std::printf("  %-20s %9.3f %9.3f %9.3f   (%zu frame(s))\n", pass.c_str(), median,
+                  *std::min_element(samples.begin(), samples.end()), *std::max_element(samples.begin(), samples.end()),
+                  samples.size());
+    }
+    std::printf("  %-20s %9.3f\n\n", "sum of medians", total);
+    std::printf("GPU memory (MiB)\n");
+    size_t sum = 0;
+    for (const MemoryEntry& entry : renderer.memory()) {
+      std::printf("  %-34s %10.3f\n", entry.resource.c_str(), static_cast<double>(entry.bytes) / (1 << 20));
+      sum += entry.bytes;
+    }
+    std::printf("  %-34s %10.3f\n", "total allocated by Lucent", static_cast<double>(sum) / (1 << 20));
+    if (long long used = driverMemoryUsedMiB(); used >= 0) std::printf("  %-34s %10lld\n", "driver: in use on the GPU", used);
+    std::printf("\n");
+  }
+  for (const auto& path : written) std::printf("wrote %s\n", path.string().c_str());
+  if (glErrorCount() > 0) {
+    std::fprintf(stderr, "lucent: %llu OpenGL error(s) during the render (first printed above)\n",
+                 static_cast<unsigned long long>(glErrorCount()));
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace lucent::app

@@ -1,0 +1,42 @@
+file(GLOB_RECURSE LUCENT_GLSL_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/glsl/*)
+lucent_embed_files(LUCENT_EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cpp ${PROJECT_SOURCE_DIR}
+                   ${LUCENT_GLSL_FILES} ${PROJECT_SOURCE_DIR}/assets/cornell_box.gltf)
+
+add_library(lucent_engine STATIC
+  core/file.cpp
+  core/log.cpp
+  gl/debug.cpp
+  gl/resources.cpp
+  gl/timer.cpp
+  platform/egl_context.cpp
+  platform/gl_info.cpp
+  platform/window_context.cpp
+  shader/preprocessor.cpp
+  shader/program.cpp
+  scene/gltf_loader.cpp
+  render/camera.cpp
+  render/gpu_scene.cpp
+  render/renderer.cpp
+  render/settings.cpp
+  render/passes/gbuffer_pass.cpp
+  render/passes/lighting_pass.cpp
+  render/passes/shadow_pass.cpp
+  render/passes/tonemap_pass.cpp
+  ${LUCENT_EMBEDDED_CPP})
+add_library(lucent::engine ALIAS lucent_engine)
+
+if(LUCENT_IMAGE_IO STREQUAL "oiio")
+  target_sources(lucent_engine PRIVATE scene/image_io_oiio.cpp)
+  target_link_libraries(lucent_engine PRIVATE PkgConfig::OIIO)
+else()
+  target_sources(lucent_engine PRIVATE scene/image_io_stb.cpp)
+  target_include_directories(lucent_engine SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  target_link_libraries(lucent_engine PRIVATE tinyexr::tinyexr)
+endif()
+
+# "glsl/shared/x.h" from C++ and "shared/x.h" from inside glsl/ both resolve.
+target_include_directories(lucent_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
+                                                ${PROJECT_SOURCE_DIR}/glsl)
+target_link_libraries(lucent_engine PUBLIC PkgConfig::EPOXY PkgConfig::GLFW glm::glm fmt::fmt
+                                     PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json lucent_warnings)
+target_compile_definitions(lucent_engine PUBLIC GLM_FORCE_XYZW_ONLY)

@@ -1,0 +1,32 @@
+#include "core/file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace lucent {
+
+std::string readFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) fail("{}: file not found", path.string());
+  if (std::filesystem::is_directory(path, ec)) fail("{}: is a directory, not a file", path.string());
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("{}: cannot open: {}", path.string(), std::strerror(errno));
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) fail("{}: read error", path.string());
+  return contents.str();
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& contents) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary);
+  if (!out) fail("{}: cannot open for writing: {}", path.string(), std::strerror(errno));
+  out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+  if (!out) fail("{}: write error", path.string());
+}
+
+}  // namespace lucent

@@ -1,0 +1,10 @@
+#include "core/log.h"
+
+namespace lucent {
+
+LogLevel& logLevel() {
+  static LogLevel level = LogLevel::info;
+  return level;
+}
+
+}  // namespace lucent

@@ -1,0 +1,52 @@
+// What one frame's passes share: settings, the scene on the GPU, render targets, shadow maps, timers. The frame is
+// an ordered list of passes (renderer.cpp); each pass reads and writes only what is named here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gl/resources.h"
+#include "gl/timer.h"
+#include "glsl/shared/types.h"
+#include "render/gpu_scene.h"
+#include "render/settings.h"
+
+namespace lucent {
+
+// Screen-sized targets, reallocated when the viewport changes.
+struct FrameTargets {
+  int width = 0, height = 0;
+  gl::Texture albedo, normal, emissive, depth;  // the G-buffer (gbuffer_pass.h documents the formats)
+  gl::Texture hdr;                             // RGBA16F linear radiance
+  gl::Texture ldr;                             // RGBA8 display-referred, sRGB-encoded
+  gl::Framebuffer gbufferFramebuffer;
+};
+
+// One depth layer per shadowed light (directional and spot); allocated only when the scene has such lights.
+struct ShadowMaps {
+  int resolution = 0;
+  std::vector<int> lightOfLayer;  // index into the GPU light list for each layer
+  gl::Texture depth;              // GL_TEXTURE_2D_ARRAY, DEPTH_COMPONENT32F, reversed depth
+  gl::Framebuffer framebuffer;
+  gl::Sampler compareSampler;     // GL_GEQUAL comparison, bilinear (hardware 2x2 PCF per tap)
+  bool valid = false;             // false: must be re-rendered (lights or shadow settings changed)
+};
+
+struct Frame {
+  const Settings& settings;
+  const GpuScene& scene;
+  gl::GpuTimers& timers;
+  FrameTargets& targets;
+  ShadowMaps& shadows;
+  const gpu::FrameUniforms& uniforms;
+};
+
+class Pass {
+ public:
+  virtual ~Pass() = default;
+  virtual const char* name() const = 0;
+  virtual bool shouldRun(const Frame&) const { return true; }
+  virtual void execute(Frame& frame) = 0;
+};
+
+}  // namespace lucent

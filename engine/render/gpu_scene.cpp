@@ -1,0 +1,147 @@
+#include "render/gpu_scene.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "glsl/shared/bindings.h"
+
+namespace lucent {
+namespace {
+
+GLint toGl(Wrap wrap) {
+  switch (wrap) {
+    case Wrap::clampToEdge: return GL_CLAMP_TO_EDGE;
+    case Wrap::mirroredRepeat: return GL_MIRRORED_REPEAT;
+    default: return GL_REPEAT;
+  }
+}
+
+void configureSampler(gl::Sampler& sampler, const SamplerDesc& desc) {
+  sampler.set(GL_TEXTURE_MAG_FILTER, desc.magFilter == Filter::nearest ? GL_NEAREST : GL_LINEAR);
+  GLint minFilter = desc.minFilter == Filter::nearest ? (desc.mipmaps ? GL_NEAREST_MIPMAP_LINEAR : GL_NEAREST)
+                                                      : (desc.mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+  sampler.set(GL_TEXTURE_MIN_FILTER, minFilter);
+  sampler.set(GL_TEXTURE_WRAP_S, toGl(desc.wrapS));
+  sampler.set(GL_TEXTURE_WRAP_T, toGl(desc.wrapT));
+  if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_gl_version() >= 46)
+    sampler.setFloat(GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);
+}
+
+gl::Texture solidTexture(const char* label, uint8_t r, uint8_t g, uint8_t b) {
+  gl::Texture texture(label, {GL_TEXTURE_2D, GL_RGBA8, 1, 1, 1, 1});
+  const uint8_t texel[4] = {r, g, b, 255};
+  glTextureSubImage2D(texture.get(), 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  return texture;
+}
+
+}  // namespace
+
+GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
+  // Geometry. An empty scene still gets one-element buffers so every binding is valid.
+  static const Vertex noVertex{};
+  static const uint32_t noIndex = 0;
+  vertexBuffer_ = gl::Buffer("scene vertices", std::max<size_t>(scene.vertices.size(), 1) * sizeof(Vertex),
+                             scene.vertices.empty() ? &noVertex : scene.vertices.data(), 0);
+  indexBuffer_ = gl::Buffer("scene indices", std::max<size_t>(scene.indices.size(), 1) * sizeof(uint32_t),
+                            scene.indices.empty() ? &noIndex : scene.indices.data(), 0);
+  vertexArray_ = gl::VertexArray("scene vertex array");
+  GLuint vao = vertexArray_.get();
+  glVertexArrayVertexBuffer(vao, 0, vertexBuffer_.get(), 0, sizeof(Vertex));
+  glVertexArrayElementBuffer(vao, indexBuffer_.get());
+  auto attribute = [&](GLuint location, GLint size, size_t offset) {
+    glEnableVertexArrayAttrib(vao, location);
+    glVertexArrayAttribFormat(vao, location, size, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+    glVertexArrayAttribBinding(vao, location, 0);
+  };
+  attribute(LUCENT_ATTR_POSITION, 3, offsetof(Vertex, position));
+  attribute(LUCENT_ATTR_NORMAL, 3, offsetof(Vertex, normal));
+  attribute(LUCENT_ATTR_TANGENT, 4, offsetof(Vertex, tangent));
+  attribute(LUCENT_ATTR_TEXCOORD, 2, offsetof(Vertex, texcoord));
+
+  // Samplers and textures (only images some material uses, in the colour space that use needs).
+  defaultSampler_ = gl::Sampler("default sampler");
+  configureSampler(defaultSampler_, SamplerDesc{});
+  for (size_t i = 0; i < scene.samplers.size(); ++i) {
+    samplers_.emplace_back(fmt::format("sampler {}", i));
+    configureSampler(samplers_.back(), scene.samplers[i]);
+  }
+  white_ = solidTexture("fallback white", 255, 255, 255);
+  flatNormal_ = solidTexture("fallback flat normal", 128, 128, 255);
+
+  std::vector<gpu::GpuMaterial> materials;
+  for (const Material& m : scene.materials) {
+    gpu::GpuMaterial g{};
+    g.baseColorFactor = m.baseColorFactor;
+    g.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, m.alphaCutoff);
+    g.params = glm::vec4(m.metallic, m.roughness, m.normalScale, m.occlusionStrength);
+    const TextureRef* refs[5] = {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive};
+    const bool srgb[5] = {true, false, false, false, true};
+    MaterialTextures bound{};
+    uint32_t mask = 0;
+    for (int slot = 0; slot < 5; ++slot) {
+      const TextureRef& ref = *refs[slot];
+      if (ref.valid()) {
+        bound.textures[slot] = texture(ref.image, srgb[slot]);
+        mask |= 1u << slot;
+      } else {
+        bound.textures[slot] = slot == 2 ? flatNormal_.get() : white_.get();
+      }
+      bound.samplers[slot] = ref.sampler >= 0 ? samplers_[static_cast<size_t>(ref.sampler)].get() : defaultSampler_.get();
+    }
+    g.flags = glm::uvec4(static_cast<uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, mask, 0u);
+    materials.push_back(g);
+    materialTextures_.push_back(bound);
+  }
+  if (materials.empty()) materials.push_back(gpu::GpuMaterial{});
+  materialBuffer_ = gl::Buffer("materials", materials.size() * sizeof(gpu::GpuMaterial), materials.data(), 0);
+
+  // Draws: one per (mesh node, primitive), sorted by material so texture bindings change least.
+  std::vector<gpu::GpuDraw> draws;
+  for (int nodeIndex : scene.meshNodes) {
+    const Node& node = scene.nodes[static_cast<size_t>(nodeIndex)];
+    for (const Primitive& primitive : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+      gpu::GpuDraw d{};
+      d.model = node.world;
+      d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(node.world)));
+      d.indices = glm::uvec4(static_cast<uint32_t>(primitive.material), 0u, 0u, 0u);
+      draws_.push_back(DrawItem{static_cast<uint32_t>(draws.size()), primitive.firstIndex, primitive.indexCount,
+                                primitive.firstVertex, primitive.material,
+                                scene.materials[static_cast<size_t>(primitive.material)].doubleSided});
+      draws.push_back(d);
+    }
+  }
+  std::stable_sort(draws_.begin(), draws_.end(), [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
+  if (draws.empty()) draws.push_back(gpu::GpuDraw{});
+  drawBuffer_ = gl::Buffer("draws", draws.size() * sizeof(gpu::GpuDraw), draws.data(), 0);
+}
+
+GLuint GpuScene::texture(int image, bool srgb) {
+  auto key = std::make_pair(image, srgb);
+  if (auto it = textures_.find(key); it != textures_.end()) return it->second.get();
+  const Image& source = scene_.images[static_cast<size_t>(image)];
+  gl::TextureDesc desc{GL_TEXTURE_2D, static_cast<GLenum>(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8), source.width, source.height, 1,
+                       gl::mipLevelCount(source.width, source.height)};
+  gl::Texture texture(fmt::format("image {} '{}'{}", image, source.name, srgb ? " (sRGB)" : ""), desc);
+  glTextureSubImage2D(texture.get(), 0, 0, 0, source.width, source.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                      source.rgba.data());
+  glGenerateTextureMipmap(texture.get());
+  GLuint name = texture.get();
+  textures_.emplace(key, std::move(texture));
+  return name;
+}
+
+size_t GpuScene::textureBytes() const {
+  size_t bytes = white_.bytes() + flatNormal_.bytes();
+  for (const auto& [key, texture] : textures_) bytes += texture.bytes();
+  return bytes;
+}
+
+void GpuScene::bindMaterial(int material) const {
+  const MaterialTextures& bound = materialTextures_[static_cast<size_t>(material)];
+  glBindTextures(LUCENT_TEX_BASE_COLOR, 5, bound.textures);
+  glBindSamplers(LUCENT_TEX_BASE_COLOR, 5, bound.samplers);
+}
+
+}  // namespace lucent

@@ -1,0 +1,57 @@
+// The scene on the GPU: one vertex and one index buffer, a texture per (image, colour space) actually used, samplers,
+// and the draw, material and light storage buffers. Built once per scene; lights can be re-uploaded alone.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "gl/resources.h"
+#include "glsl/shared/types.h"
+#include "scene/scene.h"
+
+namespace lucent {
+
+struct DrawItem {
+  uint32_t drawIndex;  // into the draws SSBO
+  uint32_t firstIndex, indexCount, baseVertex;
+  int material;
+  bool doubleSided;
+};
+
+struct MaterialTextures {
+  GLuint textures[5];  // base colour, metallic-roughness, normal, occlusion, emissive (fallbacks when absent)
+  GLuint samplers[5];
+};
+
+class GpuScene {
+ public:
+  explicit GpuScene(const Scene& scene);
+
+  const Scene& scene() const { return scene_; }
+  GLuint vertexArray() const { return vertexArray_.get(); }
+  const std::vector<DrawItem>& draws() const { return draws_; }
+  const MaterialTextures& materialTextures(int material) const { return materialTextures_[static_cast<size_t>(material)]; }
+  const gl::Buffer& drawBuffer() const { return drawBuffer_; }
+  const gl::Buffer& materialBuffer() const { return materialBuffer_; }
+
+  size_t geometryBytes() const { return vertexBuffer_.bytes() + indexBuffer_.bytes(); }
+  size_t textureBytes() const;
+  size_t bufferBytes() const { return drawBuffer_.bytes() + materialBuffer_.bytes(); }
+
+  void bindMaterial(int material) const;  // textures and samplers on the LUCENT_TEX_* material units
+
+ private:
+  GLuint texture(int image, bool srgb);
+
+  const Scene& scene_;
+  gl::Buffer vertexBuffer_, indexBuffer_, drawBuffer_, materialBuffer_;
+  gl::VertexArray vertexArray_;
+  std::map<std::pair<int, bool>, gl::Texture> textures_;
+  gl::Texture white_, flatNormal_;
+  std::vector<gl::Sampler> samplers_;
+  gl::Sampler defaultSampler_;
+  std::vector<MaterialTextures> materialTextures_;
+  std::vector<DrawItem> draws_;
+};
+
+}  // namespace lucent

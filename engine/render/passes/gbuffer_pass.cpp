@@ -1,0 +1,42 @@
+#include "render/passes/gbuffer_pass.h"
+
+#include "glsl/shared/bindings.h"
+
+namespace lucent {
+
+GBufferPass::GBufferPass() : program_("g-buffer", {"passes/gbuffer.vert", "passes/gbuffer.frag"}) {}
+
+void GBufferPass::execute(Frame& frame) {
+  FrameTargets& targets = frame.targets;
+  GLuint framebuffer = targets.gbufferFramebuffer.get();
+  const float zero[4] = {0, 0, 0, 0};
+  const float clearDepth = 0.0f;  // reversed depth: 0 is the far plane
+  for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(framebuffer, GL_COLOR, i, zero);
+  glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, targets.width, targets.height);
+  glEnable(GL_FRAMEBUFFER_SRGB);  // encode albedo into its sRGB attachment
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_TRUE);
+  glFrontFace(GL_CCW);
+  program_.use();
+  glBindVertexArray(frame.scene.vertexArray());
+  int boundMaterial = -1;
+  for (const DrawItem& draw : frame.scene.draws()) {
+    if (draw.material != boundMaterial) frame.scene.bindMaterial(boundMaterial = draw.material);
+    if (draw.doubleSided)
+      glDisable(GL_CULL_FACE);
+    else
+      glEnable(GL_CULL_FACE);
+    glProgramUniform1ui(program_.get(), LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(static_cast<uintptr_t>(draw.firstIndex) * 4),
+                             static_cast<GLint>(draw.baseVertex));
+  }
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace lucent

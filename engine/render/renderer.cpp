@@ -1,0 +1,200 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/error.h"
+#include "glsl/shared/bindings.h"
+#include "render/passes/gbuffer_pass.h"
+#include "render/passes/lighting_pass.h"
+#include "render/passes/shadow_pass.h"
+#include "render/passes/tonemap_pass.h"
+
+namespace lucent {
+
+Renderer::Renderer(const Scene& scene, const Settings& settings)
+    : scene_(scene), settings_(settings), gpuScene_(scene) {
+  // Depth is reversed everywhere (render/camera.h): clip z in [0, 1], near = 1.
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  frameBuffer_ = gl::Buffer("frame uniforms", sizeof(gpu::FrameUniforms));
+  prepareLights();
+  passes_.push_back(std::make_unique<ShadowPass>());
+  passes_.push_back(std::make_unique<GBufferPass>());
+  passes_.push_back(std::make_unique<LightingPass>());
+  passes_.push_back(std::make_unique<ToneMapPass>());
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::setSettings(const Settings& settings) {
+  const ShadowSettings& a = settings_.shadow;
+  const ShadowSettings& b = settings.shadow;
+  bool shadowsChanged = a.enabled != b.enabled || a.resolution != b.resolution || a.slopeBias != b.slopeBias ||
+                        a.constantBias != b.constantBias;
+  settings_ = settings;
+  if (shadowsChanged) prepareLights();
+}
+
+// Builds the GPU light list from the scene's light nodes, and for each directional or spot light a shadow camera:
+// directional lights get an orthographic box around the scene's bounding sphere, spot lights a perspective frustum
+// as wide as the outer cone.
+void Renderer::prepareLights() {
+  lights_.clear();
+  shadows_.lightOfLayer.clear();
+  glm::vec3 center = scene_.bounds.empty() ? glm::vec3(0.0f) : scene_.bounds.center();
+  float radius = scene_.bounds.empty() ? 1.0f : std::max(0.5f * glm::length(scene_.bounds.extent()), 1e-4f);
+  int resolution = settings_.shadow.resolution;
+  for (int nodeIndex : scene_.lightNodes) {
+    const Node& node = scene_.nodes[static_cast<size_t>(nodeIndex)];
+    const Light& light = scene_.lights[static_cast<size_t>(node.light)];
+    glm::vec3 position(node.world[3]);
+    glm::vec3 direction = glm::normalize(-glm::vec3(node.world[2]));  // lights shine down local -Z
+    gpu::GpuLight g{};
+    g.positionRange = glm::vec4(position, light.range);
+    g.directionType = glm::vec4(direction, static_cast<float>(light.type));
+    g.color = glm::vec4(light.color * light.intensity, 0.0f);
+    float cosOuter = std::cos(light.outerConeAngle), cosInner = std::cos(light.innerConeAngle);
+    float scale = 1.0f / std::max(cosInner - cosOuter, 1e-4f);
+    g.spotShadow = glm::vec4(scale, -cosOuter * scale, -1.0f, 0.0f);
+    g.shadowMatrix = glm::mat4(1.0f);
+    if (settings_.shadow.enabled && light.type != LightType::point && !scene_.bounds.empty()) {
+      glm::vec3 up = std::abs(direction.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+      if (light.type == LightType::directional) {
+        glm::vec3 eye = center - direction * (2.0f * radius);
+        glm::mat4 view = glm::lookAt(eye, center, up);
+        g.shadowMatrix = orthographicReversed(radius, radius, radius * 0.5f, radius * 3.5f) * view;
+        g.spotShadow.w = 2.0f * radius / static_cast<float>(resolution);
+      } else {
+        // Near plane: 1/1000 of the scene or range, so depth resolution is spent where receivers are.
+        float farthest = glm::length(position - center) + radius;
+        float zfar = light.range > 0.0f ? std::min(light.range, farthest) : farthest;
+        float znear = std::max(zfar * 1e-3f, 1e-4f);
+        float fov = std::min(2.0f * light.outerConeAngle + 0.05f, 3.0f);
+        glm::mat4 view = glm::lookAt(position, position + direction, up);
+        g.shadowMatrix = perspectiveReversed(fov, 1.0f, znear, zfar) * view;
+        g.spotShadow.w = 2.0f * std::tan(0.5f * fov) / static_cast<float>(resolution);
+      }
+      g.spotShadow.z = static_cast<float>(shadows_.lightOfLayer.size());
+      shadows_.lightOfLayer.push_back(static_cast<int>(lights_.size()));
+    }
+    lights_.push_back(g);
+  }
+  static const gpu::GpuLight none{};
+  lightBuffer_ = gl::Buffer("lights", std::max<size_t>(lights_.size(), 1) * sizeof(gpu::GpuLight),
+                            lights_.empty() ? &none : lights_.data(), 0);
+
+  // Only scenes with shadowed lights get shadow maps.
+  int layers = static_cast<int>(shadows_.lightOfLayer.size());
+  if (layers == 0) {
+    shadows_ = ShadowMaps{};
+    return;
+  }
+  if (!shadows_.depth || shadows_.resolution != resolution || shadows_.depth.desc().depth != layers) {
+    shadows_.resolution = resolution;
+    shadows_.depth = gl::Texture(fmt::format("shadow maps {}x{}x{}", resolution, resolution, layers),
+                                 {GL_TEXTURE_2D_ARRAY, GL_DEPTH_COMPONENT32F, resolution, resolution, layers, 1});
+    shadows_.framebuffer = gl::Framebuffer("shadow maps");
+    shadows_.framebuffer.setDrawBuffers(0);
+    shadows_.compareSampler = gl::Sampler("shadow comparison");
+    shadows_.compareSampler.set(GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    shadows_.compareSampler.set(GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
+    shadows_.compareSampler.set(GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    shadows_.compareSampler.set(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    shadows_.compareSampler.set(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    shadows_.compareSampler.set(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  shadows_.valid = false;
+}
+
+void Renderer::resizeTargets(int width, int height) {
+  if (targets_.width == width && targets_.height == height) return;
+  if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+    fail("image size {}x{} is outside 1..16384", width, height);
+  targets_ = FrameTargets{};
+  targets_.width = width;
+  targets_.height = height;
+  targets_.albedo = gl::Texture("g-buffer albedo", {GL_TEXTURE_2D, GL_SRGB8_ALPHA8, width, height, 1, 1});
+  targets_.normal = gl::Texture("g-buffer normal", {GL_TEXTURE_2D, GL_RGBA16, width, height, 1, 1});
+  targets_.emissive = gl::Texture("g-buffer emissive", {GL_TEXTURE_2D, GL_R11F_G11F_B10F, width, height, 1, 1});
+  targets_.depth = gl::Texture("g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
+  targets_.hdr = gl::Texture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
+  targets_.ldr = gl::Texture("ldr", {GL_TEXTURE_2D, GL_RGBA8, width, height, 1, 1});
+  targets_.gbufferFramebuffer = gl::Framebuffer("g-buffer");
+  targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.albedo);
+  targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT1, targets_.normal);
+  targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT2, targets_.emissive);
+  targets_.gbufferFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
+  targets_.gbufferFramebuffer.setDrawBuffers(3);
+  targets_.gbufferFramebuffer.checkComplete("g-buffer");
+}
+
+void Renderer::render(const CameraView& camera, int width, int height) {
+  resizeTargets(width, height);
+  gpu::FrameUniforms u{};
+  u.view = camera.view;
+  u.projection = camera.projection;
+  u.viewProjection = camera.projection * camera.view;
+  u.inverseViewProjection = glm::inverse(u.viewProjection);
+  u.cameraPosition = camera.orthographic ? glm::vec4(camera.forward, 1.0f) : glm::vec4(camera.position, 0.0f);
+  u.viewport = glm::vec4(width, height, 1.0f / static_cast<float>(width), 1.0f / static_cast<float>(height));
+  u.counts = glm::uvec4(static_cast<uint32_t>(lights_.size()), static_cast<uint32_t>(settings_.render.debugView),
+                        static_cast<uint32_t>(settings_.tonemap.op), 0u);
+  u.background = glm::vec4(settings_.render.background, 0.0f);
+  u.shadow = glm::vec4(settings_.shadow.pcfRadius, settings_.shadow.normalOffset,
+                       shadows_.resolution > 0 ? 1.0f / static_cast<float>(shadows_.resolution) : 0.0f, 0.0f);
+  u.exposure = glm::vec4(std::exp2(settings_.tonemap.exposure), 0.0f, 0.0f, 0.0f);
+  frameBuffer_.update(&u, sizeof(u));
+  glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_FRAME, frameBuffer_.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_DRAWS, gpuScene_.drawBuffer().get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_MATERIALS, gpuScene_.materialBuffer().get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_LIGHTS, lightBuffer_.get());
+
+  Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u};
+  timers_.beginFrame();
+  for (const auto& pass : passes_) {
+    if (!pass->shouldRun(frame)) continue;
+    gl::PassScope scope(timers_, pass->name());
+    pass->execute(frame);
+  }
+}
+
+ImageRGBA32F Renderer::readHdr() const {
+  ImageRGBA32F image{targets_.width, targets_.height, {}};
+  std::vector<float> raw(static_cast<size_t>(image.width) * image.height * 4);
+  glGetTextureImage(targets_.hdr.get(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(raw.size() * sizeof(float)),
+                    raw.data());
+  image.pixels.resize(raw.size());
+  size_t row = static_cast<size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)  // GL's row 0 is the bottom
+    std::copy_n(&raw[static_cast<size_t>(image.height - 1 - y) * row], row, &image.pixels[static_cast<size_t>(y) * row]);
+  return image;
+}
+
+ImageRGBA8 Renderer::readLdr() const {
+  ImageRGBA8 image{targets_.width, targets_.height, {}};
+  std::vector<uint8_t> raw(static_cast<size_t>(image.width) * image.height * 4);
+  glGetTextureImage(targets_.ldr.get(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(raw.size()), raw.data());
+  image.pixels.resize(raw.size());
+  size_t row = static_cast<size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(&raw[static_cast<size_t>(image.height - 1 - y) * row], row, &image.pixels[static_cast<size_t>(y) * row]);
+  return image;
+}
+
+std::vector<MemoryEntry> Renderer::memory() const {
+  std::vector<MemoryEntry> entries;
+  size_t gbuffer = targets_.albedo.bytes() + targets_.normal.bytes() + targets_.emissive.bytes() + targets_.depth.bytes();
+  entries.push_back({fmt::format("g-buffer ({} B/pixel)", kGBufferBytesPerPixel), gbuffer});
+  entries.push_back({"hdr target (RGBA16F)", targets_.hdr.bytes()});
+  entries.push_back({"ldr target (RGBA8)", targets_.ldr.bytes()});
+  entries.push_back({fmt::format("shadow maps ({} layer(s))", shadows_.lightOfLayer.size()), shadows_.depth.bytes()});
+  entries.push_back({"scene geometry", gpuScene_.geometryBytes()});
+  entries.push_back({"scene textures (with mips)", gpuScene_.textureBytes()});
+  entries.push_back({"draws, materials, lights, frame", gpuScene_.bufferBytes() + lightBuffer_.bytes() + frameBuffer_.bytes()});
+  return entries;
+}
+
+}  // namespace lucent

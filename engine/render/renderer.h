@@ -1,0 +1,53 @@
+// The renderer: owns the scene's GPU data, the frame's targets and the ordered pass list
+//   shadow maps -> g-buffer -> deferred lighting -> tone map
+// and runs it once per render() call. Needs a current OpenGL 4.5 context.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/frame.h"
+#include "scene/image_io.h"
+
+namespace lucent {
+
+struct MemoryEntry {
+  std::string resource;
+  size_t bytes;
+};
+
+class Renderer {
+ public:
+  Renderer(const Scene& scene, const Settings& settings);
+  ~Renderer();
+
+  void setSettings(const Settings& settings);  // marks shadow maps for re-rendering when their settings change
+  const Settings& settings() const { return settings_; }
+  void render(const CameraView& camera, int width, int height);
+
+  ImageRGBA32F readHdr() const;  // linear radiance, row 0 at the top
+  ImageRGBA8 readLdr() const;    // tone-mapped sRGB, row 0 at the top
+  GLuint ldrTexture() const { return targets_.ldr.get(); }
+
+  gl::GpuTimers& timers() { return timers_; }
+  std::vector<MemoryEntry> memory() const;
+  const std::vector<gpu::GpuLight>& gpuLights() const { return lights_; }
+
+ private:
+  void prepareLights();
+  void resizeTargets(int width, int height);
+
+  const Scene& scene_;
+  Settings settings_;
+  GpuScene gpuScene_;
+  std::vector<gpu::GpuLight> lights_;
+  gl::Buffer lightBuffer_, frameBuffer_;
+  FrameTargets targets_;
+  ShadowMaps shadows_;
+  gl::GpuTimers timers_;
+  std::vector<std::unique_ptr<Pass>> passes_;
+};
+
+}  // namespace lucent

@@ -1,0 +1,147 @@
+#include "render/settings.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/file.h"
+
+namespace lucent {
+
+template <class Enum>
+static int* enumPointer(Enum& value) {
+  static_assert(sizeof(Enum) == sizeof(int));
+  return reinterpret_cast<int*>(&value);
+}
+
+std::vector<SettingEntry> settingsTable(Settings& s) {
+  return {
+      {"render.background", "radiance seen where no surface is (linear RGB)", 0, 1e6, {}, &s.render.background},
+      {"render.debugView", "what the image shows: the lit result or one G-buffer channel", 0, 7,
+       {"final", "albedo", "normal", "roughness", "metallic", "emissive", "depth", "shadow"},
+       enumPointer(s.render.debugView)},
+      {"render.frames", "frames `lucent render` draws; GPU times are medians over them", 1, 10000, {}, &s.render.frames},
+      {"shadow.enabled", "shadow maps for directional and spot lights", 0, 1, {}, &s.shadow.enabled},
+      {"shadow.resolution", "shadow map size in texels per side", 256, 8192, {}, &s.shadow.resolution},
+      {"shadow.pcfRadius", "PCF kernel radius in texels (0: one bilinear comparison tap)", 0, 4, {}, &s.shadow.pcfRadius},
+      {"shadow.normalOffset", "receiver offset along its normal, in shadow-map texels", 0, 8, {}, &s.shadow.normalOffset},
+      {"shadow.slopeBias", "depth bias scaled by slope while rendering the map (glPolygonOffset factor)", 0, 16, {},
+       &s.shadow.slopeBias},
+      {"shadow.constantBias", "constant depth bias while rendering the map (glPolygonOffset units)", 0, 64, {},
+       &s.shadow.constantBias},
+      {"tonemap.operator", "HDR to display mapping", 0, 2, {"none", "khronos-pbr-neutral", "aces"},
+       enumPointer(s.tonemap.op)},
+      {"tonemap.exposure", "exposure compensation in EV; the HDR image is scaled by 2^EV", -20, 20, {},
+       &s.tonemap.exposure},
+  };
+}
+
+namespace {
+
+using nlohmann::json;
+
+SettingEntry* findEntry(std::vector<SettingEntry>& table, const std::string& key, const std::string& origin) {
+  for (SettingEntry& entry : table)
+    if (entry.key == key) return &entry;
+  std::string known;
+  for (const SettingEntry& entry : table) known += (known.empty() ? "" : ", ") + entry.key;
+  fail("{}: unknown setting '{}' (known: {})", origin, key, known);
+}
+
+void checkRange(const SettingEntry& entry, double value, const std::string& origin) {
+  if (!std::isfinite(value) || value < entry.min || value > entry.max)
+    fail("{}: {} = {} is outside [{}, {}]", origin, entry.key, value, entry.min, entry.max);
+}
+
+void assign(SettingEntry& entry, const json& value, const std::string& origin) {
+  std::visit(
+      [&](auto* field) {
+        using T = std::remove_pointer_t<decltype(field)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          if (!value.is_boolean()) fail("{}: {} must be true or false", origin, entry.key);
+          *field = value.get<bool>();
+        } else if constexpr (std::is_same_v<T, int>) {
+          if (!entry.choices.empty()) {
+            if (!value.is_string()) fail("{}: {} must be one of its names", origin, entry.key);
+            std::string name = value.get<std::string>();
+            for (size_t i = 0; i < entry.choices.size(); ++i)
+              if (entry.choices[i] == name) {
+                *field = static_cast<int>(i);
+                return;
+              }
+            std::string names;
+            for (const std::string& choice : entry.choices) names += (names.empty() ? "" : ", ") + choice;
+            fail("{}: {} = '{}' is not one of: {}", origin, entry.key, name, names);
+          }
+          if (!value.is_number_integer()) fail("{}: {} must be an integer", origin, entry.key);
+          checkRange(entry, value.get<double>(), origin);
+          *field = value.get<int>();
+        } else if constexpr (std::is_same_v<T, float>) {
+          if (!value.is_number()) fail("{}: {} must be a number", origin, entry.key);
+          checkRange(entry, value.get<double>(), origin);
+          *field = value.get<float>();
+        } else {
+          if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
+              !value[2].is_number())
+            fail("{}: {} must be an array of 3 numbers", origin, entry.key);
+          for (int c = 0; c < 3; ++c) checkRange(entry, value[static_cast<size_t>(c)].get<double>(), origin);
+          *field = glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
+        }
+      },
+      entry.value);
+}
+
+json toJson(const SettingEntry& entry) {
+  return std::visit(
+      [&](auto* field) -> json {
+        using T = std::remove_pointer_t<decltype(field)>;
+        if constexpr (std::is_same_v<T, glm::vec3>)
+          return json::array({field->x, field->y, field->z});
+        else if constexpr (std::is_same_v<T, int>)
+          return entry.choices.empty() ? json(*field) : json(entry.choices[static_cast<size_t>(*field)]);
+        else
+          return json(*field);
+      },
+      entry.value);
+}
+
+}  // namespace
+
+void applySetting(Settings& settings, const std::string& assignment, const std::string& origin) {
+  size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0) fail("{}: '{}' is not key=value", origin, assignment);
+  std::string key = assignment.substr(0, equals), text = assignment.substr(equals + 1);
+  auto table = settingsTable(settings);
+  SettingEntry* entry = findEntry(table, key, origin);
+  json value = json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = json(text);  // a bare enum name
+  assign(*entry, value, origin);
+}
+
+void applySettingsJson(Settings& settings, const std::string& text, const std::string& origin) {
+  json document = json::parse(text, nullptr, false);
+  if (document.is_discarded()) fail("{}: not valid JSON", origin);
+  if (!document.is_object()) fail("{}: the top level must be an object of setting groups", origin);
+  auto table = settingsTable(settings);
+  for (const auto& [group, members] : document.items()) {
+    if (!members.is_object()) fail("{}: '{}' must be an object of settings", origin, group);
+    for (const auto& [name, value] : members.items()) assign(*findEntry(table, group + "." + name, origin), value, origin);
+  }
+}
+
+void loadSettingsFile(Settings& settings, const std::string& path) {
+  applySettingsJson(settings, readFile(path), path);
+}
+
+std::string settingsToJson(const Settings& settings) {
+  Settings copy = settings;
+  json document = json::object();
+  for (const SettingEntry& entry : settingsTable(copy)) {
+    size_t dot = entry.key.find('.');
+    document[entry.key.substr(0, dot)][entry.key.substr(dot + 1)] = toJson(entry);
+  }
+  return document.dump(2) + "\n";
+}
+
+}  // namespace lucent

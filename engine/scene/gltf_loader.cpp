@@ -1,0 +1,614 @@
+#include "scene/gltf_loader.h"
+
+#include <fmt/format.h>
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <sstream>
+
+#include <span>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.h"
+#include "core/file.h"
+#include "core/log.h"
+#include "embedded/embedded.h"
+#include "scene/image_io.h"
+
+namespace lucent {
+namespace {
+
+// Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+
+struct ImageLoaderContext {
+  std::string file;
+};
+
+bool decodeImageForTinygltf(tinygltf::Image* image, const int imageIndex, std::string* err, std::string*, int, int,
+                            const unsigned char* bytes, int size, void* user) {
+  auto* context = static_cast<ImageLoaderContext*>(user);
+  std::string name = fmt::format("{}: image {}{}", context->file, imageIndex,
+                                 image->uri.empty() || image->uri.rfind("data:", 0) == 0 ? "" : " ('" + image->uri + "')");
+  try {
+    Image decoded = decodeImage(bytes, static_cast<size_t>(std::max(size, 0)), name);
+    image->width = decoded.width;
+    image->height = decoded.height;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image = std::move(decoded.rgba);
+    return true;
+  } catch (const Error& error) {
+    *err += error.what();
+    return false;
+  }
+}
+
+std::string firstLine(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (!line.empty()) return line;
+  }
+  return "unknown error";
+}
+
+// A validated window onto an accessor's elements.
+struct AccessorView {
+  const uint8_t* data = nullptr;
+  size_t stride = 0, count = 0;
+  int componentType = 0, components = 0;
+  bool normalized = false;
+
+  float component(size_t element, int c) const {
+    const uint8_t* p = data + element * stride;
+    switch (componentType) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p + 4 * c, 4);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[c] / 255.0f : p[c];
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        float v = static_cast<int8_t>(p[c]);
+        return normalized ? std::max(v / 127.0f, -1.0f) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p + 2 * c, 2);
+        return normalized ? v / 65535.0f : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p + 2 * c, 2);
+        return normalized ? std::max(v / 32767.0f, -1.0f) : v;
+      }
+      default: return 0.0f;
+    }
+  }
+  uint32_t index(size_t element) const {
+    const uint8_t* p = data + element * stride;
+    switch (componentType) {
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[0];
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      default: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+    }
+  }
+};
+
+class Importer {
+ public:
+  Importer(const tinygltf::Model& model, std::string file) : model_(model), file_(std::move(file)) {}
+
+  Scene run() {
+    checkExtensions();
+    scene_.images.reserve(model_.images.size());
+    for (size_t i = 0; i < model_.images.size(); ++i) {
+      const tinygltf::Image& in = model_.images[i];
+      if (in.image.empty() || in.component != 4 || in.bits != 8)
+        fail("{}: image {} has no decoded data", file_, i);
+      scene_.images.push_back(Image{in.name.empty() ? in.uri : in.name, in.width, in.height, in.image});
+    }
+    for (const tinygltf::Sampler& in : model_.samplers) scene_.samplers.push_back(convertSampler(in));
+    for (size_t i = 0; i < model_.materials.size(); ++i) scene_.materials.push_back(convertMaterial(i));
+    for (size_t i = 0; i < model_.meshes.size(); ++i) scene_.meshes.push_back(convertMesh(i));
+    for (size_t i = 0; i < model_.cameras.size(); ++i) scene_.cameras.push_back(convertCamera(i));
+    for (size_t i = 0; i < model_.lights.size(); ++i) scene_.lights.push_back(convertLight(i));
+    convertNodes();
+    return std::move(scene_);
+  }
+
+ private:
+  template <class... Args>
+  [[noreturn]] void error(fmt::format_string<Args...> format, Args&&... args) const {
+    fail("{}: {}", file_, fmt::format(format, std::forward<Args>(args)...));
+  }
+
+  void checkExtensions() const {
+    for (const std::string& name : model_.extensionsRequired)
+      if (!kSupportedExtensions.count(name)) error("requires unsupported extension {}", name);
+  }
+
+  static Wrap convertWrap(int mode) {
+    if (mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return Wrap::clampToEdge;
+    if (mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return Wrap::mirroredRepeat;
+    return Wrap::repeat;
+  }
+
+  static SamplerDesc convertSampler(const tinygltf::Sampler& in) {
+    SamplerDesc out;
+    out.magFilter = in.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? Filter::nearest : Filter::linear;
+    out.minFilter = (in.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ||
+                     in.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
+                     in.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR)
+                        ? Filter::nearest
+                        : Filter::linear;
+    out.mipmaps = !(in.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST || in.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR);
+    out.wrapS = convertWrap(in.wrapS);
+    out.wrapT = convertWrap(in.wrapT);
+    return out;
+  }
+
+  TextureRef convertTexture(int textureIndex, int texCoord, const std::string& material, const char* slot) const {
+    if (textureIndex < 0) return {};
+    if (static_cast<size_t>(textureIndex) >= model_.textures.size())
+      error("material '{}' {} refers to texture {}, but the file has {}", material, slot, textureIndex,
+            model_.textures.size());
+    const tinygltf::Texture& texture = model_.textures[static_cast<size_t>(textureIndex)];
+    if (texture.source < 0 || static_cast<size_t>(texture.source) >= model_.images.size())
+      error("texture {} refers to image {}, but the file has {}", textureIndex, texture.source, model_.images.size());
+    if (texture.sampler >= 0 && static_cast<size_t>(texture.sampler) >= model_.samplers.size())
+      error("texture {} refers to sampler {}, but the file has {}", textureIndex, texture.sampler,
+            model_.samplers.size());
+    if (texCoord != 0)
+      log(LogLevel::warning, "{}: material '{}' {} uses TEXCOORD_{}; Lucent reads TEXCOORD_0", file_, material, slot,
+          texCoord);
+    return TextureRef{texture.source, texture.sampler};
+  }
+
+  Material convertMaterial(size_t index) const {
+    const tinygltf::Material& in = model_.materials[index];
+    Material out;
+    out.name = in.name.empty() ? fmt::format("material{}", index) : in.name;
+    const auto& pbr = in.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() == 4)
+      out.baseColorFactor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
+    if (in.emissiveFactor.size() == 3) out.emissiveFactor = glm::vec3(glm::make_vec3(in.emissiveFactor.data()));
+    if (auto it = in.extensions.find("KHR_materials_emissive_strength"); it != in.extensions.end()) {
+      const tinygltf::Value& strength = it->second.Get("emissiveStrength");
+      if (strength.IsNumber()) out.emissiveStrength = static_cast<float>(strength.GetNumberAsDouble());
+      if (!std::isfinite(out.emissiveStrength) || out.emissiveStrength < 0.0f)
+        error("material '{}' has an invalid emissiveStrength", out.name);
+    }
+    out.metallic = static_cast<float>(pbr.metallicFactor);
+    out.roughness = static_cast<float>(pbr.roughnessFactor);
+    out.normalScale = static_cast<float>(in.normalTexture.scale);
+    out.occlusionStrength = static_cast<float>(in.occlusionTexture.strength);
+    out.alphaMode = in.alphaMode == "MASK" ? AlphaMode::mask : in.alphaMode == "BLEND" ? AlphaMode::blend : AlphaMode::opaque;
+    out.alphaCutoff = static_cast<float>(in.alphaCutoff);
+    out.doubleSided = in.doubleSided;
+    out.baseColor = convertTexture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, out.name, "baseColorTexture");
+    out.metallicRoughness = convertTexture(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                           out.name, "metallicRoughnessTexture");
+    out.normal = convertTexture(in.normalTexture.index, in.normalTexture.texCoord, out.name, "normalTexture");
+    out.occlusion = convertTexture(in.occlusionTexture.index, in.occlusionTexture.texCoord, out.name, "occlusionTexture");
+    out.emissive = convertTexture(in.emissiveTexture.index, in.emissiveTexture.texCoord, out.name, "emissiveTexture");
+    return out;
+  }
+
+  AccessorView view(int accessorIndex, const std::string& what, int expectedType) const {
+    if (accessorIndex < 0 || static_cast<size_t>(accessorIndex) >= model_.accessors.size())
+      error("{} refers to accessor {}, but the file has {}", what, accessorIndex, model_.accessors.size());
+    const tinygltf::Accessor& accessor = model_.accessors[static_cast<size_t>(accessorIndex)];
+    if (accessor.sparse.isSparse) error("{}: sparse accessors are not supported", what);
+    if (accessor.type != expectedType) error("{}: accessor {} has the wrong type", what, accessorIndex);
+    if (accessor.bufferView < 0 || static_cast<size_t>(accessor.bufferView) >= model_.bufferViews.size())
+      error("{}: accessor {} refers to bufferView {}, but the file has {}", what, accessorIndex, accessor.bufferView,
+            model_.bufferViews.size());
+    const tinygltf::BufferView& bufferView = model_.bufferViews[static_cast<size_t>(accessor.bufferView)];
+    if (bufferView.buffer < 0 || static_cast<size_t>(bufferView.buffer) >= model_.buffers.size())
+      error("bufferView {} refers to buffer {}, but the file has {}", accessor.bufferView, bufferView.buffer,
+            model_.buffers.size());
+    const tinygltf::Buffer& buffer = model_.buffers[static_cast<size_t>(bufferView.buffer)];
+    if (bufferView.byteOffset > buffer.data.size() || bufferView.byteLength > buffer.data.size() - bufferView.byteOffset)
+      error("bufferView {} (bytes {}..{}) lies outside buffer {} ({} bytes)", accessor.bufferView,
+            bufferView.byteOffset, bufferView.byteOffset + bufferView.byteLength, bufferView.buffer,
+            buffer.data.size());
+    int componentSize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(accessor.componentType));
+    int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(accessor.type));
+    int stride = accessor.ByteStride(bufferView);
+    if (componentSize <= 0 || components <= 0 || stride <= 0)
+      error("{}: accessor {} has an invalid component type or stride", what, accessorIndex);
+    size_t elementBytes = static_cast<size_t>(componentSize) * static_cast<size_t>(components);
+    if (accessor.count > 0) {
+      size_t last = accessor.byteOffset + (accessor.count - 1) * static_cast<size_t>(stride) + elementBytes;
+      if (accessor.byteOffset > bufferView.byteLength || last > bufferView.byteLength ||
+          (accessor.count - 1) > bufferView.byteLength / static_cast<size_t>(stride))
+        error("{}: accessor {} ({} elements) reads past the end of bufferView {} ({} bytes)", what, accessorIndex,
+              accessor.count, accessor.bufferView, bufferView.byteLength);
+    }
+    AccessorView out;
+    out.data = buffer.data.data() + bufferView.byteOffset + accessor.byteOffset;
+    out.stride = static_cast<size_t>(stride);
+    out.count = accessor.count;
+    out.componentType = accessor.componentType;
+    out.components = components;
+    out.normalized = accessor.normalized;
+    return out;
+  }
+
+  void appendPrimitive(Mesh& mesh, const tinygltf::Primitive& in, const std::string& where) {
+    int mode = in.mode < 0 ? TINYGLTF_MODE_TRIANGLES : in.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      log(LogLevel::warning, "{}: {} draws points or lines; skipped", file_, where);
+      return;
+    }
+    auto position = in.attributes.find("POSITION");
+    if (position == in.attributes.end()) error("{} has no POSITION attribute", where);
+    AccessorView positions = view(position->second, where + " POSITION", TINYGLTF_TYPE_VEC3);
+    if (positions.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) error("{} POSITION is not float", where);
+    size_t vertexCount = positions.count;
+    if (vertexCount == 0) return;
+    if (vertexCount > (1u << 31)) error("{} has too many vertices", where);
+
+    Primitive out;
+    out.firstVertex = static_cast<uint32_t>(scene_.vertices.size());
+    out.vertexCount = static_cast<uint32_t>(vertexCount);
+    std::vector<Vertex> vertices(vertexCount);
+    for (size_t i = 0; i < vertexCount; ++i) {
+      glm::vec3 p(positions.component(i, 0), positions.component(i, 1), positions.component(i, 2));
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        error("{} POSITION {} is not finite ({}, {}, {})", where, i, p.x, p.y, p.z);
+      vertices[i].position = p;
+      vertices[i].tangent = glm::vec4(0.0f);
+      out.bounds.extend(p);
+    }
+    auto readAttribute = [&](const char* name, int type, int count, auto store) {
+      auto it = in.attributes.find(name);
+      if (it == in.attributes.end()) return false;
+      AccessorView attribute = view(it->second, where + " " + name, type);
+      if (attribute.count != vertexCount)
+        error("{} {} has {} elements but POSITION has {}", where, name, attribute.count, vertexCount);
+      for (size_t i = 0; i < vertexCount; ++i) {
+        float v[4] = {0, 0, 0, 0};
+        for (int c = 0; c < count; ++c) {
+          v[c] = attribute.component(i, c);
+          if (!std::isfinite(v[c])) error("{} {} {} is not finite", where, name, i);
+        }
+        store(vertices[i], v);
+      }
+      return true;
+    };
+    bool hasNormals = readAttribute("NORMAL", TINYGLTF_TYPE_VEC3, 3, [](Vertex& vertex, const float* v) {
+      glm::vec3 n(v[0], v[1], v[2]);
+      float length = glm::length(n);
+      vertex.normal = length > 0.0f ? n / length : glm::vec3(0, 0, 1);
+    });
+    bool hasTangents = readAttribute("TANGENT", TINYGLTF_TYPE_VEC4, 4, [](Vertex& vertex, const float* v) {
+      vertex.tangent = glm::vec4(v[0], v[1], v[2], v[3] < 0.0f ? -1.0f : 1.0f);
+    });
+    readAttribute("TEXCOORD_0", TINYGLTF_TYPE_VEC2, 2,
+                  [](Vertex& vertex, const float* v) { vertex.texcoord = glm::vec2(v[0], v[1]); });
+
+    std::vector<uint32_t> indices;
+    if (in.indices >= 0) {
+      AccessorView indexView = view(in.indices, where + " indices", TINYGLTF_TYPE_SCALAR);
+      if (indexView.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+          indexView.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+          indexView.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        error("{} indices must be unsigned byte, short or int", where);
+      indices.resize(indexView.count);
+      for (size_t i = 0; i < indexView.count; ++i) {
+        indices[i] = indexView.index(i);
+        if (indices[i] >= vertexCount)
+          error("{} index {} is {}, but the primitive has {} vertices", where, i, indices[i], vertexCount);
+      }
+    } else {
+      indices.resize(vertexCount);
+      for (size_t i = 0; i < vertexCount; ++i) indices[i] = static_cast<uint32_t>(i);
+    }
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+      std::vector<uint32_t> list;
+      for (size_t i = 2; i < indices.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_FAN)
+          list.insert(list.end(), {indices[0], indices[i - 1], indices[i]});
+        else if (i % 2 == 0)
+          list.insert(list.end(), {indices[i - 2], indices[i - 1], indices[i]});
+        else
+          list.insert(list.end(), {indices[i - 1], indices[i - 2], indices[i]});
+      }
+      indices = std::move(list);
+    }
+    if (indices.size() % 3 != 0) error("{} has {} indices, not a multiple of 3", where, indices.size());
+    if (indices.empty()) return;
+    if (!hasNormals) generateNormals(vertices, indices);
+    if (!hasTangents) generateTangents(vertices, indices);
+
+    if (in.material >= 0 && static_cast<size_t>(in.material) >= model_.materials.size())
+      error("{} refers to material {}, but the file has {}", where, in.material, model_.materials.size());
+    out.material = in.material >= 0 ? in.material : defaultMaterial();
+    out.firstIndex = static_cast<uint32_t>(scene_.indices.size());
+    out.indexCount = static_cast<uint32_t>(indices.size());
+    scene_.vertices.insert(scene_.vertices.end(), vertices.begin(), vertices.end());
+    scene_.indices.insert(scene_.indices.end(), indices.begin(), indices.end());
+    mesh.primitives.push_back(out);
+  }
+
+  int defaultMaterial() {
+    if (defaultMaterial_ < 0) {
+      defaultMaterial_ = static_cast<int>(model_.materials.size() + 0);
+      // Appended after every file material: scene_.materials is filled before meshes are converted.
+      Material material;
+      material.name = "glTF default material";
+      scene_.materials.push_back(material);
+    }
+    return defaultMaterial_;
+  }
+
+  Mesh convertMesh(size_t index) {
+    const tinygltf::Mesh& in = model_.meshes[index];
+    Mesh out;
+    out.name = in.name.empty() ? fmt::format("mesh{}", index) : in.name;
+    for (size_t p = 0; p < in.primitives.size(); ++p)
+      appendPrimitive(out, in.primitives[p], fmt::format("mesh '{}' primitive {}", out.name, p));
+    return out;
+  }
+
+  Camera convertCamera(size_t index) const {
+    const tinygltf::Camera& in = model_.cameras[index];
+    Camera out;
+    out.name = in.name.empty() ? fmt::format("camera{}", index) : in.name;
+    if (in.type == "orthographic") {
+      out.perspective = false;
+      out.xmag = static_cast<float>(in.orthographic.xmag);
+      out.ymag = static_cast<float>(in.orthographic.ymag);
+      out.znear = static_cast<float>(in.orthographic.znear);
+      out.zfar = static_cast<float>(in.orthographic.zfar);
+      if (!(out.zfar > out.znear) || out.xmag == 0.0f || out.ymag == 0.0f)
+        error("camera '{}' has an invalid orthographic projection", out.name);
+    } else {
+      out.yfov = static_cast<float>(in.perspective.yfov);
+      out.aspectRatio = static_cast<float>(in.perspective.aspectRatio);
+      out.znear = static_cast<float>(in.perspective.znear);
+      out.zfar = static_cast<float>(in.perspective.zfar);
+      if (!(out.yfov > 0.0f && out.yfov < 3.14159f) || !(out.znear > 0.0f) || (out.zfar != 0.0f && !(out.zfar > out.znear)))
+        error("camera '{}' has an invalid perspective projection", out.name);
+    }
+    return out;
+  }
+
+  Light convertLight(size_t index) const {
+    const tinygltf::Light& in = model_.lights[index];
+    Light out;
+    out.name = in.name.empty() ? fmt::format("light{}", index) : in.name;
+    if (in.type == "directional") out.type = LightType::directional;
+    else if (in.type == "point") out.type = LightType::point;
+    else if (in.type == "spot") out.type = LightType::spot;
+    else error("light '{}' has unknown type '{}'", out.name, in.type);
+    if (in.color.size() == 3) out.color = glm::vec3(glm::make_vec3(in.color.data()));
+    out.intensity = static_cast<float>(in.intensity);
+    out.range = static_cast<float>(in.range);
+    out.innerConeAngle = static_cast<float>(in.spot.innerConeAngle);
+    out.outerConeAngle = static_cast<float>(in.spot.outerConeAngle);
+    if (!std::isfinite(out.intensity) || out.intensity < 0.0f || !(out.range >= 0.0f))
+      error("light '{}' has an invalid intensity or range", out.name);
+    if (out.type == LightType::spot &&
+        !(out.innerConeAngle >= 0.0f && out.innerConeAngle < out.outerConeAngle && out.outerConeAngle <= 1.5707964f))
+      error("light '{}' has invalid cone angles (need 0 <= inner < outer <= pi/2)", out.name);
+    return out;
+  }
+
+  static glm::mat4 localTransform(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) {
+      glm::dmat4 m = glm::make_mat4(node.matrix.data());
+      return glm::mat4(m);
+    }
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (node.translation.size() == 3) t = glm::translate(glm::mat4(1.0f), glm::vec3(glm::make_vec3(node.translation.data())));
+    if (node.rotation.size() == 4) {
+      glm::quat q(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                  static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
+      r = glm::mat4_cast(glm::normalize(q));
+    }
+    if (node.scale.size() == 3) s = glm::scale(glm::mat4(1.0f), glm::vec3(glm::make_vec3(node.scale.data())));
+    return t * r * s;
+  }
+
+  void convertNodes() {
+    const size_t count = model_.nodes.size();
+    scene_.nodes.resize(count);
+    for (size_t i = 0; i < count; ++i) {
+      const tinygltf::Node& in = model_.nodes[i];
+      Node& out = scene_.nodes[i];
+      out.name = in.name.empty() ? fmt::format("node{}", i) : in.name;
+      out.local = localTransform(in);
+      for (float v : std::span<const float>(glm::value_ptr(out.local), 16))
+        if (!std::isfinite(v)) error("node '{}' has a non-finite transform", out.name);
+      if (in.mesh >= 0 && static_cast<size_t>(in.mesh) >= model_.meshes.size())
+        error("node '{}' refers to mesh {}, but the file has {}", out.name, in.mesh, model_.meshes.size());
+      if (in.camera >= 0 && static_cast<size_t>(in.camera) >= model_.cameras.size())
+        error("node '{}' refers to camera {}, but the file has {}", out.name, in.camera, model_.cameras.size());
+      out.mesh = in.mesh;
+      out.camera = in.camera;
+      if (auto it = in.extensions.find("KHR_lights_punctual"); it != in.extensions.end()) {
+        const tinygltf::Value& light = it->second.Get("light");
+        int lightIndex = light.IsNumber() ? light.GetNumberAsInt() : -1;
+        if (lightIndex < 0 || static_cast<size_t>(lightIndex) >= model_.lights.size())
+          error("node '{}' refers to light {}, but the file has {}", out.name, lightIndex, model_.lights.size());
+        out.light = lightIndex;
+      }
+      for (int child : in.children) {
+        if (child < 0 || static_cast<size_t>(child) >= count)
+          error("node '{}' has child {}, but the file has {} nodes", out.name, child, count);
+        if (scene_.nodes[static_cast<size_t>(child)].parent >= 0 && scene_.nodes[static_cast<size_t>(child)].parent != static_cast<int>(i))
+          error("node {} has two parents", child);
+        scene_.nodes[static_cast<size_t>(child)].parent = static_cast<int>(i);
+        out.children.push_back(child);
+      }
+    }
+    // The displayed scene: `scene`, else scene 0, else every parentless node.
+    if (!model_.scenes.empty()) {
+      int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (static_cast<size_t>(sceneIndex) >= model_.scenes.size())
+        error("scene {} is the default, but the file has {} scenes", sceneIndex, model_.scenes.size());
+      for (int root : model_.scenes[static_cast<size_t>(sceneIndex)].nodes) {
+        if (root < 0 || static_cast<size_t>(root) >= count)
+          error("scene {} lists node {}, but the file has {} nodes", sceneIndex, root, count);
+        scene_.roots.push_back(root);
+      }
+    } else {
+      for (size_t i = 0; i < count; ++i)
+        if (scene_.nodes[i].parent < 0) scene_.roots.push_back(static_cast<int>(i));
+    }
+    std::vector<bool> visited(count, false);
+    for (int root : scene_.roots) visit(root, glm::mat4(1.0f), visited, 0);
+  }
+
+  void visit(int index, const glm::mat4& parentWorld, std::vector<bool>& visited, int depth) {
+    Node& node = scene_.nodes[static_cast<size_t>(index)];
+    if (visited[static_cast<size_t>(index)] || depth > 1000) error("node '{}' is part of a cycle", node.name);
+    visited[static_cast<size_t>(index)] = true;
+    node.world = parentWorld * node.local;
+    if (node.mesh >= 0) {
+      scene_.meshNodes.push_back(index);
+      for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
+        scene_.bounds.extend(transformBounds(primitive.bounds, node.world));
+    }
+    if (node.camera >= 0) scene_.cameraNodes.push_back(index);
+    if (node.light >= 0) scene_.lightNodes.push_back(index);
+    for (int child : node.children) visit(child, node.world, visited, depth + 1);
+  }
+
+  const tinygltf::Model& model_;
+  std::string file_;
+  Scene scene_;
+  int defaultMaterial_ = -1;
+};
+
+Scene importModel(bool binary, const std::string& bytes, const std::string& name, const std::filesystem::path& baseDir) {
+  tinygltf::TinyGLTF gltf;
+  ImageLoaderContext context{name};
+  gltf.SetImageLoader(decodeImageForTinygltf, &context);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                               static_cast<unsigned int>(bytes.size()), baseDir.string())
+                   : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                              baseDir.string());
+  if (!ok) {
+    std::string message = firstLine(err);
+    // The image loader's messages already name the file.
+    if (message.rfind(name, 0) == 0) throw Error(message);
+    fail("{}: {}", name, message);
+  }
+  Scene scene = Importer(model, name).run();
+  return scene;
+}
+
+}  // namespace
+
+Bounds transformBounds(const Bounds& local, const glm::mat4& transform) {
+  Bounds out;
+  if (local.empty()) return out;
+  for (int corner = 0; corner < 8; ++corner) {
+    glm::vec3 p((corner & 1) ? local.max.x : local.min.x, (corner & 2) ? local.max.y : local.min.y,
+                (corner & 4) ? local.max.z : local.min.z);
+    out.extend(glm::vec3(transform * glm::vec4(p, 1.0f)));
+  }
+  return out;
+}
+
+size_t Scene::triangleCount() const {
+  size_t triangles = 0;
+  for (int node : meshNodes)
+    for (const Primitive& primitive : meshes[static_cast<size_t>(nodes[static_cast<size_t>(node)].mesh)].primitives)
+      triangles += primitive.indexCount / 3;
+  return triangles;
+}
+
+Scene loadGltf(const std::filesystem::path& path) {
+  std::string bytes = readFile(path);
+  bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  if (!binary && path.extension() == ".glb") fail("{}: not a binary glTF file (no 'glTF' header)", path.string());
+  Scene scene = importModel(binary, bytes, path.string(), path.parent_path());
+  scene.name = path.stem().string();
+  scene.source = path.string();
+  return scene;
+}
+
+Scene loadGltfFromMemory(const std::string& text, const std::string& name, const std::filesystem::path& baseDir) {
+  Scene scene = importModel(false, text, name, baseDir);
+  scene.name = std::filesystem::path(name).stem().string();
+  scene.source = name;
+  return scene;
+}
+
+Scene loadDefaultScene() {
+  const auto& files = embedded::files();
+  auto it = files.find("assets/cornell_box.gltf");
+  LUCENT_ASSERT(it != files.end());
+  Scene scene = loadGltfFromMemory(std::string(it->second), "cornell_box.gltf", "");
+  scene.source = "<built-in>";
+  return scene;
+}
+
+void generateNormals(std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices) {
+  for (Vertex& v : vertices) v.normal = glm::vec3(0.0f);
+  for (size_t i = 0; i + 2 < indices.size(); i += 3) {
+    Vertex& a = vertices[indices[i]];
+    Vertex& b = vertices[indices[i + 1]];
+    Vertex& c = vertices[indices[i + 2]];
+    glm::vec3 n = glm::cross(b.position - a.position, c.position - a.position);  // length = 2 * area
+    a.normal += n, b.normal += n, c.normal += n;
+  }
+  for (Vertex& v : vertices) {
+    float length = glm::length(v.normal);
+    v.normal = length > 0.0f && std::isfinite(length) ? v.normal / length : glm::vec3(0, 0, 1);
+  }
+}
+
+void generateTangents(std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices) {
+  std::vector<glm::vec3> tangents(vertices.size(), glm::vec3(0.0f)), bitangents(vertices.size(), glm::vec3(0.0f));
+  for (size_t i = 0; i + 2 < indices.size(); i += 3) {
+    uint32_t ia = indices[i], ib = indices[i + 1], ic = indices[i + 2];
+    glm::vec3 e1 = vertices[ib].position - vertices[ia].position, e2 = vertices[ic].position - vertices[ia].position;
+    glm::vec2 d1 = vertices[ib].texcoord - vertices[ia].texcoord, d2 = vertices[ic].texcoord - vertices[ia].texcoord;
+    float det = d1.x * d2.y - d2.x * d1.y;
+    if (std::abs(det) < 1e-20f) continue;
+    float r = 1.0f / det;
+    glm::vec3 t = (e1 * d2.y - e2 * d1.y) * r, b = (e2 * d1.x - e1 * d2.x) * r;
+    for (uint32_t v : {ia, ib, ic}) tangents[v] += t, bitangents[v] += b;
+  }
+  for (size_t v = 0; v < vertices.size(); ++v) {
+    glm::vec3 n = vertices[v].normal;
+    glm::vec3 t = tangents[v] - n * glm::dot(n, tangents[v]);
+    float length = glm::length(t);
+    if (!(length > 1e-12f) || !std::isfinite(length)) {
+      // No usable UV gradient: any unit vector perpendicular to n.
+      t = std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0)) : glm::cross(n, glm::vec3(0, 1, 0));
+      length = glm::length(t);
+    }
+    t /= length;
+    float sign = glm::dot(glm::cross(n, t), bitangents[v]) < 0.0f ? -1.0f : 1.0f;
+    vertices[v].tangent = glm::vec4(t, sign);
+  }
+}
+
+}  // namespace lucent

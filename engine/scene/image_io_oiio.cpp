@@ -1,0 +1,88 @@
+// Image I/O through OpenImageIO.
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cstring>
+
+#include "core/error.h"
+#include "scene/image_io.h"
+#include "scene/image_io_common.h"
+
+namespace lucent {
+
+const char* imageBackendName() { return "OpenImageIO " OIIO_VERSION_STRING; }
+
+Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
+  const char* extension = sniffImageExtension(bytes, size);
+  if (!extension) fail("{}: not a PNG or JPEG image", name);
+  OIIO::Filesystem::IOMemReader reader(const_cast<uint8_t*>(bytes), size);
+  auto input = OIIO::ImageInput::open(std::string("memory") + extension, nullptr, &reader);
+  if (!input) fail("{}: cannot decode image: {}", name, OIIO::geterror());
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 32768 || spec.height > 32768)
+    fail("{}: image has unusable size {}x{} with {} channels", name, spec.width, spec.height, spec.nchannels);
+  std::vector<uint8_t> raw(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
+    fail("{}: cannot decode image: {}", name, input->geterror());
+  Image image;
+  image.name = name;
+  image.width = spec.width;
+  image.height = spec.height;
+  image.rgba = expandToRgba(raw.data(), spec.width, spec.height, spec.nchannels);
+  return image;
+}
+
+namespace {
+template <class T>
+void writeImage(const std::filesystem::path& path, int width, int height, const T* pixels, OIIO::TypeDesc stored,
+                OIIO::TypeDesc given) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  auto output = OIIO::ImageOutput::create(path.string());
+  if (!output) fail("{}: cannot write image: {}", path.string(), OIIO::geterror());
+  OIIO::ImageSpec spec(width, height, 4, stored);
+  if (!output->open(path.string(), spec) || !output->write_image(given, pixels) || !output->close())
+    fail("{}: cannot write image: {}", path.string(), output->geterror());
+}
+
+template <class T>
+std::vector<T> readImage(const std::filesystem::path& path, OIIO::TypeDesc type, int& width, int& height) {
+  auto input = OIIO::ImageInput::open(path.string());
+  if (!input) fail("{}: cannot read image: {}", path.string(), OIIO::geterror());
+  const OIIO::ImageSpec& spec = input->spec();
+  width = spec.width;
+  height = spec.height;
+  std::vector<T> raw(static_cast<size_t>(width) * height * spec.nchannels);
+  if (!input->read_image(0, 0, 0, spec.nchannels, type, raw.data()))
+    fail("{}: cannot read image: {}", path.string(), input->geterror());
+  if (spec.nchannels == 4) return raw;
+  std::vector<T> rgba(static_cast<size_t>(width) * height * 4);
+  for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
+    for (int c = 0; c < 4; ++c)
+      rgba[i * 4 + c] = c < spec.nchannels ? raw[i * spec.nchannels + c]
+                        : c == 3           ? (std::is_same_v<T, float> ? T(1) : T(255))
+                                           : raw[i * spec.nchannels];
+  return rgba;
+}
+}  // namespace
+
+void writeExr(const std::filesystem::path& path, const ImageRGBA32F& image) {
+  writeImage(path, image.width, image.height, image.pixels.data(), OIIO::TypeDesc::HALF, OIIO::TypeDesc::FLOAT);
+}
+
+void writePng(const std::filesystem::path& path, const ImageRGBA8& image) {
+  writeImage(path, image.width, image.height, image.pixels.data(), OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8);
+}
+
+ImageRGBA8 readPng(const std::filesystem::path& path) {
+  ImageRGBA8 image;
+  image.pixels = readImage<uint8_t>(path, OIIO::TypeDesc::UINT8, image.width, image.height);
+  return image;
+}
+
+ImageRGBA32F readExr(const std::filesystem::path& path) {
+  ImageRGBA32F image;
+  image.pixels = readImage<float>(path, OIIO::TypeDesc::FLOAT, image.width, image.height);
+  return image;
+}
+
+}  // namespace lucent

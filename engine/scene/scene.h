@@ -1,0 +1,136 @@
+// Lucent's scene model: what the renderer (and later the reference tracer) consume. Plain data, no GL. One vertex
+// and one index array for the whole scene; primitives index into them. World transforms are resolved at load.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace lucent {
+
+struct Bounds {
+  glm::vec3 min{1e30f};
+  glm::vec3 max{-1e30f};
+  bool empty() const { return min.x > max.x; }
+  void extend(const glm::vec3& p) {
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+  }
+  void extend(const Bounds& b) {
+    if (!b.empty()) extend(b.min), extend(b.max);
+  }
+  glm::vec3 center() const { return 0.5f * (min + max); }
+  glm::vec3 extent() const { return max - min; }
+};
+Bounds transformBounds(const Bounds& local, const glm::mat4& transform);
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec4 tangent;  // xyz tangent, w bitangent sign (glTF convention)
+  glm::vec2 texcoord;
+};
+static_assert(sizeof(Vertex) == 48);
+
+// Decoded texture data, always 8-bit RGBA (what the GPU samples and the reference tracer reads).
+struct Image {
+  std::string name;
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;
+};
+
+enum class Filter { nearest, linear };
+enum class Wrap { repeat, clampToEdge, mirroredRepeat };
+struct SamplerDesc {
+  Filter magFilter = Filter::linear;
+  Filter minFilter = Filter::linear;
+  bool mipmaps = true;
+  Wrap wrapS = Wrap::repeat, wrapT = Wrap::repeat;
+};
+
+struct TextureRef {
+  int image = -1;  // index into Scene::images, -1 = none
+  int sampler = -1;  // index into Scene::samplers, -1 = default (linear, mipmapped, repeat)
+  bool valid() const { return image >= 0; }
+};
+
+enum class AlphaMode { opaque, mask, blend };
+
+struct Material {
+  std::string name;
+  glm::vec4 baseColorFactor{1.0f};
+  glm::vec3 emissiveFactor{0.0f};
+  float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
+  float metallic = 1.0f, roughness = 1.0f;
+  float normalScale = 1.0f, occlusionStrength = 1.0f;
+  AlphaMode alphaMode = AlphaMode::opaque;
+  float alphaCutoff = 0.5f;
+  bool doubleSided = false;
+  TextureRef baseColor, metallicRoughness, normal, occlusion, emissive;
+  bool emits() const { return emissiveStrength * glm::max(emissiveFactor.x, glm::max(emissiveFactor.y, emissiveFactor.z)) > 0.0f; }
+};
+
+struct Primitive {
+  uint32_t firstIndex = 0, indexCount = 0;  // into Scene::indices
+  uint32_t firstVertex = 0, vertexCount = 0;  // indices are relative to firstVertex
+  int material = -1;  // -1: the glTF default material (Scene::materials has it appended when needed)
+  Bounds bounds;      // object space
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<Primitive> primitives;
+};
+
+struct Camera {
+  std::string name;
+  bool perspective = true;
+  float yfov = 0.8f;          // radians (perspective)
+  float aspectRatio = 0.0f;   // 0: use the viewport's
+  float znear = 0.05f;
+  float zfar = 0.0f;          // 0: infinite (perspective only)
+  float xmag = 1.0f, ymag = 1.0f;  // half extents (orthographic)
+};
+
+enum class LightType { directional, point, spot };
+struct Light {
+  std::string name;
+  LightType type = LightType::point;
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;  // candela (point, spot) or lux (directional), used as radiometric units as given
+  float range = 0.0f;      // metres; 0 = infinite
+  float innerConeAngle = 0.0f, outerConeAngle = 0.7853982f;  // radians
+};
+
+struct Node {
+  std::string name;
+  int parent = -1;
+  std::vector<int> children;
+  glm::mat4 local{1.0f};
+  glm::mat4 world{1.0f};
+  int mesh = -1, camera = -1, light = -1;
+};
+
+struct Scene {
+  std::string name;    // file stem, used for output names
+  std::string source;  // the file it came from ("<built-in>" for the default scene)
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Image> images;
+  std::vector<SamplerDesc> samplers;
+  std::vector<Camera> cameras;
+  std::vector<Light> lights;
+  std::vector<Node> nodes;
+  std::vector<int> roots;  // nodes of the displayed glTF scene
+  Bounds bounds;           // world space, over every drawn primitive
+
+  // Nodes (of the displayed scene's hierarchy) that carry a mesh / camera / light, in traversal order.
+  std::vector<int> meshNodes, cameraNodes, lightNodes;
+  size_t triangleCount() const;
+};
+
+}  // namespace lucent

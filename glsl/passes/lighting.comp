@@ -1,0 +1,86 @@
+#version 450 core
+// Deferred direct lighting in a compute shader: one thread per pixel reconstructs the surface from the G-buffer and
+// sums every punctual light through the glTF BRDF, with PCF shadows for lights that own a shadow-map layer, plus
+// emission. Writes linear HDR radiance. Debug views replace the result with one G-buffer channel.
+#include "lib/common.glsl"
+#include "lib/packing.glsl"
+#include "lib/brdf.glsl"
+#include "lib/lights.glsl"
+
+layout(local_size_x = LUCENT_LIGHTING_GROUP, local_size_y = LUCENT_LIGHTING_GROUP) in;
+
+layout(binding = LUCENT_TEX_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
+layout(binding = LUCENT_TEX_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
+layout(binding = LUCENT_TEX_GBUFFER_EMISSIVE) uniform sampler2D gbufferEmissive;
+layout(binding = LUCENT_TEX_GBUFFER_DEPTH) uniform sampler2D gbufferDepth;
+layout(binding = LUCENT_TEX_SHADOW_MAPS) uniform sampler2DArrayShadow shadowMaps;
+layout(binding = LUCENT_IMG_HDR, rgba16f) uniform writeonly image2D hdrImage;
+
+// Fraction of light that reaches `position` (1 = lit). Depth is reversed (1 near, 0 far): lit where the receiver
+// is at least as near the light as the stored occluder.
+float shadowFactor(GpuLight light, vec3 position, vec3 N, float lightDistance) {
+  float layer = light.spotShadow.z;
+  if (layer < 0.0) return 1.0;
+  // Offset the receiver along its normal by a few shadow texels (their world size grows with distance for spots).
+  float texelWorld = light.spotShadow.w * (int(light.directionType.w) == LUCENT_LIGHT_SPOT ? lightDistance : 1.0);
+  vec4 clip = light.shadowMatrix * vec4(position + N * frame.shadow.y * texelWorld, 1.0);
+  if (clip.w <= 0.0) return 1.0;
+  vec3 p = clip.xyz / clip.w;
+  vec2 uv = p.xy * 0.5 + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z <= 0.0) return 1.0;
+  float radius = frame.shadow.x;
+  if (radius <= 0.0) return texture(shadowMaps, vec4(uv, layer, p.z));
+  int taps = int(ceil(radius));
+  float step = radius / float(taps) * frame.shadow.z;
+  float sum = 0.0;
+  for (int y = -taps; y <= taps; ++y)
+    for (int x = -taps; x <= taps; ++x) sum += texture(shadowMaps, vec4(uv + vec2(x, y) * step, layer, p.z));
+  return sum / float((2 * taps + 1) * (2 * taps + 1));
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 size = ivec2(frame.viewport.xy);
+  if (pixel.x >= size.x || pixel.y >= size.y) return;
+
+  float depth = texelFetch(gbufferDepth, pixel, 0).r;
+  uint view = frame.counts.y;
+  if (depth <= 0.0) {  // reversed depth cleared to 0: nothing was drawn here
+    imageStore(hdrImage, pixel, vec4(view == LUCENT_VIEW_FINAL ? frame.background.rgb : vec3(0.0), 1.0));
+    return;
+  }
+  vec4 albedoOcclusion = texelFetch(gbufferAlbedo, pixel, 0);
+  vec4 normalRoughMetal = texelFetch(gbufferNormal, pixel, 0);
+  vec3 emissive = texelFetch(gbufferEmissive, pixel, 0).rgb;
+  vec3 N = decodeOctahedral(normalRoughMetal.xy);
+  float roughness = normalRoughMetal.z, metallic = normalRoughMetal.w;
+
+  vec2 ndc = (vec2(pixel) + 0.5) * frame.viewport.zw * 2.0 - 1.0;
+  vec4 world = frame.inverseViewProjection * vec4(ndc, depth, 1.0);
+  vec3 position = world.xyz / world.w;
+  vec3 V = normalize(frame.cameraPosition.xyz - position);
+  if (frame.cameraPosition.w > 0.0) V = -frame.cameraPosition.xyz;  // orthographic: w flags a view direction
+
+  vec3 radiance = emissive;
+  float shadowSum = 0.0;
+  for (uint i = 0u; i < frame.counts.x; ++i) {
+    GpuLight light = lights[i];
+    LightSample s = sampleLight(light, position);
+    if (dot(N, s.L) <= 0.0 || max(s.irradiance.r, max(s.irradiance.g, s.irradiance.b)) <= 0.0) continue;
+    float visible = shadowFactor(light, position, N, s.distance);
+    shadowSum += visible;
+    radiance += evaluateBrdfCosine(N, V, s.L, albedoOcclusion.rgb, metallic, roughness) * s.irradiance * visible;
+  }
+
+  vec3 result = radiance;
+  if (view == LUCENT_VIEW_ALBEDO) result = albedoOcclusion.rgb;
+  else if (view == LUCENT_VIEW_NORMAL) result = N * 0.5 + 0.5;
+  else if (view == LUCENT_VIEW_ROUGHNESS) result = vec3(roughness);
+  else if (view == LUCENT_VIEW_METALLIC) result = vec3(metallic);
+  else if (view == LUCENT_VIEW_EMISSIVE) result = emissive;
+  else if (view == LUCENT_VIEW_DEPTH) result = vec3(depth);
+  else if (view == LUCENT_VIEW_SHADOW) result = vec3(frame.counts.x > 0u ? shadowSum / float(frame.counts.x) : 1.0);
+  // Keep NaN/Inf (a degenerate G-buffer texel, an absurd intensity) out of the HDR image.
+  if (any(isnan(result)) || any(isinf(result))) result = vec3(0.0);
+  imageStore(hdrImage, pixel, vec4(min(result, vec3(65504.0)), 1.0));
+}

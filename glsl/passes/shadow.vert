@@ -1,0 +1,16 @@
+#version 450 core
+// Shadow pass, vertex stage: world to the light's clip space (one layer of the shadow-map array per light).
+#include "lib/common.glsl"
+
+layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
+layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
+
+layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
+layout(location = LUCENT_LOC_SHADOW_LAYER) uniform uint lightIndex;
+
+out vec2 texcoord;
+
+void main() {
+  texcoord = inTexcoord;
+  gl_Position = lights[lightIndex].shadowMatrix * (draws[drawIndex].model * vec4(inPosition, 1.0));
+}

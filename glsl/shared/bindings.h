@@ -1,0 +1,43 @@
+// Every binding point shared by C++ and GLSL. C++ never writes a literal binding number.
+#pragma once
+
+// Uniform blocks
+#define LUCENT_UBO_FRAME 0
+
+// Shader storage blocks
+#define LUCENT_SSBO_DRAWS 0
+#define LUCENT_SSBO_MATERIALS 1
+#define LUCENT_SSBO_LIGHTS 2
+#define LUCENT_SSBO_LAYOUT_TEST 7
+
+// Texture units: material slots (G-buffer and shadow passes)
+#define LUCENT_TEX_BASE_COLOR 0
+#define LUCENT_TEX_METALLIC_ROUGHNESS 1
+#define LUCENT_TEX_NORMAL 2
+#define LUCENT_TEX_OCCLUSION 3
+#define LUCENT_TEX_EMISSIVE 4
+// Texture units: G-buffer and shadows (lighting pass)
+#define LUCENT_TEX_GBUFFER_ALBEDO 5
+#define LUCENT_TEX_GBUFFER_NORMAL 6
+#define LUCENT_TEX_GBUFFER_EMISSIVE 7
+#define LUCENT_TEX_GBUFFER_DEPTH 8
+#define LUCENT_TEX_SHADOW_MAPS 9
+#define LUCENT_TEX_HDR 10
+
+// Image units
+#define LUCENT_IMG_HDR 0
+#define LUCENT_IMG_LDR 1
+
+// Explicit uniform locations (set with glProgramUniform, never looked up by name)
+#define LUCENT_LOC_DRAW_INDEX 0
+#define LUCENT_LOC_SHADOW_LAYER 1
+
+// Vertex attribute locations
+#define LUCENT_ATTR_POSITION 0
+#define LUCENT_ATTR_NORMAL 1
+#define LUCENT_ATTR_TANGENT 2
+#define LUCENT_ATTR_TEXCOORD 3
+
+// Compute work-group sizes
+#define LUCENT_LIGHTING_GROUP 8
+#define LUCENT_TONEMAP_GROUP 8

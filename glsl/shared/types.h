@@ -1,0 +1,68 @@
+// GPU struct layouts shared by C++ and GLSL (std140 for FrameUniforms, std430 for the storage buffers).
+#pragma once
+
+#include "shared/lang.h"
+
+LUCENT_BEGIN_SHARED
+
+#define LUCENT_LIGHT_DIRECTIONAL 0
+#define LUCENT_LIGHT_POINT 1
+#define LUCENT_LIGHT_SPOT 2
+
+#define LUCENT_ALPHA_OPAQUE 0
+#define LUCENT_ALPHA_MASK 1
+#define LUCENT_ALPHA_BLEND 2
+
+#define LUCENT_TONEMAP_NONE 0
+#define LUCENT_TONEMAP_KHRONOS_PBR_NEUTRAL 1
+#define LUCENT_TONEMAP_ACES 2
+
+// Debug views of the lighting pass
+#define LUCENT_VIEW_FINAL 0
+#define LUCENT_VIEW_ALBEDO 1
+#define LUCENT_VIEW_NORMAL 2
+#define LUCENT_VIEW_ROUGHNESS 3
+#define LUCENT_VIEW_METALLIC 4
+#define LUCENT_VIEW_EMISSIVE 5
+#define LUCENT_VIEW_DEPTH 6
+#define LUCENT_VIEW_SHADOW 7
+
+LUCENT_STRUCT(FrameUniforms) {
+  mat4 view;
+  mat4 projection;
+  mat4 viewProjection;
+  mat4 inverseViewProjection;
+  vec4 cameraPosition;  // perspective: xyz world position, w 0; orthographic: xyz view direction, w 1
+  vec4 viewport;        // width, height, 1/width, 1/height in pixels
+  uvec4 counts;         // x light count, y debug view (LUCENT_VIEW_*), z tone-map operator, w unused
+  vec4 background;      // rgb radiance seen where no surface is; w unused
+  vec4 shadow;          // x PCF kernel radius in texels, y normal offset in texels, z 1/shadow resolution, w bias
+  vec4 exposure;        // x linear exposure multiplier (2^EV), yzw unused
+};
+LUCENT_SIZE_CHECK(FrameUniforms, 4 * 64 + 6 * 16);
+
+LUCENT_STRUCT(GpuLight) {
+  vec4 positionRange;   // xyz world position; w range in metres (0 = infinite, the glTF default)
+  vec4 directionType;   // xyz unit direction the light travels; w LUCENT_LIGHT_*
+  vec4 color;           // rgb = colour * intensity (candela for point/spot, lux for directional); w unused
+  vec4 spotShadow;      // x spot angle scale, y spot angle offset (glTF's smooth cone), z shadow layer or -1, w unused
+  mat4 shadowMatrix;    // world -> shadow map [0,1]^3 (x, y texture coordinates, z depth)
+};
+LUCENT_SIZE_CHECK(GpuLight, 4 * 16 + 64);
+
+LUCENT_STRUCT(GpuMaterial) {
+  vec4 baseColorFactor;  // linear rgba
+  vec4 emissive;         // rgb = emissiveFactor * emissiveStrength (radiance); w alpha cutoff
+  vec4 params;           // x metallic, y roughness, z normal scale, w occlusion strength
+  uvec4 flags;           // x alpha mode (LUCENT_ALPHA_*), y double-sided, z texture mask (bit i: slot i), w unused
+};
+LUCENT_SIZE_CHECK(GpuMaterial, 4 * 16);
+
+LUCENT_STRUCT(GpuDraw) {
+  mat4 model;         // object -> world
+  mat4 normalMatrix;  // inverse-transpose of model's upper 3x3, in a mat4
+  uvec4 indices;      // x material index, yzw unused
+};
+LUCENT_SIZE_CHECK(GpuDraw, 2 * 64 + 16);
+
+LUCENT_END_SHARED
