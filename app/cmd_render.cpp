@@ -84,10 +84,12 @@ int runRender(int argc, char** argv) {
     std::printf("device    %s | %s | %s (%s)\n", info.renderer.c_str(), info.vendor.c_str(), info.version.c_str(),
                 context.platform().c_str());
     std::printf("image     %dx%d, %d frame(s)\n\n", width, height, settings.render.frames);
-    std::printf("GPU time per pass (ms; median, min, max over the frames it ran in)\n");
+    std::printf("GPU time per pass (ms; median, min, max over the frames it ran in, after the first)\n");
     double total = 0;
     for (const std::string& pass : renderer.timers().passOrder()) {
-      const auto& samples = renderer.timers().samples(pass);
+      std::vector<double> samples = renderer.timers().samples(pass);
+      // The first frame pays for first-use costs (driver shader compilation, uploads): drop it when there are more.
+      if (samples.size() > 1) samples.erase(samples.begin());
       double median = gl::median(samples);
       total += median;
       std::printf("  %-20s %9.3f %9.3f %9.3f   (%zu frame(s))\n", pass.c_str(), median,

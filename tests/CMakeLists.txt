@@ -1,1 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(LUCENT_TEST_DEFINITIONS LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_EXECUTABLE="$<TARGET_FILE:lucent>"
+                            LUCENT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+
+# Unit tests: no GL context.
+add_executable(lucent_unit_tests
+  unit/camera_test.cpp
+  unit/geometry_test.cpp
+  unit/gltf_import_test.cpp
+  unit/bad_input_test.cpp
+  unit/image_io_test.cpp
+  unit/preprocessor_test.cpp
+  unit/settings_test.cpp
+  unit/test_files.cpp)
+target_link_libraries(lucent_unit_tests PRIVATE lucent::engine GTest::gtest_main nlohmann_json::nlohmann_json
+                                                lucent_warnings)
+target_compile_definitions(lucent_unit_tests PRIVATE ${LUCENT_TEST_DEFINITIONS})
+add_dependencies(lucent_unit_tests lucent)  # the CLI tests run the real executable
+gtest_discover_tests(lucent_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# GPU tests: a real OpenGL 4.5 core context through EGL (llvmpipe on CI). Any GL error fails the test.
+add_executable(lucent_gpu_tests
+  gpu/gpu_test.cpp
+  gpu/layout_test.cpp
+  gpu/shader_test.cpp
+  gpu/lighting_test.cpp
+  gpu/golden_test.cpp
+  gpu/render_cli_test.cpp)
+target_link_libraries(lucent_gpu_tests PRIVATE lucent::engine GTest::gtest_main lucent_warnings)
+target_compile_definitions(lucent_gpu_tests PRIVATE ${LUCENT_TEST_DEFINITIONS})
+add_dependencies(lucent_gpu_tests lucent)
+gtest_discover_tests(lucent_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)

@@ -23,6 +23,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        enumPointer(s.render.debugView)},
       {"render.frames", "frames `lucent render` draws; GPU times are medians over them", 1, 10000, {}, &s.render.frames},
       {"shadow.enabled", "shadow maps for directional and spot lights", 0, 1, {}, &s.shadow.enabled},
+      {"shadow.updateEveryFrame", "re-render shadow maps every frame, not only when lights or settings change", 0, 1,
+       {}, &s.shadow.updateEveryFrame},
       {"shadow.resolution", "shadow map size in texels per side", 256, 8192, {}, &s.shadow.resolution},
       {"shadow.pcfRadius", "PCF kernel radius in texels (0: one bilinear comparison tap)", 0, 4, {}, &s.shadow.pcfRadius},
       {"shadow.normalOffset", "receiver offset along its normal, in shadow-map texels", 0, 8, {}, &s.shadow.normalOffset},

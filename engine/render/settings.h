@@ -13,6 +13,7 @@ namespace lucent {
 
 struct ShadowSettings {
   bool enabled = true;
+  bool updateEveryFrame = false;  // re-render shadow maps every frame (moving lights, timing); else only on change
   int resolution = 2048;       // shadow map texels per side, [256, 8192]
   float pcfRadius = 1.5f;      // PCF kernel radius in texels, [0, 4]; 0 = a single hardware-filtered tap
   float normalOffset = 1.0f;   // receiver offset along its normal, in shadow-map texels, [0, 8]

@@ -123,7 +123,8 @@ class Importer {
     for (size_t i = 0; i < model_.images.size(); ++i) {
       const tinygltf::Image& in = model_.images[i];
       if (in.image.empty() || in.component != 4 || in.bits != 8)
-        fail("{}: image {} has no decoded data", file_, i);
+        error("image {}{} could not be read (missing file or unsupported format)", i,
+              in.uri.empty() || in.uri.rfind("data:", 0) == 0 ? "" : " ('" + in.uri + "')");
       scene_.images.push_back(Image{in.name.empty() ? in.uri : in.name, in.width, in.height, in.image});
     }
     for (const tinygltf::Sampler& in : model_.samplers) scene_.samplers.push_back(convertSampler(in));
@@ -514,6 +515,7 @@ Scene importModel(bool binary, const std::string& bytes, const std::string& name
                                               baseDir.string());
   if (!ok) {
     std::string message = firstLine(err);
+    if (message.find("json.exception.parse_error") != std::string::npos) message = "not valid JSON: " + message;
     // The image loader's messages already name the file.
     if (message.rfind(name, 0) == 0) throw Error(message);
     fail("{}: {}", name, message);

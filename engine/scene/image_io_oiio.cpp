@@ -16,7 +16,12 @@ Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
   const char* extension = sniffImageExtension(bytes, size);
   if (!extension) fail("{}: not a PNG or JPEG image", name);
   OIIO::Filesystem::IOMemReader reader(const_cast<uint8_t*>(bytes), size);
-  auto input = OIIO::ImageInput::open(std::string("memory") + extension, nullptr, &reader);
+  // glTF textures carry straight (unassociated) alpha: keep it so, OIIO would otherwise premultiply.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  OIIO::Filesystem::IOProxy* proxy = &reader;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);  // with a config, OIIO 2.4 takes the proxy from it
+  auto input = OIIO::ImageInput::open(std::string("memory") + extension, &config, &reader);
   if (!input) fail("{}: cannot decode image: {}", name, OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 32768 || spec.height > 32768)
@@ -40,13 +45,16 @@ void writeImage(const std::filesystem::path& path, int width, int height, const 
   auto output = OIIO::ImageOutput::create(path.string());
   if (!output) fail("{}: cannot write image: {}", path.string(), OIIO::geterror());
   OIIO::ImageSpec spec(width, height, 4, stored);
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight; write it unchanged
   if (!output->open(path.string(), spec) || !output->write_image(given, pixels) || !output->close())
     fail("{}: cannot write image: {}", path.string(), output->geterror());
 }
 
 template <class T>
 std::vector<T> readImage(const std::filesystem::path& path, OIIO::TypeDesc type, int& width, int& height) {
-  auto input = OIIO::ImageInput::open(path.string());
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(path.string(), &config);
   if (!input) fail("{}: cannot read image: {}", path.string(), OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
   width = spec.width;

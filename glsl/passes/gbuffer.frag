@@ -28,14 +28,17 @@ void main() {
   if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) discard;
 
   vec3 N = normalize(vin.normal);
-  vec3 T = vin.tangent.xyz - N * dot(N, vin.tangent.xyz);
-  float tangentLength = length(T);
-  T = tangentLength > 1e-8 ? T / tangentLength : vec3(0.0);
-  vec3 B = cross(N, T) * vin.tangent.w;
-  vec3 tangentNormal = texture(normalTexture, vin.texcoord).xyz * 2.0 - 1.0;
-  tangentNormal.xy *= material.params.z;
-  vec3 mapped = T * tangentNormal.x + B * tangentNormal.y + N * tangentNormal.z;
-  N = dot(mapped, mapped) > 1e-12 ? normalize(mapped) : N;
+  // Normal mapping only where the material has a normal texture: 8-bit "flat" (128, 128, 255) is not exactly flat.
+  if ((material.flags.z & (1u << 2)) != 0u) {
+    vec3 T = vin.tangent.xyz - N * dot(N, vin.tangent.xyz);
+    float tangentLength = length(T);
+    T = tangentLength > 1e-8 ? T / tangentLength : vec3(0.0);
+    vec3 B = cross(N, T) * vin.tangent.w;
+    vec3 tangentNormal = texture(normalTexture, vin.texcoord).xyz * 2.0 - 1.0;
+    tangentNormal.xy *= material.params.z;
+    vec3 mapped = T * tangentNormal.x + B * tangentNormal.y + N * tangentNormal.z;
+    N = dot(mapped, mapped) > 1e-12 ? normalize(mapped) : N;
+  }
   if (!gl_FrontFacing) N = -N;  // only double-sided materials reach here with back faces
 
   vec4 mr = texture(metallicRoughnessTexture, vin.texcoord);  // glTF: roughness in G, metallic in B

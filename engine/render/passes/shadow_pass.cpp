@@ -7,7 +7,8 @@ namespace lucent {
 ShadowPass::ShadowPass() : program_("shadow", {"passes/shadow.vert", "passes/shadow.frag"}) {}
 
 bool ShadowPass::shouldRun(const Frame& frame) const {
-  return frame.settings.shadow.enabled && !frame.shadows.lightOfLayer.empty() && !frame.shadows.valid;
+  return frame.settings.shadow.enabled && !frame.shadows.lightOfLayer.empty() &&
+         (!frame.shadows.valid || frame.settings.shadow.updateEveryFrame);
 }
 
 void ShadowPass::execute(Frame& frame) {

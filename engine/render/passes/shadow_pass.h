@@ -1,5 +1,6 @@
 // Shadow maps for directional and spot lights: depth-only rendering of every draw into one layer per light.
-// Re-rendered only when lights or shadow settings change (the scene is static here).
+// Re-rendered only when lights or shadow settings change (the scene is static here), or every frame when
+// shadow.updateEveryFrame is set.
 #pragma once
 
 #include "render/frame.h"

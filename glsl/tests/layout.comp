@@ -1,0 +1,19 @@
+#version 450 core
+// Used only by tests/gpu/layout_test.cpp: touches every member of every shared block so none is optimized away and
+// the driver reports each member's offset.
+#include "lib/common.glsl"
+
+layout(local_size_x = 1) in;
+layout(std430, binding = LUCENT_SSBO_LAYOUT_TEST) writeonly buffer Sink { vec4 sink[]; };
+
+void main() {
+  vec4 s = frame.view[0] + frame.projection[0] + frame.viewProjection[0] + frame.inverseViewProjection[0] +
+           frame.cameraPosition + frame.viewport + vec4(frame.counts) + frame.background + frame.shadow + frame.exposure;
+  GpuLight l = lights[gl_GlobalInvocationID.x];
+  s += l.positionRange + l.directionType + l.color + l.spotShadow + l.shadowMatrix[0];
+  GpuMaterial m = materials[gl_GlobalInvocationID.x];
+  s += m.baseColorFactor + m.emissive + m.params + vec4(m.flags);
+  GpuDraw d = draws[gl_GlobalInvocationID.x];
+  s += d.model[0] + d.normalMatrix[0] + vec4(d.indices);
+  sink[gl_GlobalInvocationID.x] = s;
+}

@@ -1,0 +1,75 @@
+// Golden image of the built-in default scene. There is no analytic answer for the whole Cornell box, so this
+// catches regressions; tests/gpu/lighting_test.cpp checks the lighting itself against analytic answers.
+// Regenerate after an intended change with LUCENT_UPDATE_GOLDEN=1 and look at the image before committing it.
+#include <cstdlib>
+
+#include "gpu_test.h"
+#include "render/renderer.h"
+#include "scene/gltf_loader.h"
+
+namespace lucent {
+namespace {
+
+class GoldenTest : public test::GpuTest {};
+
+struct Difference {
+  double meanAbsolute = 0;  // in 8-bit steps, over all channels
+  int maxAbsolute = 0;
+  double fractionOver = 0;  // pixels with any channel differing by more than the per-pixel threshold
+  ImageRGBA8 diff;          // |a - b| * 8 for looking at
+};
+
+Difference compareImages(const ImageRGBA8& a, const ImageRGBA8& b, int threshold) {
+  Difference d;
+  d.diff = ImageRGBA8{a.width, a.height, std::vector<uint8_t>(a.pixels.size(), 255)};
+  size_t pixels = static_cast<size_t>(a.width) * a.height, over = 0;
+  double sum = 0;
+  for (size_t i = 0; i < pixels; ++i) {
+    bool pixelOver = false;
+    for (int c = 0; c < 3; ++c) {
+      int delta = std::abs(int(a.pixels[i * 4 + c]) - int(b.pixels[i * 4 + c]));
+      sum += delta;
+      d.maxAbsolute = std::max(d.maxAbsolute, delta);
+      pixelOver |= delta > threshold;
+      d.diff.pixels[i * 4 + c] = static_cast<uint8_t>(std::min(delta * 8, 255));
+    }
+    over += pixelOver;
+  }
+  d.meanAbsolute = sum / (3.0 * static_cast<double>(pixels));
+  d.fractionOver = static_cast<double>(over) / static_cast<double>(pixels);
+  return d;
+}
+
+TEST_F(GoldenTest, DefaultSceneMatchesGolden) {
+  Scene scene = loadDefaultScene();
+  Settings settings;
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, 0, 1.0f), 128, 128);
+  ImageRGBA8 image = renderer.readLdr();
+  auto golden = std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/golden/cornell_box_128.png";
+  if (const char* update = std::getenv("LUCENT_UPDATE_GOLDEN"); update && *update == '1') {
+    writePng(golden, image);
+    GTEST_SKIP() << "wrote " << golden;  // only when asked to regenerate; never on CI
+  }
+  ImageRGBA8 expected = readPng(golden);
+  ASSERT_EQ(expected.width, image.width);
+  ASSERT_EQ(expected.height, image.height);
+  // Tolerances absorb what differs between drivers and LLVM versions, not lighting changes:
+  // - per pixel, 3 of 255: rounding of half-float HDR, sRGB encode and transcendental approximations;
+  // - at most 0.5% of pixels beyond that: rasterization differences along silhouettes and shadow edges
+  //   (one 128-pixel edge is ~0.8% of the image, so a shifted edge of one object still fails);
+  // - mean error 0.5 steps: catches a global brightness or tone-mapping change;
+  // - max error 96 steps: a silhouette pixel may flip between a wall and a block.
+  Difference d = compareImages(image, expected, 3);
+  bool pass = d.fractionOver <= 0.005 && d.meanAbsolute <= 0.5 && d.maxAbsolute <= 96;
+  if (!pass) {
+    auto dir = test::outputDir("golden");
+    writePng(dir / "cornell_box_128.actual.png", image);
+    writePng(dir / "cornell_box_128.diff.png", d.diff);
+  }
+  EXPECT_TRUE(pass) << "fraction over threshold " << d.fractionOver << ", mean " << d.meanAbsolute << ", max "
+                    << d.maxAbsolute << "; actual and diff images in " << test::outputDir("golden");
+}
+
+}  // namespace
+}  // namespace lucent

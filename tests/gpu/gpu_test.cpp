@@ -1,0 +1,103 @@
+#include "gpu_test.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/gltf_loader.h"
+
+namespace lucent::test {
+namespace {
+HeadlessContext* context = nullptr;
+}
+
+void GpuTest::SetUpTestSuite() {
+  if (!context) context = new HeadlessContext(ContextOptions{true, true});
+}
+
+void GpuTest::TearDownTestSuite() {
+  delete context;
+  context = nullptr;
+}
+
+void GpuTest::SetUp() { errorsBefore_ = glErrorCount(); }
+
+void GpuTest::TearDown() {
+  checkGlError("end of test");
+  EXPECT_EQ(glErrorCount(), errorsBefore_) << "GL error: " << lastGlErrorMessage();
+}
+
+std::filesystem::path outputDir(const std::string& name) {
+  std::filesystem::path dir = std::filesystem::path(LUCENT_TEST_OUTPUT_DIR) / name;
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+int SceneBuilder::addMaterial(const Material& material) {
+  scene.materials.push_back(material);
+  return static_cast<int>(scene.materials.size() - 1);
+}
+
+void SceneBuilder::addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int material) {
+  uint32_t first = static_cast<uint32_t>(scene.vertices.size());
+  glm::vec3 normal = glm::normalize(glm::cross(u, v));
+  glm::vec3 corners[4] = {center - u - v, center + u - v, center + u + v, center - u + v};
+  glm::vec2 uvs[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  Primitive primitive;
+  primitive.firstVertex = first;
+  primitive.vertexCount = 4;
+  primitive.firstIndex = static_cast<uint32_t>(scene.indices.size());
+  primitive.indexCount = 6;
+  primitive.material = material;
+  for (int i = 0; i < 4; ++i) {
+    scene.vertices.push_back(Vertex{corners[i], normal, glm::vec4(glm::normalize(u), 1.0f), uvs[i]});
+    primitive.bounds.extend(corners[i]);
+  }
+  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(i);
+  Mesh mesh;
+  mesh.name = "quad";
+  mesh.primitives.push_back(primitive);
+  scene.meshes.push_back(mesh);
+  Node node;
+  node.mesh = static_cast<int>(scene.meshes.size() - 1);
+  scene.nodes.push_back(node);
+}
+
+static glm::mat4 lookAlong(glm::vec3 position, glm::vec3 direction, glm::vec3 up) {
+  // A node transform whose local -Z points along `direction`.
+  return glm::inverse(glm::lookAt(position, position + direction, up));
+}
+
+void SceneBuilder::addLight(const Light& light, glm::vec3 position, glm::vec3 direction) {
+  scene.lights.push_back(light);
+  Node node;
+  node.light = static_cast<int>(scene.lights.size() - 1);
+  glm::vec3 up = std::abs(glm::normalize(direction).y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  node.local = node.world = lookAlong(position, glm::normalize(direction), up);
+  scene.nodes.push_back(node);
+}
+
+void SceneBuilder::addCamera(const Camera& camera, glm::vec3 position, glm::vec3 target, glm::vec3 up) {
+  scene.cameras.push_back(camera);
+  Node node;
+  node.camera = static_cast<int>(scene.cameras.size() - 1);
+  node.local = node.world = lookAlong(position, glm::normalize(target - position), up);
+  scene.nodes.push_back(node);
+}
+
+Scene SceneBuilder::build() {
+  scene.name = scene.source = "test scene";
+  for (size_t i = 0; i < scene.nodes.size(); ++i) {
+    Node& node = scene.nodes[i];
+    if (node.mesh < 0) node.world = node.local;
+    scene.roots.push_back(static_cast<int>(i));
+    if (node.mesh >= 0) {
+      scene.meshNodes.push_back(static_cast<int>(i));
+      for (const Primitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives)
+        scene.bounds.extend(transformBounds(p.bounds, node.world));
+    }
+    if (node.camera >= 0) scene.cameraNodes.push_back(static_cast<int>(i));
+    if (node.light >= 0) scene.lightNodes.push_back(static_cast<int>(i));
+  }
+  return scene;
+}
+
+}  // namespace lucent::test

@@ -1,0 +1,42 @@
+// Fixture for tests that need OpenGL: one headless 4.5 core context per process (ctest runs each test in its own
+// process), a synchronous KHR_debug callback, and a check after every test that no GL error was reported.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "gl/debug.h"
+#include "platform/gl_context.h"
+#include "scene/image_io.h"
+#include "scene/scene.h"
+
+namespace lucent::test {
+
+class GpuTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite();
+  static void TearDownTestSuite();
+  void SetUp() override;
+  void TearDown() override;
+  // For tests that provoke an error on purpose (a shader that must not compile): errors so far are expected.
+  void acceptGlErrorsSoFar() { errorsBefore_ = glErrorCount(); }
+
+ private:
+  uint64_t errorsBefore_ = 0;
+};
+
+std::filesystem::path outputDir(const std::string& name);
+
+// Small scenes built in code, with analytic answers.
+struct SceneBuilder {
+  Scene scene;
+  int addMaterial(const Material& material);
+  // A quad centred at `center` spanning center +- u +- v, facing cross(u, v) (counter-clockwise).
+  void addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int material);
+  void addLight(const Light& light, glm::vec3 position, glm::vec3 direction);
+  void addCamera(const Camera& camera, glm::vec3 position, glm::vec3 target, glm::vec3 up = {0, 1, 0});
+  Scene build();  // computes bounds and node lists
+};
+
+}  // namespace lucent::test

@@ -1,0 +1,76 @@
+// The driver's std140/std430 offsets for every shared struct equal C++'s offsetof (glsl/shared/types.h).
+#include <epoxy/gl.h>
+
+#include "gpu_test.h"
+#include "glsl/shared/types.h"
+#include "shader/program.h"
+
+namespace lucent {
+namespace {
+
+using namespace lucent::gpu;
+
+class LayoutTest : public test::GpuTest {};
+
+struct Member {
+  std::string name;
+  size_t offset;
+};
+
+GLint resourceProperty(GLuint program, GLenum interface, const std::string& name, GLenum property) {
+  GLuint index = glGetProgramResourceIndex(program, interface, name.c_str());
+  EXPECT_NE(index, GL_INVALID_INDEX) << name;
+  if (index == GL_INVALID_INDEX) return -1;
+  GLint value = -1;
+  glGetProgramResourceiv(program, interface, index, 1, &property, 1, nullptr, &value);
+  return value;
+}
+
+void expectLayout(GLuint program, GLenum interface, const std::string& prefix, const std::vector<Member>& members,
+                  size_t size, bool checkStride) {
+  for (const Member& m : members) {
+    EXPECT_EQ(resourceProperty(program, interface, prefix + m.name, GL_OFFSET), static_cast<GLint>(m.offset))
+        << prefix + m.name;
+  }
+  if (checkStride) {
+    EXPECT_EQ(resourceProperty(program, interface, prefix + members[0].name, GL_TOP_LEVEL_ARRAY_STRIDE),
+              static_cast<GLint>(size));
+  }
+}
+
+TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
+  gl::Program program("layout test", {"tests/layout.comp"});
+  expectLayout(program.get(), GL_UNIFORM, "frame.",
+               {{"view", offsetof(FrameUniforms, view)},
+                {"projection", offsetof(FrameUniforms, projection)},
+                {"viewProjection", offsetof(FrameUniforms, viewProjection)},
+                {"inverseViewProjection", offsetof(FrameUniforms, inverseViewProjection)},
+                {"cameraPosition", offsetof(FrameUniforms, cameraPosition)},
+                {"viewport", offsetof(FrameUniforms, viewport)},
+                {"counts", offsetof(FrameUniforms, counts)},
+                {"background", offsetof(FrameUniforms, background)},
+                {"shadow", offsetof(FrameUniforms, shadow)},
+                {"exposure", offsetof(FrameUniforms, exposure)}},
+               sizeof(FrameUniforms), false);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "lights[0].",
+               {{"positionRange", offsetof(GpuLight, positionRange)},
+                {"directionType", offsetof(GpuLight, directionType)},
+                {"color", offsetof(GpuLight, color)},
+                {"spotShadow", offsetof(GpuLight, spotShadow)},
+                {"shadowMatrix", offsetof(GpuLight, shadowMatrix)}},
+               sizeof(GpuLight), true);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "materials[0].",
+               {{"baseColorFactor", offsetof(GpuMaterial, baseColorFactor)},
+                {"emissive", offsetof(GpuMaterial, emissive)},
+                {"params", offsetof(GpuMaterial, params)},
+                {"flags", offsetof(GpuMaterial, flags)}},
+               sizeof(GpuMaterial), true);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "draws[0].",
+               {{"model", offsetof(GpuDraw, model)},
+                {"normalMatrix", offsetof(GpuDraw, normalMatrix)},
+                {"indices", offsetof(GpuDraw, indices)}},
+               sizeof(GpuDraw), true);
+}
+
+}  // namespace
+}  // namespace lucent

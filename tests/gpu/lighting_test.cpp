@@ -1,0 +1,203 @@
+// Deferred direct lighting against analytic answers: a Lambert+GGX plane under point, spot and directional lights
+// seen through an orthographic camera, compared pixel by pixel with an independent CPU evaluation of the glTF BRDF
+// and KHR_lights_punctual falloffs written here in double precision.
+#include <cmath>
+#include <numbers>
+
+#include "gpu_test.h"
+#include "render/renderer.h"
+
+namespace lucent {
+namespace {
+
+class LightingTest : public test::GpuTest {};
+
+constexpr int kSize = 64;
+constexpr double kPi = std::numbers::pi;
+
+// glTF 2.0 Appendix B BRDF times cos, metallic 0, for unit vectors given as doubles.
+double brdfCosine(glm::dvec3 n, glm::dvec3 v, glm::dvec3 l, double albedo, double roughness) {
+  double nl = glm::dot(n, l), nv = glm::dot(n, v);
+  if (nl <= 0) return 0;
+  glm::dvec3 h = glm::normalize(l + v);
+  double nh = glm::dot(n, h), vh = glm::dot(v, h);
+  double a = roughness * roughness, a2 = a * a;
+  double f = 0.04 + 0.96 * std::pow(1 - vh, 5);
+  double d = a2 / (kPi * std::pow(nh * nh * (a2 - 1) + 1, 2));
+  double vis = 0.5 / (nl * std::sqrt(nv * nv * (1 - a2) + a2) + nv * std::sqrt(nl * nl * (1 - a2) + a2));
+  return ((1 - f) * albedo / kPi + f * d * vis) * nl;
+}
+
+// The white plane z = 0 spanning [-1, 1]^2, seen from +Z by an orthographic camera that it exactly fills.
+test::SceneBuilder planeScene(float roughness) {
+  test::SceneBuilder b;
+  Material white;
+  white.baseColorFactor = glm::vec4(1.0f);
+  white.metallic = 0.0f;
+  white.roughness = roughness;
+  int m = b.addMaterial(white);
+  b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, m);
+  Camera ortho;
+  ortho.perspective = false;
+  ortho.xmag = ortho.ymag = 1.0f;
+  ortho.znear = 0.1f;
+  ortho.zfar = 10.0f;
+  b.addCamera(ortho, {0, 0, 5}, {0, 0, 0});
+  return b;
+}
+
+// World position of the centre of pixel (x, row) of the top-down image.
+glm::dvec3 pixelPosition(int x, int row) {
+  return {(x + 0.5) / kSize * 2.0 - 1.0, 1.0 - (row + 0.5) / kSize * 2.0, 0.0};
+}
+
+ImageRGBA32F render(const Scene& scene, Settings settings = {}) {
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
+  return renderer.readHdr();
+}
+
+// Compares red (the channels are equal) against `expected` everywhere `check` says.
+template <class Expected, class Check>
+void compare(const ImageRGBA32F& image, Expected expected, Check check, double relative, double absolute) {
+  int compared = 0, bad = 0;
+  for (int row = 0; row < kSize; ++row)
+    for (int x = 0; x < kSize; ++x) {
+      glm::dvec3 p = pixelPosition(x, row);
+      if (!check(p)) continue;
+      ++compared;
+      double want = expected(p);
+      double got = image.pixels[(static_cast<size_t>(row) * kSize + x) * 4];
+      if (std::abs(got - want) > relative * want + absolute && bad++ < 5)
+        ADD_FAILURE() << "pixel (" << x << ", " << row << ") at " << p.x << ", " << p.y << ": got " << got
+                      << ", want " << want;
+    }
+  EXPECT_GT(compared, 20);  // the region is not empty
+  EXPECT_EQ(bad, 0);
+}
+
+// Tolerance: the HDR target is RGBA16F (relative rounding 2^-11 = 0.05%), the normal is stored as two 16-bit
+// octahedral coordinates (< 1e-4 rad); 0.3% covers both with margin.
+constexpr double kRelative = 3e-3, kAbsolute = 1e-5;
+
+TEST_F(LightingTest, ReferenceBrdfHasTheClosedFormAtNormalIncidence) {
+  // N = L = V, roughness 1: F = 0.04, D = 1/pi, V = 1/4, so f cos = (0.96 / pi + 0.04 / (4 pi)).
+  glm::dvec3 z(0, 0, 1);
+  EXPECT_NEAR(brdfCosine(z, z, z, 1.0, 1.0), 0.96 / kPi + 0.01 / kPi, 1e-12);
+}
+
+TEST_F(LightingTest, PointLightInverseSquare) {
+  test::SceneBuilder b = planeScene(1.0f);
+  Light point;
+  point.type = LightType::point;
+  point.intensity = 3.0f;
+  const glm::dvec3 lightPos(0.2, -0.1, 0.5);
+  b.addLight(point, glm::vec3(lightPos), {0, 0, -1});
+  ImageRGBA32F image = render(b.build());
+  compare(
+      image,
+      [&](glm::dvec3 p) {
+        glm::dvec3 toLight = lightPos - p;
+        double d2 = glm::dot(toLight, toLight);
+        return brdfCosine({0, 0, 1}, {0, 0, 1}, glm::normalize(toLight), 1.0, 1.0) * 3.0 / d2;
+      },
+      [](glm::dvec3) { return true; }, kRelative, kAbsolute);
+}
+
+TEST_F(LightingTest, SpotConeAndRangeWindowFollowKhrLightsPunctual) {
+  test::SceneBuilder b = planeScene(0.5f);
+  Light spot;
+  spot.type = LightType::spot;
+  spot.intensity = 5.0f;
+  spot.color = {1, 1, 1};
+  spot.range = 1.6f;
+  spot.innerConeAngle = 0.3f;
+  spot.outerConeAngle = 0.6f;
+  const glm::dvec3 lightPos(0, 0, 1);
+  b.addLight(spot, glm::vec3(lightPos), {0, 0, -1});
+  Settings settings;
+  settings.shadow.enabled = false;  // a spot over a lone plane casts nothing; keep the comparison to the falloffs
+  ImageRGBA32F image = render(b.build(), settings);
+  compare(
+      image,
+      [&](glm::dvec3 p) {
+        glm::dvec3 toLight = lightPos - p;
+        double d = glm::length(toLight);
+        glm::dvec3 l = toLight / d;
+        double cosOuter = std::cos(0.6), cosInner = std::cos(0.3);
+        double cone = std::clamp((glm::dot(glm::dvec3(0, 0, -1), -l) - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
+        double window = std::clamp(1.0 - std::pow(d / 1.6, 4), 0.0, 1.0);
+        return brdfCosine({0, 0, 1}, {0, 0, 1}, l, 1.0, 0.5) * 5.0 * cone * cone * window * window / (d * d);
+      },
+      [](glm::dvec3) { return true; }, kRelative, kAbsolute);
+  // Outside the outer cone (tan 0.6 = 0.684 m from the axis at 1 m) the plane is black.
+  EXPECT_EQ(image.pixels[0], 0.0f);
+}
+
+TEST_F(LightingTest, DirectionalShadowFallsWhereTheOccluderProjects) {
+  test::SceneBuilder b = planeScene(1.0f);
+  // An occluder square x in [-0.8, -0.4], y in [-0.2, 0.2] at z = 0.5; light travelling along (1, 0, -1)/sqrt(2):
+  // its shadow on z = 0 is the square shifted by +0.5 in x.
+  Material grey;
+  grey.metallic = 0.0f;
+  b.addQuad({-0.6f, 0, 0.5f}, {0.2f, 0, 0}, {0, 0.2f, 0}, b.addMaterial(grey));
+  Light sun;
+  sun.type = LightType::directional;
+  sun.intensity = 2.0f;
+  const glm::dvec3 travel = glm::normalize(glm::dvec3(1, 0, -1));
+  b.addLight(sun, {0, 0, 3}, glm::vec3(travel));
+  ImageRGBA32F image = render(b.build());
+  const double margin = 3.0 * 2.0 / kSize;  // PCF radius, normal offset and texel snapping blur about 3 pixels
+  auto inside = [](glm::dvec3 p, double x0, double x1, double y0, double y1, double m) {
+    return p.x > x0 - m && p.x < x1 + m && p.y > y0 - m && p.y < y1 + m;
+  };
+  compare(
+      image, [](glm::dvec3) { return 0.0; },
+      [&](glm::dvec3 p) { return inside(p, -0.3, 0.1, -0.2, 0.2, -margin); }, 0.0, 1e-6);
+  compare(
+      image, [&](glm::dvec3) { return brdfCosine({0, 0, 1}, {0, 0, 1}, -travel, 1.0, 1.0) * 2.0; },
+      [&](glm::dvec3 p) {
+        return !inside(p, -0.3, 0.1, -0.2, 0.2, margin) && !inside(p, -0.8, -0.4, -0.2, 0.2, margin);
+      },
+      kRelative, kAbsolute);
+}
+
+TEST_F(LightingTest, DebugViewsShowTheGBuffer) {
+  test::SceneBuilder b = planeScene(0.25f);
+  Settings settings;
+  settings.render.debugView = DebugView::normal;
+  ImageRGBA32F normal = render(b.build(), settings);
+  settings.render.debugView = DebugView::roughness;
+  ImageRGBA32F roughness = render(b.build(), settings);
+  settings.render.debugView = DebugView::albedo;
+  ImageRGBA32F albedo = render(b.build(), settings);
+  size_t centre = (static_cast<size_t>(kSize / 2) * kSize + kSize / 2) * 4;
+  EXPECT_NEAR(normal.pixels[centre + 0], 0.5f, 1e-3f);
+  EXPECT_NEAR(normal.pixels[centre + 1], 0.5f, 1e-3f);
+  EXPECT_NEAR(normal.pixels[centre + 2], 1.0f, 1e-3f);
+  EXPECT_NEAR(roughness.pixels[centre], 0.25f, 1e-3f);  // 16-bit unorm storage, half-float output
+  EXPECT_NEAR(albedo.pixels[centre], 1.0f, 1e-3f);
+}
+
+TEST_F(LightingTest, HugeIntensityStaysFiniteAndEmptyScenesRender) {
+  test::SceneBuilder b = planeScene(1.0f);
+  Light point;
+  point.intensity = 1e30f;
+  b.addLight(point, {0, 0, 1e-4f}, {0, 0, -1});  // a light almost touching the surface
+  ImageRGBA32F image = render(b.build());
+  for (float v : image.pixels) EXPECT_TRUE(std::isfinite(v));
+
+  test::SceneBuilder empty;
+  Settings settings;
+  settings.render.background = {0.25f, 0.5f, 1.0f};
+  Scene scene = empty.build();
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, -1, 1.0f), 16, 16);
+  ImageRGBA32F sky = renderer.readHdr();
+  EXPECT_EQ(sky.pixels[0], 0.25f);
+  EXPECT_EQ(sky.pixels[1], 0.5f);
+  EXPECT_EQ(sky.pixels[2], 1.0f);
+}
+
+}  // namespace
+}  // namespace lucent
