@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 #include <sys/wait.h>
 
 #include "core/error.h"
@@ -150,6 +151,45 @@ TEST(BadInput, EveryTruncationOfAGlbIsAnError) {
     test::write(path, glb.substr(0, length));
     EXPECT_THROW(loadGltf(path), Error) << length;
   }
+}
+
+TEST(BadInput, RandomCorruptionsOfTheCornellBoxLoadOrFailCleanly) {
+  // Byte flips, deletions and truncations (fixed seed): each either loads into a consistent scene or throws Error.
+  // Anything else (a crash, an ASan report, another exception type) fails the test.
+  std::string valid = readFile(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets/cornell_box.gltf");
+  std::mt19937 random(1234);
+  auto dir = test::scratchDir("corrupt");
+  int failures = 0;
+  for (int i = 0; i < 300; ++i) {
+    std::string bytes = valid;
+    int kind = i % 3;
+    std::uniform_int_distribution<size_t> position(0, bytes.size() - 1);
+    if (kind == 0) {
+      for (int flips = 0; flips < 4; ++flips) bytes[position(random)] = static_cast<char>(32 + random() % 95);
+    } else if (kind == 1) {
+      size_t at = position(random);
+      bytes.erase(at, std::min<size_t>(1 + random() % 64, bytes.size() - at));
+    } else {
+      bytes.resize(position(random));
+    }
+    auto path = dir / "corrupt.gltf";
+    test::write(path, bytes);
+    try {
+      Scene scene = loadGltf(path);
+      for (const Primitive& p : [&] {
+             std::vector<Primitive> all;
+             for (const Mesh& m : scene.meshes) all.insert(all.end(), m.primitives.begin(), m.primitives.end());
+             return all;
+           }()) {
+        ASSERT_LE(p.firstIndex + p.indexCount, scene.indices.size());
+        for (uint32_t k = 0; k < p.indexCount; ++k) ASSERT_LT(scene.indices[p.firstIndex + k], p.vertexCount);
+      }
+    } catch (const Error& error) {
+      ++failures;
+      EXPECT_EQ(std::string(error.what()).rfind(path.string(), 0), 0u) << error.what();
+    }
+  }
+  EXPECT_GT(failures, 100);  // most corruptions must be caught, not silently accepted
 }
 
 // Runs `lucent render FILE` and returns (exit status, stderr).
