@@ -36,6 +36,8 @@ target_compile_options(lucent_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(LUCENT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports false maybe-uninitialized warnings inside <regex> and <functional> under -fsanitize at -O2.
+  target_compile_options(lucent_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 include(cmake/EmbedFiles.cmake)

@@ -22,10 +22,12 @@ struct FrameTargets {
   gl::Framebuffer gbufferFramebuffer;
 };
 
-// One depth layer per shadowed light (directional and spot); allocated only when the scene has such lights.
+// Depth layers for shadowed lights: one per directional or spot light, six (a cube) per point light; allocated only
+// when the scene has shadowed lights.
 struct ShadowMaps {
   int resolution = 0;
-  std::vector<int> lightOfLayer;  // index into the GPU light list for each layer
+  std::vector<gpu::GpuShadowView> views;  // one per layer
+  gl::Buffer viewBuffer;
   gl::Texture depth;              // GL_TEXTURE_2D_ARRAY, DEPTH_COMPONENT32F, reversed depth
   gl::Framebuffer framebuffer;
   gl::Sampler compareSampler;     // GL_GEQUAL comparison, bilinear (hardware 2x2 PCF per tap)

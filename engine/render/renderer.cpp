@@ -33,20 +33,21 @@ void Renderer::setSettings(const Settings& settings) {
   const ShadowSettings& a = settings_.shadow;
   const ShadowSettings& b = settings.shadow;
   bool shadowsChanged = a.enabled != b.enabled || a.resolution != b.resolution || a.slopeBias != b.slopeBias ||
-                        a.constantBias != b.constantBias;
+                        a.constantBias != b.constantBias || a.maxShadowedLights != b.maxShadowedLights;
   settings_ = settings;
   if (shadowsChanged) prepareLights();
 }
 
-// Builds the GPU light list from the scene's light nodes, and for each directional or spot light a shadow camera:
-// directional lights get an orthographic box around the scene's bounding sphere, spot lights a perspective frustum
-// as wide as the outer cone.
+// Builds the GPU light list from the scene's light nodes and a shadow view per layer: directional lights get an
+// orthographic box around the scene's bounding sphere, spot lights a frustum as wide as the outer cone, point lights
+// six 90-degree frusta (a cube).
 void Renderer::prepareLights() {
   lights_.clear();
-  shadows_.lightOfLayer.clear();
+  std::vector<gpu::GpuShadowView> views;
   glm::vec3 center = scene_.bounds.empty() ? glm::vec3(0.0f) : scene_.bounds.center();
   float radius = scene_.bounds.empty() ? 1.0f : std::max(0.5f * glm::length(scene_.bounds.extent()), 1e-4f);
   int resolution = settings_.shadow.resolution;
+  int shadowed = 0;
   for (int nodeIndex : scene_.lightNodes) {
     const Node& node = scene_.nodes[static_cast<size_t>(nodeIndex)];
     const Light& light = scene_.lights[static_cast<size_t>(node.light)];
@@ -59,39 +60,53 @@ void Renderer::prepareLights() {
     float cosOuter = std::cos(light.outerConeAngle), cosInner = std::cos(light.innerConeAngle);
     float scale = 1.0f / std::max(cosInner - cosOuter, 1e-4f);
     g.spotShadow = glm::vec4(scale, -cosOuter * scale, -1.0f, 0.0f);
-    g.shadowMatrix = glm::mat4(1.0f);
-    if (settings_.shadow.enabled && light.type != LightType::point && !scene_.bounds.empty()) {
-      glm::vec3 up = std::abs(direction.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-      if (light.type == LightType::directional) {
-        glm::vec3 eye = center - direction * (2.0f * radius);
-        glm::mat4 view = glm::lookAt(eye, center, up);
-        g.shadowMatrix = orthographicReversed(radius, radius, radius * 0.5f, radius * 3.5f) * view;
-        g.spotShadow.w = 2.0f * radius / static_cast<float>(resolution);
-      } else {
-        // Near plane: 1/1000 of the scene or range, so depth resolution is spent where receivers are.
+    if (settings_.shadow.enabled && shadowed < settings_.shadow.maxShadowedLights && !scene_.bounds.empty()) {
+      ++shadowed;
+      g.spotShadow.z = static_cast<float>(views.size());
+      auto perspectiveView = [&](glm::vec3 forward, float fov) {
+        glm::vec3 up = std::abs(forward.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        // Near plane: 1/1000 of the far distance, so depth resolution is spent where receivers are.
         float farthest = glm::length(position - center) + radius;
         float zfar = light.range > 0.0f ? std::min(light.range, farthest) : farthest;
         float znear = std::max(zfar * 1e-3f, 1e-4f);
-        float fov = std::min(2.0f * light.outerConeAngle + 0.05f, 3.0f);
-        glm::mat4 view = glm::lookAt(position, position + direction, up);
-        g.shadowMatrix = perspectiveReversed(fov, 1.0f, znear, zfar) * view;
-        g.spotShadow.w = 2.0f * std::tan(0.5f * fov) / static_cast<float>(resolution);
+        gpu::GpuShadowView view{};
+        view.viewProjection = perspectiveReversed(fov, 1.0f, znear, zfar) * glm::lookAt(position, position + forward, up);
+        view.params = glm::vec4(2.0f * std::tan(0.5f * fov) / static_cast<float>(resolution), 1.0f, 0.0f, 0.0f);
+        views.push_back(view);
+      };
+      if (light.type == LightType::directional) {
+        glm::vec3 up = std::abs(direction.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        glm::vec3 eye = center - direction * (2.0f * radius);
+        gpu::GpuShadowView view{};
+        view.viewProjection =
+            orthographicReversed(radius, radius, radius * 0.5f, radius * 3.5f) * glm::lookAt(eye, center, up);
+        view.params = glm::vec4(2.0f * radius / static_cast<float>(resolution), 0.0f, 0.0f, 0.0f);
+        views.push_back(view);
+      } else if (light.type == LightType::spot) {
+        perspectiveView(direction, std::min(2.0f * light.outerConeAngle + 0.05f, 3.0f));
+      } else {
+        // Cube faces in the order shadowLayer() (glsl/lib/shadows.glsl) selects them; slightly over 90 degrees so
+        // PCF taps near a face edge stay inside that face.
+        const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (const glm::vec3& axis : axes) perspectiveView(axis, 1.5707964f * 1.04f);
       }
-      g.spotShadow.z = static_cast<float>(shadows_.lightOfLayer.size());
-      shadows_.lightOfLayer.push_back(static_cast<int>(lights_.size()));
     }
     lights_.push_back(g);
   }
-  static const gpu::GpuLight none{};
+  static const gpu::GpuLight noLight{};
   lightBuffer_ = gl::Buffer("lights", std::max<size_t>(lights_.size(), 1) * sizeof(gpu::GpuLight),
-                            lights_.empty() ? &none : lights_.data(), 0);
+                            lights_.empty() ? &noLight : lights_.data(), 0);
 
   // Only scenes with shadowed lights get shadow maps.
-  int layers = static_cast<int>(shadows_.lightOfLayer.size());
+  int layers = static_cast<int>(views.size());
   if (layers == 0) {
     shadows_ = ShadowMaps{};
+    static const gpu::GpuShadowView noView{};
+    shadows_.viewBuffer = gl::Buffer("shadow views", sizeof(noView), &noView, 0);
     return;
   }
+  shadows_.views = views;
+  shadows_.viewBuffer = gl::Buffer("shadow views", views.size() * sizeof(gpu::GpuShadowView), views.data(), 0);
   if (!shadows_.depth || shadows_.resolution != resolution || shadows_.depth.desc().depth != layers) {
     shadows_.resolution = resolution;
     shadows_.depth = gl::Texture(fmt::format("shadow maps {}x{}x{}", resolution, resolution, layers),
@@ -151,6 +166,7 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_DRAWS, gpuScene_.drawBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_MATERIALS, gpuScene_.materialBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_LIGHTS, lightBuffer_.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SHADOW_VIEWS, shadows_.viewBuffer.get());
 
   Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u};
   timers_.beginFrame();
@@ -190,7 +206,7 @@ std::vector<MemoryEntry> Renderer::memory() const {
   entries.push_back({fmt::format("g-buffer ({} B/pixel)", kGBufferBytesPerPixel), gbuffer});
   entries.push_back({"hdr target (RGBA16F)", targets_.hdr.bytes()});
   entries.push_back({"ldr target (RGBA8)", targets_.ldr.bytes()});
-  entries.push_back({fmt::format("shadow maps ({} layer(s))", shadows_.lightOfLayer.size()), shadows_.depth.bytes()});
+  entries.push_back({fmt::format("shadow maps ({} layer(s))", shadows_.views.size()), shadows_.depth.bytes()});
   entries.push_back({"scene geometry", gpuScene_.geometryBytes()});
   entries.push_back({"scene textures (with mips)", gpuScene_.textureBytes()});
   entries.push_back({"draws, materials, lights, frame", gpuScene_.bufferBytes() + lightBuffer_.bytes() + frameBuffer_.bytes()});

@@ -25,6 +25,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
       {"shadow.enabled", "shadow maps for directional and spot lights", 0, 1, {}, &s.shadow.enabled},
       {"shadow.updateEveryFrame", "re-render shadow maps every frame, not only when lights or settings change", 0, 1,
        {}, &s.shadow.updateEveryFrame},
+      {"shadow.maxShadowedLights", "lights (in scene order) that get shadow maps; later lights are unshadowed", 0, 64,
+       {}, &s.shadow.maxShadowedLights},
       {"shadow.resolution", "shadow map size in texels per side", 256, 8192, {}, &s.shadow.resolution},
       {"shadow.pcfRadius", "PCF kernel radius in texels (0: one bilinear comparison tap)", 0, 4, {}, &s.shadow.pcfRadius},
       {"shadow.normalOffset", "receiver offset along its normal, in shadow-map texels", 0, 8, {}, &s.shadow.normalOffset},

@@ -15,6 +15,7 @@ struct ShadowSettings {
   bool enabled = true;
   bool updateEveryFrame = false;  // re-render shadow maps every frame (moving lights, timing); else only on change
   int resolution = 2048;       // shadow map texels per side, [256, 8192]
+  int maxShadowedLights = 8;   // lights (in scene order) that get shadow maps; the rest are unshadowed, [0, 64]
   float pcfRadius = 1.5f;      // PCF kernel radius in texels, [0, 4]; 0 = a single hardware-filtered tap
   float normalOffset = 1.0f;   // receiver offset along its normal, in shadow-map texels, [0, 8]
   float slopeBias = 2.0f;      // glPolygonOffset factor while rendering the map, [0, 16]

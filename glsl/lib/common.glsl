@@ -8,5 +8,6 @@ layout(std140, binding = LUCENT_UBO_FRAME) uniform FrameBlock { FrameUniforms fr
 layout(std430, binding = LUCENT_SSBO_DRAWS) readonly buffer DrawBlock { GpuDraw draws[]; };
 layout(std430, binding = LUCENT_SSBO_MATERIALS) readonly buffer MaterialBlock { GpuMaterial materials[]; };
 layout(std430, binding = LUCENT_SSBO_LIGHTS) readonly buffer LightBlock { GpuLight lights[]; };
+layout(std430, binding = LUCENT_SSBO_SHADOW_VIEWS) readonly buffer ShadowViewBlock { GpuShadowView shadowViews[]; };
 
 const float PI = 3.14159265358979;

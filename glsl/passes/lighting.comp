@@ -1,11 +1,12 @@
 #version 450 core
 // Deferred direct lighting in a compute shader: one thread per pixel reconstructs the surface from the G-buffer and
-// sums every punctual light through the glTF BRDF, with PCF shadows for lights that own a shadow-map layer, plus
+// sums every punctual light through the glTF BRDF, with PCF shadows for lights that own shadow-map layers, plus
 // emission. Writes linear HDR radiance. Debug views replace the result with one G-buffer channel.
 #include "lib/common.glsl"
 #include "lib/packing.glsl"
 #include "lib/brdf.glsl"
 #include "lib/lights.glsl"
+#include "lib/shadows.glsl"
 
 layout(local_size_x = LUCENT_LIGHTING_GROUP, local_size_y = LUCENT_LIGHTING_GROUP) in;
 
@@ -13,30 +14,7 @@ layout(binding = LUCENT_TEX_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
 layout(binding = LUCENT_TEX_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
 layout(binding = LUCENT_TEX_GBUFFER_EMISSIVE) uniform sampler2D gbufferEmissive;
 layout(binding = LUCENT_TEX_GBUFFER_DEPTH) uniform sampler2D gbufferDepth;
-layout(binding = LUCENT_TEX_SHADOW_MAPS) uniform sampler2DArrayShadow shadowMaps;
 layout(binding = LUCENT_IMG_HDR, rgba16f) uniform writeonly image2D hdrImage;
-
-// Fraction of light that reaches `position` (1 = lit). Depth is reversed (1 near, 0 far): lit where the receiver
-// is at least as near the light as the stored occluder.
-float shadowFactor(GpuLight light, vec3 position, vec3 N, float lightDistance) {
-  float layer = light.spotShadow.z;
-  if (layer < 0.0) return 1.0;
-  // Offset the receiver along its normal by a few shadow texels (their world size grows with distance for spots).
-  float texelWorld = light.spotShadow.w * (int(light.directionType.w) == LUCENT_LIGHT_SPOT ? lightDistance : 1.0);
-  vec4 clip = light.shadowMatrix * vec4(position + N * frame.shadow.y * texelWorld, 1.0);
-  if (clip.w <= 0.0) return 1.0;
-  vec3 p = clip.xyz / clip.w;
-  vec2 uv = p.xy * 0.5 + 0.5;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z <= 0.0) return 1.0;
-  float radius = frame.shadow.x;
-  if (radius <= 0.0) return texture(shadowMaps, vec4(uv, layer, p.z));
-  int taps = int(ceil(radius));
-  float step = radius / float(taps) * frame.shadow.z;
-  float sum = 0.0;
-  for (int y = -taps; y <= taps; ++y)
-    for (int x = -taps; x <= taps; ++x) sum += texture(shadowMaps, vec4(uv + vec2(x, y) * step, layer, p.z));
-  return sum / float((2 * taps + 1) * (2 * taps + 1));
-}
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -67,7 +45,7 @@ void main() {
     GpuLight light = lights[i];
     LightSample s = sampleLight(light, position);
     if (dot(N, s.L) <= 0.0 || max(s.irradiance.r, max(s.irradiance.g, s.irradiance.b)) <= 0.0) continue;
-    float visible = shadowFactor(light, position, N, s.distance);
+    float visible = shadowFactor(light, position, N, s.distance, frame.shadow.y, frame.shadow.x, frame.shadow.z);
     shadowSum += visible;
     radiance += evaluateBrdfCosine(N, V, s.L, albedoOcclusion.rgb, metallic, roughness) * s.irradiance * visible;
   }

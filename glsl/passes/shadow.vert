@@ -6,11 +6,11 @@ layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
 layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
 
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
-layout(location = LUCENT_LOC_SHADOW_LAYER) uniform uint lightIndex;
+layout(location = LUCENT_LOC_SHADOW_LAYER) uniform uint shadowLayer;
 
 out vec2 texcoord;
 
 void main() {
   texcoord = inTexcoord;
-  gl_Position = lights[lightIndex].shadowMatrix * (draws[drawIndex].model * vec4(inPosition, 1.0));
+  gl_Position = shadowViews[shadowLayer].viewProjection * (draws[drawIndex].model * vec4(inPosition, 1.0));
 }

@@ -8,6 +8,7 @@
 #define LUCENT_SSBO_DRAWS 0
 #define LUCENT_SSBO_MATERIALS 1
 #define LUCENT_SSBO_LIGHTS 2
+#define LUCENT_SSBO_SHADOW_VIEWS 3
 #define LUCENT_SSBO_LAYOUT_TEST 7
 
 // Texture units: material slots (G-buffer and shadow passes)

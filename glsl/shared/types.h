@@ -45,10 +45,18 @@ LUCENT_STRUCT(GpuLight) {
   vec4 positionRange;   // xyz world position; w range in metres (0 = infinite, the glTF default)
   vec4 directionType;   // xyz unit direction the light travels; w LUCENT_LIGHT_*
   vec4 color;           // rgb = colour * intensity (candela for point/spot, lux for directional); w unused
-  vec4 spotShadow;      // x spot angle scale, y spot angle offset (glTF's smooth cone), z shadow layer or -1, w unused
-  mat4 shadowMatrix;    // world -> shadow map [0,1]^3 (x, y texture coordinates, z depth)
+  vec4 spotShadow;      // x spot angle scale, y spot angle offset (glTF's smooth cone), z first shadow layer or -1
+                        // (point lights own 6 consecutive layers: +X -X +Y -Y +Z -Z), w unused
 };
-LUCENT_SIZE_CHECK(GpuLight, 4 * 16 + 64);
+LUCENT_SIZE_CHECK(GpuLight, 4 * 16);
+
+// One layer of the shadow-map array: a light's view.
+LUCENT_STRUCT(GpuShadowView) {
+  mat4 viewProjection;  // world -> light clip space (reversed depth, GL_ZERO_TO_ONE)
+  vec4 params;          // x world size of one texel (orthographic) or of one texel per metre of distance
+                        // (perspective), y 1 for perspective, zw unused
+};
+LUCENT_SIZE_CHECK(GpuShadowView, 64 + 16);
 
 LUCENT_STRUCT(GpuMaterial) {
   vec4 baseColorFactor;  // linear rgba

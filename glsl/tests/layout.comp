@@ -10,7 +10,9 @@ void main() {
   vec4 s = frame.view[0] + frame.projection[0] + frame.viewProjection[0] + frame.inverseViewProjection[0] +
            frame.cameraPosition + frame.viewport + vec4(frame.counts) + frame.background + frame.shadow + frame.exposure;
   GpuLight l = lights[gl_GlobalInvocationID.x];
-  s += l.positionRange + l.directionType + l.color + l.spotShadow + l.shadowMatrix[0];
+  s += l.positionRange + l.directionType + l.color + l.spotShadow;
+  GpuShadowView v = shadowViews[gl_GlobalInvocationID.x];
+  s += v.viewProjection[0] + v.params;
   GpuMaterial m = materials[gl_GlobalInvocationID.x];
   s += m.baseColorFactor + m.emissive + m.params + vec4(m.flags);
   GpuDraw d = draws[gl_GlobalInvocationID.x];

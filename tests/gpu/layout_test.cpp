@@ -56,9 +56,11 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
                {{"positionRange", offsetof(GpuLight, positionRange)},
                 {"directionType", offsetof(GpuLight, directionType)},
                 {"color", offsetof(GpuLight, color)},
-                {"spotShadow", offsetof(GpuLight, spotShadow)},
-                {"shadowMatrix", offsetof(GpuLight, shadowMatrix)}},
+                {"spotShadow", offsetof(GpuLight, spotShadow)}},
                sizeof(GpuLight), true);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "shadowViews[0].",
+               {{"viewProjection", offsetof(GpuShadowView, viewProjection)}, {"params", offsetof(GpuShadowView, params)}},
+               sizeof(GpuShadowView), true);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "materials[0].",
                {{"baseColorFactor", offsetof(GpuMaterial, baseColorFactor)},
                 {"emissive", offsetof(GpuMaterial, emissive)},

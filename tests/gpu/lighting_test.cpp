@@ -162,6 +162,33 @@ TEST_F(LightingTest, DirectionalShadowFallsWhereTheOccluderProjects) {
       kRelative, kAbsolute);
 }
 
+TEST_F(LightingTest, PointLightCubeShadow) {
+  test::SceneBuilder b = planeScene(1.0f);
+  // Occluder [-0.2, 0.2]^2 at z = 0.5 under a point light at z = 0.75: its shadow is [-0.6, 0.6]^2 on z = 0. The
+  // lit plane beyond |x| = 0.75 is seen through the cube's side faces, so face selection is exercised too.
+  Material grey;
+  grey.metallic = 0.0f;
+  b.addQuad({0, 0, 0.5f}, {0.2f, 0, 0}, {0, 0.2f, 0}, b.addMaterial(grey));
+  Light point;
+  point.type = LightType::point;
+  point.intensity = 1.5f;
+  const glm::dvec3 lightPos(0, 0, 0.75);
+  b.addLight(point, glm::vec3(lightPos), {0, 0, -1});
+  ImageRGBA32F image = render(b.build());
+  const double margin = 3.0 * 2.0 / kSize;
+  auto chebyshev = [](glm::dvec3 p) { return std::max(std::abs(p.x), std::abs(p.y)); };
+  compare(
+      image, [](glm::dvec3) { return 0.0; },
+      [&](glm::dvec3 p) { return chebyshev(p) > 0.2 + margin && chebyshev(p) < 0.6 - margin; }, 0.0, 1e-6);
+  compare(
+      image,
+      [&](glm::dvec3 p) {
+        glm::dvec3 toLight = lightPos - p;
+        return brdfCosine({0, 0, 1}, {0, 0, 1}, glm::normalize(toLight), 1.0, 1.0) * 1.5 / glm::dot(toLight, toLight);
+      },
+      [&](glm::dvec3 p) { return chebyshev(p) > 0.6 + margin; }, kRelative, kAbsolute);
+}
+
 TEST_F(LightingTest, DebugViewsShowTheGBuffer) {
   test::SceneBuilder b = planeScene(0.25f);
   Settings settings;

@@ -7,7 +7,7 @@ namespace lucent {
 ShadowPass::ShadowPass() : program_("shadow", {"passes/shadow.vert", "passes/shadow.frag"}) {}
 
 bool ShadowPass::shouldRun(const Frame& frame) const {
-  return frame.settings.shadow.enabled && !frame.shadows.lightOfLayer.empty() &&
+  return frame.settings.shadow.enabled && !frame.shadows.views.empty() &&
          (!frame.shadows.valid || frame.settings.shadow.updateEveryFrame);
 }
 
@@ -23,12 +23,12 @@ void ShadowPass::execute(Frame& frame) {
   // Reversed depth: push stored depths away from the light (smaller values) so lit surfaces pass the test.
   glPolygonOffset(-frame.settings.shadow.slopeBias, -frame.settings.shadow.constantBias);
   glDisable(GL_CULL_FACE);  // both faces cast: open meshes and single planes still shadow
-  for (size_t layer = 0; layer < shadows.lightOfLayer.size(); ++layer) {
+  for (size_t layer = 0; layer < shadows.views.size(); ++layer) {
     shadows.framebuffer.attachLayer(GL_DEPTH_ATTACHMENT, shadows.depth, static_cast<int>(layer));
     glBindFramebuffer(GL_FRAMEBUFFER, shadows.framebuffer.get());
     const float clearDepth = 0.0f;
     glClearNamedFramebufferfv(shadows.framebuffer.get(), GL_DEPTH, 0, &clearDepth);
-    glProgramUniform1ui(program_.get(), LUCENT_LOC_SHADOW_LAYER, static_cast<GLuint>(shadows.lightOfLayer[layer]));
+    glProgramUniform1ui(program_.get(), LUCENT_LOC_SHADOW_LAYER, static_cast<GLuint>(layer));
     int boundMaterial = -1;
     for (const DrawItem& draw : frame.scene.draws()) {
       if (draw.material != boundMaterial) frame.scene.bindMaterial(boundMaterial = draw.material);

@@ -1,0 +1,39 @@
+// Shadow-map lookups shared by deferred lighting and voxel radiance injection. Depth is reversed (1 near, 0 far):
+// a receiver is lit where it is at least as near the light as the stored occluder (GL_GEQUAL comparison).
+#pragma once
+
+layout(binding = LUCENT_TEX_SHADOW_MAPS) uniform sampler2DArrayShadow shadowMaps;
+
+// The layer of `light` that sees `position`: its only layer, or for point lights the cube face of the major axis.
+int shadowLayer(GpuLight light, vec3 position) {
+  int first = int(light.spotShadow.z);
+  if (int(light.directionType.w) != LUCENT_LIGHT_POINT) return first;
+  vec3 d = position - light.positionRange.xyz;
+  vec3 a = abs(d);
+  if (a.x >= a.y && a.x >= a.z) return first + (d.x >= 0.0 ? 0 : 1);
+  if (a.y >= a.z) return first + (d.y >= 0.0 ? 2 : 3);
+  return first + (d.z >= 0.0 ? 4 : 5);
+}
+
+// Fraction of `light` reaching `position` (1 = lit). The receiver moves `normalOffsetTexels` shadow texels along N
+// (their world size grows with distance for perspective views); `pcfRadius` texels of comparison taps (0 = one tap,
+// still bilinearly filtered by the comparison sampler).
+float shadowFactor(GpuLight light, vec3 position, vec3 N, float lightDistance, float normalOffsetTexels,
+                   float pcfRadius, float inverseResolution) {
+  if (light.spotShadow.z < 0.0) return 1.0;
+  int layer = shadowLayer(light, position);
+  GpuShadowView view = shadowViews[layer];
+  float texelWorld = view.params.x * (view.params.y > 0.0 ? lightDistance : 1.0);
+  vec4 clip = view.viewProjection * vec4(position + N * normalOffsetTexels * texelWorld, 1.0);
+  if (clip.w <= 0.0) return 1.0;
+  vec3 p = clip.xyz / clip.w;
+  vec2 uv = p.xy * 0.5 + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z <= 0.0) return 1.0;
+  if (pcfRadius <= 0.0) return texture(shadowMaps, vec4(uv, float(layer), p.z));
+  int taps = int(ceil(pcfRadius));
+  float step = pcfRadius / float(taps) * inverseResolution;
+  float sum = 0.0;
+  for (int y = -taps; y <= taps; ++y)
+    for (int x = -taps; x <= taps; ++x) sum += texture(shadowMaps, vec4(uv + vec2(x, y) * step, float(layer), p.z));
+  return sum / float((2 * taps + 1) * (2 * taps + 1));
+}
