@@ -22,6 +22,13 @@ add_library(lucent_engine STATIC
   render/passes/lighting_pass.cpp
   render/passes/shadow_pass.cpp
   render/passes/tonemap_pass.cpp
+  voxel/cone_sets.cpp
+  voxel/cone_trace_pass.cpp
+  voxel/inject_pass.cpp
+  voxel/mip_pass.cpp
+  voxel/voxel_debug_pass.cpp
+  voxel/voxel_volume.cpp
+  voxel/voxelize_pass.cpp
   ${LUCENT_EMBEDDED_CPP})
 add_library(lucent::engine ALIAS lucent_engine)
 

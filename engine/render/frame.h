@@ -10,6 +10,7 @@
 #include "glsl/shared/types.h"
 #include "render/gpu_scene.h"
 #include "render/settings.h"
+#include "voxel/voxel_volume.h"
 
 namespace lucent {
 
@@ -19,6 +20,8 @@ struct FrameTargets {
   gl::Texture albedo, normal, emissive, depth;  // the G-buffer (gbuffer_pass.h documents the formats)
   gl::Texture hdr;                             // RGBA16F linear radiance
   gl::Texture ldr;                             // RGBA8 display-referred, sRGB-encoded
+  gl::Texture indirectDiffuse;                 // RGBA16F cone-traced irradiance / pi, AO in alpha (GI only)
+  gl::Texture indirectSpecular;                // RGBA16F cone-traced specular radiance (GI only)
   gl::Framebuffer gbufferFramebuffer;
 };
 
@@ -27,6 +30,7 @@ struct FrameTargets {
 struct ShadowMaps {
   int resolution = 0;
   std::vector<gpu::GpuShadowView> views;  // one per layer
+  std::vector<int> layersPerLight;        // for each shadowed light in light order: 1, or 6 for a point light
   gl::Buffer viewBuffer;
   gl::Texture depth;              // GL_TEXTURE_2D_ARRAY, DEPTH_COMPONENT32F, reversed depth
   gl::Framebuffer framebuffer;
@@ -41,6 +45,7 @@ struct Frame {
   FrameTargets& targets;
   ShadowMaps& shadows;
   const gpu::FrameUniforms& uniforms;
+  VoxelVolume* voxels;  // null when voxel GI is off
 };
 
 class Pass {

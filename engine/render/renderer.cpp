@@ -12,6 +12,12 @@
 #include "render/passes/lighting_pass.h"
 #include "render/passes/shadow_pass.h"
 #include "render/passes/tonemap_pass.h"
+#include "voxel/cone_sets.h"
+#include "voxel/cone_trace_pass.h"
+#include "voxel/inject_pass.h"
+#include "voxel/mip_pass.h"
+#include "voxel/voxel_debug_pass.h"
+#include "voxel/voxelize_pass.h"
 
 namespace lucent {
 
@@ -20,10 +26,23 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   // Depth is reversed everywhere (render/camera.h): clip z in [0, 1], near = 1.
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   frameBuffer_ = gl::Buffer("frame uniforms", sizeof(gpu::FrameUniforms));
+  noShadowMaps_ = gl::Texture("no shadow maps", {GL_TEXTURE_2D_ARRAY, GL_DEPTH_COMPONENT32F, 1, 1, 1, 1});
+  noShadowSampler_ = gl::Sampler("no shadow maps comparison");
+  noShadowSampler_.set(GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  noShadowSampler_.set(GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
+  blackTexture_ = gl::Texture("black", {GL_TEXTURE_2D, GL_RGBA16F, 1, 1, 1, 1});
+  const float black[4] = {0, 0, 0, 0};
+  glClearTexImage(blackTexture_.get(), 0, GL_RGBA, GL_FLOAT, black);
   prepareLights();
+  if (settings_.voxel.enabled) voxels_.emplace(createVoxelVolume(scene_, settings_.voxel));
   passes_.push_back(std::make_unique<ShadowPass>());
+  passes_.push_back(std::make_unique<VoxelizePass>());
+  passes_.push_back(std::make_unique<InjectPass>());
+  passes_.push_back(std::make_unique<VoxelMipPass>());
   passes_.push_back(std::make_unique<GBufferPass>());
+  passes_.push_back(std::make_unique<ConeTracePass>());
   passes_.push_back(std::make_unique<LightingPass>());
+  passes_.push_back(std::make_unique<VoxelDebugPass>());
   passes_.push_back(std::make_unique<ToneMapPass>());
 }
 
@@ -34,8 +53,43 @@ void Renderer::setSettings(const Settings& settings) {
   const ShadowSettings& b = settings.shadow;
   bool shadowsChanged = a.enabled != b.enabled || a.resolution != b.resolution || a.slopeBias != b.slopeBias ||
                         a.constantBias != b.constantBias || a.maxShadowedLights != b.maxShadowedLights;
+  bool volumeChanged = voxelVolumeChanged(settings_.voxel, settings.voxel);
   settings_ = settings;
   if (shadowsChanged) prepareLights();
+  if (volumeChanged) {
+    voxels_.reset();
+    if (settings_.voxel.enabled) voxels_.emplace(createVoxelVolume(scene_, settings_.voxel));
+    targets_ = FrameTargets{};  // reallocates the indirect targets (or frees them) on the next render
+  }
+}
+
+void Renderer::invalidateLighting() {
+  prepareLights();
+  if (voxels_) voxels_->lightingValid = false;
+}
+
+void Renderer::uploadVoxelUniforms() {
+  VoxelVolume& v = *voxels_;
+  const ConeSettings& c = settings_.cone;
+  const DiffuseCones& cones = diffuseCones(c.diffuseCones);
+  gpu::VoxelUniforms u{};
+  u.volumeMin = glm::vec4(v.min, v.voxelSize);
+  u.volume = glm::vec4(static_cast<float>(v.resolution), 1.0f / static_cast<float>(v.resolution), v.size,
+                       static_cast<float>(v.directionalLevels));
+  u.modes = glm::uvec4(static_cast<uint32_t>(v.conservativeMode),
+                       v.injection == InjectionMethod::shadowMapScatter ? LUCENT_INJECT_SCATTER : LUCENT_INJECT_GATHER,
+                       v.hasEmission ? 1u : 0u, static_cast<uint32_t>(lights_.size()));
+  u.emission = glm::vec4(v.emissionScale, 0.0f, 0.0f, 0.0f);
+  u.cone = glm::vec4(c.startOffset, c.stepFactor, c.maxDistance * v.size, c.occlusionThreshold);
+  u.coneShape = glm::vec4(std::tan(std::min(cones.halfAngle * c.apertureScale, 1.45f)), c.apertureScale,
+                          static_cast<float>(cones.axes.size()), c.aoStrength);
+  u.toggles = glm::uvec4(c.diffuse ? 1u : 0u, c.specular ? 1u : 0u,
+                         static_cast<uint32_t>(settings_.render.voxelViewLevel),
+                         static_cast<uint32_t>(settings_.render.voxelViewDirection));
+  u.sky = glm::vec4(settings_.render.background, 0.0f);
+  for (size_t i = 0; i < cones.axes.size(); ++i) u.coneDirections[i] = glm::vec4(cones.axes[i], cones.weights[i]);
+  v.uniforms.update(&u, sizeof(u));
+  glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_VOXEL, v.uniforms.get());
 }
 
 // Builds the GPU light list from the scene's light nodes and a shadow view per layer: directional lights get an
@@ -44,6 +98,7 @@ void Renderer::setSettings(const Settings& settings) {
 void Renderer::prepareLights() {
   lights_.clear();
   std::vector<gpu::GpuShadowView> views;
+  std::vector<int> layersPerLight;
   glm::vec3 center = scene_.bounds.empty() ? glm::vec3(0.0f) : scene_.bounds.center();
   float radius = scene_.bounds.empty() ? 1.0f : std::max(0.5f * glm::length(scene_.bounds.extent()), 1e-4f);
   int resolution = settings_.shadow.resolution;
@@ -63,6 +118,7 @@ void Renderer::prepareLights() {
     if (settings_.shadow.enabled && shadowed < settings_.shadow.maxShadowedLights && !scene_.bounds.empty()) {
       ++shadowed;
       g.spotShadow.z = static_cast<float>(views.size());
+      layersPerLight.push_back(light.type == LightType::point ? 6 : 1);
       auto perspectiveView = [&](glm::vec3 forward, float fov) {
         glm::vec3 up = std::abs(forward.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
         // Near plane: 1/1000 of the far distance, so depth resolution is spent where receivers are.
@@ -106,6 +162,7 @@ void Renderer::prepareLights() {
     return;
   }
   shadows_.views = views;
+  shadows_.layersPerLight = layersPerLight;
   shadows_.viewBuffer = gl::Buffer("shadow views", views.size() * sizeof(gpu::GpuShadowView), views.data(), 0);
   if (!shadows_.depth || shadows_.resolution != resolution || shadows_.depth.desc().depth != layers) {
     shadows_.resolution = resolution;
@@ -137,6 +194,10 @@ void Renderer::resizeTargets(int width, int height) {
   targets_.depth = gl::Texture("g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
   targets_.hdr = gl::Texture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
   targets_.ldr = gl::Texture("ldr", {GL_TEXTURE_2D, GL_RGBA8, width, height, 1, 1});
+  if (voxels_) {
+    targets_.indirectDiffuse = gl::Texture("indirect diffuse", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
+    targets_.indirectSpecular = gl::Texture("indirect specular", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
+  }
   targets_.gbufferFramebuffer = gl::Framebuffer("g-buffer");
   targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.albedo);
   targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT1, targets_.normal);
@@ -161,6 +222,8 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   u.shadow = glm::vec4(settings_.shadow.pcfRadius, settings_.shadow.normalOffset,
                        shadows_.resolution > 0 ? 1.0f / static_cast<float>(shadows_.resolution) : 0.0f, 0.0f);
   u.exposure = glm::vec4(std::exp2(settings_.tonemap.exposure), 0.0f, 0.0f, 0.0f);
+  bool indirect = voxels_ && (settings_.cone.diffuse || settings_.cone.specular);
+  u.indirect = glm::vec4(indirect ? 1.0f : 0.0f, settings_.cone.aoStrength, settings_.cone.indirectScale, 0.0f);
   frameBuffer_.update(&u, sizeof(u));
   glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_FRAME, frameBuffer_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_DRAWS, gpuScene_.drawBuffer().get());
@@ -168,7 +231,16 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_LIGHTS, lightBuffer_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SHADOW_VIEWS, shadows_.viewBuffer.get());
 
-  Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u};
+  bool shadows = settings_.shadow.enabled && shadows_.depth;
+  glBindTextureUnit(LUCENT_TEX_SHADOW_MAPS, shadows ? shadows_.depth.get() : noShadowMaps_.get());
+  glBindSampler(LUCENT_TEX_SHADOW_MAPS, shadows ? shadows_.compareSampler.get() : noShadowSampler_.get());
+  glBindTextureUnit(LUCENT_TEX_INDIRECT_DIFFUSE, indirect ? targets_.indirectDiffuse.get() : blackTexture_.get());
+  glBindTextureUnit(LUCENT_TEX_INDIRECT_SPECULAR, indirect ? targets_.indirectSpecular.get() : blackTexture_.get());
+  glBindSampler(LUCENT_TEX_INDIRECT_DIFFUSE, 0);
+  glBindSampler(LUCENT_TEX_INDIRECT_SPECULAR, 0);
+  if (voxels_) uploadVoxelUniforms();
+
+  Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u, voxels_ ? &*voxels_ : nullptr};
   timers_.beginFrame();
   for (const auto& pass : passes_) {
     if (!pass->shouldRun(frame)) continue;
@@ -209,6 +281,10 @@ std::vector<MemoryEntry> Renderer::memory() const {
   entries.push_back({fmt::format("shadow maps ({} layer(s))", shadows_.views.size()), shadows_.depth.bytes()});
   entries.push_back({"scene geometry", gpuScene_.geometryBytes()});
   entries.push_back({"scene textures (with mips)", gpuScene_.textureBytes()});
+  if (voxels_) {
+    for (const auto& [name, bytes] : voxels_->memory()) entries.push_back({name, bytes});
+    entries.push_back({"indirect diffuse + specular targets", targets_.indirectDiffuse.bytes() + targets_.indirectSpecular.bytes()});
+  }
   entries.push_back({"draws, materials, lights, frame", gpuScene_.bufferBytes() + lightBuffer_.bytes() + frameBuffer_.bytes()});
   return entries;
 }

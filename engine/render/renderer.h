@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,14 @@ class Renderer {
   gl::GpuTimers& timers() { return timers_; }
   std::vector<MemoryEntry> memory() const;
   const std::vector<gpu::GpuLight>& gpuLights() const { return lights_; }
+  // Voxel GI state (null when voxel.enabled is off): volumes, counters of the stages that ran, validity flags.
+  VoxelVolume* voxels() { return voxels_ ? &*voxels_ : nullptr; }
+  void invalidateLighting();  // lights moved or changed: re-inject and rebuild mips next frame
 
  private:
   void prepareLights();
   void resizeTargets(int width, int height);
+  void uploadVoxelUniforms();
 
   const Scene& scene_;
   Settings settings_;
@@ -46,6 +51,9 @@ class Renderer {
   gl::Buffer lightBuffer_, frameBuffer_;
   FrameTargets targets_;
   ShadowMaps shadows_;
+  std::optional<VoxelVolume> voxels_;
+  gl::Texture noShadowMaps_, blackTexture_;
+  gl::Sampler noShadowSampler_;
   gl::GpuTimers timers_;
   std::vector<std::unique_ptr<Pass>> passes_;
 };

@@ -18,9 +18,16 @@ static int* enumPointer(Enum& value) {
 std::vector<SettingEntry> settingsTable(Settings& s) {
   return {
       {"render.background", "radiance seen where no surface is (linear RGB)", 0, 1e6, {}, &s.render.background},
-      {"render.debugView", "what the image shows: the lit result or one G-buffer channel", 0, 7,
-       {"final", "albedo", "normal", "roughness", "metallic", "emissive", "depth", "shadow"},
+      {"render.debugView", "what the image shows: the lit result, a G-buffer channel, a GI term or a voxel volume", 0,
+       15,
+       {"final", "albedo", "normal", "roughness", "metallic", "emissive", "depth", "shadow", "indirect",
+        "indirect-diffuse", "indirect-specular", "ambient-occlusion", "voxel-albedo", "voxel-normal",
+        "voxel-emission", "voxel-radiance"},
        enumPointer(s.render.debugView)},
+      {"render.voxelViewLevel", "voxel debug views: mip level shown (0 = full resolution)", 0, 9, {},
+       &s.render.voxelViewLevel},
+      {"render.voxelViewDirection", "voxel radiance view: 0 isotropic base, 1..6 directional volume +X -X +Y -Y +Z -Z",
+       0, 6, {}, &s.render.voxelViewDirection},
       {"render.frames", "frames `lucent render` draws; GPU times are medians over them", 1, 10000, {}, &s.render.frames},
       {"shadow.enabled", "shadow maps for directional and spot lights", 0, 1, {}, &s.shadow.enabled},
       {"shadow.updateEveryFrame", "re-render shadow maps every frame, not only when lights or settings change", 0, 1,
@@ -34,6 +41,32 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        &s.shadow.slopeBias},
       {"shadow.constantBias", "constant depth bias while rendering the map (glPolygonOffset units)", 0, 64, {},
        &s.shadow.constantBias},
+      {"voxel.enabled", "voxel cone traced global illumination", 0, 1, {}, &s.voxel.enabled},
+      {"voxel.resolution", "voxels per side of the volume (a power of two)", 32, 512, {}, &s.voxel.resolution},
+      {"voxel.volumeSize", "volume side in metres; 0 fits the scene's bounds", 0, 1e6, {}, &s.voxel.volumeSize},
+      {"voxel.volumeCenter", "volume centre in world metres (used when volumeSize > 0)", -1e6, 1e6, {},
+       &s.voxel.volumeCenter},
+      {"voxel.conservative", "conservative voxelization: hardware (GL_NV_conservative_raster), geometry-shader "
+       "expansion, off, or automatic (hardware when present)", 0, 3, {"auto", "hardware", "geometry-shader", "off"},
+       enumPointer(s.voxel.conservative)},
+      {"voxel.injection", "radiance injection: scatter shadow-map texels into voxels, or gather shadow lookups per voxel",
+       0, 1, {"shadow-map-scatter", "voxel-gather"}, enumPointer(s.voxel.injection)},
+      {"voxel.mipFilter", "pre-filter of the full-resolution radiance before mipmapping (against banding)", 0, 2,
+       {"none", "box", "gaussian"}, enumPointer(s.voxel.mipFilter)},
+      {"cone.diffuse", "indirect diffuse light and ambient occlusion from diffuse cones", 0, 1, {}, &s.cone.diffuse},
+      {"cone.specular", "indirect specular light from one cone along the mirror direction", 0, 1, {}, &s.cone.specular},
+      {"cone.diffuseCones", "diffuse cone set (count; weights integrate the cosine lobe)", 0, 3,
+       {"4", "6", "9", "16"}, enumPointer(s.cone.diffuseCones)},
+      {"cone.apertureScale", "multiplies every cone's half-angle", 0.25, 2, {}, &s.cone.apertureScale},
+      {"cone.stepFactor", "march step in cone diameters (smaller: slower, more accurate)", 0.1, 2, {},
+       &s.cone.stepFactor},
+      {"cone.startOffset", "cone apex offset along the surface normal, in voxels", 0, 8, {}, &s.cone.startOffset},
+      {"cone.maxDistance", "longest cone as a fraction of the volume's side", 0.01, 2, {}, &s.cone.maxDistance},
+      {"cone.occlusionThreshold", "stop marching a cone at this opacity (0.999 in the seed design leaks colour)", 0.5, 1,
+       {}, &s.cone.occlusionThreshold},
+      {"cone.aoStrength", "scale indirect light by 1 - strength * AO (0: cones already account for occlusion)", 0, 1, {},
+       &s.cone.aoStrength},
+      {"cone.indirectScale", "multiplies indirect light (1 is energy-correct)", 0, 16, {}, &s.cone.indirectScale},
       {"tonemap.operator", "HDR to display mapping", 0, 2, {"none", "khronos-pbr-neutral", "aces"},
        enumPointer(s.tonemap.op)},
       {"tonemap.exposure", "exposure compensation in EV; the HDR image is scaled by 2^EV", -20, 20, {},
@@ -67,8 +100,9 @@ void assign(SettingEntry& entry, const json& value, const std::string& origin) {
           *field = value.get<bool>();
         } else if constexpr (std::is_same_v<T, int>) {
           if (!entry.choices.empty()) {
-            if (!value.is_string()) fail("{}: {} must be one of its names", origin, entry.key);
-            std::string name = value.get<std::string>();
+            if (!value.is_string() && !value.is_number_integer())
+              fail("{}: {} must be one of its names", origin, entry.key);
+            std::string name = value.is_string() ? value.get<std::string>() : value.dump();  // cone sets are "4", "6"...
             for (size_t i = 0; i < entry.choices.size(); ++i)
               if (entry.choices[i] == name) {
                 *field = static_cast<int>(i);
@@ -112,6 +146,12 @@ json toJson(const SettingEntry& entry) {
 
 }  // namespace
 
+void validateSettings(const Settings& settings, const std::string& origin) {
+  int resolution = settings.voxel.resolution;
+  if ((resolution & (resolution - 1)) != 0)
+    fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
+}
+
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin) {
   size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) fail("{}: '{}' is not key=value", origin, assignment);
@@ -121,6 +161,7 @@ void applySetting(Settings& settings, const std::string& assignment, const std::
   json value = json::parse(text, nullptr, false);
   if (value.is_discarded()) value = json(text);  // a bare enum name
   assign(*entry, value, origin);
+  validateSettings(settings, origin);
 }
 
 void applySettingsJson(Settings& settings, const std::string& text, const std::string& origin) {
@@ -132,6 +173,7 @@ void applySettingsJson(Settings& settings, const std::string& text, const std::s
     if (!members.is_object()) fail("{}: '{}' must be an object of settings", origin, group);
     for (const auto& [name, value] : members.items()) assign(*findEntry(table, group + "." + name, origin), value, origin);
   }
+  validateSettings(settings, origin);
 }
 
 void loadSettingsFile(Settings& settings, const std::string& path) {

@@ -29,18 +29,56 @@ struct ToneMapSettings {
   float exposure = 0.0f;  // exposure compensation in EV (stops), [-20, 20]; the HDR image is scaled by 2^EV
 };
 
-enum class DebugView { final, albedo, normal, roughness, metallic, emissive, depth, shadow };
+enum class DebugView {
+  final, albedo, normal, roughness, metallic, emissive, depth, shadow,  // G-buffer and direct lighting
+  indirect, indirectDiffuse, indirectSpecular, ambientOcclusion,       // cone-traced terms
+  voxelAlbedo, voxelNormal, voxelEmission, voxelRadiance                // ray-marched voxel volumes
+};
+
+enum class ConservativeMode { automatic, hardware, geometryShader, off };
+enum class InjectionMethod { shadowMapScatter, voxelGather };
+enum class MipFilter { none, box, gaussian };
+enum class ConeSet { four, six, nine, sixteen };
+
+// Voxel cone traced global illumination (engine/voxel).
+struct VoxelSettings {
+  bool enabled = true;
+  int resolution = 128;         // voxels per side, a power of two in [32, 512]
+  float volumeSize = 0.0f;      // metres per side; 0 fits the scene's bounds (cubic, with a one-voxel margin)
+  glm::vec3 volumeCenter{0.0f};  // world centre when volumeSize > 0
+  ConservativeMode conservative = ConservativeMode::automatic;  // automatic: hardware when present, else geometry shader
+  InjectionMethod injection = InjectionMethod::voxelGather;
+  MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
+};
+
+struct ConeSettings {
+  bool diffuse = true;            // indirect diffuse (and ambient occlusion) from the diffuse cone set
+  bool specular = true;           // indirect specular from one cone along the mirror direction
+  ConeSet diffuseCones = ConeSet::six;
+  float apertureScale = 1.0f;     // multiplies every cone's half-angle, [0.25, 2]
+  float stepFactor = 0.5f;        // march step in cone diameters, [0.1, 2]; smaller is slower and more accurate
+  float startOffset = 1.5f;       // cone apex offset along the normal, in voxels, [0, 8]
+  float maxDistance = 1.0f;       // longest cone, as a fraction of the volume's side, [0.01, 2]
+  float occlusionThreshold = 0.99f;  // stop marching at this opacity, [0.5, 1]; the seed's 0.999 lets colour leak
+  float aoStrength = 0.0f;        // scales indirect light by 1 - aoStrength * AO, [0, 1]; cone tracing already
+                                  // accounts for occlusion, so 0 is physically consistent
+  float indirectScale = 1.0f;     // multiplies indirect light, [0, 16]; 1 is energy-correct
+};
 
 struct RenderSettings {
   glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel), [0, 1e6]
   DebugView debugView = DebugView::final;
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
+  int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution), [0, 9]
+  int voxelViewDirection = 0;  // voxel radiance view: 0 isotropic base, 1..6 directional +X -X +Y -Y +Z -Z, [0, 6]
 };
 
 struct Settings {
   RenderSettings render;
   ShadowSettings shadow;
   ToneMapSettings tonemap;
+  VoxelSettings voxel;
+  ConeSettings cone;
 };
 
 // One row of the table: a pointer into a Settings instance plus its metadata.
@@ -57,7 +95,9 @@ std::vector<SettingEntry> settingsTable(Settings& settings);
 // Applies "key=value" (value in JSON syntax or a bare enum name). Throws Error naming `origin` and the key.
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin = "--set");
 void loadSettingsFile(Settings& settings, const std::string& path);
-std::string settingsToJson(const Settings& settings);  // every key, grouped by struct, pretty-printed
+std::string settingsToJson(const Settings& settings);
+// Checks what one key's range cannot (voxel.resolution must be a power of two).
+void validateSettings(const Settings& settings, const std::string& origin);  // every key, grouped by struct, pretty-printed
 void applySettingsJson(Settings& settings, const std::string& json, const std::string& origin);
 
 }  // namespace lucent

@@ -14,6 +14,8 @@ layout(binding = LUCENT_TEX_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
 layout(binding = LUCENT_TEX_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
 layout(binding = LUCENT_TEX_GBUFFER_EMISSIVE) uniform sampler2D gbufferEmissive;
 layout(binding = LUCENT_TEX_GBUFFER_DEPTH) uniform sampler2D gbufferDepth;
+layout(binding = LUCENT_TEX_INDIRECT_DIFFUSE) uniform sampler2D indirectDiffuseTexture;
+layout(binding = LUCENT_TEX_INDIRECT_SPECULAR) uniform sampler2D indirectSpecularTexture;
 layout(binding = LUCENT_IMG_HDR, rgba16f) uniform writeonly image2D hdrImage;
 
 void main() {
@@ -50,6 +52,21 @@ void main() {
     radiance += evaluateBrdfCosine(N, V, s.L, albedoOcclusion.rgb, metallic, roughness) * s.irradiance * visible;
   }
 
+  // Cone-traced indirect light: diffuse irradiance / pi times the diffuse albedo, specular radiance times the
+  // Fresnel of the view angle; the material's occlusion texture and (optionally) cone AO scale both.
+  vec4 indirectD = vec4(0.0);
+  vec3 indirectS = vec3(0.0), indirect = vec3(0.0);
+  if (frame.indirect.x > 0.0) {
+    indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);
+    indirectS = texelFetch(indirectSpecularTexture, pixel, 0).rgb;
+    vec3 f0 = mix(vec3(0.04), albedoOcclusion.rgb, metallic);
+    vec3 F = fresnelSchlick(f0, max(dot(N, V), 0.0));
+    float visibility = albedoOcclusion.a * (1.0 - frame.indirect.y * indirectD.a);
+    indirect = ((1.0 - F) * (1.0 - metallic) * albedoOcclusion.rgb * indirectD.rgb + F * indirectS) * visibility *
+               frame.indirect.z;
+    radiance += indirect;
+  }
+
   vec3 result = radiance;
   if (view == LUCENT_VIEW_ALBEDO) result = albedoOcclusion.rgb;
   else if (view == LUCENT_VIEW_NORMAL) result = N * 0.5 + 0.5;
@@ -57,6 +74,10 @@ void main() {
   else if (view == LUCENT_VIEW_METALLIC) result = vec3(metallic);
   else if (view == LUCENT_VIEW_EMISSIVE) result = emissive;
   else if (view == LUCENT_VIEW_DEPTH) result = vec3(depth);
+  else if (view == LUCENT_VIEW_INDIRECT) result = indirect;
+  else if (view == LUCENT_VIEW_INDIRECT_DIFFUSE) result = indirectD.rgb;
+  else if (view == LUCENT_VIEW_INDIRECT_SPECULAR) result = indirectS;
+  else if (view == LUCENT_VIEW_AMBIENT_OCCLUSION) result = vec3(indirectD.a);
   else if (view == LUCENT_VIEW_SHADOW) result = vec3(frame.counts.x > 0u ? shadowSum / float(frame.counts.x) : 1.0);
   // Keep NaN/Inf (a degenerate G-buffer texel, an absurd intensity) out of the HDR image.
   if (any(isnan(result)) || any(isinf(result))) result = vec3(0.0);

@@ -3,12 +3,14 @@
 
 // Uniform blocks
 #define LUCENT_UBO_FRAME 0
+#define LUCENT_UBO_VOXEL 1
 
 // Shader storage blocks
 #define LUCENT_SSBO_DRAWS 0
 #define LUCENT_SSBO_MATERIALS 1
 #define LUCENT_SSBO_LIGHTS 2
 #define LUCENT_SSBO_SHADOW_VIEWS 3
+#define LUCENT_SSBO_VOXEL_STATS 4
 #define LUCENT_SSBO_LAYOUT_TEST 7
 
 // Texture units: material slots (G-buffer and shadow passes)
@@ -24,10 +26,25 @@
 #define LUCENT_TEX_GBUFFER_DEPTH 8
 #define LUCENT_TEX_SHADOW_MAPS 9
 #define LUCENT_TEX_HDR 10
+#define LUCENT_TEX_INDIRECT_DIFFUSE 11   // cone-traced irradiance / pi (rgb) and ambient occlusion (a)
+#define LUCENT_TEX_INDIRECT_SPECULAR 12  // cone-traced specular radiance
+#define LUCENT_TEX_VOXEL_RADIANCE 13     // base radiance volume (isotropic, full resolution)
+#define LUCENT_TEX_VOXEL_DIRECTIONAL 14  // 6 units: +X -X +Y -Y +Z -Z directional mip volumes (14..19)
+#define LUCENT_TEX_VOXEL_SOURCE 20       // input of filtering/mip passes
 
 // Image units
 #define LUCENT_IMG_HDR 0
 #define LUCENT_IMG_LDR 1
+// Voxel passes (a GL 4.5 implementation guarantees 8 image units per stage)
+#define LUCENT_IMG_VOXEL_ALBEDO 0
+#define LUCENT_IMG_VOXEL_NORMAL 1
+#define LUCENT_IMG_VOXEL_EMISSION 2
+#define LUCENT_IMG_VOXEL_RADIANCE 3
+#define LUCENT_IMG_VOXEL_VISIBILITY 4
+#define LUCENT_IMG_VOXEL_MIP_OUT 0   // 6 units: directional outputs 0..5
+#define LUCENT_IMG_VOXEL_DEBUG_OUT 5
+#define LUCENT_IMG_INDIRECT_DIFFUSE 0
+#define LUCENT_IMG_INDIRECT_SPECULAR 1
 
 // Explicit uniform locations (set with glProgramUniform, never looked up by name)
 #define LUCENT_LOC_DRAW_INDEX 0

@@ -26,6 +26,14 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_VIEW_EMISSIVE 5
 #define LUCENT_VIEW_DEPTH 6
 #define LUCENT_VIEW_SHADOW 7
+#define LUCENT_VIEW_INDIRECT 8
+#define LUCENT_VIEW_INDIRECT_DIFFUSE 9
+#define LUCENT_VIEW_INDIRECT_SPECULAR 10
+#define LUCENT_VIEW_AMBIENT_OCCLUSION 11
+#define LUCENT_VIEW_VOXEL_ALBEDO 12
+#define LUCENT_VIEW_VOXEL_NORMAL 13
+#define LUCENT_VIEW_VOXEL_EMISSION 14
+#define LUCENT_VIEW_VOXEL_RADIANCE 15
 
 LUCENT_STRUCT(FrameUniforms) {
   mat4 view;
@@ -38,8 +46,9 @@ LUCENT_STRUCT(FrameUniforms) {
   vec4 background;      // rgb radiance seen where no surface is; w unused
   vec4 shadow;          // x PCF kernel radius in texels, y normal offset in texels, z 1/shadow resolution, w bias
   vec4 exposure;        // x linear exposure multiplier (2^EV), yzw unused
+  vec4 indirect;        // x 1 when cone-traced indirect light is composed, y AO strength, z indirect scale, w unused
 };
-LUCENT_SIZE_CHECK(FrameUniforms, 4 * 64 + 6 * 16);
+LUCENT_SIZE_CHECK(FrameUniforms, 4 * 64 + 7 * 16);
 
 LUCENT_STRUCT(GpuLight) {
   vec4 positionRange;   // xyz world position; w range in metres (0 = infinite, the glTF default)

@@ -8,7 +8,7 @@ layout(std430, binding = LUCENT_SSBO_LAYOUT_TEST) writeonly buffer Sink { vec4 s
 
 void main() {
   vec4 s = frame.view[0] + frame.projection[0] + frame.viewProjection[0] + frame.inverseViewProjection[0] +
-           frame.cameraPosition + frame.viewport + vec4(frame.counts) + frame.background + frame.shadow + frame.exposure;
+           frame.cameraPosition + frame.viewport + vec4(frame.counts) + frame.background + frame.shadow + frame.exposure + frame.indirect;
   GpuLight l = lights[gl_GlobalInvocationID.x];
   s += l.positionRange + l.directionType + l.color + l.spotShadow;
   GpuShadowView v = shadowViews[gl_GlobalInvocationID.x];

@@ -50,7 +50,8 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
                 {"counts", offsetof(FrameUniforms, counts)},
                 {"background", offsetof(FrameUniforms, background)},
                 {"shadow", offsetof(FrameUniforms, shadow)},
-                {"exposure", offsetof(FrameUniforms, exposure)}},
+                {"exposure", offsetof(FrameUniforms, exposure)},
+                {"indirect", offsetof(FrameUniforms, indirect)}},
                sizeof(FrameUniforms), false);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "lights[0].",
                {{"positionRange", offsetof(GpuLight, positionRange)},

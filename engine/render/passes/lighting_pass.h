@@ -1,4 +1,5 @@
-// Deferred direct lighting (glsl/passes/lighting.comp): every punctual light per pixel, PCF shadows, emission.
+// Deferred lighting (glsl/passes/lighting.comp): every punctual light per pixel, PCF shadows, emission, and the
+// cone-traced indirect light when voxel GI is on.
 #pragma once
 
 #include "render/frame.h"
@@ -14,8 +15,6 @@ class LightingPass final : public Pass {
 
  private:
   gl::Program program_;
-  gl::Texture dummyShadowMaps_;  // bound when the scene has no shadowed light, so the sampler is always complete
-  gl::Sampler dummySampler_;
 };
 
 }  // namespace lucent

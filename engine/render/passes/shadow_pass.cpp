@@ -41,6 +41,7 @@ void ShadowPass::execute(Frame& frame) {
   glDisable(GL_POLYGON_OFFSET_FILL);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   shadows.valid = true;
+  if (frame.voxels) frame.voxels->lightingValid = false;  // new shadows: re-inject radiance
 }
 
 }  // namespace lucent

@@ -1,0 +1,58 @@
+#include "voxel/mip_pass.h"
+
+#include <algorithm>
+
+#include "glsl/shared/bindings.h"
+
+namespace lucent {
+
+VoxelMipPass::VoxelMipPass()
+    : filter_("voxel filter", {"passes/voxel_filter.comp"}),
+      base_("voxel mip base", {"passes/voxel_mip_base.comp"}),
+      level_("voxel mip level", {"passes/voxel_mip.comp"}) {}
+
+static GLuint groupsFor(int size) {
+  return (static_cast<GLuint>(std::max(size, 1)) + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP;
+}
+
+void VoxelMipPass::execute(Frame& frame) {
+  VoxelVolume& v = *frame.voxels;
+  glBindSampler(LUCENT_TEX_VOXEL_SOURCE, 0);
+  if (v.filtered) {
+    glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, v.radiance.get());
+    glBindImageTexture(0, v.filtered.get(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glProgramUniform1i(filter_.get(), 0, v.mipFilter == MipFilter::gaussian ? 1 : 0);
+    filter_.use();
+    glDispatchCompute(groupsFor(v.resolution), groupsFor(v.resolution), groupsFor(v.resolution));
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  }
+  glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, v.traceRadiance().get());
+  for (int d = 0; d < 6; ++d)
+    glBindImageTexture(static_cast<GLuint>(LUCENT_IMG_VOXEL_MIP_OUT + d), v.directional[static_cast<size_t>(d)].get(),
+                       0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  base_.use();
+  int half = v.resolution / 2;
+  glDispatchCompute(groupsFor(half), groupsFor(half), groupsFor(half));
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+
+  GLuint sources[6];
+  for (int d = 0; d < 6; ++d) sources[d] = v.directional[static_cast<size_t>(d)].get();
+  glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, sources);
+  const GLuint noSamplers[6] = {0, 0, 0, 0, 0, 0};
+  glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, noSamplers);
+  level_.use();
+  for (int level = 1; level < v.directionalLevels; ++level) {
+    for (int d = 0; d < 6; ++d)
+      glBindImageTexture(static_cast<GLuint>(LUCENT_IMG_VOXEL_MIP_OUT + d), sources[d], level, GL_TRUE, 0,
+                         GL_WRITE_ONLY, GL_RGBA16F);
+    glProgramUniform1i(level_.get(), 0, level - 1);
+    int size = std::max(half >> level, 1);
+    glDispatchCompute(groupsFor(size), groupsFor(size), groupsFor(size));
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  }
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  v.lightingValid = true;
+  ++v.counters.mipBuilds;
+}
+
+}  // namespace lucent

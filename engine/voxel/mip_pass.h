@@ -1,0 +1,21 @@
+// Anisotropic mipmaps of the radiance volume (glsl/passes/voxel_mip*.comp), after an optional box or Gaussian
+// pre-filter of the full-resolution level (voxel_filter.comp). One dispatch per level; runs after each injection.
+#pragma once
+
+#include "render/frame.h"
+#include "shader/program.h"
+
+namespace lucent {
+
+class VoxelMipPass final : public Pass {
+ public:
+  VoxelMipPass();
+  const char* name() const override { return "voxel mipmaps"; }
+  bool shouldRun(const Frame& frame) const override { return frame.voxels && !frame.voxels->lightingValid; }
+  void execute(Frame& frame) override;
+
+ private:
+  gl::Program filter_, base_, level_;
+};
+
+}  // namespace lucent

@@ -1,0 +1,25 @@
+// Debug views of the voxel volumes (glsl/passes/voxel_debug.comp), ray-marched from the camera into the HDR image:
+// albedo, normal, emission, and radiance by mip level and direction (render.voxelViewLevel / voxelViewDirection).
+#pragma once
+
+#include "render/frame.h"
+#include "shader/program.h"
+
+namespace lucent {
+
+class VoxelDebugPass final : public Pass {
+ public:
+  VoxelDebugPass();
+  const char* name() const override { return "voxel debug view"; }
+  bool shouldRun(const Frame& frame) const override {
+    return frame.voxels && frame.settings.render.debugView >= DebugView::voxelAlbedo;
+  }
+  void execute(Frame& frame) override;
+
+ private:
+  gl::Program program_;
+};
+
+void bindVoxelTextures(const VoxelVolume& volume);  // radiance + directional volumes with the trilinear sampler
+
+}  // namespace lucent

@@ -1,0 +1,59 @@
+// The voxel volumes of cone-traced GI and what is known to be up to date in them. Only what the scene needs is
+// allocated: no emission volume without emissive materials, no visibility volume unless scatter injection is used,
+// no filtered copy without a mip filter.
+//   albedo, normal, emission  r32ui (RGBA8 + count)   4 B/voxel each, full resolution
+//   visibility                r32ui (a bit per light) 4 B/voxel, full resolution
+//   radiance (+ filtered)     RGBA16F                 8 B/voxel, full resolution
+//   directional x 6           RGBA16F                 8 B/voxel at half resolution, full mip chains
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gl/resources.h"
+#include "glsl/shared/voxel.h"
+#include "render/settings.h"
+#include "scene/scene.h"
+
+namespace lucent {
+
+struct VoxelCounters {
+  uint64_t voxelizations = 0, injections = 0, mipBuilds = 0, coneTraces = 0;
+};
+
+struct VoxelVolume {
+  int resolution = 0;
+  glm::vec3 min{0.0f};
+  float size = 0.0f;       // metres per side
+  float voxelSize = 0.0f;  // metres
+  int conservativeMode = LUCENT_CONSERVATIVE_GEOMETRY_SHADER;
+  InjectionMethod injection = InjectionMethod::voxelGather;
+  MipFilter mipFilter = MipFilter::none;
+  float emissionScale = 1.0f;  // the emission volume stores radiance / emissionScale
+  bool hasEmission = false;
+
+  gl::Texture albedo, normal, emission, visibility, radiance, filtered;
+  std::array<gl::Texture, 6> directional;  // +X -X +Y -Y +Z -Z
+  int directionalLevels = 0;
+  gl::Texture dummy;  // 1^3 r32ui bound where an optional volume is absent
+  gl::Sampler trilinear;
+  gl::Buffer uniforms, stats;
+
+  bool geometryValid = false;   // false: voxelize before the next injection
+  bool lightingValid = false;   // false: inject and rebuild mips this frame
+  VoxelCounters counters;
+
+  const gl::Texture& traceRadiance() const { return filtered ? filtered : radiance; }
+  std::vector<std::pair<std::string, size_t>> memory() const;
+};
+
+// Allocates the volumes for `scene` (resolution, placement, optional volumes from `settings`). Throws Error when the
+// settings ask for what this GL cannot do (hardware conservative rasterization without GL_NV_conservative_raster).
+VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings);
+
+// Whether a change from `a` to `b` needs new volumes (true) or only new uniforms.
+bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b);
+
+}  // namespace lucent

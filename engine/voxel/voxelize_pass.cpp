@@ -1,0 +1,52 @@
+#include "voxel/voxelize_pass.h"
+
+#include "glsl/shared/bindings.h"
+
+#ifndef GL_CONSERVATIVE_RASTERIZATION_NV
+#define GL_CONSERVATIVE_RASTERIZATION_NV 0x9346
+#endif
+
+namespace lucent {
+
+VoxelizePass::VoxelizePass()
+    : program_("voxelize", {"passes/voxelize.vert", "passes/voxelize.geom", "passes/voxelize.frag"}),
+      framebuffer_("voxelize (no attachments)") {}
+
+void VoxelizePass::execute(Frame& frame) {
+  VoxelVolume& v = *frame.voxels;
+  const GLuint zero = 0;
+  for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
+    if (*t) glClearTexImage(t->get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glNamedFramebufferParameteri(framebuffer_.get(), GL_FRAMEBUFFER_DEFAULT_WIDTH, v.resolution);
+  glNamedFramebufferParameteri(framebuffer_.get(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, v.resolution);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  glViewport(0, 0, v.resolution, v.resolution);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  if (v.conservativeMode == LUCENT_CONSERVATIVE_HARDWARE) glEnable(GL_CONSERVATIVE_RASTERIZATION_NV);
+  glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, v.albedo.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, v.normal.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(LUCENT_IMG_VOXEL_EMISSION, v.emission ? v.emission.get() : v.dummy.get(), 0, GL_TRUE, 0,
+                     GL_READ_WRITE, GL_R32UI);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
+  program_.use();
+  glBindVertexArray(frame.scene.vertexArray());
+  int boundMaterial = -1;
+  for (const DrawItem& draw : frame.scene.draws()) {
+    if (draw.material != boundMaterial) frame.scene.bindMaterial(boundMaterial = draw.material);
+    glProgramUniform1ui(program_.get(), LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(static_cast<uintptr_t>(draw.firstIndex) * 4),
+                             static_cast<GLint>(draw.baseVertex));
+  }
+  if (v.conservativeMode == LUCENT_CONSERVATIVE_HARDWARE) glDisable(GL_CONSERVATIVE_RASTERIZATION_NV);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+  v.geometryValid = true;
+  v.lightingValid = false;
+  ++v.counters.voxelizations;
+}
+
+}  // namespace lucent

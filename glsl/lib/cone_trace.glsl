@@ -1,0 +1,61 @@
+// Cone tracing through the voxel radiance volumes (Crassin et al., "Interactive Indirect Illumination Using Voxel
+// Cone Tracing", 2011). A cone marches from its apex; each sample's footprint matches the cone's diameter there:
+// below one voxel it reads the isotropic full-resolution radiance, from one to two voxels it blends into the first
+// directional level, beyond that it reads directional level log2(diameter / 2 voxels), where the +-X, +-Y, +-Z
+// volumes the cone faces are blended by the squared components of its direction. Samples are composited front to
+// back; opacity is corrected for the step length (a sample is a slab one diameter thick, the step is stepFactor
+// diameters), and the march stops at the occlusion threshold, the maximum distance, or the volume's edge, where the
+// unoccluded remainder sees the sky radiance.
+#pragma once
+#include "lib/voxel.glsl"
+
+layout(binding = LUCENT_TEX_VOXEL_RADIANCE) uniform sampler3D voxelRadianceTexture;
+layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D voxelDirectional[6];
+
+vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
+  vec3 w = direction * direction;
+  vec4 x = direction.x >= 0.0 ? textureLod(voxelDirectional[0], uvw, level) : textureLod(voxelDirectional[1], uvw, level);
+  vec4 y = direction.y >= 0.0 ? textureLod(voxelDirectional[2], uvw, level) : textureLod(voxelDirectional[3], uvw, level);
+  vec4 z = direction.z >= 0.0 ? textureLod(voxelDirectional[4], uvw, level) : textureLod(voxelDirectional[5], uvw, level);
+  return w.x * x + w.y * y + w.z * z;
+}
+
+// Radiance and opacity of the volume over a footprint `diameterVoxels` wide at `uvw`, seen along `direction`.
+vec4 sampleVoxels(vec3 uvw, vec3 direction, float diameterVoxels) {
+  if (diameterVoxels <= 1.0) return textureLod(voxelRadianceTexture, uvw, 0.0);
+  if (diameterVoxels < 2.0)
+    return mix(textureLod(voxelRadianceTexture, uvw, 0.0), sampleDirectional(uvw, direction, 0.0), diameterVoxels - 1.0);
+  return sampleDirectional(uvw, direction, log2(diameterVoxels * 0.5));
+}
+
+// rgb: radiance arriving along the cone's axis at its apex, a: occlusion (0 = open, 1 = blocked).
+vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance) {
+  float size = voxelSize();
+  float stepFactor = voxel.cone.y;
+  float threshold = voxel.cone.w;
+  vec3 color = vec3(0.0);
+  float alpha = 0.0;
+  float distance = size;  // the first sample is centred one voxel out, covering the apex's own voxel
+  bool leftVolume = false;
+  for (int i = 0; i < 512 && alpha < threshold; ++i) {
+    if (distance > maxDistance) break;
+    float diameter = max(2.0 * tanHalfAngle * distance, size);
+    vec3 uvw = worldToVolumeUvw(apex + direction * distance);
+    if (any(lessThan(uvw, vec3(0.0))) || any(greaterThan(uvw, vec3(1.0)))) {
+      leftVolume = true;
+      break;
+    }
+    vec4 s = sampleVoxels(uvw, direction, diameter / size);
+    if (s.a > 0.0) {
+      // A sample stands for a slab one diameter thick; the step covers stepFactor of that.
+      float corrected = 1.0 - pow(max(1.0 - s.a, 0.0), stepFactor);
+      s.rgb *= corrected / s.a;
+      s.a = corrected;
+      color += (1.0 - alpha) * s.rgb;
+      alpha += (1.0 - alpha) * s.a;
+    }
+    distance += stepFactor * diameter;
+  }
+  if (leftVolume) color += (1.0 - alpha) * voxel.sky.rgb;
+  return vec4(color, alpha);
+}

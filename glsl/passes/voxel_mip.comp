@@ -1,0 +1,34 @@
+#version 450 core
+// Anisotropic mipmaps, further levels: level L of each directional volume from its own level L-1, integrating the
+// 2x2x2 children along that volume's direction. One dispatch per level writes all six volumes.
+#include "lib/voxel.glsl"
+#include "lib/voxel_mip.glsl"
+
+layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
+
+layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D directional[6];
+layout(binding = 0, rgba16f) uniform writeonly image3D outPX;
+layout(binding = 1, rgba16f) uniform writeonly image3D outNX;
+layout(binding = 2, rgba16f) uniform writeonly image3D outPY;
+layout(binding = 3, rgba16f) uniform writeonly image3D outNY;
+layout(binding = 4, rgba16f) uniform writeonly image3D outPZ;
+layout(binding = 5, rgba16f) uniform writeonly image3D outNZ;
+layout(location = 0) uniform int sourceLevel;
+
+vec4 integrate(int direction, ivec3 p) {
+  vec4 children[8];
+  for (int i = 0; i < 8; ++i)
+    children[i] = texelFetch(directional[direction], 2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2), sourceLevel);
+  return integrateChildren(children, direction);
+}
+
+void main() {
+  ivec3 p = ivec3(gl_GlobalInvocationID);
+  if (any(greaterThanEqual(p, imageSize(outPX)))) return;
+  imageStore(outPX, p, integrate(0, p));
+  imageStore(outNX, p, integrate(1, p));
+  imageStore(outPY, p, integrate(2, p));
+  imageStore(outNY, p, integrate(3, p));
+  imageStore(outPZ, p, integrate(4, p));
+  imageStore(outNZ, p, integrate(5, p));
+}

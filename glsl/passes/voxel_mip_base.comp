@@ -1,0 +1,28 @@
+#version 450 core
+// Anisotropic mipmaps, first level: each texel of the six half-resolution directional volumes integrates its 2x2x2
+// children of the (isotropic) full-resolution radiance volume along its direction. One dispatch writes all six.
+#include "lib/voxel.glsl"
+#include "lib/voxel_mip.glsl"
+
+layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
+
+layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform sampler3D source;
+layout(binding = 0, rgba16f) uniform writeonly image3D outPX;
+layout(binding = 1, rgba16f) uniform writeonly image3D outNX;
+layout(binding = 2, rgba16f) uniform writeonly image3D outPY;
+layout(binding = 3, rgba16f) uniform writeonly image3D outNY;
+layout(binding = 4, rgba16f) uniform writeonly image3D outPZ;
+layout(binding = 5, rgba16f) uniform writeonly image3D outNZ;
+
+void main() {
+  ivec3 p = ivec3(gl_GlobalInvocationID);
+  if (any(greaterThanEqual(p, imageSize(outPX)))) return;
+  vec4 children[8];
+  for (int i = 0; i < 8; ++i) children[i] = texelFetch(source, 2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2), 0);
+  imageStore(outPX, p, integrateChildren(children, 0));
+  imageStore(outNX, p, integrateChildren(children, 1));
+  imageStore(outPY, p, integrateChildren(children, 2));
+  imageStore(outNY, p, integrateChildren(children, 3));
+  imageStore(outPZ, p, integrateChildren(children, 4));
+  imageStore(outNZ, p, integrateChildren(children, 5));
+}

@@ -1,0 +1,59 @@
+#version 450 core
+// Voxelization, fragment stage: the material's albedo, normal and emission at this fragment, averaged into every
+// voxel of the pixel column that the triangle touches (one voxel when conservative voxelization is off).
+#include "lib/common.glsl"
+#include "lib/voxel_atomics.glsl"
+
+layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
+layout(binding = LUCENT_TEX_EMISSIVE) uniform sampler2D emissiveTexture;
+layout(binding = LUCENT_IMG_VOXEL_ALBEDO, r32ui) uniform coherent volatile uimage3D voxelAlbedo;
+layout(binding = LUCENT_IMG_VOXEL_NORMAL, r32ui) uniform coherent volatile uimage3D voxelNormal;
+layout(binding = LUCENT_IMG_VOXEL_EMISSION, r32ui) uniform coherent volatile uimage3D voxelEmission;
+layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
+
+in GeometryOut {
+  vec3 normal;
+  vec2 texcoord;
+  float depth;
+  flat vec4 boundsXY;
+  flat vec3 depthRange;
+  flat int axis;
+} fin;
+
+LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, voxelAlbedo)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, voxelNormal)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, voxelEmission)
+
+ivec3 unswizzle(ivec3 s, int axis) { return axis == 0 ? s.zxy : axis == 1 ? s.yzx : s; }
+
+void main() {
+  vec2 pixel = gl_FragCoord.xy;
+  bool conservative = voxel.modes.x != LUCENT_CONSERVATIVE_OFF;
+  if (voxel.modes.x == LUCENT_CONSERVATIVE_GEOMETRY_SHADER &&
+      (any(lessThan(pixel, fin.boundsXY.xy)) || any(greaterThan(pixel, fin.boundsXY.zw))))
+    discard;
+
+  GpuMaterial material = materials[draws[drawIndex].indices.x];
+  vec4 baseColor = material.baseColorFactor * texture(baseColorTexture, fin.texcoord);
+  if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) discard;
+  vec3 N = normalize(fin.normal);
+  vec3 emission = material.emissive.rgb * texture(emissiveTexture, fin.texcoord).rgb;
+
+  // Depth layers the triangle reaches inside this pixel column: its plane's depth at the centre +- the change over
+  // half a pixel, limited to the triangle's own depth extent.
+  float lo = fin.depth, hi = fin.depth;
+  if (conservative) {
+    lo = max(fin.depthRange.x, fin.depth - fin.depthRange.z);
+    hi = min(fin.depthRange.y, fin.depth + fin.depthRange.z);
+  }
+  int resolution = voxelResolution();
+  int first = clamp(int(floor(lo)), 0, resolution - 1), last = clamp(int(floor(hi)), 0, resolution - 1);
+  if (hi < 0.0 || lo >= float(resolution)) discard;
+  ivec2 column = ivec2(floor(pixel));
+  for (int layer = first; layer <= last; ++layer) {
+    ivec3 v = unswizzle(ivec3(column, layer), fin.axis);
+    averageAlbedo(v, baseColor.rgb);
+    averageNormal(v, N * 0.5 + 0.5);
+    if (voxel.modes.z != 0u) averageEmission(v, emission / voxel.emission.x);
+  }
+}

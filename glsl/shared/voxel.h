@@ -1,0 +1,43 @@
+// Voxel cone tracing: layouts and limits shared by C++ and GLSL.
+#pragma once
+
+#include "shared/lang.h"
+
+LUCENT_BEGIN_SHARED
+
+#define LUCENT_MAX_DIFFUSE_CONES 16
+// Upper bound on compare-and-swap retries per fragment and attribute: a voxel hit by more fragments than this in one
+// pass can lose some, counted in VoxelStats.droppedFragments, but never hangs the GPU.
+#define LUCENT_VOXEL_MAX_CAS_ITERATIONS 1024
+#define LUCENT_VOXEL_MAX_SCATTER_LIGHTS 32  // visibility bits per voxel for shadow-map scatter injection
+
+#define LUCENT_CONSERVATIVE_OFF 0
+#define LUCENT_CONSERVATIVE_GEOMETRY_SHADER 1
+#define LUCENT_CONSERVATIVE_HARDWARE 2
+
+#define LUCENT_INJECT_SCATTER 0
+#define LUCENT_INJECT_GATHER 1
+
+#define LUCENT_VOXEL_GROUP 4           // 4x4x4 threads per group in voxel compute passes
+#define LUCENT_SCATTER_GROUP 16        // 16x16 shadow-map texels per group
+#define LUCENT_CONE_GROUP 8            // 8x8 pixels per group in cone tracing
+
+LUCENT_STRUCT(VoxelUniforms) {
+  vec4 volumeMin;        // xyz world position of the volume's min corner, w voxel size in metres
+  vec4 volume;           // x resolution (voxels per side), y 1/resolution, z volume size in metres, w directional mip levels
+  uvec4 modes;           // x conservative mode (LUCENT_CONSERVATIVE_*), y injection (LUCENT_INJECT_*), z emission volume present, w light count
+  vec4 emission;         // x scale: emission volume stores radiance / scale in RGBA8 (scale = the scene's largest emission), yzw unused
+  vec4 cone;             // x start offset (voxels), y step factor, z max distance (m), w occlusion threshold
+  vec4 coneShape;        // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
+  uvec4 toggles;         // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
+  vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w unused
+  vec4 coneDirections[LUCENT_MAX_DIFFUSE_CONES];  // xyz tangent-space axis (z = normal), w weight; weights sum to pi
+};
+LUCENT_SIZE_CHECK(VoxelUniforms, 8 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);
+
+LUCENT_STRUCT(VoxelStats) {
+  uvec4 counters;  // x dropped fragments (CAS retries exhausted), y fragments written, z scatter texels that hit a voxel, w unused
+};
+LUCENT_SIZE_CHECK(VoxelStats, 16);
+
+LUCENT_END_SHARED
