@@ -62,6 +62,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        &s.cone.stepFactor},
       {"cone.startOffset", "cone apex offset along the surface normal, in voxels", 0, 8, {}, &s.cone.startOffset},
       {"cone.maxDistance", "longest cone as a fraction of the volume's side", 0.01, 2, {}, &s.cone.maxDistance},
+      {"cone.surfaceLift", "lift diffuse-cone samples off the tangent plane by this many footprints (less self-"
+       "occlusion on flat surfaces, less contact occlusion)", 0, 2, {}, &s.cone.surfaceLift},
       {"cone.occlusionThreshold", "stop marching a cone at this opacity (0.999 in the seed design leaks colour)", 0.5, 1,
        {}, &s.cone.occlusionThreshold},
       {"cone.aoStrength", "scale indirect light by 1 - strength * AO (0: cones already account for occlusion)", 0, 1, {},

@@ -58,7 +58,10 @@ struct ConeSettings {
   float apertureScale = 1.0f;     // multiplies every cone's half-angle, [0.25, 2]
   float stepFactor = 0.5f;        // march step in cone diameters, [0.1, 2]; smaller is slower and more accurate
   float startOffset = 1.5f;       // cone apex offset along the normal, in voxels, [0, 8]
-  float maxDistance = 1.0f;       // longest cone, as a fraction of the volume's side, [0.01, 2]
+  float maxDistance = 2.0f;       // longest cone, as a fraction of the volume's side, [0.01, 2]; 2 > sqrt(3)
+                                  // reaches anywhere in the volume
+  float surfaceLift = 1.0f;       // lifts diffuse-cone samples off the surface's tangent plane by this many
+                                  // footprints (see glsl/lib/cone_trace.glsl), [0, 2]; 0 = the plain cone axis
   float occlusionThreshold = 0.99f;  // stop marching at this opacity, [0.5, 1]; the seed's 0.999 lets colour leak
   float aoStrength = 0.0f;        // scales indirect light by 1 - aoStrength * AO, [0, 1]; cone tracing already
                                   // accounts for occlusion, so 0 is physically consistent

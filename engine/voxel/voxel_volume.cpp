@@ -71,7 +71,9 @@ VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings)
   v.trilinear = gl::Sampler("voxel trilinear");
   v.trilinear.set(GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   v.trilinear.set(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) v.trilinear.set(wrap, GL_CLAMP_TO_BORDER);
+  // Clamp to edge, not to a transparent border: a wall on the volume's boundary must stay opaque to samples that
+  // straddle the boundary, or coarse cones tunnel out of closed rooms.
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) v.trilinear.set(wrap, GL_CLAMP_TO_EDGE);
 
   v.uniforms = gl::Buffer("voxel uniforms", sizeof(gpu::VoxelUniforms));
   gpu::VoxelStats zero{};

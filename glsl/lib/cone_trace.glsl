@@ -29,7 +29,11 @@ vec4 sampleVoxels(vec3 uvw, vec3 direction, float diameterVoxels) {
 }
 
 // rgb: radiance arriving along the cone's axis at its apex, a: occlusion (0 = open, 1 = blocked).
-vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance) {
+// `surfaceNormal`/`lift`: a sample's footprint is a voxel-aligned cube one diameter wide, and trilinear filtering
+// reaches a texel further; near a grazing cone's apex that box contains the surface the cone starts from, which
+// then occludes its own cone (a flat open floor would report AO). Samples are raised along the normal until the
+// filtered footprint clears the tangent plane: by lift * max(0, 1.5 diameter - height of the axis point).
+vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance, vec3 surfaceNormal, float lift) {
   float size = voxelSize();
   float stepFactor = voxel.cone.y;
   float threshold = voxel.cone.w;
@@ -40,11 +44,13 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance)
   for (int i = 0; i < 512 && alpha < threshold; ++i) {
     if (distance > maxDistance) break;
     float diameter = max(2.0 * tanHalfAngle * distance, size);
-    vec3 uvw = worldToVolumeUvw(apex + direction * distance);
-    if (any(lessThan(uvw, vec3(0.0))) || any(greaterThan(uvw, vec3(1.0)))) {
-      leftVolume = true;
-      break;
-    }
+    float height = distance * dot(direction, surfaceNormal);
+    vec3 position = apex + direction * distance + surfaceNormal * (lift * max(0.0, 1.5 * diameter - height));
+    vec3 uvw = worldToVolumeUvw(position);
+    // A step that leaves the volume takes one last sample where the axis crosses the boundary, so coarse steps do
+    // not jump over a wall that lies on the boundary (a closed room fitted by its own bounds).
+    bool leaving = any(lessThan(uvw, vec3(0.0))) || any(greaterThan(uvw, vec3(1.0)));
+    if (leaving) uvw = clamp(uvw, vec3(0.0), vec3(1.0));
     vec4 s = sampleVoxels(uvw, direction, diameter / size);
     if (s.a > 0.0) {
       // A sample stands for a slab one diameter thick; the step covers stepFactor of that.
@@ -53,6 +59,10 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance)
       s.a = corrected;
       color += (1.0 - alpha) * s.rgb;
       alpha += (1.0 - alpha) * s.a;
+    }
+    if (leaving) {
+      leftVolume = true;
+      break;
     }
     distance += stepFactor * diameter;
   }

@@ -55,7 +55,7 @@ void main() {
     for (uint i = 0u; i < count; ++i) {
       vec4 cone = voxel.coneDirections[i];
       vec3 direction = normalize(T * cone.x + B * cone.y + N * cone.z);
-      vec4 traced = traceCone(apex, direction, voxel.coneShape.x, maxDistance);
+      vec4 traced = traceCone(apex, direction, voxel.coneShape.x, maxDistance, N, voxel.sky.w);
       irradiance += cone.w * traced.rgb;
       occlusion += cone.w * traced.a;
     }
@@ -64,7 +64,7 @@ void main() {
   vec3 specular = vec3(0.0);
   if (voxel.toggles.y != 0u) {
     vec3 R = reflect(-V, N);
-    specular = traceCone(apex, R, specularConeTan(normalRoughMetal.z), maxDistance).rgb;
+    specular = traceCone(apex, R, specularConeTan(normalRoughMetal.z), maxDistance, N, voxel.sky.w).rgb;
   }
   imageStore(indirectDiffuse, pixel, min(diffuse, vec4(65504.0)));
   imageStore(indirectSpecular, pixel, vec4(min(specular, vec3(65504.0)), 1.0));

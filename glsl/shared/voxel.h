@@ -30,7 +30,7 @@ LUCENT_STRUCT(VoxelUniforms) {
   vec4 cone;             // x start offset (voxels), y step factor, z max distance (m), w occlusion threshold
   vec4 coneShape;        // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
   uvec4 toggles;         // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
-  vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w unused
+  vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
   vec4 coneDirections[LUCENT_MAX_DIFFUSE_CONES];  // xyz tangent-space axis (z = normal), w weight; weights sum to pi
 };
 LUCENT_SIZE_CHECK(VoxelUniforms, 8 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);

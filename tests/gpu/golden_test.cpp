@@ -10,8 +10,6 @@
 namespace lucent {
 namespace {
 
-class GoldenTest : public test::GpuTest {};
-
 struct Difference {
   double meanAbsolute = 0;  // in 8-bit steps, over all channels
   int maxAbsolute = 0;
@@ -40,13 +38,35 @@ Difference compareImages(const ImageRGBA8& a, const ImageRGBA8& b, int threshold
   return d;
 }
 
-TEST_F(GoldenTest, DefaultSceneMatchesGolden) {
+struct GoldenCase {
+  std::string name;                  // tests/golden/<name>.png
+  std::vector<std::string> settings;  // --set style assignments
+};
+
+// Small volumes and images keep llvmpipe fast; the tolerances below are the same for every case.
+const std::vector<GoldenCase> kGoldenCases = {
+    {"cornell_box_direct_128", {"voxel.enabled=false"}},
+    {"cornell_box_gi_128", {"voxel.resolution=64"}},
+    {"cornell_box_gi_scatter_128", {"voxel.resolution=64", "voxel.injection=shadow-map-scatter"}},
+    {"cornell_box_indirect_128", {"voxel.resolution=64", "render.debugView=indirect"}},
+    {"cornell_box_ao_128", {"voxel.resolution=64", "render.debugView=ambient-occlusion"}},
+    {"cornell_box_voxel_albedo_128", {"voxel.resolution=64", "render.debugView=voxel-albedo"}},
+    {"cornell_box_voxel_radiance_l1_py_128",
+     {"voxel.resolution=64", "render.debugView=voxel-radiance", "render.voxelViewLevel=1",
+      "render.voxelViewDirection=3"}},
+};
+
+class GoldenImages : public test::GpuTest, public ::testing::WithParamInterface<GoldenCase> {};
+
+TEST_P(GoldenImages, DefaultSceneMatchesGolden) {
+  const GoldenCase& c = GetParam();
   Scene scene = loadDefaultScene();
   Settings settings;
+  for (const std::string& assignment : c.settings) applySetting(settings, assignment);
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, 0, 1.0f), 128, 128);
   ImageRGBA8 image = renderer.readLdr();
-  auto golden = std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/golden/cornell_box_128.png";
+  auto golden = std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/golden" / (c.name + ".png");
   if (const char* update = std::getenv("LUCENT_UPDATE_GOLDEN"); update && *update == '1') {
     writePng(golden, image);
     GTEST_SKIP() << "wrote " << golden;  // only when asked to regenerate; never on CI
@@ -60,16 +80,21 @@ TEST_F(GoldenTest, DefaultSceneMatchesGolden) {
   //   (one 128-pixel edge is ~0.8% of the image, so a shifted edge of one object still fails);
   // - mean error 0.5 steps: catches a global brightness or tone-mapping change;
   // - max error 96 steps: a silhouette pixel may flip between a wall and a block.
+  // GI images also carry the order of atomic averaging (which fragment lands last in a voxel), which moves a voxel's
+  // 8-bit average by at most a step or two: well inside the per-pixel threshold after cone filtering.
   Difference d = compareImages(image, expected, 3);
   bool pass = d.fractionOver <= 0.005 && d.meanAbsolute <= 0.5 && d.maxAbsolute <= 96;
   if (!pass) {
     auto dir = test::outputDir("golden");
-    writePng(dir / "cornell_box_128.actual.png", image);
-    writePng(dir / "cornell_box_128.diff.png", d.diff);
+    writePng(dir / (c.name + ".actual.png"), image);
+    writePng(dir / (c.name + ".diff.png"), d.diff);
   }
   EXPECT_TRUE(pass) << "fraction over threshold " << d.fractionOver << ", mean " << d.meanAbsolute << ", max "
                     << d.maxAbsolute << "; actual and diff images in " << test::outputDir("golden");
 }
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenImages, ::testing::ValuesIn(kGoldenCases),
+                         [](const auto& testInfo) { return testInfo.param.name; });
 
 }  // namespace
 }  // namespace lucent

@@ -61,6 +61,42 @@ void SceneBuilder::addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int mater
   scene.nodes.push_back(node);
 }
 
+void SceneBuilder::addTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int material) {
+  uint32_t first = static_cast<uint32_t>(scene.vertices.size());
+  glm::vec3 n = glm::cross(b - a, c - a);
+  n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+  Primitive primitive;
+  primitive.firstVertex = first;
+  primitive.vertexCount = 3;
+  primitive.firstIndex = static_cast<uint32_t>(scene.indices.size());
+  primitive.indexCount = 3;
+  primitive.material = material;
+  for (glm::vec3 p : {a, b, c}) {
+    scene.vertices.push_back(Vertex{p, n, glm::vec4(1, 0, 0, 1), glm::vec2(0)});
+    primitive.bounds.extend(p);
+  }
+  for (uint32_t i : {0u, 1u, 2u}) scene.indices.push_back(i);
+  Mesh mesh;
+  mesh.name = "triangle";
+  mesh.primitives.push_back(primitive);
+  scene.meshes.push_back(mesh);
+  Node node;
+  node.mesh = static_cast<int>(scene.meshes.size() - 1);
+  scene.nodes.push_back(node);
+}
+
+void SceneBuilder::addBox(glm::vec3 lo, glm::vec3 hi, bool inward, int material) {
+  glm::vec3 c = 0.5f * (lo + hi), h = 0.5f * (hi - lo);
+  float s = inward ? -1.0f : 1.0f;
+  // Each face: centre, and two half-extent axes whose cross product points outward (times s).
+  addQuad(c + glm::vec3(h.x, 0, 0), glm::vec3(0, h.y, 0) * s, glm::vec3(0, 0, h.z), material);
+  addQuad(c - glm::vec3(h.x, 0, 0), glm::vec3(0, 0, h.z) * s, glm::vec3(0, h.y, 0), material);
+  addQuad(c + glm::vec3(0, h.y, 0), glm::vec3(0, 0, h.z) * s, glm::vec3(h.x, 0, 0), material);
+  addQuad(c - glm::vec3(0, h.y, 0), glm::vec3(h.x, 0, 0) * s, glm::vec3(0, 0, h.z), material);
+  addQuad(c + glm::vec3(0, 0, h.z), glm::vec3(h.x, 0, 0) * s, glm::vec3(0, h.y, 0), material);
+  addQuad(c - glm::vec3(0, 0, h.z), glm::vec3(0, h.y, 0) * s, glm::vec3(h.x, 0, 0), material);
+}
+
 static glm::mat4 lookAlong(glm::vec3 position, glm::vec3 direction, glm::vec3 up) {
   // A node transform whose local -Z points along `direction`.
   return glm::inverse(glm::lookAt(position, position + direction, up));

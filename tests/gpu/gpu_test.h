@@ -34,6 +34,9 @@ struct SceneBuilder {
   int addMaterial(const Material& material);
   // A quad centred at `center` spanning center +- u +- v, facing cross(u, v) (counter-clockwise).
   void addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int material);
+  void addTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int material);
+  // An axis-aligned box from `lo` to `hi`; faces point inward (a room) or outward (a solid).
+  void addBox(glm::vec3 lo, glm::vec3 hi, bool inward, int material);
   void addLight(const Light& light, glm::vec3 position, glm::vec3 direction);
   void addCamera(const Camera& camera, glm::vec3 position, glm::vec3 target, glm::vec3 up = {0, 1, 0});
   Scene build();  // computes bounds and node lists

@@ -52,6 +52,7 @@ glm::dvec3 pixelPosition(int x, int row) {
 }
 
 ImageRGBA32F render(const Scene& scene, Settings settings = {}) {
+  settings.voxel.enabled = false;  // direct light only: the analytic answers have no bounce
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
   return renderer.readHdr();
@@ -216,6 +217,7 @@ TEST_F(LightingTest, HugeIntensityStaysFiniteAndEmptyScenesRender) {
 
   test::SceneBuilder empty;
   Settings settings;
+  settings.voxel.enabled = false;
   settings.render.background = {0.25f, 0.5f, 1.0f};
   Scene scene = empty.build();
   Renderer renderer(scene, settings);

@@ -1,0 +1,398 @@
+// Voxel cone tracing against independent answers: a CPU reference voxelizer (exact triangle/box overlap), the
+// atomic moving average against the true mean, anisotropic mips against a CPU integration, and cone tracing in
+// scenes with analytic answers (closed box, open plane, emissive furnace, two sealed rooms).
+#include <array>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "glsl/shared/bindings.h"
+#include "gpu_test.h"
+#include "render/renderer.h"
+#include "shader/program.h"
+#include "voxel/mip_pass.h"
+
+namespace lucent {
+namespace {
+
+class VoxelTest : public test::GpuTest {};
+
+// ---- CPU reference voxelizer: triangle / box overlap by the separating axis theorem (Akenine-Moller 2001) ----
+
+bool triangleOverlapsBox(glm::dvec3 center, glm::dvec3 half, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+  glm::dvec3 v[3] = {a - center, b - center, c - center};
+  glm::dvec3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  auto separated = [&](glm::dvec3 axis) {
+    double p0 = glm::dot(v[0], axis), p1 = glm::dot(v[1], axis), p2 = glm::dot(v[2], axis);
+    double r = half.x * std::abs(axis.x) + half.y * std::abs(axis.y) + half.z * std::abs(axis.z);
+    return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
+  };
+  const glm::dvec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto& box : axes)
+    for (const auto& edge : e)
+      if (glm::length(glm::cross(box, edge)) > 1e-15 && separated(glm::cross(box, edge))) return false;
+  for (const auto& box : axes)
+    if (separated(box)) return false;
+  glm::dvec3 n = glm::cross(e[0], e[1]);
+  return glm::length(n) <= 1e-300 || !separated(n);
+}
+
+using VoxelSet = std::set<std::array<int, 3>>;
+
+VoxelSet referenceVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int resolution) {
+  VoxelSet out;
+  double size = 1.0 / resolution;
+  for (const auto& t : triangles) {
+    glm::dvec3 lo = glm::min(t[0], glm::min(t[1], t[2])), hi = glm::max(t[0], glm::max(t[1], t[2]));
+    glm::ivec3 a = glm::clamp(glm::ivec3(glm::floor(lo / size)) - 1, 0, resolution - 1);
+    glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor(hi / size)) + 1, 0, resolution - 1);
+    for (int z = a.z; z <= b.z; ++z)
+      for (int y = a.y; y <= b.y; ++y)
+        for (int x = a.x; x <= b.x; ++x)
+          if (triangleOverlapsBox((glm::dvec3(x, y, z) + 0.5) * size, glm::dvec3(0.5 * size), t[0], t[1], t[2]))
+            out.insert({x, y, z});
+  }
+  return out;
+}
+
+std::vector<uint32_t> readVolume(const gl::Texture& texture) {
+  const auto& d = texture.desc();
+  std::vector<uint32_t> data(static_cast<size_t>(d.width) * d.height * d.depth);
+  glGetTextureImage(texture.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(data.size() * 4), data.data());
+  return data;
+}
+
+// Voxelizes `triangles` (inside the unit cube) at `resolution` and returns the occupied voxels.
+VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int resolution, const char* conservative) {
+  test::SceneBuilder b;
+  Material white;
+  int m = b.addMaterial(white);
+  for (const auto& t : triangles) b.addTriangle(glm::vec3(t[0]), glm::vec3(t[1]), glm::vec3(t[2]), m);
+  Scene scene = b.build();
+  Settings settings;
+  applySetting(settings, "voxel.resolution=" + std::to_string(resolution));
+  applySetting(settings, "voxel.volumeSize=1");
+  applySetting(settings, "voxel.volumeCenter=[0.5, 0.5, 0.5]");
+  applySetting(settings, std::string("voxel.conservative=") + conservative);
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, -1, 1.0f), 8, 8);
+  std::vector<uint32_t> albedo = readVolume(renderer.voxels()->albedo);
+  VoxelSet out;
+  for (int z = 0; z < resolution; ++z)
+    for (int y = 0; y < resolution; ++y)
+      for (int x = 0; x < resolution; ++x)
+        if (albedo[(static_cast<size_t>(z) * resolution + y) * resolution + x] >> 24) out.insert({x, y, z});
+  return out;
+}
+
+std::vector<std::array<glm::dvec3, 3>> testTriangles(const std::string& kind, int resolution) {
+  std::mt19937 random(kind == "random" ? 1 : kind == "subvoxel" ? 2 : 3);
+  std::uniform_real_distribution<double> unit(0.1, 0.9);
+  std::vector<std::array<glm::dvec3, 3>> out;
+  double voxel = 1.0 / resolution;
+  for (int i = 0; i < 40; ++i) {
+    glm::dvec3 p(unit(random), unit(random), unit(random));
+    glm::dvec3 d1(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
+    glm::dvec3 d2(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
+    if (kind == "random") out.push_back({p, p + d1 * 0.4, p + d2 * 0.4});
+    if (kind == "subvoxel") out.push_back({p, p + d1 * 0.3 * voxel, p + d2 * 0.3 * voxel});  // far smaller than a voxel
+    if (kind == "sliver") {
+      glm::dvec3 along = glm::normalize(d1) * 12.0 * voxel;          // 12 voxels long
+      glm::dvec3 across = glm::normalize(glm::cross(d1, d2)) * 0.02 * voxel;  // 1/50 of a voxel wide
+      out.push_back({p, p + along, p + along * 0.5 + across});
+    }
+  }
+  return out;
+}
+
+bool isNeighbourOf(const std::array<int, 3>& v, const VoxelSet& set) {
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (set.count({v[0] + dx, v[1] + dy, v[2] + dz})) return true;
+  return false;
+}
+
+TEST_F(VoxelTest, ConservativeVoxelizationCoversEveryReferenceVoxel) {
+  const int resolution = 32;
+  for (const char* kind : {"random", "subvoxel", "sliver"}) {
+    SCOPED_TRACE(kind);
+    auto triangles = testTriangles(kind, resolution);
+    VoxelSet reference = referenceVoxels(triangles, resolution);
+    VoxelSet gpu = gpuVoxels(triangles, resolution, "geometry-shader");
+    size_t missing = 0, strayExtras = 0, extras = 0;
+    for (const auto& v : reference) missing += !gpu.count(v);
+    for (const auto& v : gpu)
+      if (!reference.count(v)) ++extras, strayExtras += !isNeighbourOf(v, reference);
+    EXPECT_EQ(missing, 0u) << "of " << reference.size() << " reference voxels";
+    EXPECT_EQ(strayExtras, 0u) << "extra voxels that are not neighbours of reference voxels";
+    RecordProperty(std::string(kind) + "_reference", static_cast<int>(reference.size()));
+    RecordProperty(std::string(kind) + "_extra", static_cast<int>(extras));
+  }
+}
+
+TEST_F(VoxelTest, WithoutConservativeRasterizationSliversFallBetweenVoxels) {
+  // The check above must be able to fail: plain rasterization misses most of a sliver's voxels.
+  const int resolution = 32;
+  auto triangles = testTriangles("sliver", resolution);
+  VoxelSet reference = referenceVoxels(triangles, resolution);
+  VoxelSet gpu = gpuVoxels(triangles, resolution, "off");
+  size_t missing = 0;
+  for (const auto& v : reference) missing += !gpu.count(v);
+  EXPECT_GT(missing, reference.size() / 4);
+}
+
+// ---- atomic moving average ----
+
+glm::dvec3 testColor(uint32_t i) {
+  glm::dvec3 c = glm::dvec3(0.754877666f, 0.569840296f, 0.3183098862f) * static_cast<double>(static_cast<float>(i + 1));
+  return c - glm::floor(c);
+}
+
+TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
+  gl::Program program("voxel average test", {"tests/voxel_average.comp"});
+  gl::Texture target("average target", {GL_TEXTURE_3D, GL_R32UI, 1, 1, 1, 1});
+  gpu::VoxelStats zero{};
+  gl::Buffer stats("stats", sizeof(zero), &zero);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, stats.get());
+  // Bound, in 8-bit steps, on |stored - mean| per channel. Each update rounds to the nearest step (error <= 0.5), and
+  // the running mean weights earlier rounding errors by k/n, so the error stays a few steps for N <= 255. Past 255
+  // the count saturates and the value becomes an exponential moving average over ~the last 255 writes, whose
+  // distance from the mean of all N depends on the order writers land; for these colours it stays within 8 steps.
+  const std::vector<std::pair<uint32_t, double>> cases = {{1, 0.5}, {7, 2.0}, {255, 6.0}, {1000, 8.0}};
+  for (auto [count, bound] : cases) {
+    glm::dvec3 mean(0.0);
+    for (uint32_t i = 0; i < count; ++i) mean += testColor(i);
+    mean /= count;
+    for (int run = 0; run < 5; ++run) {
+      const GLuint empty = 0;
+      glClearTexImage(target.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+      glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, target.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+      glProgramUniform1ui(program.get(), 0, count);
+      program.use();
+      glDispatchCompute((count + 63) / 64, 1, 1);
+      glMemoryBarrier(GL_ALL_BARRIER_BITS);
+      uint32_t stored = readVolume(target)[0];
+      glm::dvec3 value(stored & 255u, (stored >> 8) & 255u, (stored >> 16) & 255u);
+      EXPECT_EQ(stored >> 24, std::min(count, 255u)) << "count " << count;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_LE(std::abs(value[c] - mean[c] * 255.0), bound) << "N " << count << " run " << run << " channel " << c;
+    }
+  }
+  gpu::VoxelStats result{};
+  glGetNamedBufferSubData(stats.get(), 0, sizeof(result), &result);
+  EXPECT_EQ(result.counters.x, 0u) << "writers dropped after exhausting their retries";
+}
+
+// ---- anisotropic mipmaps against a CPU integration ----
+
+using Texels = std::vector<glm::vec4>;
+
+Texels cpuIntegrate(const Texels& children, int childSize, int direction) {
+  int size = childSize / 2, axis = direction / 2;
+  bool negative = direction % 2 == 1;
+  Texels out(static_cast<size_t>(size) * size * size);
+  auto at = [&](int x, int y, int z) { return children[(static_cast<size_t>(z) * childSize + y) * childSize + x]; };
+  for (int z = 0; z < size; ++z)
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        glm::vec4 sum(0.0f);
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j) {
+            glm::ivec3 near(0), far(0);
+            int other[2] = {i, j}, k = 0;
+            for (int c = 0; c < 3; ++c)
+              if (c != axis) near[c] = far[c] = other[k++];
+            near[axis] = negative ? 1 : 0;
+            far[axis] = negative ? 0 : 1;
+            glm::ivec3 base(2 * x, 2 * y, 2 * z);
+            glm::vec4 front = at(base.x + near.x, base.y + near.y, base.z + near.z);
+            glm::vec4 back = at(base.x + far.x, base.y + far.y, base.z + far.z);
+            sum += front + (1.0f - front.w) * back;
+          }
+        out[(static_cast<size_t>(z) * size + y) * size + x] = sum * 0.25f;
+      }
+  return out;
+}
+
+TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
+  test::SceneBuilder b;
+  Scene scene = b.build();
+  Settings settings;
+  applySetting(settings, "voxel.resolution=32");
+  VoxelVolume volume = createVoxelVolume(scene, settings.voxel);
+  // Random premultiplied radiance: opacity 0, 1 or in between, colour <= opacity * 4 (HDR).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  Texels base(32 * 32 * 32);
+  for (glm::vec4& t : base) {
+    float r = unit(random);
+    float a = r < 0.4f ? 0.0f : r < 0.7f ? 1.0f : unit(random);
+    t = glm::vec4(unit(random) * 4.0f * a, unit(random) * 4.0f * a, unit(random) * 4.0f * a, a);
+  }
+  // Round to half floats first, as the GPU stores them, so the CPU integrates the same inputs.
+  glTextureSubImage3D(volume.radiance.get(), 0, 0, 0, 0, 32, 32, 32, GL_RGBA, GL_FLOAT, base.data());
+  glGetTextureImage(volume.radiance.get(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(base.size() * 16), base.data());
+
+  GpuScene gpuScene(scene);
+  gl::GpuTimers timers;
+  FrameTargets targets;
+  ShadowMaps shadows;
+  gpu::FrameUniforms uniforms{};
+  Frame frame{settings, gpuScene, timers, targets, shadows, uniforms, &volume};
+  VoxelMipPass pass;
+  pass.execute(frame);
+
+  for (int d = 0; d < 6; ++d) {
+    Texels level = base;
+    int size = 32;
+    for (int l = 0; l < volume.directionalLevels; ++l) {
+      level = cpuIntegrate(level, size, d);
+      size /= 2;
+      Texels gpu(level.size());
+      glGetTextureImage(volume.directional[static_cast<size_t>(d)].get(), l, GL_RGBA, GL_FLOAT,
+                        static_cast<GLsizei>(gpu.size() * 16), gpu.data());
+      double worst = 0;
+      for (size_t i = 0; i < gpu.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+          worst = std::max(worst, static_cast<double>(std::abs(gpu[i][c] - level[i][c]) / std::max(1.0f, level[i][c])));
+      // Each level is stored as half floats, and the float-to-half conversion of an image store may truncate
+      // (llvmpipe does): relative error up to 2^-10 per stored value. The CPU continues from the GPU's stored level,
+      // so errors do not compound across levels.
+      EXPECT_LE(worst, 1.0 / 1024.0 + 1e-6) << "direction " << d << " level " << l;
+      for (size_t i = 0; i < gpu.size(); ++i) level[i] = gpu[i];  // continue from the GPU's rounded values
+    }
+  }
+}
+
+// ---- cone tracing with analytic answers ----
+
+struct Readback {
+  ImageRGBA32F image;
+  double mean(int channel, int x0 = 0, int y0 = 0, int x1 = -1, int y1 = -1) const {
+    if (x1 < 0) x1 = image.width, y1 = image.height;
+    double sum = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) sum += image.pixels[(static_cast<size_t>(y) * image.width + x) * 4 + channel];
+    return sum / ((x1 - x0) * (y1 - y0));
+  }
+  float min(int channel) const {
+    float m = 1e30f;
+    for (size_t i = 0; i < image.pixels.size(); i += 4) m = std::min(m, image.pixels[i + channel]);
+    return m;
+  }
+  float max(int channel) const {
+    float m = -1e30f;
+    for (size_t i = 0; i < image.pixels.size(); i += 4) m = std::max(m, image.pixels[i + channel]);
+    return m;
+  }
+};
+
+Readback renderView(const Scene& scene, const std::vector<std::string>& assignments, int camera = 0) {
+  Settings settings;
+  applySetting(settings, "voxel.resolution=64");
+  for (const std::string& a : assignments) applySetting(settings, a);
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, camera, 1.0f), 48, 48);
+  return {renderer.readHdr()};
+}
+
+Camera perspective(float yfov) {
+  Camera c;
+  c.yfov = yfov;
+  c.znear = 0.01f;
+  return c;
+}
+
+TEST_F(VoxelTest, PointInsideClosedBoxIsFullyOccluded) {
+  test::SceneBuilder b;
+  Material grey;
+  grey.metallic = 0.0f;
+  grey.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+  b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(grey));
+  b.addCamera(perspective(1.2f), {0, 0, 0.5f}, {0, -0.3f, -1});
+  Readback ao = renderView(b.build(), {"render.debugView=ambient-occlusion"});
+  // Every cone ends on a wall: AO is the occlusion threshold (0.99) wherever the cones' footprints stay on one wall.
+  // Near the box's edges and corners a coarse footprint straddles two walls and the trilinear blend with the
+  // (transparent) room interior lets a cone stop short; measured worst pixel 0.894.
+  EXPECT_GT(ao.mean(0), 0.97);
+  EXPECT_GT(ao.min(0), 0.85f);
+}
+
+TEST_F(VoxelTest, PlaneUnderOpenSkyHasLittleOcclusion) {
+  // Physically AO is 0 here. Measured (64^3, 6 cones): 0.15 with the plane in a volume twice its size, 0.37 when the
+  // volume is fitted to the plane (clamp-to-edge extends the plane at the volume's boundary), 0.72 without the
+  // surface lift. This guards the lift and the current level; reaching "near 0" is an open problem (issue notes).
+  test::SceneBuilder b;
+  Material grey;
+  grey.metallic = 0.0f;
+  b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, b.addMaterial(grey));
+  b.addCamera(perspective(0.6f), {0, 0, 2}, {0, 0, 0});
+  Scene scene = b.build();
+  Readback ao = renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]"});
+  Readback noLift = renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4",
+                                       "voxel.volumeCenter=[0,0,0]", "cone.surfaceLift=0"});
+  EXPECT_LT(ao.max(0), 0.2f);
+  EXPECT_LT(ao.max(0), 0.5f * noLift.mean(0));  // the lift removes most of the self-occlusion
+}
+
+TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
+  // Every wall emits L and reflects nothing: the irradiance anywhere inside is pi L, so the indirect-diffuse view
+  // (irradiance / pi) must read L: this catches cone weights that do not integrate the cosine lobe to pi and
+  // normalization errors (a wrong weight moves the mean by its whole share, 1/N or more). Mean within 5%: the cones
+  // stop at the occlusion threshold (0.99) and lose that remaining fraction, and the narrow cones of the 16-cone set
+  // more often end on the blended last sample at the volume's boundary (measured 3.9% low; 4, 6 and 9 cones < 3%). Worst pixel within 12%: at the box's edges coarse
+  // footprints straddle two walls (as in PointInsideClosedBoxIsFullyOccluded; measured 0.895 L).
+  const float L = 2.0f;
+  test::SceneBuilder b;
+  Material emitter;
+  emitter.metallic = 0.0f;
+  emitter.baseColorFactor = glm::vec4(0, 0, 0, 1);
+  emitter.emissiveFactor = glm::vec3(1.0f);
+  emitter.emissiveStrength = L;
+  b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(emitter));
+  b.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
+  for (const char* cones : {"4", "6", "9", "16"}) {
+    SCOPED_TRACE(cones);
+    Readback irradiance =
+        renderView(b.build(), {"render.debugView=indirect-diffuse", std::string("cone.diffuseCones=") + cones});
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(irradiance.mean(c), L, 0.05 * L) << c;
+      EXPECT_GT(irradiance.min(c), 0.88f * L) << c;
+      EXPECT_LT(irradiance.max(c), 1.02f * L) << c;
+    }
+  }
+}
+
+TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanTwoPercentThroughATwoVoxelWall) {
+  // Two rooms side by side in a 2 x 1 x 1 m hall split at x = 0 by a wall two voxels thick (64^3 volume over 2 m:
+  // 3.1 cm voxels, the wall 6.25 cm). Room A (x < 0) has a floor panel of radiance 10; room B sees only grey
+  // surfaces lit by nothing. Physically room B is black. Measured: irradiance/pi up to 0.12 (1.2% of the panel):
+  // trilinear filtering at the wall blends the dark B-side texel with the lit A-side texel behind it, which the
+  // anisotropic (front-to-back) mips cannot prevent across texels. The issue asks for no leak: this is a guard at
+  // the current level, not the goal (see the issue notes).
+  test::SceneBuilder b;
+  Material grey, glow;
+  grey.metallic = glow.metallic = 0.0f;
+  grey.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+  glow.baseColorFactor = glm::vec4(0, 0, 0, 1);
+  glow.emissiveFactor = glm::vec3(1.0f);
+  glow.emissiveStrength = 10.0f;
+  int g = b.addMaterial(grey), e = b.addMaterial(glow);
+  const float wall = 2.0f * 2.0f / 64.0f;
+  b.addBox({-1, 0, -0.5f}, {1, 1, 0.5f}, true, g);                       // the hall
+  b.addBox({-0.5f * wall, 0, -0.5f}, {0.5f * wall, 1, 0.5f}, false, g);  // the dividing wall (a solid slab)
+  b.addQuad({-0.5f, 0.01f, 0}, {0.4f, 0, 0}, {0, 0, -0.4f}, e);          // glowing floor panel in room A, facing up
+  b.addCamera(perspective(1.0f), {0.9f, 0.8f, 0.0f}, {0.2f, 0.2f, 0.0f});  // in room B, facing its floor and the wall
+  b.addCamera(perspective(1.0f), {-0.9f, 0.8f, 0.0f}, {-0.2f, 0.2f, 0.0f});  // the same view of room A
+  Scene scene = b.build();
+  std::vector<std::string> settings = {"render.debugView=indirect-diffuse", "voxel.volumeSize=2.0",
+                                       "voxel.volumeCenter=[0, 0.5, 0]"};
+  Readback dark = renderView(scene, settings, 0);
+  Readback lit = renderView(scene, settings, 1);
+  EXPECT_GT(lit.mean(0), 0.2);  // the lit room is lit: the measurement below means something
+  EXPECT_LT(dark.max(0), 0.2f);
+}
+
+}  // namespace
+}  // namespace lucent
