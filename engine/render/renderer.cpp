@@ -238,7 +238,10 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   glBindTextureUnit(LUCENT_TEX_INDIRECT_SPECULAR, indirect ? targets_.indirectSpecular.get() : blackTexture_.get());
   glBindSampler(LUCENT_TEX_INDIRECT_DIFFUSE, 0);
   glBindSampler(LUCENT_TEX_INDIRECT_SPECULAR, 0);
-  if (voxels_) uploadVoxelUniforms();
+  if (voxels_) {
+    uploadVoxelUniforms();
+    if (settings_.voxel.revoxelizeEveryFrame) voxels_->geometryValid = false;
+  }
 
   Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u, voxels_ ? &*voxels_ : nullptr};
   timers_.beginFrame();

@@ -49,6 +49,7 @@ struct VoxelSettings {
   ConservativeMode conservative = ConservativeMode::automatic;  // automatic: hardware when present, else geometry shader
   InjectionMethod injection = InjectionMethod::voxelGather;
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
+  bool revoxelizeEveryFrame = false;  // voxelize, inject and mipmap every frame (the fully dynamic frame; timing)
 };
 
 struct ConeSettings {

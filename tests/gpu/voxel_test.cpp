@@ -9,6 +9,7 @@
 #include "glsl/shared/bindings.h"
 #include "gpu_test.h"
 #include "render/renderer.h"
+#include "scene/gltf_loader.h"
 #include "shader/program.h"
 #include "voxel/mip_pass.h"
 
@@ -392,6 +393,32 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanTwoPercentThroughATwoVoxelWall) {
   Readback lit = renderView(scene, settings, 1);
   EXPECT_GT(lit.mean(0), 0.2);  // the lit room is lit: the measurement below means something
   EXPECT_LT(dark.max(0), 0.2f);
+}
+
+TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
+  Scene scene = loadDefaultScene();
+  Settings settings;
+  applySetting(settings, "voxel.resolution=32");
+  Renderer renderer(scene, settings);
+  CameraView view = sceneCamera(scene, 0, 1.0f);
+  auto ran = [&](const char* pass) {
+    const auto& passes = renderer.timers().passesThisFrame();
+    return std::find(passes.begin(), passes.end(), pass) != passes.end();
+  };
+  renderer.render(view, 16, 16);  // first frame: everything
+  EXPECT_TRUE(ran("voxelize") && ran("inject radiance") && ran("voxel mipmaps") && ran("cone tracing"));
+  renderer.render(view, 16, 16);  // nothing changed: only cone tracing and the screen passes
+  EXPECT_FALSE(ran("voxelize") || ran("inject radiance") || ran("voxel mipmaps") || ran("shadow maps"));
+  EXPECT_TRUE(ran("cone tracing") && ran("g-buffer") && ran("deferred lighting"));
+  renderer.invalidateLighting();  // a light changed: shadows, injection and mips again, no voxelization
+  renderer.render(view, 16, 16);
+  EXPECT_TRUE(ran("shadow maps") && ran("inject radiance") && ran("voxel mipmaps"));
+  EXPECT_FALSE(ran("voxelize"));
+  const VoxelCounters& c = renderer.voxels()->counters;
+  EXPECT_EQ(c.voxelizations, 1u);
+  EXPECT_EQ(c.injections, 2u);
+  EXPECT_EQ(c.mipBuilds, 2u);
+  EXPECT_EQ(c.coneTraces, 3u);
 }
 
 }  // namespace
