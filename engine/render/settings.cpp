@@ -53,6 +53,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        0, 1, {"shadow-map-scatter", "voxel-gather"}, enumPointer(s.voxel.injection)},
       {"voxel.mipFilter", "pre-filter of the full-resolution radiance before mipmapping (against banding)", 0, 2,
        {"none", "box", "gaussian"}, enumPointer(s.voxel.mipFilter)},
+      {"voxel.bounces", "light bounces in the volume (2: every voxel gathers once more by cone tracing)", 1, 2, {},
+       &s.voxel.bounces},
       {"voxel.revoxelizeEveryFrame", "voxelize, inject and mipmap every frame (fully dynamic scenes; timing)", 0, 1, {},
        &s.voxel.revoxelizeEveryFrame},
       {"cone.diffuse", "indirect diffuse light and ambient occlusion from diffuse cones", 0, 1, {}, &s.cone.diffuse},

@@ -49,6 +49,7 @@ struct VoxelSettings {
   ConservativeMode conservative = ConservativeMode::automatic;  // automatic: hardware when present, else geometry shader
   InjectionMethod injection = InjectionMethod::voxelGather;
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
+  int bounces = 1;  // light bounces in the volume, [1, 2]; 2 cone-traces every voxel once more (voxel_bounce.comp)
   bool revoxelizeEveryFrame = false;  // voxelize, inject and mipmap every frame (the fully dynamic frame; timing)
 };
 

@@ -1,23 +1,10 @@
 #include "voxel/cone_trace_pass.h"
-#include "voxel/voxel_debug_pass.h"
 
 #include "glsl/shared/bindings.h"
 
 namespace lucent {
 
 ConeTracePass::ConeTracePass() : program_("cone tracing", {"passes/cone_trace.comp"}) {}
-
-void bindVoxelTextures(const VoxelVolume& v) {
-  glBindTextureUnit(LUCENT_TEX_VOXEL_RADIANCE, v.traceRadiance().get());
-  glBindSampler(LUCENT_TEX_VOXEL_RADIANCE, v.trilinear.get());
-  GLuint textures[6], samplers[6];
-  for (int d = 0; d < 6; ++d) {
-    textures[d] = v.directional[static_cast<size_t>(d)].get();
-    samplers[d] = v.trilinear.get();
-  }
-  glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, textures);
-  glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, samplers);
-}
 
 void ConeTracePass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;

@@ -9,7 +9,8 @@ namespace lucent {
 VoxelMipPass::VoxelMipPass()
     : filter_("voxel filter", {"passes/voxel_filter.comp"}),
       base_("voxel mip base", {"passes/voxel_mip_base.comp"}),
-      level_("voxel mip level", {"passes/voxel_mip.comp"}) {}
+      level_("voxel mip level", {"passes/voxel_mip.comp"}),
+      bounce_("voxel second bounce", {"passes/voxel_bounce.comp"}, {"LUCENT_CONE_SKIP_BASE"}) {}
 
 static GLuint groupsFor(int size) {
   return (static_cast<GLuint>(std::max(size, 1)) + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP;
@@ -17,6 +18,22 @@ static GLuint groupsFor(int size) {
 
 void VoxelMipPass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
+  buildMips(v);
+  if (frame.settings.voxel.bounces >= 2) {
+    bindVoxelTextures(v);
+    glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, v.albedo.get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, v.normal.get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindImageTexture(LUCENT_IMG_VOXEL_RADIANCE, v.radiance.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA16F);
+    bounce_.use();
+    glDispatchCompute(groupsFor(v.resolution), groupsFor(v.resolution), groupsFor(v.resolution));
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    buildMips(v);
+  }
+  v.lightingValid = true;
+  ++v.counters.mipBuilds;
+}
+
+void VoxelMipPass::buildMips(VoxelVolume& v) {
   glBindSampler(LUCENT_TEX_VOXEL_SOURCE, 0);
   if (v.filtered) {
     glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, v.radiance.get());
@@ -51,8 +68,6 @@ void VoxelMipPass::execute(Frame& frame) {
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   }
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-  v.lightingValid = true;
-  ++v.counters.mipBuilds;
 }
 
 }  // namespace lucent

@@ -1,5 +1,6 @@
 // Anisotropic mipmaps of the radiance volume (glsl/passes/voxel_mip*.comp), after an optional box or Gaussian
 // pre-filter of the full-resolution level (voxel_filter.comp). One dispatch per level; runs after each injection.
+// With voxel.bounces = 2 it then adds a second bounce to every voxel (voxel_bounce.comp) and builds the mips again.
 #pragma once
 
 #include "render/frame.h"
@@ -15,7 +16,8 @@ class VoxelMipPass final : public Pass {
   void execute(Frame& frame) override;
 
  private:
-  gl::Program filter_, base_, level_;
+  void buildMips(VoxelVolume& volume);
+  gl::Program filter_, base_, level_, bounce_;
 };
 
 }  // namespace lucent

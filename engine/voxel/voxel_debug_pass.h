@@ -20,6 +20,4 @@ class VoxelDebugPass final : public Pass {
   gl::Program program_;
 };
 
-void bindVoxelTextures(const VoxelVolume& volume);  // radiance + directional volumes with the trilinear sampler
-
 }  // namespace lucent

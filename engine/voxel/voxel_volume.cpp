@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "glsl/shared/bindings.h"
 #include "platform/gl_info.h"
 
 namespace lucent {
@@ -79,6 +80,18 @@ VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings)
   gpu::VoxelStats zero{};
   v.stats = gl::Buffer("voxel stats", sizeof(zero), &zero, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
   return v;
+}
+
+void bindVoxelTextures(const VoxelVolume& v) {
+  glBindTextureUnit(LUCENT_TEX_VOXEL_RADIANCE, v.traceRadiance().get());
+  glBindSampler(LUCENT_TEX_VOXEL_RADIANCE, v.trilinear.get());
+  GLuint textures[6], samplers[6];
+  for (int d = 0; d < 6; ++d) {
+    textures[d] = v.directional[static_cast<size_t>(d)].get();
+    samplers[d] = v.trilinear.get();
+  }
+  glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, textures);
+  glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, samplers);
 }
 
 bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b) {

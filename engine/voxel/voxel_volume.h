@@ -53,6 +53,9 @@ struct VoxelVolume {
 // settings ask for what this GL cannot do (hardware conservative rasterization without GL_NV_conservative_raster).
 VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings);
 
+// Binds the radiance volume used for tracing and the six directional volumes, with the trilinear sampler.
+void bindVoxelTextures(const VoxelVolume& volume);
+
 // Whether a change from `a` to `b` needs new volumes (true) or only new uniforms.
 bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b);
 

@@ -22,6 +22,10 @@ vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
 
 // Radiance and opacity of the volume over a footprint `diameterVoxels` wide at `uvw`, seen along `direction`.
 vec4 sampleVoxels(vec3 uvw, vec3 direction, float diameterVoxels) {
+#ifdef LUCENT_CONE_SKIP_BASE
+  // The second-bounce pass writes the base radiance volume while tracing: read only the directional mips.
+  return sampleDirectional(uvw, direction, max(log2(diameterVoxels * 0.5), 0.0));
+#endif
   if (diameterVoxels <= 1.0) return textureLod(voxelRadianceTexture, uvw, 0.0);
   if (diameterVoxels < 2.0)
     return mix(textureLod(voxelRadianceTexture, uvw, 0.0), sampleDirectional(uvw, direction, 0.0), diameterVoxels - 1.0);

@@ -365,6 +365,26 @@ TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
   }
 }
 
+TEST_F(VoxelTest, SecondBounceAddsAlbedoTimesTheFirst) {
+  // Walls of albedo a emitting L: with one bounce in the volume every wall voxel holds L, with two L + a L (its
+  // reflection of the irradiance pi L of the other walls), so the indirect-diffuse view reads L and (1 + a) L.
+  // Same tolerance as the emissive furnace above (5% on the mean).
+  const float L = 1.0f, a = 0.5f;
+  test::SceneBuilder b;
+  Material wall;
+  wall.metallic = 0.0f;
+  wall.baseColorFactor = glm::vec4(a, a, a, 1);
+  wall.emissiveFactor = glm::vec3(1.0f);
+  wall.emissiveStrength = L;
+  b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(wall));
+  b.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
+  Scene scene = b.build();
+  Readback one = renderView(scene, {"render.debugView=indirect-diffuse", "voxel.bounces=1"});
+  Readback two = renderView(scene, {"render.debugView=indirect-diffuse", "voxel.bounces=2"});
+  EXPECT_NEAR(one.mean(1), L, 0.05 * L);
+  EXPECT_NEAR(two.mean(1), (1 + a) * L, 0.05 * (1 + a) * L);
+}
+
 TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanTwoPercentThroughATwoVoxelWall) {
   // Two rooms side by side in a 2 x 1 x 1 m hall split at x = 0 by a wall two voxels thick (64^3 volume over 2 m:
   // 3.1 cm voxels, the wall 6.25 cm). Room A (x < 0) has a floor panel of radiance 10; room B sees only grey
