@@ -34,4 +34,6 @@ done
 for cones in 4 6 9 16; do
   run "sponza GI 256^3 1080p cones=$cones (static frame: cone tracing only)" $S --width 1920 --height 1080 --set voxel.resolution=256 --set cone.diffuseCones=$cones -o /tmp/x.png
 done
+run "sponza GI 256^3 1080p two bounces, full dynamic frame" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.bounces=2 $dyn -o /tmp/x.png
+run "sponza GI 256^3 1080p gaussian mip filter, full dynamic frame" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.mipFilter=gaussian $dyn -o /tmp/x.png
 run "sponza GI 256^3 1080p image" $S --width 1920 --height 1080 --set voxel.resolution=256 -o "${OUT:-out}/sponza_gi_1080.png"
