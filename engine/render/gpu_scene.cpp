@@ -108,13 +108,14 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       d.indices = glm::uvec4(static_cast<uint32_t>(primitive.material), 0u, 0u, 0u);
       draws_.push_back(DrawItem{static_cast<uint32_t>(draws.size()), primitive.firstIndex, primitive.indexCount,
                                 primitive.firstVertex, primitive.material,
-                                scene.materials[static_cast<size_t>(primitive.material)].doubleSided});
+                                scene.materials[static_cast<size_t>(primitive.material)].doubleSided, nodeIndex,
+                                primitive.bounds, transformBounds(primitive.bounds, node.world)});
       draws.push_back(d);
     }
   }
   std::stable_sort(draws_.begin(), draws_.end(), [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
   if (draws.empty()) draws.push_back(gpu::GpuDraw{});
-  drawBuffer_ = gl::Buffer("draws", draws.size() * sizeof(gpu::GpuDraw), draws.data(), 0);
+  drawBuffer_ = gl::Buffer("draws", draws.size() * sizeof(gpu::GpuDraw), draws.data(), GL_DYNAMIC_STORAGE_BIT);
 }
 
 GLuint GpuScene::texture(int image, bool srgb) {
@@ -130,6 +131,22 @@ GLuint GpuScene::texture(int image, bool srgb) {
   GLuint name = texture.get();
   textures_.emplace(key, std::move(texture));
   return name;
+}
+
+Bounds GpuScene::setNodeWorld(int node, const glm::mat4& world) {
+  Bounds moved;
+  for (DrawItem& draw : draws_) {
+    if (draw.node != node) continue;
+    moved.extend(draw.worldBounds);
+    draw.worldBounds = transformBounds(draw.localBounds, world);
+    moved.extend(draw.worldBounds);
+    gpu::GpuDraw d{};
+    d.model = world;
+    d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(world)));
+    d.indices = glm::uvec4(static_cast<uint32_t>(draw.material), 0u, 0u, 0u);
+    drawBuffer_.update(&d, sizeof(d), draw.drawIndex * sizeof(gpu::GpuDraw));
+  }
+  return moved;
 }
 
 size_t GpuScene::textureBytes() const {

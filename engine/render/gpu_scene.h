@@ -16,6 +16,9 @@ struct DrawItem {
   uint32_t firstIndex, indexCount, baseVertex;
   int material;
   bool doubleSided;
+  int node;            // the scene node that draws it
+  Bounds localBounds;  // object space
+  Bounds worldBounds;  // at the node's current transform
 };
 
 struct MaterialTextures {
@@ -39,6 +42,8 @@ class GpuScene {
   size_t bufferBytes() const { return drawBuffer_.bytes() + materialBuffer_.bytes(); }
 
   void bindMaterial(int material) const;  // textures and samplers on the LUCENT_TEX_* material units
+  // Moves a mesh node: updates its draws' transforms on the GPU; returns the world bounds before and after the move.
+  Bounds setNodeWorld(int node, const glm::mat4& world);
 
  private:
   GLuint texture(int image, bool srgb);

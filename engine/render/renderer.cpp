@@ -68,6 +68,24 @@ void Renderer::invalidateLighting() {
   if (voxels_) voxels_->lightingValid = false;
 }
 
+void Renderer::setNodeWorld(int node, const glm::mat4& world) {
+  Bounds moved = gpuScene_.setNodeWorld(node, world);
+  shadows_.valid = false;
+  if (!voxels_ || moved.empty()) return;
+  VoxelVolume& v = *voxels_;
+  // Grow by a voxel: conservative voxelization reaches into the neighbours of the voxels a triangle touches.
+  glm::ivec3 lo = glm::clamp(glm::ivec3(glm::floor((moved.min - v.min) / v.voxelSize)) - 1, 0, v.resolution);
+  glm::ivec3 hi = glm::clamp(glm::ivec3(glm::floor((moved.max - v.min) / v.voxelSize)) + 2, 0, v.resolution);
+  if (glm::any(glm::greaterThanEqual(lo, hi))) return;  // outside the volume
+  if (v.regionPending) {
+    lo = glm::min(lo, v.regionMin);
+    hi = glm::max(hi, v.regionMax);
+  }
+  v.regionPending = true;
+  v.regionMin = lo;
+  v.regionMax = hi;
+}
+
 void Renderer::uploadVoxelUniforms() {
   VoxelVolume& v = *voxels_;
   const ConeSettings& c = settings_.cone;

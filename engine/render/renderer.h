@@ -38,6 +38,9 @@ class Renderer {
   // Voxel GI state (null when voxel.enabled is off): volumes, counters of the stages that ran, validity flags.
   VoxelVolume* voxels() { return voxels_ ? &*voxels_ : nullptr; }
   void invalidateLighting();  // lights moved or changed: re-inject and rebuild mips next frame
+  // Moves a mesh node (one flagged dynamic, typically) to a new world transform: its draws move, shadows are
+  // re-rendered, and only the voxels it left and entered are voxelized again.
+  void setNodeWorld(int node, const glm::mat4& world);
 
  private:
   void prepareLights();

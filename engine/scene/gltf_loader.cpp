@@ -448,6 +448,8 @@ class Importer {
         error("node '{}' refers to camera {}, but the file has {}", out.name, in.camera, model_.cameras.size());
       out.mesh = in.mesh;
       out.camera = in.camera;
+      if (in.extras.IsObject() && in.extras.Has("dynamic") && in.extras.Get("dynamic").IsBool())
+        out.dynamic = in.extras.Get("dynamic").Get<bool>();
       if (auto it = in.extensions.find("KHR_lights_punctual"); it != in.extensions.end()) {
         const tinygltf::Value& light = it->second.Get("light");
         int lightIndex = light.IsNumber() ? light.GetNumberAsInt() : -1;
@@ -464,6 +466,11 @@ class Importer {
         out.children.push_back(child);
       }
     }
+    // Nodes that animations move are dynamic (Lucent does not play animations yet; the flag drives re-voxelization).
+    for (const tinygltf::Animation& animation : model_.animations)
+      for (const tinygltf::AnimationChannel& channel : animation.channels)
+        if (channel.target_node >= 0 && static_cast<size_t>(channel.target_node) < count)
+          scene_.nodes[static_cast<size_t>(channel.target_node)].dynamic = true;
     // The displayed scene: `scene`, else scene 0, else every parentless node.
     if (!model_.scenes.empty()) {
       int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;

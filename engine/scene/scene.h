@@ -111,6 +111,7 @@ struct Node {
   glm::mat4 local{1.0f};
   glm::mat4 world{1.0f};
   int mesh = -1, camera = -1, light = -1;
+  bool dynamic = false;  // moves at run time: glTF extras {"dynamic": true}, or the target of an animation channel
 };
 
 struct Scene {

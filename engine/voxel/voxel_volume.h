@@ -20,7 +20,8 @@
 namespace lucent {
 
 struct VoxelCounters {
-  uint64_t voxelizations = 0, injections = 0, mipBuilds = 0, coneTraces = 0;
+  uint64_t voxelizations = 0, partialVoxelizations = 0, injections = 0, mipBuilds = 0, coneTraces = 0;
+  uint64_t drawsVoxelized = 0;  // draws sent through the voxelizer, full and partial passes together
 };
 
 struct VoxelVolume {
@@ -41,7 +42,10 @@ struct VoxelVolume {
   gl::Sampler trilinear;
   gl::Buffer uniforms, stats;
 
-  bool geometryValid = false;   // false: voxelize before the next injection
+  bool geometryValid = false;   // false: voxelize everything before the next injection
+  // Dynamic nodes moved: clear these voxels (inclusive min, exclusive max) and voxelize again only what overlaps them.
+  bool regionPending = false;
+  glm::ivec3 regionMin{0}, regionMax{0};
   bool lightingValid = false;   // false: inject and rebuild mips this frame
   VoxelCounters counters;
 

@@ -15,8 +15,23 @@ VoxelizePass::VoxelizePass()
 void VoxelizePass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
   const GLuint zero = 0;
-  for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
-    if (*t) glClearTexImage(t->get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  bool partial = v.geometryValid && v.regionPending;
+  glm::ivec3 lo(0), hi(v.resolution);
+  if (partial) {
+    lo = v.regionMin;
+    hi = v.regionMax;
+    glm::ivec3 size = hi - lo;
+    for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
+      if (*t) glClearTexSubImage(t->get(), 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  } else {
+    for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
+      if (*t) glClearTexImage(t->get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  }
+  glProgramUniform3i(program_.get(), LUCENT_LOC_VOXEL_REGION_MIN, lo.x, lo.y, lo.z);
+  glProgramUniform3i(program_.get(), LUCENT_LOC_VOXEL_REGION_MAX, hi.x, hi.y, hi.z);
+  Bounds region;
+  region.extend(v.min + glm::vec3(lo) * v.voxelSize);
+  region.extend(v.min + glm::vec3(hi) * v.voxelSize);
   glNamedFramebufferParameteri(framebuffer_.get(), GL_FRAMEBUFFER_DEFAULT_WIDTH, v.resolution);
   glNamedFramebufferParameteri(framebuffer_.get(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, v.resolution);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
@@ -34,6 +49,10 @@ void VoxelizePass::execute(Frame& frame) {
   glBindVertexArray(frame.scene.vertexArray());
   int boundMaterial = -1;
   for (const DrawItem& draw : frame.scene.draws()) {
+    if (partial && (glm::any(glm::lessThan(draw.worldBounds.max, region.min)) ||
+                    glm::any(glm::greaterThan(draw.worldBounds.min, region.max))))
+      continue;  // cannot reach the region
+    ++v.counters.drawsVoxelized;
     if (draw.material != boundMaterial) frame.scene.bindMaterial(boundMaterial = draw.material);
     glProgramUniform1ui(program_.get(), LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
     glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
@@ -45,8 +64,9 @@ void VoxelizePass::execute(Frame& frame) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   v.geometryValid = true;
+  v.regionPending = false;
   v.lightingValid = false;
-  ++v.counters.voxelizations;
+  ++(partial ? v.counters.partialVoxelizations : v.counters.voxelizations);
 }
 
 }  // namespace lucent

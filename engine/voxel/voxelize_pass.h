@@ -1,5 +1,7 @@
 // Voxelization (glsl/passes/voxelize.*): every draw rasterized once along its triangles' dominant axes into the
-// albedo, normal and emission volumes with atomic moving averages. Runs only when the geometry changed.
+// albedo, normal and emission volumes with atomic moving averages. Runs only when the geometry changed: everything
+// once, then, when dynamic nodes move, only the box of voxels they left and entered: those voxels are cleared and
+// every draw overlapping the box (static ones too, to restore what they had there) is voxelized into it alone.
 #pragma once
 
 #include "render/frame.h"
@@ -11,7 +13,9 @@ class VoxelizePass final : public Pass {
  public:
   VoxelizePass();
   const char* name() const override { return "voxelize"; }
-  bool shouldRun(const Frame& frame) const override { return frame.voxels && !frame.voxels->geometryValid; }
+  bool shouldRun(const Frame& frame) const override {
+    return frame.voxels && (!frame.voxels->geometryValid || frame.voxels->regionPending);
+  }
   void execute(Frame& frame) override;
 
  private:

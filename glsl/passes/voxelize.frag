@@ -10,6 +10,8 @@ layout(binding = LUCENT_IMG_VOXEL_ALBEDO, r32ui) uniform coherent volatile uimag
 layout(binding = LUCENT_IMG_VOXEL_NORMAL, r32ui) uniform coherent volatile uimage3D voxelNormal;
 layout(binding = LUCENT_IMG_VOXEL_EMISSION, r32ui) uniform coherent volatile uimage3D voxelEmission;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
+layout(location = LUCENT_LOC_VOXEL_REGION_MIN) uniform ivec3 regionMin;
+layout(location = LUCENT_LOC_VOXEL_REGION_MAX) uniform ivec3 regionMax;
 
 in GeometryOut {
   vec3 normal;
@@ -52,6 +54,7 @@ void main() {
   ivec2 column = ivec2(floor(pixel));
   for (int layer = first; layer <= last; ++layer) {
     ivec3 v = unswizzle(ivec3(column, layer), fin.axis);
+    if (any(lessThan(v, regionMin)) || any(greaterThanEqual(v, regionMax))) continue;
     averageAlbedo(v, baseColor.rgb);
     averageNormal(v, N * 0.5 + 0.5);
     if (voxel.modes.z != 0u) averageEmission(v, emission / voxel.emission.x);

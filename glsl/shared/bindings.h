@@ -49,6 +49,8 @@
 // Explicit uniform locations (set with glProgramUniform, never looked up by name)
 #define LUCENT_LOC_DRAW_INDEX 0
 #define LUCENT_LOC_SHADOW_LAYER 1
+#define LUCENT_LOC_VOXEL_REGION_MIN 2  // voxelization writes only voxels in [min, max)
+#define LUCENT_LOC_VOXEL_REGION_MAX 3
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

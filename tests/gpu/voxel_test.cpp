@@ -11,6 +11,8 @@
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 #include "shader/program.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 #include "voxel/mip_pass.h"
 
 namespace lucent {
@@ -413,6 +415,62 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanTwoPercentThroughATwoVoxelWall) {
   Readback lit = renderView(scene, settings, 1);
   EXPECT_GT(lit.mean(0), 0.2);  // the lit room is lit: the measurement below means something
   EXPECT_LT(dark.max(0), 0.2f);
+}
+
+TEST_F(VoxelTest, MovingADynamicNodeMatchesAFullVoxelizationOfTheMovedScene) {
+  // A floor, a static block and a dynamic block. Moving the dynamic block re-voxelizes only the box of voxels it left
+  // and entered; the volume must then equal a from-scratch voxelization of the scene with the block already moved.
+  auto build = [](glm::vec3 offset, std::vector<int>* dynamicNodes) {
+    test::SceneBuilder b;
+    Material grey, red;
+    grey.metallic = red.metallic = 0.0f;
+    red.baseColorFactor = glm::vec4(0.9f, 0.1f, 0.1f, 1.0f);
+    int g = b.addMaterial(grey), r = b.addMaterial(red);
+    b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 0, -1}, g);                      // floor, facing up
+    b.addBox({-0.6f, 0, -0.2f}, {-0.3f, 0.4f, 0.1f}, false, g);           // static block
+    size_t first = b.scene.nodes.size();
+    b.addBox(glm::vec3(0.1f, 0, -0.1f) + offset, glm::vec3(0.35f, 0.3f, 0.15f) + offset, false, r);  // dynamic
+    for (size_t i = first; i < b.scene.nodes.size(); ++i) {
+      b.scene.nodes[i].dynamic = true;
+      if (dynamicNodes) dynamicNodes->push_back(static_cast<int>(i));
+    }
+    return b.build();
+  };
+  Settings settings;
+  for (const char* a : {"voxel.resolution=32", "voxel.volumeSize=2.2", "voxel.volumeCenter=[0, 0.5, 0]"})
+    applySetting(settings, a);
+  const glm::vec3 offset(0.2f, 0.1f, -0.3f);
+  std::vector<int> dynamicNodes;
+  Scene scene = build(glm::vec3(0.0f), &dynamicNodes);
+  Renderer moving(scene, settings);
+  CameraView view = sceneCamera(scene, -1, 1.0f);
+  moving.render(view, 8, 8);
+  size_t drawsAfterFirst = moving.voxels()->counters.drawsVoxelized;
+  for (int node : dynamicNodes) moving.setNodeWorld(node, glm::translate(glm::mat4(1.0f), offset));
+  moving.render(view, 8, 8);
+  const VoxelCounters& c = moving.voxels()->counters;
+  EXPECT_EQ(c.voxelizations, 1u);
+  EXPECT_EQ(c.partialVoxelizations, 1u);
+  EXPECT_LT(c.drawsVoxelized - drawsAfterFirst, drawsAfterFirst) << "the partial pass skips draws far from the block";
+
+  Scene moved = build(offset, nullptr);
+  Renderer fresh(moved, settings);
+  fresh.render(view, 8, 8);
+  std::vector<uint32_t> a = readVolume(moving.voxels()->albedo), b = readVolume(fresh.voxels()->albedo);
+  ASSERT_EQ(a.size(), b.size());
+  size_t occupied = 0, differ = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    bool oa = a[i] >> 24, ob = b[i] >> 24;
+    occupied += oa;
+    differ += oa != ob;
+    if (oa && ob) {  // same fragments in another order: averages may differ by a rounding step or two per channel
+      for (int channel = 0; channel < 3; ++channel) {
+        EXPECT_LE(std::abs(int((a[i] >> (8 * channel)) & 255u) - int((b[i] >> (8 * channel)) & 255u)), 2) << i;
+      }
+    }
+  }
+  EXPECT_GT(occupied, 100u);
+  EXPECT_EQ(differ, 0u) << "voxels occupied in one volume and not the other";
 }
 
 TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
