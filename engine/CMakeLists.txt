@@ -22,6 +22,9 @@ add_library(lucent_engine STATIC
   render/passes/lighting_pass.cpp
   render/passes/shadow_pass.cpp
   render/passes/tonemap_pass.cpp
+  ui/camera_controller.cpp
+  ui/performance_panel.cpp
+  ui/settings_panel.cpp
   voxel/cone_sets.cpp
   voxel/cone_trace_pass.cpp
   voxel/inject_pass.cpp
@@ -31,6 +34,9 @@ add_library(lucent_engine STATIC
   voxel/voxelize_pass.cpp
   ${LUCENT_EMBEDDED_CPP})
 add_library(lucent::engine ALIAS lucent_engine)
+
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+target_link_libraries(lucent_engine PUBLIC PkgConfig::IMGUI)
 
 if(LUCENT_IMAGE_IO STREQUAL "oiio")
   target_sources(lucent_engine PRIVATE scene/image_io_oiio.cpp)

@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config              # build
   libepoxy-dev libegl-dev libegl1 libgl1         # GL entry points (libepoxy) and the GL/EGL loaders (libglvnd)
-  libegl-mesa0 libgl1-mesa-dri                   # Mesa: EGL surfaceless platform and llvmpipe for machines without a GPU
+  libegl-mesa0 libgl1-mesa-dri libglx-mesa0      # Mesa: EGL surfaceless platform, GLX, llvmpipe for machines without a GPU
+  xvfb xauth                                     # a virtual X display for the viewer test
   libglfw3-dev libglm-dev libfmt-dev             # window, math, formatting
   libtinygltf-dev nlohmann-json3-dev             # glTF import
   libopenimageio-dev                             # image decoding and PNG/EXR output

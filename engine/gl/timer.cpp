@@ -17,7 +17,10 @@ void GpuTimers::resolve(Slot& slot) {
   for (size_t i = 0; i < slot.passes.size(); ++i) {
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(slot.queries[i], GL_QUERY_RESULT, &nanoseconds);
-    samples_[slot.passes[i]].push_back(static_cast<double>(nanoseconds) * 1e-6);
+    std::vector<double>& history = samples_[slot.passes[i]];
+    history.push_back(static_cast<double>(nanoseconds) * 1e-6);
+    // Long interactive sessions keep the most recent samples only.
+    if (history.size() > 8192) history.erase(history.begin(), history.begin() + 4096);
   }
   slot.passes.clear();
 }

@@ -54,8 +54,10 @@ void Renderer::setSettings(const Settings& settings) {
   bool shadowsChanged = a.enabled != b.enabled || a.resolution != b.resolution || a.slopeBias != b.slopeBias ||
                         a.constantBias != b.constantBias || a.maxShadowedLights != b.maxShadowedLights;
   bool volumeChanged = voxelVolumeChanged(settings_.voxel, settings.voxel);
+  bool bouncesChanged = settings_.voxel.bounces != settings.voxel.bounces;
   settings_ = settings;
   if (shadowsChanged) prepareLights();
+  if (bouncesChanged && voxels_) voxels_->lightingValid = false;
   if (volumeChanged) {
     voxels_.reset();
     if (settings_.voxel.enabled) voxels_.emplace(createVoxelVolume(scene_, settings_.voxel));
