@@ -21,6 +21,7 @@ int runInfo(int argc, char** argv) {
   std::printf("platform   %s\nvendor     %s\nrenderer   %s\nversion    %s\nGLSL       %s\nimage I/O  %s\n",
               context.platform().c_str(), info.vendor.c_str(), info.renderer.c_str(), info.version.c_str(),
               info.glsl.c_str(), imageBackendName());
+  if (!context.attempts().empty()) std::printf("EGL tried  %s\n", context.attempts().c_str());
   if (info.dedicatedMemoryMiB >= 0)
     std::printf("memory     %lld MiB dedicated, %lld MiB available\n", info.dedicatedMemoryMiB, info.availableMemoryMiB);
   std::printf("\noptional extensions:\n");

@@ -18,6 +18,7 @@ add_library(lucent_engine STATIC
   render/gpu_scene.cpp
   render/renderer.cpp
   render/settings.cpp
+  render/passes/depth_prepass.cpp
   render/passes/gbuffer_pass.cpp
   render/passes/lighting_pass.cpp
   render/passes/shadow_pass.cpp

@@ -19,6 +19,7 @@ for size in "1280 720" "1920 1080" "3840 2160"; do
   set -- $size
   run "sponza direct only ${1}x${2}, shadows every frame" $S --width $1 --height $2 --set voxel.enabled=false --set shadow.updateEveryFrame=true -o /tmp/x.png
 done
+run "sponza GI 256^3 1080p without depth pre-pass (static frame)" $S --width 1920 --height 1080 --set voxel.resolution=256 --set render.depthPrepass=false -o /tmp/x.png
 for res in 64 128 256 512; do
   for size in "1280 720" "1920 1080"; do
     set -- $size

@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "core/log.h"
 #include "gl/debug.h"
@@ -22,11 +24,20 @@ bool hasClientExtension(const char* name) {
 }
 
 // Initializes `display` and creates a 4.5 core context on it; returns EGL_NO_CONTEXT (and terminates the
-// display) when this display cannot give one.
-EGLContext createContext(EGLDisplay display, const ContextOptions& options) {
+// display) when this display cannot give one, with the reason appended to `log`.
+EGLContext createContext(EGLDisplay display, const ContextOptions& options, std::string& log) {
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(display, &major, &minor)) return EGL_NO_CONTEXT;
-  if (!epoxy_has_egl_extension(display, "EGL_KHR_surfaceless_context") || !eglBindAPI(EGL_OPENGL_API)) {
+  if (!eglInitialize(display, &major, &minor)) {
+    log += fmt::format("eglInitialize failed (0x{:x}); ", eglGetError());
+    return EGL_NO_CONTEXT;
+  }
+  if (!epoxy_has_egl_extension(display, "EGL_KHR_surfaceless_context")) {
+    log += "no EGL_KHR_surfaceless_context; ";
+    eglTerminate(display);
+    return EGL_NO_CONTEXT;
+  }
+  if (!eglBindAPI(EGL_OPENGL_API)) {
+    log += fmt::format("eglBindAPI(EGL_OPENGL_API) failed (0x{:x}); ", eglGetError());
     eglTerminate(display);
     return EGL_NO_CONTEXT;
   }
@@ -46,6 +57,8 @@ EGLContext createContext(EGLDisplay display, const ContextOptions& options) {
   EGLContext context =
       eglCreateContext(display, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttributes);
   if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+    log += fmt::format("{} failed (0x{:x}, {} config); ", context == EGL_NO_CONTEXT ? "eglCreateContext" : "eglMakeCurrent",
+                       eglGetError(), haveConfig ? "with a" : "without a");
     if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
     eglTerminate(display);
     return EGL_NO_CONTEXT;
@@ -58,17 +71,30 @@ EGLContext createContext(EGLDisplay display, const ContextOptions& options) {
 HeadlessContext::HeadlessContext(const ContextOptions& options) : state_(std::make_unique<State>()) {
   // 1. EGL device platform: one display per GPU, no window system. Mesa also lists a software device here, but
   //    its surfaceless platform is the documented path for llvmpipe, so only hardware devices are tried first.
-  if (hasClientExtension("EGL_EXT_device_enumeration") && hasClientExtension("EGL_EXT_platform_device")) {
+  //    libglvnd advertises enumeration as part of EGL_EXT_device_base.
+  bool enumeration = hasClientExtension("EGL_EXT_device_enumeration") || hasClientExtension("EGL_EXT_device_base");
+  if (!enumeration) log_ += "device platform: no EGL_EXT_device_enumeration; ";
+  else if (!hasClientExtension("EGL_EXT_platform_device")) log_ += "device platform: no EGL_EXT_platform_device; ";
+  if (enumeration && hasClientExtension("EGL_EXT_platform_device")) {
     EGLint count = 0;
     eglQueryDevicesEXT(0, nullptr, &count);
     std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
     if (count > 0) eglQueryDevicesEXT(count, devices.data(), &count);
-    for (EGLDeviceEXT device : devices) {
+    if (count == 0) log_ += "device platform: no devices; ";
+    for (size_t i = 0; i < devices.size(); ++i) {
+      EGLDeviceEXT device = devices[i];
       const char* extensions = eglQueryDeviceStringEXT(device, EGL_EXTENSIONS);
-      if (extensions && std::string(extensions).find("EGL_MESA_device_software") != std::string::npos) continue;
+      if (extensions && std::string(extensions).find("EGL_MESA_device_software") != std::string::npos) {
+        log_ += fmt::format("device {}: software, skipped; ", i);
+        continue;
+      }
       EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
-      if (display == EGL_NO_DISPLAY) continue;
-      EGLContext context = createContext(display, options);
+      if (display == EGL_NO_DISPLAY) {
+        log_ += fmt::format("device {}: no display (0x{:x}); ", i, eglGetError());
+        continue;
+      }
+      log_ += fmt::format("device {}: ", i);
+      EGLContext context = createContext(display, options, log_);
       if (context != EGL_NO_CONTEXT) {
         state_->display = display;
         state_->context = context;
@@ -81,16 +107,17 @@ HeadlessContext::HeadlessContext(const ContextOptions& options) : state_(std::ma
   if (state_->context == EGL_NO_CONTEXT && hasClientExtension("EGL_MESA_platform_surfaceless")) {
     EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display != EGL_NO_DISPLAY) {
-      EGLContext context = createContext(display, options);
+      log_ += "surfaceless: ";
+      EGLContext context = createContext(display, options, log_);
       if (context != EGL_NO_CONTEXT) {
         state_->display = display;
         state_->context = context;
-        platform_ = "EGL surfaceless (Mesa)";
+        platform_ = "EGL surfaceless";
       }
     }
   }
   if (state_->context == EGL_NO_CONTEXT)
-    fail("EGL: no OpenGL 4.5 core context from the EGL device platform or Mesa's surfaceless platform");
+    fail("EGL: no OpenGL 4.5 core context from the EGL device platform or the surfaceless platform ({})", log_);
   if (options.debug) installDebugCallback(options.synchronousDebug);
 }
 

@@ -22,12 +22,14 @@ class HeadlessContext {
   HeadlessContext(const HeadlessContext&) = delete;
   HeadlessContext& operator=(const HeadlessContext&) = delete;
 
-  const std::string& platform() const { return platform_; }  // "EGL device" or "EGL surfaceless (Mesa)"
+  const std::string& platform() const { return platform_; }  // "EGL device" or "EGL surfaceless"
+  const std::string& attempts() const { return log_; }       // why earlier platforms were not used
 
  private:
   struct State;
   std::unique_ptr<State> state_;
   std::string platform_;
+  std::string log_;
 };
 
 class WindowContext {

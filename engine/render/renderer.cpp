@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "glsl/shared/bindings.h"
+#include "render/passes/depth_prepass.h"
 #include "render/passes/gbuffer_pass.h"
 #include "render/passes/lighting_pass.h"
 #include "render/passes/shadow_pass.h"
@@ -39,6 +40,7 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   passes_.push_back(std::make_unique<VoxelizePass>());
   passes_.push_back(std::make_unique<InjectPass>());
   passes_.push_back(std::make_unique<VoxelMipPass>());
+  passes_.push_back(std::make_unique<DepthPrepass>());
   passes_.push_back(std::make_unique<GBufferPass>());
   passes_.push_back(std::make_unique<ConeTracePass>());
   passes_.push_back(std::make_unique<LightingPass>());

@@ -28,6 +28,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        &s.render.voxelViewLevel},
       {"render.voxelViewDirection", "voxel radiance view: 0 isotropic base, 1..6 directional volume +X -X +Y -Y +Z -Z",
        0, 6, {}, &s.render.voxelViewDirection},
+      {"render.depthPrepass", "depth-only pass before the G-buffer so each pixel is shaded once", 0, 1, {},
+       &s.render.depthPrepass},
       {"render.frames", "frames `lucent render` draws; GPU times are medians over them", 1, 10000, {}, &s.render.frames},
       {"shadow.enabled", "shadow maps for directional and spot lights", 0, 1, {}, &s.shadow.enabled},
       {"shadow.updateEveryFrame", "re-render shadow maps every frame, not only when lights or settings change", 0, 1,

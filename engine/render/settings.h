@@ -74,6 +74,8 @@ struct RenderSettings {
   glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel), [0, 1e6]
   DebugView debugView = DebugView::final;
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
+  bool depthPrepass = true;    // depth-only pass first, so the G-buffer shades each pixel once (overdraw is costly
+                               // on compute-first GPUs)
   int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution), [0, 9]
   int voxelViewDirection = 0;  // voxel radiance view: 0 isotropic base, 1..6 directional +X -X +Y -Y +Z -Z, [0, 6]
 };

@@ -9,6 +9,8 @@ layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
 
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
+invariant gl_Position;  // matches depth_prepass.vert exactly, for the GL_EQUAL depth test
+
 out VertexOut {
   vec3 normal;
   vec4 tangent;
@@ -17,7 +19,7 @@ out VertexOut {
 
 void main() {
   GpuDraw draw = draws[drawIndex];
-  vec4 world = draw.model * vec4(inPosition, 1.0);
+  vec4 world = draw.model * vec4(inPosition, 1.0);  // same expression as depth_prepass.vert
   vout.normal = mat3(draw.normalMatrix) * inNormal;
   vout.tangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
   vout.texcoord = inTexcoord;

@@ -1,0 +1,16 @@
+#version 450 core
+// Depth pre-pass, fragment stage: depth only; alpha-masked materials cut the same holes as in the G-buffer.
+#include "lib/common.glsl"
+
+layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
+layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
+
+in vec2 texcoord;
+
+void main() {
+  GpuMaterial material = materials[draws[drawIndex].indices.x];
+  if (material.flags.x == LUCENT_ALPHA_MASK) {
+    float alpha = material.baseColorFactor.a * texture(baseColorTexture, texcoord).a;
+    if (alpha < material.emissive.w) discard;
+  }
+}

@@ -1,0 +1,16 @@
+#version 450 core
+// Depth pre-pass, vertex stage: the same transform as gbuffer.vert (both invariant), so the G-buffer pass can test
+// depth for equality and shade each pixel once.
+#include "lib/common.glsl"
+
+layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
+layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
+layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
+
+out vec2 texcoord;
+invariant gl_Position;
+
+void main() {
+  texcoord = inTexcoord;
+  gl_Position = frame.viewProjection * (draws[drawIndex].model * vec4(inPosition, 1.0));
+}
