@@ -43,6 +43,8 @@ struct GoldenCase {
   std::vector<std::string> settings;  // --set style assignments
 };
 
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
+
 // Small volumes and images keep llvmpipe fast; the tolerances below are the same for every case.
 const std::vector<GoldenCase> kGoldenCases = {
     {"cornell_box_direct_128", {"voxel.enabled=false"}},
