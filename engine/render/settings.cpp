@@ -51,6 +51,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
       {"voxel.conservative", "conservative voxelization: hardware (GL_NV_conservative_raster), geometry-shader "
        "expansion, off, or automatic (hardware when present)", 0, 3, {"auto", "hardware", "geometry-shader", "off"},
        enumPointer(s.voxel.conservative)},
+      {"voxel.exactCoverage", "write only the voxels a triangle overlaps (exact test per conservative candidate)", 0, 1,
+       {}, &s.voxel.exactCoverage},
       {"voxel.injection", "radiance injection: scatter shadow-map texels into voxels, or gather shadow lookups per voxel",
        0, 1, {"shadow-map-scatter", "voxel-gather"}, enumPointer(s.voxel.injection)},
       {"voxel.mipFilter", "pre-filter of the full-resolution radiance before mipmapping (against banding)", 0, 2,

@@ -47,6 +47,8 @@ struct VoxelSettings {
   float volumeSize = 0.0f;      // metres per side; 0 fits the scene's bounds (cubic, with a one-voxel margin)
   glm::vec3 volumeCenter{0.0f};  // world centre when volumeSize > 0
   ConservativeMode conservative = ConservativeMode::automatic;  // automatic: hardware when present, else geometry shader
+  bool exactCoverage = true;    // with conservative rasterization, write only voxels the triangle overlaps (a
+                                // triangle/box test per candidate voxel) instead of every candidate's neighbours too
   InjectionMethod injection = InjectionMethod::voxelGather;
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
   int bounces = 1;  // light bounces in the volume, [1, 2]; 2 cone-traces every voxel once more (voxel_bounce.comp)

@@ -96,6 +96,7 @@ void bindVoxelTextures(const VoxelVolume& v) {
 
 bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b) {
   return a.enabled != b.enabled || a.resolution != b.resolution || a.volumeSize != b.volumeSize ||
+         a.exactCoverage != b.exactCoverage ||
          a.volumeCenter != b.volumeCenter || a.conservative != b.conservative || a.injection != b.injection ||
          a.mipFilter != b.mipFilter;
 }

@@ -23,6 +23,9 @@ out GeometryOut {
   flat vec4 boundsXY;         // triangle's 2D bounding box in pixels, grown by half a pixel (xy min, zw max)
   flat vec3 depthRange;       // x min, y max depth of the triangle; z half-extent of its depth over one pixel
   flat int axis;              // 0: X dominant, 1: Y, 2: Z
+  flat vec3 corner0;          // the triangle in swizzled voxel units, for the exact overlap test
+  flat vec3 corner1;
+  flat vec3 corner2;
 } gout;
 
 vec3 swizzle(vec3 p, int axis) { return axis == 0 ? p.yzx : axis == 1 ? p.zxy : p; }
@@ -69,6 +72,9 @@ void main() {
     gout.boundsXY = vec4(lo, hi);
     gout.depthRange = range;
     gout.axis = axis;
+    gout.corner0 = s[0];
+    gout.corner1 = s[1];
+    gout.corner2 = s[2];
     gl_Position = vec4(outQ[i] / resolution * 2.0 - 1.0, 0.5, 1.0);
     EmitVertex();
   }

@@ -2,6 +2,7 @@
 // Used only by tests/gpu/layout_test.cpp: touches every member of every shared block so none is optimized away and
 // the driver reports each member's offset.
 #include "lib/common.glsl"
+#include "lib/voxel_atomics.glsl"
 
 layout(local_size_x = 1) in;
 layout(std430, binding = LUCENT_SSBO_LAYOUT_TEST) writeonly buffer Sink { vec4 sink[]; };
@@ -17,5 +18,8 @@ void main() {
   s += m.baseColorFactor + m.emissive + m.params + vec4(m.flags);
   GpuDraw d = draws[gl_GlobalInvocationID.x];
   s += d.model[0] + d.normalMatrix[0] + vec4(d.indices);
+  s += voxel.volumeMin + voxel.volume + vec4(voxel.modes) + voxel.emission + voxel.cone + voxel.coneShape +
+       vec4(voxel.toggles) + voxel.sky + vec4(voxel.voxelization) + voxel.coneDirections[gl_GlobalInvocationID.x % 16u];
+  s += vec4(voxelStats.counters);
   sink[gl_GlobalInvocationID.x] = s;
 }

@@ -3,6 +3,7 @@
 
 #include "gpu_test.h"
 #include "glsl/shared/types.h"
+#include "glsl/shared/voxel.h"
 #include "shader/program.h"
 
 namespace lucent {
@@ -53,6 +54,20 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
                 {"exposure", offsetof(FrameUniforms, exposure)},
                 {"indirect", offsetof(FrameUniforms, indirect)}},
                sizeof(FrameUniforms), false);
+  expectLayout(program.get(), GL_UNIFORM, "voxel.",
+               {{"volumeMin", offsetof(VoxelUniforms, volumeMin)},
+                {"volume", offsetof(VoxelUniforms, volume)},
+                {"modes", offsetof(VoxelUniforms, modes)},
+                {"emission", offsetof(VoxelUniforms, emission)},
+                {"cone", offsetof(VoxelUniforms, cone)},
+                {"coneShape", offsetof(VoxelUniforms, coneShape)},
+                {"toggles", offsetof(VoxelUniforms, toggles)},
+                {"sky", offsetof(VoxelUniforms, sky)},
+                {"voxelization", offsetof(VoxelUniforms, voxelization)},
+                {"coneDirections[0]", offsetof(VoxelUniforms, coneDirections)}},
+               sizeof(VoxelUniforms), false);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "voxelStats.", {{"counters", offsetof(VoxelStats, counters)}},
+               sizeof(VoxelStats), false);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "lights[0].",
                {{"positionRange", offsetof(GpuLight, positionRange)},
                 {"directionType", offsetof(GpuLight, directionType)},

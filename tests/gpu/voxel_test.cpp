@@ -66,7 +66,8 @@ std::vector<uint32_t> readVolume(const gl::Texture& texture) {
 }
 
 // Voxelizes `triangles` (inside the unit cube) at `resolution` and returns the occupied voxels.
-VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int resolution, const char* conservative) {
+VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int resolution, const char* conservative,
+                   bool exact = false) {
   test::SceneBuilder b;
   Material white;
   int m = b.addMaterial(white);
@@ -77,6 +78,7 @@ VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int 
   applySetting(settings, "voxel.volumeSize=1");
   applySetting(settings, "voxel.volumeCenter=[0.5, 0.5, 0.5]");
   applySetting(settings, std::string("voxel.conservative=") + conservative);
+  applySetting(settings, std::string("voxel.exactCoverage=") + (exact ? "true" : "false"));
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, -1, 1.0f), 8, 8);
   std::vector<uint32_t> albedo = readVolume(renderer.voxels()->albedo);
@@ -131,6 +133,23 @@ TEST_F(VoxelTest, ConservativeVoxelizationCoversEveryReferenceVoxel) {
     EXPECT_EQ(strayExtras, 0u) << "extra voxels that are not neighbours of reference voxels";
     RecordProperty(std::string(kind) + "_reference", static_cast<int>(reference.size()));
     RecordProperty(std::string(kind) + "_extra", static_cast<int>(extras));
+  }
+}
+
+TEST_F(VoxelTest, ExactCoverageMarksExactlyTheReferenceVoxels) {
+  // Exact coverage keeps, of the conservative candidates, only voxels that pass the same triangle/box test the CPU
+  // reference uses (in float on the GPU, double here, with the GPU's box a hair wider): the sets must be equal.
+  const int resolution = 32;
+  for (const char* kind : {"random", "subvoxel", "sliver"}) {
+    SCOPED_TRACE(kind);
+    auto triangles = testTriangles(kind, resolution);
+    VoxelSet reference = referenceVoxels(triangles, resolution);
+    VoxelSet gpu = gpuVoxels(triangles, resolution, "geometry-shader", true);
+    size_t missing = 0, extra = 0;
+    for (const auto& v : reference) missing += !gpu.count(v);
+    for (const auto& v : gpu) extra += !reference.count(v);
+    EXPECT_EQ(missing, 0u) << "of " << reference.size();
+    EXPECT_EQ(extra, 0u);
   }
 }
 
