@@ -29,6 +29,7 @@ done
 for mode in hardware geometry-shader; do
   run "sponza GI 256^3 1080p conservative=$mode" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.conservative=$mode $dyn -o /tmp/x.png
 done
+run "sponza GI 256^3 1080p exactCoverage=false" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.exactCoverage=false $dyn -o /tmp/x.png
 for inj in shadow-map-scatter voxel-gather; do
   run "sponza GI 256^3 1080p injection=$inj" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.injection=$inj $dyn -o /tmp/x.png
 done
