@@ -17,14 +17,17 @@ layout(std430, binding = LUCENT_SSBO_VOXEL_STATS) buffer VoxelStatsBlock { Voxel
 #define LUCENT_DEFINE_VOXEL_AVERAGE(NAME, IMAGE)                                             \
   void NAME(ivec3 coord, vec3 value) {                                                       \
     vec3 value255 = clamp(value, 0.0, 1.0) * 255.0;                                          \
-    uint expected = imageLoad(IMAGE, coord).r; /* start from what is there: saves a round trip */ \
+    /* The first swap assumes an empty voxel; its result is the stored value. (Starting from an imageLoad of     \
+       the coherent image instead measured 5.8x slower on an H100: docs/BENCHMARKS.md, run 2.) */              \
+    uint expected = 0u;                                                                      \
+    uint desired = packVoxelValue(value255, 1u);                                             \
     for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS; ++i) {                              \
-      vec4 current = unpackVoxelValue(expected);                                             \
-      float count = min(current.a + 1.0, 255.0);                                             \
-      uint desired = packVoxelValue(current.rgb + (value255 - current.rgb) / count, uint(count)); \
       uint previous = imageAtomicCompSwap(IMAGE, coord, expected, desired);                  \
       if (previous == expected) return;                                                      \
       expected = previous;                                                                   \
+      vec4 current = unpackVoxelValue(previous);                                             \
+      float count = min(current.a + 1.0, 255.0);                                             \
+      desired = packVoxelValue(current.rgb + (value255 - current.rgb) / count, uint(count)); \
     }                                                                                        \
     atomicAdd(voxelStats.counters.x, 1u);                                                    \
   }
