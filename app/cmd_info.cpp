@@ -24,9 +24,10 @@ int runInfo(int argc, char** argv) {
   if (!context.attempts().empty()) std::printf("EGL tried  %s\n", context.attempts().c_str());
   if (info.dedicatedMemoryMiB >= 0)
     std::printf("memory     %lld MiB dedicated, %lld MiB available\n", info.dedicatedMemoryMiB, info.availableMemoryMiB);
-  std::printf("\noptional extensions:\n");
+  std::printf("\noptional extensions ([used]: present and used; [ -- ]: present, not used by this build yet):\n");
   for (const OptionalFeature& feature : info.features)
-    std::printf("  [%s] %-34s %s\n", feature.present ? "used" : "    ", feature.extension.c_str(), feature.use.c_str());
+    std::printf("  [%s] %-34s %s\n", !feature.present ? "    " : feature.usedNow ? "used" : " -- ",
+                feature.extension.c_str(), feature.use.c_str());
   return 0;
 }
 

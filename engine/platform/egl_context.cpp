@@ -93,8 +93,9 @@ HeadlessContext::HeadlessContext(const ContextOptions& options) : state_(std::ma
         log_ += fmt::format("device {}: no display (0x{:x}); ", i, eglGetError());
         continue;
       }
-      log_ += fmt::format("device {}: ", i);
-      EGLContext context = createContext(display, options, log_);
+      std::string reason;
+      EGLContext context = createContext(display, options, reason);
+      if (context == EGL_NO_CONTEXT) log_ += fmt::format("device {}: {}", i, reason);
       if (context != EGL_NO_CONTEXT) {
         state_->display = display;
         state_->context = context;
@@ -107,8 +108,9 @@ HeadlessContext::HeadlessContext(const ContextOptions& options) : state_(std::ma
   if (state_->context == EGL_NO_CONTEXT && hasClientExtension("EGL_MESA_platform_surfaceless")) {
     EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display != EGL_NO_DISPLAY) {
-      log_ += "surfaceless: ";
-      EGLContext context = createContext(display, options, log_);
+      std::string reason;
+      EGLContext context = createContext(display, options, reason);
+      if (context == EGL_NO_CONTEXT) log_ += "surfaceless: " + reason;
       if (context != EGL_NO_CONTEXT) {
         state_->display = display;
         state_->context = context;

@@ -22,7 +22,9 @@ GlInfo queryGlInfo() {
   info.version = string(GL_VERSION);
   info.glsl = string(GL_SHADING_LANGUAGE_VERSION);
   info.features = {
-      {"GL_NV_conservative_raster", "hardware conservative rasterization for voxelization (else geometry-shader expansion)"},
+      {"GL_NV_conservative_raster", "hardware conservative rasterization for voxelization (else geometry-shader expansion)", true},
+      {"GL_EXT_texture_filter_anisotropic", "anisotropic filtering of material textures", true},
+      {"GL_NVX_gpu_memory_info", "driver-reported GPU memory", true},
       {"GL_ARB_sparse_texture", "sparse voxel volumes (commit only occupied bricks)"},
       {"GL_ARB_sparse_texture2", "sparse texture residency queries in shaders"},
       {"GL_ARB_bindless_texture", "material textures without per-draw binding"},
@@ -30,8 +32,6 @@ GlInfo queryGlInfo() {
       {"GL_NV_shader_atomic_float", "float atomics"},
       {"GL_ARB_fragment_shader_interlock", "ordered voxel writes instead of compare-and-swap loops"},
       {"GL_KHR_shader_subgroup", "subgroup reductions in tiled light culling"},
-      {"GL_EXT_texture_filter_anisotropic", "anisotropic filtering of material textures"},
-      {"GL_NVX_gpu_memory_info", "driver-reported GPU memory"},
   };
   for (OptionalFeature& feature : info.features) feature.present = hasExtension(feature.extension.c_str());
   if (hasExtension("GL_NVX_gpu_memory_info")) {
