@@ -155,6 +155,28 @@ size_t GpuScene::textureBytes() const {
   return bytes;
 }
 
+size_t GpuScene::drawAll(GLuint program, bool cullBackFaces, const std::function<bool(const DrawItem&)>& skip) const {
+  glUseProgram(program);
+  glBindVertexArray(vertexArray_.get());
+  int boundMaterial = -1;
+  size_t issued = 0;
+  for (const DrawItem& draw : draws_) {
+    if (skip && skip(draw)) continue;
+    if (draw.material != boundMaterial) bindMaterial(boundMaterial = draw.material);
+    if (cullBackFaces && !draw.doubleSided)
+      glEnable(GL_CULL_FACE);
+    else
+      glDisable(GL_CULL_FACE);
+    glProgramUniform1ui(program, LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(static_cast<uintptr_t>(draw.firstIndex) * sizeof(uint32_t)),
+                             static_cast<GLint>(draw.baseVertex));
+    ++issued;
+  }
+  glDisable(GL_CULL_FACE);
+  return issued;
+}
+
 void GpuScene::bindMaterial(int material) const {
   const MaterialTextures& bound = materialTextures_[static_cast<size_t>(material)];
   glBindTextures(LUCENT_TEX_BASE_COLOR, 5, bound.textures);

@@ -2,6 +2,7 @@
 // and the draw, material and light storage buffers. Built once per scene; lights can be re-uploaded alone.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -42,6 +43,10 @@ class GpuScene {
   size_t bufferBytes() const { return drawBuffer_.bytes() + materialBuffer_.bytes(); }
 
   void bindMaterial(int material) const;  // textures and samplers on the LUCENT_TEX_* material units
+  // Draws every draw item with `program` (bound here, with the scene's vertex array), binding each material's
+  // textures and setting LUCENT_LOC_DRAW_INDEX. cullBackFaces: cull single-sided materials' back faces (double-sided
+  // ones never are). skip: draws for which it returns true are left out. Returns the number of draws issued.
+  size_t drawAll(GLuint program, bool cullBackFaces, const std::function<bool(const DrawItem&)>& skip = {}) const;
   // Moves a mesh node: updates its draws' transforms on the GPU; returns the world bounds before and after the move.
   Bounds setNodeWorld(int node, const glm::mat4& world);
 

@@ -45,20 +45,11 @@ void VoxelizePass::execute(Frame& frame) {
   glBindImageTexture(LUCENT_IMG_VOXEL_EMISSION, v.emission ? v.emission.get() : v.dummy.get(), 0, GL_TRUE, 0,
                      GL_READ_WRITE, GL_R32UI);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
-  program_.use();
-  glBindVertexArray(frame.scene.vertexArray());
-  int boundMaterial = -1;
-  for (const DrawItem& draw : frame.scene.draws()) {
-    if (partial && (glm::any(glm::lessThan(draw.worldBounds.max, region.min)) ||
-                    glm::any(glm::greaterThan(draw.worldBounds.min, region.max))))
-      continue;  // cannot reach the region
-    ++v.counters.drawsVoxelized;
-    if (draw.material != boundMaterial) frame.scene.bindMaterial(boundMaterial = draw.material);
-    glProgramUniform1ui(program_.get(), LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
-    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
-                             reinterpret_cast<const void*>(static_cast<uintptr_t>(draw.firstIndex) * 4),
-                             static_cast<GLint>(draw.baseVertex));
-  }
+  v.counters.drawsVoxelized += frame.scene.drawAll(program_.get(), false, [&](const DrawItem& draw) {
+    // A partial pass skips draws that cannot reach the region.
+    return partial && (glm::any(glm::lessThan(draw.worldBounds.max, region.min)) ||
+                       glm::any(glm::greaterThan(draw.worldBounds.min, region.max)));
+  });
   if (v.conservativeMode == LUCENT_CONSERVATIVE_HARDWARE) glDisable(GL_CONSERVATIVE_RASTERIZATION_NV);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

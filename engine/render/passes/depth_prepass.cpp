@@ -18,21 +18,7 @@ void DepthPrepass::execute(Frame& frame) {
   glDepthFunc(GL_GREATER);
   glDepthMask(GL_TRUE);
   glFrontFace(GL_CCW);
-  program_.use();
-  glBindVertexArray(frame.scene.vertexArray());
-  int boundMaterial = -1;
-  for (const DrawItem& draw : frame.scene.draws()) {
-    if (draw.material != boundMaterial) frame.scene.bindMaterial(boundMaterial = draw.material);
-    if (draw.doubleSided)
-      glDisable(GL_CULL_FACE);
-    else
-      glEnable(GL_CULL_FACE);
-    glProgramUniform1ui(program_.get(), LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
-    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
-                             reinterpret_cast<const void*>(static_cast<uintptr_t>(draw.firstIndex) * 4),
-                             static_cast<GLint>(draw.baseVertex));
-  }
-  glDisable(GL_CULL_FACE);
+  frame.scene.drawAll(program_.get(), true);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -13,8 +13,6 @@ bool ShadowPass::shouldRun(const Frame& frame) const {
 
 void ShadowPass::execute(Frame& frame) {
   ShadowMaps& shadows = frame.shadows;
-  program_.use();
-  glBindVertexArray(frame.scene.vertexArray());
   glViewport(0, 0, shadows.resolution, shadows.resolution);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);
@@ -22,21 +20,13 @@ void ShadowPass::execute(Frame& frame) {
   glEnable(GL_POLYGON_OFFSET_FILL);
   // Reversed depth: push stored depths away from the light (smaller values) so lit surfaces pass the test.
   glPolygonOffset(-frame.settings.shadow.slopeBias, -frame.settings.shadow.constantBias);
-  glDisable(GL_CULL_FACE);  // both faces cast: open meshes and single planes still shadow
   for (size_t layer = 0; layer < shadows.views.size(); ++layer) {
     shadows.framebuffer.attachLayer(GL_DEPTH_ATTACHMENT, shadows.depth, static_cast<int>(layer));
     glBindFramebuffer(GL_FRAMEBUFFER, shadows.framebuffer.get());
     const float clearDepth = 0.0f;
     glClearNamedFramebufferfv(shadows.framebuffer.get(), GL_DEPTH, 0, &clearDepth);
     glProgramUniform1ui(program_.get(), LUCENT_LOC_SHADOW_LAYER, static_cast<GLuint>(layer));
-    int boundMaterial = -1;
-    for (const DrawItem& draw : frame.scene.draws()) {
-      if (draw.material != boundMaterial) frame.scene.bindMaterial(boundMaterial = draw.material);
-      glProgramUniform1ui(program_.get(), LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
-      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
-                               reinterpret_cast<const void*>(static_cast<uintptr_t>(draw.firstIndex) * 4),
-                               static_cast<GLint>(draw.baseVertex));
-    }
+    frame.scene.drawAll(program_.get(), false);  // both faces cast: open meshes and single planes still shadow
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
