@@ -1,8 +1,8 @@
 #include "cli.h"
 
-#include <charconv>
-
 #include <fmt/format.h>
+
+#include <charconv>
 
 #include "scene/gltf_loader.h"
 

@@ -18,11 +18,11 @@ struct UsageError {
 class Args {
  public:
   Args(int argc, char** argv, int first);
-  bool flag(const std::string& name);                          // --name
-  std::optional<std::string> value(const std::string& name);   // --name VALUE (last one wins)
-  std::vector<std::string> values(const std::string& name);    // every --name VALUE, in order
+  bool flag(const std::string& name);                         // --name
+  std::optional<std::string> value(const std::string& name);  // --name VALUE (last one wins)
+  std::vector<std::string> values(const std::string& name);   // every --name VALUE, in order
   std::optional<int> intValue(const std::string& name, int min, int max);
-  std::vector<std::string> positional();                       // what is left; rejects unknown options
+  std::vector<std::string> positional();  // what is left; rejects unknown options
  private:
   std::vector<std::string> args_;
   std::vector<bool> used_;

@@ -11,8 +11,9 @@ namespace lucent::app {
 int runInfo(int argc, char** argv) {
   Args args(argc, argv, 2);
   if (args.flag("--help") || args.flag("-h")) {
-    std::puts("usage: lucent info\n\nCreates a headless OpenGL 4.5 core context (EGL device platform, else Mesa\n"
-              "surfaceless) and prints vendor, renderer, version and the optional extensions Lucent will use.");
+    std::puts(
+        "usage: lucent info\n\nCreates a headless OpenGL 4.5 core context (EGL device platform, else Mesa\n"
+        "surfaceless) and prints vendor, renderer, version and the optional extensions Lucent will use.");
     return 0;
   }
   args.positional();  // rejects unknown options
@@ -23,10 +24,14 @@ int runInfo(int argc, char** argv) {
               info.glsl.c_str(), imageBackendName());
   if (!context.attempts().empty()) std::printf("EGL tried  %s\n", context.attempts().c_str());
   if (info.dedicatedMemoryMiB >= 0)
-    std::printf("memory     %lld MiB dedicated, %lld MiB available\n", info.dedicatedMemoryMiB, info.availableMemoryMiB);
+    std::printf("memory     %lld MiB dedicated, %lld MiB available\n", info.dedicatedMemoryMiB,
+                info.availableMemoryMiB);
   std::printf("\noptional extensions ([used]: present and used; [ -- ]: present, not used by this build yet):\n");
   for (const OptionalFeature& feature : info.features)
-    std::printf("  [%s] %-34s %s\n", !feature.present ? "    " : feature.usedNow ? "used" : " -- ",
+    std::printf("  [%s] %-34s %s\n",
+                !feature.present  ? "    "
+                : feature.usedNow ? "used"
+                                  : " -- ",
                 feature.extension.c_str(), feature.use.c_str());
   return 0;
 }

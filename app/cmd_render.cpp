@@ -104,7 +104,8 @@ int runRender(int argc, char** argv) {
       sum += entry.bytes;
     }
     std::printf("  %-34s %10.3f\n", "total allocated by Lucent", static_cast<double>(sum) / (1 << 20));
-    if (long long used = driverMemoryUsedMiB(); used >= 0) std::printf("  %-34s %10lld\n", "driver: in use on the GPU", used);
+    if (long long used = driverMemoryUsedMiB(); used >= 0)
+      std::printf("  %-34s %10lld\n", "driver: in use on the GPU", used);
     std::printf("\n");
   }
   for (const auto& path : written) std::printf("wrote %s\n", path.string().c_str());

@@ -6,6 +6,7 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -14,10 +15,8 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli.h"
 #include "core/error.h"
@@ -240,9 +239,7 @@ class Viewer {
   }
 
  private:
-  float sceneRadius() const {
-    return scene_->bounds.empty() ? 1.0f : 0.5f * glm::length(scene_->bounds.extent());
-  }
+  float sceneRadius() const { return scene_->bounds.empty() ? 1.0f : 0.5f * glm::length(scene_->bounds.extent()); }
 
   bool pressed(int key) {  // true on the frame the key goes down
     bool down = glfwGetKey(window_.window(), key) == GLFW_PRESS;
@@ -301,7 +298,8 @@ class Viewer {
         ImGui::EndCombo();
       }
       int mode = controller_.mode == CameraController::Mode::fly ? 0 : 1;
-      if (ImGui::Combo("mode", &mode, "fly\0orbit\0")) controller_.mode = mode == 0 ? CameraController::Mode::fly : CameraController::Mode::orbit;
+      if (ImGui::Combo("mode", &mode, "fly\0orbit\0"))
+        controller_.mode = mode == 0 ? CameraController::Mode::fly : CameraController::Mode::orbit;
       ImGui::SameLine();
       if (ImGui::Button("reset view")) adoptCamera();
       if (ImGui::Checkbox("vsync", &vsync_)) glfwSwapInterval(vsync_ ? 1 : 0);
@@ -332,7 +330,8 @@ class Viewer {
     bool hasCamera = !scene_->cameraNodes.empty();
     controller_.fromView(sceneCamera(*scene_, hasCamera ? 0 : -1, 1.0f), sceneRadius());
     if (hasCamera) {
-      const Camera& c = scene_->cameras[static_cast<size_t>(scene_->nodes[static_cast<size_t>(scene_->cameraNodes[0])].camera)];
+      const Camera& c =
+          scene_->cameras[static_cast<size_t>(scene_->nodes[static_cast<size_t>(scene_->cameraNodes[0])].camera)];
       if (c.perspective) controller_.yfov = c.yfov, controller_.znear = c.znear;
     }
   }
@@ -360,11 +359,14 @@ class Viewer {
         glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
         size_t row = static_cast<size_t>(width) * 4;
         for (int y = 0; y < height; ++y)
-          std::copy_n(&raw[static_cast<size_t>(height - 1 - y) * row], row, &image.pixels[static_cast<size_t>(y) * row]);
+          std::copy_n(&raw[static_cast<size_t>(height - 1 - y) * row], row,
+                      &image.pixels[static_cast<size_t>(y) * row]);
         for (size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
         writePng(path, image);
       }
-      nlohmann::json info = {{"width", width}, {"height", height}, {"panelVisible", showPanel_},
+      nlohmann::json info = {{"width", width},
+                             {"height", height},
+                             {"panelVisible", showPanel_},
                              {"panel", {panelRect_[0], panelRect_[1], panelRect_[2], panelRect_[3]}}};
       writeFile(path + ".json", info.dump(2) + "\n");
       std::printf("viewer: wrote %s\n", path.c_str());
@@ -417,7 +419,8 @@ int runView(int argc, char** argv) {
   Viewer viewer(std::move(scene), settings, camera, window);
   activeViewer = &viewer;
   // Our callbacks first: ImGui's GLFW backend chains to callbacks installed before it.
-  glfwSetDropCallback(window.window(), [](GLFWwindow*, int count, const char** paths) { activeViewer->onDrop(count, paths); });
+  glfwSetDropCallback(window.window(),
+                      [](GLFWwindow*, int count, const char** paths) { activeViewer->onDrop(count, paths); });
   glfwSetScrollCallback(window.window(), [](GLFWwindow*, double, double y) { activeViewer->onScroll(y); });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();

@@ -3,9 +3,10 @@
 // setting and the problem, ready to print as is.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <cstdlib>
-#include <fmt/format.h>
 #include <stdexcept>
 #include <string>
 

@@ -1,8 +1,9 @@
 // Minimal logging to stderr. Messages for the user (errors) go through Error instead.
 #pragma once
 
-#include <cstdio>
 #include <fmt/format.h>
+
+#include <cstdio>
 
 namespace lucent {
 

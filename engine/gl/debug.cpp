@@ -1,7 +1,8 @@
 #include "gl/debug.h"
 
-#include <atomic>
 #include <fmt/format.h>
+
+#include <atomic>
 #include <mutex>
 
 #include "core/log.h"

@@ -11,9 +11,9 @@
 namespace lucent {
 
 void installDebugCallback(bool synchronous);
-uint64_t glErrorCount();                 // KHR_debug messages of type ERROR plus glGetError() hits seen so far
+uint64_t glErrorCount();                  // KHR_debug messages of type ERROR plus glGetError() hits seen so far
 const std::string& lastGlErrorMessage();  // the most recent such message, for test failure output
-void checkGlError(const char* where);    // polls glGetError() and counts/logs what it finds
+void checkGlError(const char* where);     // polls glGetError() and counts/logs what it finds
 
 void labelObject(GLenum identifier, GLuint name, std::string_view label);
 

@@ -49,10 +49,12 @@ int mipLevelCount(int width, int height, int depth) {
 
 size_t bytesPerTexel(GLenum format) {
   switch (format) {
-    case GL_R8: return 1;
+    case GL_R8:
+      return 1;
     case GL_RG8:
     case GL_R16F:
-    case GL_DEPTH_COMPONENT16: return 2;
+    case GL_DEPTH_COMPONENT16:
+      return 2;
     case GL_RGBA8:
     case GL_SRGB8_ALPHA8:
     case GL_R32F:
@@ -62,12 +64,17 @@ size_t bytesPerTexel(GLenum format) {
     case GL_RGB10_A2:
     case GL_R11F_G11F_B10F:
     case GL_DEPTH_COMPONENT24:
-    case GL_DEPTH_COMPONENT32F: return 4;
+    case GL_DEPTH_COMPONENT32F:
+      return 4;
     case GL_RGBA16:
     case GL_RGBA16F:
-    case GL_RG32F: return 8;
-    case GL_RGBA32F: return 16;
-    default: LUCENT_ASSERT(!"bytesPerTexel: add this format"); return 0;
+    case GL_RG32F:
+      return 8;
+    case GL_RGBA32F:
+      return 16;
+    default:
+      LUCENT_ASSERT(!"bytesPerTexel: add this format");
+      return 0;
   }
 }
 

@@ -46,8 +46,8 @@ class Buffer {
 };
 
 struct TextureDesc {
-  GLenum target = GL_TEXTURE_2D;  // GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D
-  GLenum format = GL_RGBA8;       // sized internal format
+  GLenum target = GL_TEXTURE_2D;         // GL_TEXTURE_2D, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_3D
+  GLenum format = GL_RGBA8;              // sized internal format
   int width = 1, height = 1, depth = 1;  // depth: layers for arrays, slices for 3D
   int levels = 1;
 };

@@ -20,10 +20,10 @@ class GpuTimers {
   GpuTimers(const GpuTimers&) = delete;
   GpuTimers& operator=(const GpuTimers&) = delete;
 
-  void beginFrame();                     // resolves queries issued kLatency frames ago
-  void begin(const std::string& pass);   // GL_TIME_ELAPSED queries do not nest: passes are sequential
+  void beginFrame();                    // resolves queries issued kLatency frames ago
+  void begin(const std::string& pass);  // GL_TIME_ELAPSED queries do not nest: passes are sequential
   void end();
-  void finish();                         // waits for and resolves every outstanding query (end of a run)
+  void finish();  // waits for and resolves every outstanding query (end of a run)
 
   // Milliseconds for every resolved frame of each pass, in pass order of first appearance.
   const std::vector<std::string>& passOrder() const { return order_; }

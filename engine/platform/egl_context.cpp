@@ -1,9 +1,8 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <fmt/format.h>
 
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -19,9 +18,7 @@ struct HeadlessContext::State {
 
 namespace {
 
-bool hasClientExtension(const char* name) {
-  return epoxy_has_egl_extension(EGL_NO_DISPLAY, name);
-}
+bool hasClientExtension(const char* name) { return epoxy_has_egl_extension(EGL_NO_DISPLAY, name); }
 
 // Initializes `display` and creates a 4.5 core context on it; returns EGL_NO_CONTEXT (and terminates the
 // display) when this display cannot give one, with the reason appended to `log`.
@@ -57,8 +54,9 @@ EGLContext createContext(EGLDisplay display, const ContextOptions& options, std:
   EGLContext context =
       eglCreateContext(display, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttributes);
   if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-    log += fmt::format("{} failed (0x{:x}, {} config); ", context == EGL_NO_CONTEXT ? "eglCreateContext" : "eglMakeCurrent",
-                       eglGetError(), haveConfig ? "with a" : "without a");
+    log += fmt::format("{} failed (0x{:x}, {} config); ",
+                       context == EGL_NO_CONTEXT ? "eglCreateContext" : "eglMakeCurrent", eglGetError(),
+                       haveConfig ? "with a" : "without a");
     if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
     eglTerminate(display);
     return EGL_NO_CONTEXT;
@@ -73,8 +71,10 @@ HeadlessContext::HeadlessContext(const ContextOptions& options) : state_(std::ma
   //    its surfaceless platform is the documented path for llvmpipe, so only hardware devices are tried first.
   //    libglvnd advertises enumeration as part of EGL_EXT_device_base.
   bool enumeration = hasClientExtension("EGL_EXT_device_enumeration") || hasClientExtension("EGL_EXT_device_base");
-  if (!enumeration) log_ += "device platform: no EGL_EXT_device_enumeration; ";
-  else if (!hasClientExtension("EGL_EXT_platform_device")) log_ += "device platform: no EGL_EXT_platform_device; ";
+  if (!enumeration)
+    log_ += "device platform: no EGL_EXT_device_enumeration; ";
+  else if (!hasClientExtension("EGL_EXT_platform_device"))
+    log_ += "device platform: no EGL_EXT_platform_device; ";
   if (enumeration && hasClientExtension("EGL_EXT_platform_device")) {
     EGLint count = 0;
     eglQueryDevicesEXT(0, nullptr, &count);

@@ -11,7 +11,7 @@ struct GLFWwindow;
 namespace lucent {
 
 struct ContextOptions {
-  bool debug = true;        // a debug context with KHR_debug output (synchronous when `synchronousDebug`)
+  bool debug = true;  // a debug context with KHR_debug output (synchronous when `synchronousDebug`)
   bool synchronousDebug = false;
 };
 

@@ -22,7 +22,8 @@ GlInfo queryGlInfo() {
   info.version = string(GL_VERSION);
   info.glsl = string(GL_SHADING_LANGUAGE_VERSION);
   info.features = {
-      {"GL_NV_conservative_raster", "hardware conservative rasterization for voxelization (else geometry-shader expansion)", true},
+      {"GL_NV_conservative_raster",
+       "hardware conservative rasterization for voxelization (else geometry-shader expansion)", true},
       {"GL_EXT_texture_filter_anisotropic", "anisotropic filtering of material textures", true},
       {"GL_NVX_gpu_memory_info", "driver-reported GPU memory", true},
       {"GL_ARB_sparse_texture", "sparse voxel volumes (commit only occupied bricks)"},

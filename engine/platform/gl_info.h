@@ -8,7 +8,7 @@ namespace lucent {
 
 struct OptionalFeature {
   std::string extension;
-  std::string use;  // what Lucent does or will do with it
+  std::string use;       // what Lucent does or will do with it
   bool usedNow = false;  // false: on Lucent's roadmap, not used by this build
   bool present = false;
 };

@@ -35,8 +35,6 @@ bool WindowContext::shouldClose() const { return glfwWindowShouldClose(window_);
 
 void WindowContext::swapBuffers() { glfwSwapBuffers(window_); }
 
-void WindowContext::framebufferSize(int& width, int& height) const {
-  glfwGetFramebufferSize(window_, &width, &height);
-}
+void WindowContext::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 
 }  // namespace lucent

@@ -1,7 +1,6 @@
 #include "render/camera.h"
 
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -47,7 +46,8 @@ CameraView sceneCamera(const Scene& scene, int index, float viewportAspect) {
     float distance = radius / std::sin(0.5f * yfov) * 1.05f;
     out.position = center + glm::vec3(0.0f, 0.0f, distance);
     out.view = glm::lookAt(out.position, center, glm::vec3(0, 1, 0));
-    out.projection = perspectiveReversed(yfov, viewportAspect, std::max(distance - radius, radius * 1e-3f) * 0.5f, 0.0f);
+    out.projection =
+        perspectiveReversed(yfov, viewportAspect, std::max(distance - radius, radius * 1e-3f) * 0.5f, 0.0f);
     return out;
   }
   const Node& node = scene.nodes[static_cast<size_t>(scene.cameraNodes[static_cast<size_t>(index)])];

@@ -18,10 +18,10 @@ namespace lucent {
 struct FrameTargets {
   int width = 0, height = 0;
   gl::Texture albedo, normal, emissive, depth;  // the G-buffer (gbuffer_pass.h documents the formats)
-  gl::Texture hdr;                             // RGBA16F linear radiance
-  gl::Texture ldr;                             // RGBA8 display-referred, sRGB-encoded
-  gl::Texture indirectDiffuse;                 // RGBA16F cone-traced irradiance / pi, AO in alpha (GI only)
-  gl::Texture indirectSpecular;                // RGBA16F cone-traced specular radiance (GI only)
+  gl::Texture hdr;                              // RGBA16F linear radiance
+  gl::Texture ldr;                              // RGBA8 display-referred, sRGB-encoded
+  gl::Texture indirectDiffuse;                  // RGBA16F cone-traced irradiance / pi, AO in alpha (GI only)
+  gl::Texture indirectSpecular;                 // RGBA16F cone-traced specular radiance (GI only)
   gl::Framebuffer gbufferFramebuffer;
 };
 
@@ -32,10 +32,10 @@ struct ShadowMaps {
   std::vector<gpu::GpuShadowView> views;  // one per layer
   std::vector<int> layersPerLight;        // for each shadowed light in light order: 1, or 6 for a point light
   gl::Buffer viewBuffer;
-  gl::Texture depth;              // GL_TEXTURE_2D_ARRAY, DEPTH_COMPONENT32F, reversed depth
+  gl::Texture depth;  // GL_TEXTURE_2D_ARRAY, DEPTH_COMPONENT32F, reversed depth
   gl::Framebuffer framebuffer;
-  gl::Sampler compareSampler;     // GL_GEQUAL comparison, bilinear (hardware 2x2 PCF per tap)
-  bool valid = false;             // false: must be re-rendered (lights or shadow settings changed)
+  gl::Sampler compareSampler;  // GL_GEQUAL comparison, bilinear (hardware 2x2 PCF per tap)
+  bool valid = false;          // false: must be re-rendered (lights or shadow settings changed)
 };
 
 struct Frame {

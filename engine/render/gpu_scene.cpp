@@ -1,8 +1,8 @@
 #include "render/gpu_scene.h"
 
-#include <algorithm>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "glsl/shared/bindings.h"
@@ -12,9 +12,12 @@ namespace {
 
 GLint toGl(Wrap wrap) {
   switch (wrap) {
-    case Wrap::clampToEdge: return GL_CLAMP_TO_EDGE;
-    case Wrap::mirroredRepeat: return GL_MIRRORED_REPEAT;
-    default: return GL_REPEAT;
+    case Wrap::clampToEdge:
+      return GL_CLAMP_TO_EDGE;
+    case Wrap::mirroredRepeat:
+      return GL_MIRRORED_REPEAT;
+    default:
+      return GL_REPEAT;
   }
 }
 
@@ -88,7 +91,8 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       } else {
         bound.textures[slot] = slot == 2 ? flatNormal_.get() : white_.get();
       }
-      bound.samplers[slot] = ref.sampler >= 0 ? samplers_[static_cast<size_t>(ref.sampler)].get() : defaultSampler_.get();
+      bound.samplers[slot] =
+          ref.sampler >= 0 ? samplers_[static_cast<size_t>(ref.sampler)].get() : defaultSampler_.get();
     }
     g.flags = glm::uvec4(static_cast<uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, mask, 0u);
     materials.push_back(g);
@@ -113,7 +117,8 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       draws.push_back(d);
     }
   }
-  std::stable_sort(draws_.begin(), draws_.end(), [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
+  std::stable_sort(draws_.begin(), draws_.end(),
+                   [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
   if (draws.empty()) draws.push_back(gpu::GpuDraw{});
   drawBuffer_ = gl::Buffer("draws", draws.size() * sizeof(gpu::GpuDraw), draws.data(), GL_DYNAMIC_STORAGE_BIT);
 }
@@ -122,7 +127,11 @@ GLuint GpuScene::texture(int image, bool srgb) {
   auto key = std::make_pair(image, srgb);
   if (auto it = textures_.find(key); it != textures_.end()) return it->second.get();
   const Image& source = scene_.images[static_cast<size_t>(image)];
-  gl::TextureDesc desc{GL_TEXTURE_2D, static_cast<GLenum>(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8), source.width, source.height, 1,
+  gl::TextureDesc desc{GL_TEXTURE_2D,
+                       static_cast<GLenum>(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8),
+                       source.width,
+                       source.height,
+                       1,
                        gl::mipLevelCount(source.width, source.height)};
   gl::Texture texture(fmt::format("image {} '{}'{}", image, source.name, srgb ? " (sRGB)" : ""), desc);
   glTextureSubImage2D(texture.get(), 0, 0, 0, source.width, source.height, GL_RGBA, GL_UNSIGNED_BYTE,

@@ -34,7 +34,9 @@ class GpuScene {
   const Scene& scene() const { return scene_; }
   GLuint vertexArray() const { return vertexArray_.get(); }
   const std::vector<DrawItem>& draws() const { return draws_; }
-  const MaterialTextures& materialTextures(int material) const { return materialTextures_[static_cast<size_t>(material)]; }
+  const MaterialTextures& materialTextures(int material) const {
+    return materialTextures_[static_cast<size_t>(material)];
+  }
   const gl::Buffer& drawBuffer() const { return drawBuffer_; }
   const gl::Buffer& materialBuffer() const { return materialBuffer_; }
 

@@ -1,9 +1,9 @@
 #include "render/renderer.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -105,9 +105,9 @@ void Renderer::uploadVoxelUniforms() {
   u.cone = glm::vec4(c.startOffset, c.stepFactor, c.maxDistance * v.size, c.occlusionThreshold);
   u.coneShape = glm::vec4(std::tan(std::min(cones.halfAngle * c.apertureScale, 1.45f)), c.apertureScale,
                           static_cast<float>(cones.axes.size()), c.aoStrength);
-  u.toggles = glm::uvec4(c.diffuse ? 1u : 0u, c.specular ? 1u : 0u,
-                         static_cast<uint32_t>(settings_.render.voxelViewLevel),
-                         static_cast<uint32_t>(settings_.render.voxelViewDirection));
+  u.toggles =
+      glm::uvec4(c.diffuse ? 1u : 0u, c.specular ? 1u : 0u, static_cast<uint32_t>(settings_.render.voxelViewLevel),
+                 static_cast<uint32_t>(settings_.render.voxelViewDirection));
   u.sky = glm::vec4(settings_.render.background, c.surfaceLift);
   u.voxelization = glm::uvec4(settings_.voxel.exactCoverage ? 1u : 0u, 0u, 0u, 0u);
   for (size_t i = 0; i < cones.axes.size(); ++i) u.coneDirections[i] = glm::vec4(cones.axes[i], cones.weights[i]);
@@ -149,7 +149,8 @@ void Renderer::prepareLights() {
         float zfar = light.range > 0.0f ? std::min(light.range, farthest) : farthest;
         float znear = std::max(zfar * 1e-3f, 1e-4f);
         gpu::GpuShadowView view{};
-        view.viewProjection = perspectiveReversed(fov, 1.0f, znear, zfar) * glm::lookAt(position, position + forward, up);
+        view.viewProjection =
+            perspectiveReversed(fov, 1.0f, znear, zfar) * glm::lookAt(position, position + forward, up);
         view.params = glm::vec4(2.0f * std::tan(0.5f * fov) / static_cast<float>(resolution), 1.0f, 0.0f, 0.0f);
         views.push_back(view);
       };
@@ -283,7 +284,8 @@ ImageRGBA32F Renderer::readHdr() const {
   image.pixels.resize(raw.size());
   size_t row = static_cast<size_t>(image.width) * 4;
   for (int y = 0; y < image.height; ++y)  // GL's row 0 is the bottom
-    std::copy_n(&raw[static_cast<size_t>(image.height - 1 - y) * row], row, &image.pixels[static_cast<size_t>(y) * row]);
+    std::copy_n(&raw[static_cast<size_t>(image.height - 1 - y) * row], row,
+                &image.pixels[static_cast<size_t>(y) * row]);
   return image;
 }
 
@@ -294,13 +296,15 @@ ImageRGBA8 Renderer::readLdr() const {
   image.pixels.resize(raw.size());
   size_t row = static_cast<size_t>(image.width) * 4;
   for (int y = 0; y < image.height; ++y)
-    std::copy_n(&raw[static_cast<size_t>(image.height - 1 - y) * row], row, &image.pixels[static_cast<size_t>(y) * row]);
+    std::copy_n(&raw[static_cast<size_t>(image.height - 1 - y) * row], row,
+                &image.pixels[static_cast<size_t>(y) * row]);
   return image;
 }
 
 std::vector<MemoryEntry> Renderer::memory() const {
   std::vector<MemoryEntry> entries;
-  size_t gbuffer = targets_.albedo.bytes() + targets_.normal.bytes() + targets_.emissive.bytes() + targets_.depth.bytes();
+  size_t gbuffer =
+      targets_.albedo.bytes() + targets_.normal.bytes() + targets_.emissive.bytes() + targets_.depth.bytes();
   entries.push_back({fmt::format("g-buffer ({} B/pixel)", kGBufferBytesPerPixel), gbuffer});
   entries.push_back({"hdr target (RGBA16F)", targets_.hdr.bytes()});
   entries.push_back({"ldr target (RGBA8)", targets_.ldr.bytes()});
@@ -309,9 +313,11 @@ std::vector<MemoryEntry> Renderer::memory() const {
   entries.push_back({"scene textures (with mips)", gpuScene_.textureBytes()});
   if (voxels_) {
     for (const auto& [name, bytes] : voxels_->memory()) entries.push_back({name, bytes});
-    entries.push_back({"indirect diffuse + specular targets", targets_.indirectDiffuse.bytes() + targets_.indirectSpecular.bytes()});
+    entries.push_back(
+        {"indirect diffuse + specular targets", targets_.indirectDiffuse.bytes() + targets_.indirectSpecular.bytes()});
   }
-  entries.push_back({"draws, materials, lights, frame", gpuScene_.bufferBytes() + lightBuffer_.bytes() + frameBuffer_.bytes()});
+  entries.push_back(
+      {"draws, materials, lights, frame", gpuScene_.bufferBytes() + lightBuffer_.bytes() + frameBuffer_.bytes()});
   return entries;
 }
 

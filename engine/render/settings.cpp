@@ -1,8 +1,7 @@
 #include "render/settings.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/file.h"
@@ -18,68 +17,170 @@ static int* enumPointer(Enum& value) {
 std::vector<SettingEntry> settingsTable(Settings& s) {
   return {
       {"render.background", "radiance seen where no surface is (linear RGB)", 0, 1e6, {}, &s.render.background},
-      {"render.debugView", "what the image shows: the lit result, a G-buffer channel, a GI term or a voxel volume", 0,
+      {"render.debugView",
+       "what the image shows: the lit result, a G-buffer channel, a GI term or a voxel volume",
+       0,
        15,
        {"final", "albedo", "normal", "roughness", "metallic", "emissive", "depth", "shadow", "indirect",
-        "indirect-diffuse", "indirect-specular", "ambient-occlusion", "voxel-albedo", "voxel-normal",
-        "voxel-emission", "voxel-radiance"},
+        "indirect-diffuse", "indirect-specular", "ambient-occlusion", "voxel-albedo", "voxel-normal", "voxel-emission",
+        "voxel-radiance"},
        enumPointer(s.render.debugView)},
-      {"render.voxelViewLevel", "voxel debug views: mip level shown (0 = full resolution)", 0, 9, {},
+      {"render.voxelViewLevel",
+       "voxel debug views: mip level shown (0 = full resolution)",
+       0,
+       9,
+       {},
        &s.render.voxelViewLevel},
-      {"render.voxelViewDirection", "voxel radiance view: 0 isotropic base, 1..6 directional volume +X -X +Y -Y +Z -Z",
-       0, 6, {}, &s.render.voxelViewDirection},
-      {"render.depthPrepass", "depth-only pass before the G-buffer so each pixel is shaded once", 0, 1, {},
+      {"render.voxelViewDirection",
+       "voxel radiance view: 0 isotropic base, 1..6 directional volume +X -X +Y -Y +Z -Z",
+       0,
+       6,
+       {},
+       &s.render.voxelViewDirection},
+      {"render.depthPrepass",
+       "depth-only pass before the G-buffer so each pixel is shaded once",
+       0,
+       1,
+       {},
        &s.render.depthPrepass},
-      {"render.frames", "frames `lucent render` draws; GPU times are medians over them", 1, 10000, {}, &s.render.frames},
+      {"render.frames",
+       "frames `lucent render` draws; GPU times are medians over them",
+       1,
+       10000,
+       {},
+       &s.render.frames},
       {"shadow.enabled", "shadow maps for directional and spot lights", 0, 1, {}, &s.shadow.enabled},
-      {"shadow.updateEveryFrame", "re-render shadow maps every frame, not only when lights or settings change", 0, 1,
-       {}, &s.shadow.updateEveryFrame},
-      {"shadow.maxShadowedLights", "lights (in scene order) that get shadow maps; later lights are unshadowed", 0, 64,
-       {}, &s.shadow.maxShadowedLights},
+      {"shadow.updateEveryFrame",
+       "re-render shadow maps every frame, not only when lights or settings change",
+       0,
+       1,
+       {},
+       &s.shadow.updateEveryFrame},
+      {"shadow.maxShadowedLights",
+       "lights (in scene order) that get shadow maps; later lights are unshadowed",
+       0,
+       64,
+       {},
+       &s.shadow.maxShadowedLights},
       {"shadow.resolution", "shadow map size in texels per side", 256, 8192, {}, &s.shadow.resolution},
-      {"shadow.pcfRadius", "PCF kernel radius in texels (0: one bilinear comparison tap)", 0, 4, {}, &s.shadow.pcfRadius},
-      {"shadow.normalOffset", "receiver offset along its normal, in shadow-map texels", 0, 8, {}, &s.shadow.normalOffset},
-      {"shadow.slopeBias", "depth bias scaled by slope while rendering the map (glPolygonOffset factor)", 0, 16, {},
+      {"shadow.pcfRadius",
+       "PCF kernel radius in texels (0: one bilinear comparison tap)",
+       0,
+       4,
+       {},
+       &s.shadow.pcfRadius},
+      {"shadow.normalOffset",
+       "receiver offset along its normal, in shadow-map texels",
+       0,
+       8,
+       {},
+       &s.shadow.normalOffset},
+      {"shadow.slopeBias",
+       "depth bias scaled by slope while rendering the map (glPolygonOffset factor)",
+       0,
+       16,
+       {},
        &s.shadow.slopeBias},
-      {"shadow.constantBias", "constant depth bias while rendering the map (glPolygonOffset units)", 0, 64, {},
+      {"shadow.constantBias",
+       "constant depth bias while rendering the map (glPolygonOffset units)",
+       0,
+       64,
+       {},
        &s.shadow.constantBias},
       {"voxel.enabled", "voxel cone traced global illumination", 0, 1, {}, &s.voxel.enabled},
       {"voxel.resolution", "voxels per side of the volume (a power of two)", 32, 512, {}, &s.voxel.resolution},
       {"voxel.volumeSize", "volume side in metres; 0 fits the scene's bounds", 0, 1e6, {}, &s.voxel.volumeSize},
-      {"voxel.volumeCenter", "volume centre in world metres (used when volumeSize > 0)", -1e6, 1e6, {},
+      {"voxel.volumeCenter",
+       "volume centre in world metres (used when volumeSize > 0)",
+       -1e6,
+       1e6,
+       {},
        &s.voxel.volumeCenter},
-      {"voxel.conservative", "conservative voxelization: hardware (GL_NV_conservative_raster), geometry-shader "
-       "expansion, off, or automatic (hardware when present)", 0, 3, {"auto", "hardware", "geometry-shader", "off"},
+      {"voxel.conservative",
+       "conservative voxelization: hardware (GL_NV_conservative_raster), geometry-shader "
+       "expansion, off, or automatic (hardware when present)",
+       0,
+       3,
+       {"auto", "hardware", "geometry-shader", "off"},
        enumPointer(s.voxel.conservative)},
-      {"voxel.exactCoverage", "write only the voxels a triangle overlaps (exact test per conservative candidate)", 0, 1,
-       {}, &s.voxel.exactCoverage},
-      {"voxel.injection", "radiance injection: scatter shadow-map texels into voxels, or gather shadow lookups per voxel",
-       0, 1, {"shadow-map-scatter", "voxel-gather"}, enumPointer(s.voxel.injection)},
-      {"voxel.mipFilter", "pre-filter of the full-resolution radiance before mipmapping (against banding)", 0, 2,
-       {"none", "box", "gaussian"}, enumPointer(s.voxel.mipFilter)},
-      {"voxel.bounces", "light bounces in the volume (2: every voxel gathers once more by cone tracing)", 1, 2, {},
+      {"voxel.exactCoverage",
+       "write only the voxels a triangle overlaps (exact test per conservative candidate)",
+       0,
+       1,
+       {},
+       &s.voxel.exactCoverage},
+      {"voxel.injection",
+       "radiance injection: scatter shadow-map texels into voxels, or gather shadow lookups per voxel",
+       0,
+       1,
+       {"shadow-map-scatter", "voxel-gather"},
+       enumPointer(s.voxel.injection)},
+      {"voxel.mipFilter",
+       "pre-filter of the full-resolution radiance before mipmapping (against banding)",
+       0,
+       2,
+       {"none", "box", "gaussian"},
+       enumPointer(s.voxel.mipFilter)},
+      {"voxel.bounces",
+       "light bounces in the volume (2: every voxel gathers once more by cone tracing)",
+       1,
+       2,
+       {},
        &s.voxel.bounces},
-      {"voxel.revoxelizeEveryFrame", "voxelize, inject and mipmap every frame (fully dynamic scenes; timing)", 0, 1, {},
+      {"voxel.revoxelizeEveryFrame",
+       "voxelize, inject and mipmap every frame (fully dynamic scenes; timing)",
+       0,
+       1,
+       {},
        &s.voxel.revoxelizeEveryFrame},
       {"cone.diffuse", "indirect diffuse light and ambient occlusion from diffuse cones", 0, 1, {}, &s.cone.diffuse},
       {"cone.specular", "indirect specular light from one cone along the mirror direction", 0, 1, {}, &s.cone.specular},
-      {"cone.diffuseCones", "diffuse cone set (count; weights integrate the cosine lobe)", 0, 3,
-       {"4", "6", "9", "16"}, enumPointer(s.cone.diffuseCones)},
+      {"cone.diffuseCones",
+       "diffuse cone set (count; weights integrate the cosine lobe)",
+       0,
+       3,
+       {"4", "6", "9", "16"},
+       enumPointer(s.cone.diffuseCones)},
       {"cone.apertureScale", "multiplies every cone's half-angle", 0.25, 2, {}, &s.cone.apertureScale},
-      {"cone.stepFactor", "march step in cone diameters (smaller: slower, more accurate)", 0.1, 2, {},
+      {"cone.stepFactor",
+       "march step in cone diameters (smaller: slower, more accurate)",
+       0.1,
+       2,
+       {},
        &s.cone.stepFactor},
       {"cone.startOffset", "cone apex offset along the surface normal, in voxels", 0, 8, {}, &s.cone.startOffset},
       {"cone.maxDistance", "longest cone as a fraction of the volume's side", 0.01, 2, {}, &s.cone.maxDistance},
-      {"cone.surfaceLift", "lift diffuse-cone samples off the tangent plane by this many footprints (less self-"
-       "occlusion on flat surfaces, less contact occlusion)", 0, 2, {}, &s.cone.surfaceLift},
-      {"cone.occlusionThreshold", "stop marching a cone at this opacity (0.999 in the seed design leaks colour)", 0.5, 1,
-       {}, &s.cone.occlusionThreshold},
-      {"cone.aoStrength", "scale indirect light by 1 - strength * AO (0: cones already account for occlusion)", 0, 1, {},
+      {"cone.surfaceLift",
+       "lift diffuse-cone samples off the tangent plane by this many footprints (less self-"
+       "occlusion on flat surfaces, less contact occlusion)",
+       0,
+       2,
+       {},
+       &s.cone.surfaceLift},
+      {"cone.occlusionThreshold",
+       "stop marching a cone at this opacity (0.999 in the seed design leaks colour)",
+       0.5,
+       1,
+       {},
+       &s.cone.occlusionThreshold},
+      {"cone.aoStrength",
+       "scale indirect light by 1 - strength * AO (0: cones already account for occlusion)",
+       0,
+       1,
+       {},
        &s.cone.aoStrength},
       {"cone.indirectScale", "multiplies indirect light (1 is energy-correct)", 0, 16, {}, &s.cone.indirectScale},
-      {"tonemap.operator", "HDR to display mapping", 0, 2, {"none", "khronos-pbr-neutral", "aces"},
+      {"tonemap.operator",
+       "HDR to display mapping",
+       0,
+       2,
+       {"none", "khronos-pbr-neutral", "aces"},
        enumPointer(s.tonemap.op)},
-      {"tonemap.exposure", "exposure compensation in EV; the HDR image is scaled by 2^EV", -20, 20, {},
+      {"tonemap.exposure",
+       "exposure compensation in EV; the HDR image is scaled by 2^EV",
+       -20,
+       20,
+       {},
        &s.tonemap.exposure},
   };
 }
@@ -112,7 +213,8 @@ void assign(SettingEntry& entry, const json& value, const std::string& origin) {
           if (!entry.choices.empty()) {
             if (!value.is_string() && !value.is_number_integer())
               fail("{}: {} must be one of its names", origin, entry.key);
-            std::string name = value.is_string() ? value.get<std::string>() : value.dump();  // cone sets are "4", "6"...
+            std::string name =
+                value.is_string() ? value.get<std::string>() : value.dump();  // cone sets are "4", "6"...
             for (size_t i = 0; i < entry.choices.size(); ++i)
               if (entry.choices[i] == name) {
                 *field = static_cast<int>(i);
@@ -158,8 +260,7 @@ json toJson(const SettingEntry& entry) {
 
 void validateSettings(const Settings& settings, const std::string& origin) {
   int resolution = settings.voxel.resolution;
-  if ((resolution & (resolution - 1)) != 0)
-    fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
+  if ((resolution & (resolution - 1)) != 0) fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
 }
 
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin) {
@@ -181,7 +282,8 @@ void applySettingsJson(Settings& settings, const std::string& text, const std::s
   auto table = settingsTable(settings);
   for (const auto& [group, members] : document.items()) {
     if (!members.is_object()) fail("{}: '{}' must be an object of settings", origin, group);
-    for (const auto& [name, value] : members.items()) assign(*findEntry(table, group + "." + name, origin), value, origin);
+    for (const auto& [name, value] : members.items())
+      assign(*findEntry(table, group + "." + name, origin), value, origin);
   }
   validateSettings(settings, origin);
 }

@@ -3,23 +3,22 @@
 // means the same everywhere.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace lucent {
 
 struct ShadowSettings {
   bool enabled = true;
   bool updateEveryFrame = false;  // re-render shadow maps every frame (moving lights, timing); else only on change
-  int resolution = 2048;       // shadow map texels per side, [256, 8192]
-  int maxShadowedLights = 8;   // lights (in scene order) that get shadow maps; the rest are unshadowed, [0, 64]
-  float pcfRadius = 1.5f;      // PCF kernel radius in texels, [0, 4]; 0 = a single hardware-filtered tap
-  float normalOffset = 1.0f;   // receiver offset along its normal, in shadow-map texels, [0, 8]
-  float slopeBias = 2.0f;      // glPolygonOffset factor while rendering the map, [0, 16]
-  float constantBias = 2.0f;   // glPolygonOffset units while rendering the map, [0, 64]
+  int resolution = 2048;          // shadow map texels per side, [256, 8192]
+  int maxShadowedLights = 8;      // lights (in scene order) that get shadow maps; the rest are unshadowed, [0, 64]
+  float pcfRadius = 1.5f;         // PCF kernel radius in texels, [0, 4]; 0 = a single hardware-filtered tap
+  float normalOffset = 1.0f;      // receiver offset along its normal, in shadow-map texels, [0, 8]
+  float slopeBias = 2.0f;         // glPolygonOffset factor while rendering the map, [0, 16]
+  float constantBias = 2.0f;      // glPolygonOffset units while rendering the map, [0, 64]
 };
 
 enum class ToneMapOperator { none, khronosPbrNeutral, aces };
@@ -30,9 +29,22 @@ struct ToneMapSettings {
 };
 
 enum class DebugView {
-  final, albedo, normal, roughness, metallic, emissive, depth, shadow,  // G-buffer and direct lighting
-  indirect, indirectDiffuse, indirectSpecular, ambientOcclusion,       // cone-traced terms
-  voxelAlbedo, voxelNormal, voxelEmission, voxelRadiance                // ray-marched voxel volumes
+  final,
+  albedo,
+  normal,
+  roughness,
+  metallic,
+  emissive,
+  depth,
+  shadow,  // G-buffer and direct lighting
+  indirect,
+  indirectDiffuse,
+  indirectSpecular,
+  ambientOcclusion,  // cone-traced terms
+  voxelAlbedo,
+  voxelNormal,
+  voxelEmission,
+  voxelRadiance  // ray-marched voxel volumes
 };
 
 enum class ConservativeMode { automatic, hardware, geometryShader, off };
@@ -43,12 +55,13 @@ enum class ConeSet { four, six, nine, sixteen };
 // Voxel cone traced global illumination (engine/voxel).
 struct VoxelSettings {
   bool enabled = true;
-  int resolution = 128;         // voxels per side, a power of two in [32, 512]
-  float volumeSize = 0.0f;      // metres per side; 0 fits the scene's bounds (cubic, with a one-voxel margin)
+  int resolution = 128;          // voxels per side, a power of two in [32, 512]
+  float volumeSize = 0.0f;       // metres per side; 0 fits the scene's bounds (cubic, with a one-voxel margin)
   glm::vec3 volumeCenter{0.0f};  // world centre when volumeSize > 0
-  ConservativeMode conservative = ConservativeMode::automatic;  // automatic: hardware when present, else geometry shader
-  bool exactCoverage = true;    // with conservative rasterization, write only voxels the triangle overlaps (a
-                                // triangle/box test per candidate voxel) instead of every candidate's neighbours too
+  ConservativeMode conservative =
+      ConservativeMode::automatic;  // automatic: hardware when present, else geometry shader
+  bool exactCoverage = true;        // with conservative rasterization, write only voxels the triangle overlaps (a
+                              // triangle/box test per candidate voxel) instead of every candidate's neighbours too
   InjectionMethod injection = InjectionMethod::voxelGather;
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
   int bounces = 1;  // light bounces in the volume, [1, 2]; 2 cone-traces every voxel once more (voxel_bounce.comp)
@@ -56,20 +69,20 @@ struct VoxelSettings {
 };
 
 struct ConeSettings {
-  bool diffuse = true;            // indirect diffuse (and ambient occlusion) from the diffuse cone set
-  bool specular = true;           // indirect specular from one cone along the mirror direction
+  bool diffuse = true;   // indirect diffuse (and ambient occlusion) from the diffuse cone set
+  bool specular = true;  // indirect specular from one cone along the mirror direction
   ConeSet diffuseCones = ConeSet::six;
-  float apertureScale = 1.0f;     // multiplies every cone's half-angle, [0.25, 2]
-  float stepFactor = 0.5f;        // march step in cone diameters, [0.1, 2]; smaller is slower and more accurate
-  float startOffset = 1.5f;       // cone apex offset along the normal, in voxels, [0, 8]
-  float maxDistance = 2.0f;       // longest cone, as a fraction of the volume's side, [0.01, 2]; 2 > sqrt(3)
-                                  // reaches anywhere in the volume
-  float surfaceLift = 1.0f;       // lifts diffuse-cone samples off the surface's tangent plane by this many
-                                  // footprints (see glsl/lib/cone_trace.glsl), [0, 2]; 0 = the plain cone axis
+  float apertureScale = 1.0f;        // multiplies every cone's half-angle, [0.25, 2]
+  float stepFactor = 0.5f;           // march step in cone diameters, [0.1, 2]; smaller is slower and more accurate
+  float startOffset = 1.5f;          // cone apex offset along the normal, in voxels, [0, 8]
+  float maxDistance = 2.0f;          // longest cone, as a fraction of the volume's side, [0.01, 2]; 2 > sqrt(3)
+                                     // reaches anywhere in the volume
+  float surfaceLift = 1.0f;          // lifts diffuse-cone samples off the surface's tangent plane by this many
+                                     // footprints (see glsl/lib/cone_trace.glsl), [0, 2]; 0 = the plain cone axis
   float occlusionThreshold = 0.99f;  // stop marching at this opacity, [0.5, 1]; the seed's 0.999 lets colour leak
-  float aoStrength = 0.0f;        // scales indirect light by 1 - aoStrength * AO, [0, 1]; cone tracing already
-                                  // accounts for occlusion, so 0 is physically consistent
-  float indirectScale = 1.0f;     // multiplies indirect light, [0, 16]; 1 is energy-correct
+  float aoStrength = 0.0f;           // scales indirect light by 1 - aoStrength * AO, [0, 1]; cone tracing already
+                                     // accounts for occlusion, so 0 is physically consistent
+  float indirectScale = 1.0f;        // multiplies indirect light, [0, 16]; 1 is energy-correct
 };
 
 struct RenderSettings {
@@ -92,8 +105,8 @@ struct Settings {
 
 // One row of the table: a pointer into a Settings instance plus its metadata.
 struct SettingEntry {
-  std::string key;   // "group.name"
-  std::string doc;   // one line: meaning and unit
+  std::string key;  // "group.name"
+  std::string doc;  // one line: meaning and unit
   double min = 0, max = 0;
   std::vector<std::string> choices;  // for enums: names, in enum order
   std::variant<bool*, int*, float*, glm::vec3*> value;
@@ -106,7 +119,8 @@ void applySetting(Settings& settings, const std::string& assignment, const std::
 void loadSettingsFile(Settings& settings, const std::string& path);
 std::string settingsToJson(const Settings& settings);
 // Checks what one key's range cannot (voxel.resolution must be a power of two).
-void validateSettings(const Settings& settings, const std::string& origin);  // every key, grouped by struct, pretty-printed
+void validateSettings(const Settings& settings,
+                      const std::string& origin);  // every key, grouped by struct, pretty-printed
 void applySettingsJson(Settings& settings, const std::string& json, const std::string& origin);
 
 }  // namespace lucent

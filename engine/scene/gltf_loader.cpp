@@ -6,15 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <set>
-#include <sstream>
-
-#include <span>
-
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <set>
+#include <span>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/file.h"
@@ -35,8 +33,9 @@ struct ImageLoaderContext {
 bool decodeImageForTinygltf(tinygltf::Image* image, const int imageIndex, std::string* err, std::string*, int, int,
                             const unsigned char* bytes, int size, void* user) {
   auto* context = static_cast<ImageLoaderContext*>(user);
-  std::string name = fmt::format("{}: image {}{}", context->file, imageIndex,
-                                 image->uri.empty() || image->uri.rfind("data:", 0) == 0 ? "" : " ('" + image->uri + "')");
+  std::string name =
+      fmt::format("{}: image {}{}", context->file, imageIndex,
+                  image->uri.empty() || image->uri.rfind("data:", 0) == 0 ? "" : " ('" + image->uri + "')");
   try {
     Image decoded = decodeImage(bytes, static_cast<size_t>(std::max(size, 0)), name);
     image->width = decoded.width;
@@ -77,7 +76,8 @@ struct AccessorView {
         std::memcpy(&v, p + 4 * c, 4);
         return v;
       }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[c] / 255.0f : p[c];
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? p[c] / 255.0f : p[c];
       case TINYGLTF_COMPONENT_TYPE_BYTE: {
         float v = static_cast<int8_t>(p[c]);
         return normalized ? std::max(v / 127.0f, -1.0f) : v;
@@ -92,13 +92,15 @@ struct AccessorView {
         std::memcpy(&v, p + 2 * c, 2);
         return normalized ? std::max(v / 32767.0f, -1.0f) : v;
       }
-      default: return 0.0f;
+      default:
+        return 0.0f;
     }
   }
   uint32_t index(size_t element) const {
     const uint8_t* p = data + element * stride;
     switch (componentType) {
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[0];
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return p[0];
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
         uint16_t v;
         std::memcpy(&v, p, 2);
@@ -189,8 +191,7 @@ class Importer {
     Material out;
     out.name = in.name.empty() ? fmt::format("material{}", index) : in.name;
     const auto& pbr = in.pbrMetallicRoughness;
-    if (pbr.baseColorFactor.size() == 4)
-      out.baseColorFactor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
+    if (pbr.baseColorFactor.size() == 4) out.baseColorFactor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
     if (in.emissiveFactor.size() == 3) out.emissiveFactor = glm::vec3(glm::make_vec3(in.emissiveFactor.data()));
     if (auto it = in.extensions.find("KHR_materials_emissive_strength"); it != in.extensions.end()) {
       const tinygltf::Value& strength = it->second.Get("emissiveStrength");
@@ -202,14 +203,18 @@ class Importer {
     out.roughness = static_cast<float>(pbr.roughnessFactor);
     out.normalScale = static_cast<float>(in.normalTexture.scale);
     out.occlusionStrength = static_cast<float>(in.occlusionTexture.strength);
-    out.alphaMode = in.alphaMode == "MASK" ? AlphaMode::mask : in.alphaMode == "BLEND" ? AlphaMode::blend : AlphaMode::opaque;
+    out.alphaMode = in.alphaMode == "MASK"    ? AlphaMode::mask
+                    : in.alphaMode == "BLEND" ? AlphaMode::blend
+                                              : AlphaMode::opaque;
     out.alphaCutoff = static_cast<float>(in.alphaCutoff);
     out.doubleSided = in.doubleSided;
-    out.baseColor = convertTexture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, out.name, "baseColorTexture");
+    out.baseColor =
+        convertTexture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, out.name, "baseColorTexture");
     out.metallicRoughness = convertTexture(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
                                            out.name, "metallicRoughnessTexture");
     out.normal = convertTexture(in.normalTexture.index, in.normalTexture.texCoord, out.name, "normalTexture");
-    out.occlusion = convertTexture(in.occlusionTexture.index, in.occlusionTexture.texCoord, out.name, "occlusionTexture");
+    out.occlusion =
+        convertTexture(in.occlusionTexture.index, in.occlusionTexture.texCoord, out.name, "occlusionTexture");
     out.emissive = convertTexture(in.emissiveTexture.index, in.emissiveTexture.texCoord, out.name, "emissiveTexture");
     return out;
   }
@@ -228,7 +233,8 @@ class Importer {
       error("bufferView {} refers to buffer {}, but the file has {}", accessor.bufferView, bufferView.buffer,
             model_.buffers.size());
     const tinygltf::Buffer& buffer = model_.buffers[static_cast<size_t>(bufferView.buffer)];
-    if (bufferView.byteOffset > buffer.data.size() || bufferView.byteLength > buffer.data.size() - bufferView.byteOffset)
+    if (bufferView.byteOffset > buffer.data.size() ||
+        bufferView.byteLength > buffer.data.size() - bufferView.byteOffset)
       error("bufferView {} (bytes {}..{}) lies outside buffer {} ({} bytes)", accessor.bufferView,
             bufferView.byteOffset, bufferView.byteOffset + bufferView.byteLength, bufferView.buffer,
             buffer.data.size());
@@ -389,7 +395,8 @@ class Importer {
       out.aspectRatio = static_cast<float>(in.perspective.aspectRatio);
       out.znear = static_cast<float>(in.perspective.znear);
       out.zfar = static_cast<float>(in.perspective.zfar);
-      if (!(out.yfov > 0.0f && out.yfov < 3.14159f) || !(out.znear > 0.0f) || (out.zfar != 0.0f && !(out.zfar > out.znear)))
+      if (!(out.yfov > 0.0f && out.yfov < 3.14159f) || !(out.znear > 0.0f) ||
+          (out.zfar != 0.0f && !(out.zfar > out.znear)))
         error("camera '{}' has an invalid perspective projection", out.name);
     }
     return out;
@@ -399,10 +406,14 @@ class Importer {
     const tinygltf::Light& in = model_.lights[index];
     Light out;
     out.name = in.name.empty() ? fmt::format("light{}", index) : in.name;
-    if (in.type == "directional") out.type = LightType::directional;
-    else if (in.type == "point") out.type = LightType::point;
-    else if (in.type == "spot") out.type = LightType::spot;
-    else error("light '{}' has unknown type '{}'", out.name, in.type);
+    if (in.type == "directional")
+      out.type = LightType::directional;
+    else if (in.type == "point")
+      out.type = LightType::point;
+    else if (in.type == "spot")
+      out.type = LightType::spot;
+    else
+      error("light '{}' has unknown type '{}'", out.name, in.type);
     if (in.color.size() == 3) out.color = glm::vec3(glm::make_vec3(in.color.data()));
     out.intensity = static_cast<float>(in.intensity);
     out.range = static_cast<float>(in.range);
@@ -422,7 +433,8 @@ class Importer {
       return glm::mat4(m);
     }
     glm::mat4 t(1.0f), r(1.0f), s(1.0f);
-    if (node.translation.size() == 3) t = glm::translate(glm::mat4(1.0f), glm::vec3(glm::make_vec3(node.translation.data())));
+    if (node.translation.size() == 3)
+      t = glm::translate(glm::mat4(1.0f), glm::vec3(glm::make_vec3(node.translation.data())));
     if (node.rotation.size() == 4) {
       glm::quat q(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
                   static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
@@ -460,7 +472,8 @@ class Importer {
       for (int child : in.children) {
         if (child < 0 || static_cast<size_t>(child) >= count)
           error("node '{}' has child {}, but the file has {} nodes", out.name, child, count);
-        if (scene_.nodes[static_cast<size_t>(child)].parent >= 0 && scene_.nodes[static_cast<size_t>(child)].parent != static_cast<int>(i))
+        if (scene_.nodes[static_cast<size_t>(child)].parent >= 0 &&
+            scene_.nodes[static_cast<size_t>(child)].parent != static_cast<int>(i))
           error("node {} has two parents", child);
         scene_.nodes[static_cast<size_t>(child)].parent = static_cast<int>(i);
         out.children.push_back(child);
@@ -510,16 +523,18 @@ class Importer {
   int defaultMaterial_ = -1;
 };
 
-Scene importModel(bool binary, const std::string& bytes, const std::string& name, const std::filesystem::path& baseDir) {
+Scene importModel(bool binary, const std::string& bytes, const std::string& name,
+                  const std::filesystem::path& baseDir) {
   tinygltf::TinyGLTF gltf;
   ImageLoaderContext context{name};
   gltf.SetImageLoader(decodeImageForTinygltf, &context);
   tinygltf::Model model;
   std::string err, warn;
-  bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                               static_cast<unsigned int>(bytes.size()), baseDir.string())
-                   : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                              baseDir.string());
+  bool ok = binary
+                ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                            static_cast<unsigned int>(bytes.size()), baseDir.string())
+                : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                           baseDir.string());
   if (!ok) {
     std::string message = firstLine(err);
     if (message.find("json.exception.parse_error") != std::string::npos) message = "not valid JSON: " + message;

@@ -24,10 +24,18 @@ inline std::vector<uint8_t> expandToRgba(const uint8_t* raw, int width, int heig
     const uint8_t* in = raw + i * static_cast<size_t>(channels);
     uint8_t* out = &rgba[i * 4];
     switch (channels) {
-      case 1: out[0] = out[1] = out[2] = in[0], out[3] = 255; break;
-      case 2: out[0] = out[1] = out[2] = in[0], out[3] = in[1]; break;
-      case 3: out[0] = in[0], out[1] = in[1], out[2] = in[2], out[3] = 255; break;
-      default: std::memcpy(out, in, 4); break;
+      case 1:
+        out[0] = out[1] = out[2] = in[0], out[3] = 255;
+        break;
+      case 2:
+        out[0] = out[1] = out[2] = in[0], out[3] = in[1];
+        break;
+      case 3:
+        out[0] = in[0], out[1] = in[1], out[2] = in[2], out[3] = 255;
+        break;
+      default:
+        std::memcpy(out, in, 4);
+        break;
     }
   }
   return rgba;

@@ -3,10 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace lucent {
 
@@ -51,7 +50,7 @@ struct SamplerDesc {
 };
 
 struct TextureRef {
-  int image = -1;  // index into Scene::images, -1 = none
+  int image = -1;    // index into Scene::images, -1 = none
   int sampler = -1;  // index into Scene::samplers, -1 = default (linear, mipmapped, repeat)
   bool valid() const { return image >= 0; }
 };
@@ -69,11 +68,13 @@ struct Material {
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
   TextureRef baseColor, metallicRoughness, normal, occlusion, emissive;
-  bool emits() const { return emissiveStrength * glm::max(emissiveFactor.x, glm::max(emissiveFactor.y, emissiveFactor.z)) > 0.0f; }
+  bool emits() const {
+    return emissiveStrength * glm::max(emissiveFactor.x, glm::max(emissiveFactor.y, emissiveFactor.z)) > 0.0f;
+  }
 };
 
 struct Primitive {
-  uint32_t firstIndex = 0, indexCount = 0;  // into Scene::indices
+  uint32_t firstIndex = 0, indexCount = 0;    // into Scene::indices
   uint32_t firstVertex = 0, vertexCount = 0;  // indices are relative to firstVertex
   int material = -1;  // -1: the glTF default material (Scene::materials has it appended when needed)
   Bounds bounds;      // object space
@@ -87,10 +88,10 @@ struct Mesh {
 struct Camera {
   std::string name;
   bool perspective = true;
-  float yfov = 0.8f;          // radians (perspective)
-  float aspectRatio = 0.0f;   // 0: use the viewport's
+  float yfov = 0.8f;         // radians (perspective)
+  float aspectRatio = 0.0f;  // 0: use the viewport's
   float znear = 0.05f;
-  float zfar = 0.0f;          // 0: infinite (perspective only)
+  float zfar = 0.0f;               // 0: infinite (perspective only)
   float xmag = 1.0f, ymag = 1.0f;  // half extents (orthographic)
 };
 

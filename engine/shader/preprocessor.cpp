@@ -1,9 +1,10 @@
 #include "shader/preprocessor.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fmt/format.h>
 #include <regex>
 #include <set>
 #include <sstream>

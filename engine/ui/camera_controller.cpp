@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace lucent {
@@ -39,8 +38,10 @@ void CameraController::turn(float dyaw, float dpitch) {
   float distance = glm::length(position - target);
   yaw += dyaw;
   pitch = std::clamp(pitch + dpitch, -limit, limit);
-  if (mode == Mode::orbit) position = target - forward() * distance;
-  else target = position + forward() * distance;
+  if (mode == Mode::orbit)
+    position = target - forward() * distance;
+  else
+    target = position + forward() * distance;
 }
 
 CameraView CameraController::view(float aspect) const {

@@ -20,7 +20,8 @@ void drawPerformancePanel(const gl::GpuTimers& timers, const std::vector<MemoryE
       const auto& samples = timers.samples(pass);
       if (samples.empty()) continue;
       size_t n = std::min<size_t>(samples.size(), 120);
-      double average = std::accumulate(samples.end() - static_cast<std::ptrdiff_t>(n), samples.end(), 0.0) / static_cast<double>(n);
+      double average =
+          std::accumulate(samples.end() - static_cast<std::ptrdiff_t>(n), samples.end(), 0.0) / static_cast<double>(n);
       bool thisFrame = std::find(ran.begin(), ran.end(), pass) != ran.end();
       ImGui::TableNextRow();
       ImGui::TableNextColumn();

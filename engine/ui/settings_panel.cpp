@@ -1,8 +1,7 @@
 #include "ui/settings_panel.h"
 
-#include <imgui.h>
-
 #include <fmt/format.h>
+#include <imgui.h>
 
 namespace lucent {
 
@@ -16,7 +15,8 @@ bool drawSettingsPanel(Settings& settings) {
     std::string group = entry.key.substr(0, dot), name = entry.key.substr(dot + 1);
     if (group != openGroup) {
       openGroup = group;
-      groupOpen = ImGui::CollapsingHeader(group.c_str(), group == "voxel" || group == "cone" ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+      groupOpen = ImGui::CollapsingHeader(group.c_str(),
+                                          group == "voxel" || group == "cone" ? ImGuiTreeNodeFlags_DefaultOpen : 0);
     }
     if (!groupOpen) continue;
     ImGui::PushID(entry.key.c_str());
@@ -31,7 +31,8 @@ bool drawSettingsPanel(Settings& settings) {
               const char* preview = entry.choices[static_cast<size_t>(index)].c_str();
               if (ImGui::BeginCombo(name.c_str(), preview)) {
                 for (size_t i = 0; i < entry.choices.size(); ++i)
-                  if (ImGui::Selectable(entry.choices[i].c_str(), static_cast<int>(i) == index)) *field = static_cast<int>(i);
+                  if (ImGui::Selectable(entry.choices[i].c_str(), static_cast<int>(i) == index))
+                    *field = static_cast<int>(i);
                 ImGui::EndCombo();
               }
             } else if (entry.key == "voxel.resolution") {
@@ -46,7 +47,8 @@ bool drawSettingsPanel(Settings& settings) {
           } else if constexpr (std::is_same_v<T, float>) {
             bool wide = entry.max - entry.min > 1000.0;
             if (wide)
-              ImGui::DragFloat(name.c_str(), field, 0.01f, static_cast<float>(entry.min), static_cast<float>(entry.max));
+              ImGui::DragFloat(name.c_str(), field, 0.01f, static_cast<float>(entry.min),
+                               static_cast<float>(entry.max));
             else
               ImGui::SliderFloat(name.c_str(), field, static_cast<float>(entry.min), static_cast<float>(entry.max));
           } else {

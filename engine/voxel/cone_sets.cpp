@@ -20,7 +20,8 @@ DiffuseCones makeRings(std::initializer_list<std::pair<int, float>> rings) {
   float offset = 0.0f;
   for (auto [count, zenithDegrees] : rings) {
     for (int i = 0; i < count; ++i)
-      set.axes.push_back(fromPolar(zenithDegrees * kPi / 180.0f, offset + 2.0f * kPi * static_cast<float>(i) / static_cast<float>(count)));
+      set.axes.push_back(fromPolar(zenithDegrees * kPi / 180.0f,
+                                   offset + 2.0f * kPi * static_cast<float>(i) / static_cast<float>(count)));
     offset += kPi / static_cast<float>(count);
   }
   // Solid angle 2 pi / n per cone: 2 pi (1 - cos h) = 2 pi / n.
@@ -54,10 +55,14 @@ DiffuseCones makeRings(std::initializer_list<std::pair<int, float>> rings) {
 
 int coneCount(ConeSet set) {
   switch (set) {
-    case ConeSet::four: return 4;
-    case ConeSet::six: return 6;
-    case ConeSet::nine: return 9;
-    default: return 16;
+    case ConeSet::four:
+      return 4;
+    case ConeSet::six:
+      return 6;
+    case ConeSet::nine:
+      return 9;
+    default:
+      return 16;
   }
 }
 
@@ -67,10 +72,18 @@ const DiffuseCones& diffuseCones(ConeSet set) {
   if (it != cache.end()) return it->second;
   DiffuseCones cones;
   switch (set) {
-    case ConeSet::four: cones = makeRings({{4, 45.0f}}); break;
-    case ConeSet::six: cones = makeRings({{1, 0.0f}, {5, 60.0f}}); break;  // the seed design's set: 60-degree cones
-    case ConeSet::nine: cones = makeRings({{1, 0.0f}, {8, 55.0f}}); break;
-    case ConeSet::sixteen: cones = makeRings({{1, 0.0f}, {6, 36.0f}, {9, 70.0f}}); break;
+    case ConeSet::four:
+      cones = makeRings({{4, 45.0f}});
+      break;
+    case ConeSet::six:
+      cones = makeRings({{1, 0.0f}, {5, 60.0f}});
+      break;  // the seed design's set: 60-degree cones
+    case ConeSet::nine:
+      cones = makeRings({{1, 0.0f}, {8, 55.0f}});
+      break;
+    case ConeSet::sixteen:
+      cones = makeRings({{1, 0.0f}, {6, 36.0f}, {9, 70.0f}});
+      break;
   }
   if (set == ConeSet::six) cones.halfAngle = kPi / 6.0f;  // exactly 60-degree apertures, as in the seed design
   return cache.emplace(set, std::move(cones)).first->second;

@@ -3,18 +3,17 @@
 // (a Voronoi partition of the hemisphere), so the weights sum to pi and a uniform radiance L gives irradiance pi L.
 #pragma once
 
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "render/settings.h"
 
 namespace lucent {
 
 struct DiffuseCones {
-  std::vector<glm::vec3> axes;   // unit, tangent space
-  std::vector<float> weights;    // sum = pi
-  float halfAngle = 0.0f;        // radians: each cone covers about 2 pi / count steradians
+  std::vector<glm::vec3> axes;  // unit, tangent space
+  std::vector<float> weights;   // sum = pi
+  float halfAngle = 0.0f;       // radians: each cone covers about 2 pi / count steradians
 };
 
 int coneCount(ConeSet set);

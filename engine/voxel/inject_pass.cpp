@@ -5,7 +5,8 @@
 namespace lucent {
 
 InjectPass::InjectPass()
-    : scatter_("inject scatter", {"passes/inject_scatter.comp"}), shade_("inject shade", {"passes/inject_shade.comp"}) {}
+    : scatter_("inject scatter", {"passes/inject_scatter.comp"}),
+      shade_("inject shade", {"passes/inject_shade.comp"}) {}
 
 void InjectPass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;

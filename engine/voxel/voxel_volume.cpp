@@ -1,8 +1,8 @@
 #include "voxel/voxel_volume.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "core/error.h"
 #include "glsl/shared/bindings.h"
@@ -39,17 +39,22 @@ VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings)
       if (!hardware) fail("voxel.conservative = hardware needs GL_NV_conservative_raster, which this GL lacks");
       v.conservativeMode = LUCENT_CONSERVATIVE_HARDWARE;
       break;
-    case ConservativeMode::geometryShader: v.conservativeMode = LUCENT_CONSERVATIVE_GEOMETRY_SHADER; break;
-    case ConservativeMode::off: v.conservativeMode = LUCENT_CONSERVATIVE_OFF; break;
+    case ConservativeMode::geometryShader:
+      v.conservativeMode = LUCENT_CONSERVATIVE_GEOMETRY_SHADER;
+      break;
+    case ConservativeMode::off:
+      v.conservativeMode = LUCENT_CONSERVATIVE_OFF;
+      break;
   }
   v.injection = settings.injection;
   v.mipFilter = settings.mipFilter;
 
   for (const Material& m : scene.materials)
     if (m.emits())
-      v.emissionScale = std::max(v.emissionScale, m.emissiveStrength * std::max({m.emissiveFactor.x, m.emissiveFactor.y,
-                                                                                  m.emissiveFactor.z}));
-  v.hasEmission = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.emits(); });
+      v.emissionScale = std::max(
+          v.emissionScale, m.emissiveStrength * std::max({m.emissiveFactor.x, m.emissiveFactor.y, m.emissiveFactor.z}));
+  v.hasEmission =
+      std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.emits(); });
 
   int r = v.resolution;
   auto volume = [&](const char* name, GLenum format, int res, int levels) {
@@ -96,9 +101,8 @@ void bindVoxelTextures(const VoxelVolume& v) {
 
 bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b) {
   return a.enabled != b.enabled || a.resolution != b.resolution || a.volumeSize != b.volumeSize ||
-         a.exactCoverage != b.exactCoverage ||
-         a.volumeCenter != b.volumeCenter || a.conservative != b.conservative || a.injection != b.injection ||
-         a.mipFilter != b.mipFilter;
+         a.exactCoverage != b.exactCoverage || a.volumeCenter != b.volumeCenter || a.conservative != b.conservative ||
+         a.injection != b.injection || a.mipFilter != b.mipFilter;
 }
 
 std::vector<std::pair<std::string, size_t>> VoxelVolume::memory() const {

@@ -42,11 +42,11 @@ struct VoxelVolume {
   gl::Sampler trilinear;
   gl::Buffer uniforms, stats;
 
-  bool geometryValid = false;   // false: voxelize everything before the next injection
+  bool geometryValid = false;  // false: voxelize everything before the next injection
   // Dynamic nodes moved: clear these voxels (inclusive min, exclusive max) and voxelize again only what overlaps them.
   bool regionPending = false;
   glm::ivec3 regionMin{0}, regionMax{0};
-  bool lightingValid = false;   // false: inject and rebuild mips this frame
+  bool lightingValid = false;  // false: inject and rebuild mips this frame
   VoxelCounters counters;
 
   const gl::Texture& traceRadiance() const { return filtered ? filtered : radiance; }

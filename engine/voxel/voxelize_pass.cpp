@@ -22,7 +22,9 @@ void VoxelizePass::execute(Frame& frame) {
     hi = v.regionMax;
     glm::ivec3 size = hi - lo;
     for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
-      if (*t) glClearTexSubImage(t->get(), 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+      if (*t)
+        glClearTexSubImage(t->get(), 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                           &zero);
   } else {
     for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
       if (*t) glClearTexImage(t->get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);

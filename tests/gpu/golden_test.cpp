@@ -39,7 +39,7 @@ Difference compareImages(const ImageRGBA8& a, const ImageRGBA8& b, int threshold
 }
 
 struct GoldenCase {
-  std::string name;                  // tests/golden/<name>.png
+  std::string name;                   // tests/golden/<name>.png
   std::vector<std::string> settings;  // --set style assignments
 };
 

@@ -1,9 +1,9 @@
 // The driver's std140/std430 offsets for every shared struct equal C++'s offsetof (glsl/shared/types.h).
 #include <epoxy/gl.h>
 
-#include "gpu_test.h"
 #include "glsl/shared/types.h"
 #include "glsl/shared/voxel.h"
+#include "gpu_test.h"
 #include "shader/program.h"
 
 namespace lucent {
@@ -74,9 +74,10 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
                 {"color", offsetof(GpuLight, color)},
                 {"spotShadow", offsetof(GpuLight, spotShadow)}},
                sizeof(GpuLight), true);
-  expectLayout(program.get(), GL_BUFFER_VARIABLE, "shadowViews[0].",
-               {{"viewProjection", offsetof(GpuShadowView, viewProjection)}, {"params", offsetof(GpuShadowView, params)}},
-               sizeof(GpuShadowView), true);
+  expectLayout(
+      program.get(), GL_BUFFER_VARIABLE, "shadowViews[0].",
+      {{"viewProjection", offsetof(GpuShadowView, viewProjection)}, {"params", offsetof(GpuShadowView, params)}},
+      sizeof(GpuShadowView), true);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "materials[0].",
                {{"baseColorFactor", offsetof(GpuMaterial, baseColorFactor)},
                 {"emissive", offsetof(GpuMaterial, emissive)},

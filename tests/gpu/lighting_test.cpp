@@ -70,8 +70,8 @@ void compare(const ImageRGBA32F& image, Expected expected, Check check, double r
       double want = expected(p);
       double got = image.pixels[(static_cast<size_t>(row) * kSize + x) * 4];
       if (std::abs(got - want) > relative * want + absolute && bad++ < 5)
-        ADD_FAILURE() << "pixel (" << x << ", " << row << ") at " << p.x << ", " << p.y << ": got " << got
-                      << ", want " << want;
+        ADD_FAILURE() << "pixel (" << x << ", " << row << ") at " << p.x << ", " << p.y << ": got " << got << ", want "
+                      << want;
     }
   EXPECT_GT(compared, 20);  // the region is not empty
   EXPECT_EQ(bad, 0);
@@ -153,10 +153,13 @@ TEST_F(LightingTest, DirectionalShadowFallsWhereTheOccluderProjects) {
     return p.x > x0 - m && p.x < x1 + m && p.y > y0 - m && p.y < y1 + m;
   };
   compare(
-      image, [](glm::dvec3) { return 0.0; },
-      [&](glm::dvec3 p) { return inside(p, -0.3, 0.1, -0.2, 0.2, -margin); }, 0.0, 1e-6);
+      image, [](glm::dvec3) { return 0.0; }, [&](glm::dvec3 p) { return inside(p, -0.3, 0.1, -0.2, 0.2, -margin); },
+      0.0, 1e-6);
   compare(
-      image, [&](glm::dvec3) { return brdfCosine({0, 0, 1}, {0, 0, 1}, -travel, 1.0, 1.0) * 2.0; },
+      image,
+      [&](glm::dvec3) {
+        return brdfCosine({0, 0, 1}, {0, 0, 1}, -travel, 1.0, 1.0) * 2.0;
+      },
       [&](glm::dvec3 p) {
         return !inside(p, -0.3, 0.1, -0.2, 0.2, margin) && !inside(p, -0.8, -0.4, -0.2, 0.2, margin);
       },

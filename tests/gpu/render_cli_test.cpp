@@ -1,8 +1,9 @@
 // The README's main job: `lucent render` with no scene writes out/cornell_box.png and out/cornell_box.exr and
 // prints per-pass GPU times and GPU memory.
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
-#include <sys/wait.h>
 
 #include "core/file.h"
 #include "gpu_test.h"

@@ -39,7 +39,8 @@ TEST_F(ShaderTest, CompileErrorNamesTheIncludedFileAndLine) {
   auto dir = test::outputDir("shader_error");
   std::filesystem::create_directories(dir / "passes");
   std::filesystem::create_directories(dir / "lib");
-  std::ofstream(dir / "passes/broken.comp") << "#version 450 core\nlayout(local_size_x = 1) in;\n#include \"lib/broken.glsl\"\nvoid main() {}\n";
+  std::ofstream(dir / "passes/broken.comp")
+      << "#version 450 core\nlayout(local_size_x = 1) in;\n#include \"lib/broken.glsl\"\nvoid main() {}\n";
   std::ofstream(dir / "lib/broken.glsl") << "// line 1\n// line 2\nfloat f() { return undeclaredThing; }\n";
   setenv("LUCENT_GLSL_DIR", dir.c_str(), 1);
   try {

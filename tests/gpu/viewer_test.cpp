@@ -5,7 +5,6 @@
 
 #include <cstdlib>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/file.h"
@@ -24,9 +23,8 @@ int shell(const std::string& command) {
 // Runs the viewer for `frames` frames with `arguments`; returns its stdout.
 std::string runViewer(const std::filesystem::path& dir, const std::string& arguments, int frames = 4) {
   std::string command = "cd " + dir.string() + " && xvfb-run -a -s '-screen 0 1280x720x24' " + LUCENT_EXECUTABLE +
-                        " view --no-vsync --width " + std::to_string(kWidth) + " --height " +
-                        std::to_string(kHeight) + " --frames " + std::to_string(frames) + " " + arguments +
-                        " > viewer.out 2> viewer.err";
+                        " view --no-vsync --width " + std::to_string(kWidth) + " --height " + std::to_string(kHeight) +
+                        " --frames " + std::to_string(frames) + " " + arguments + " > viewer.out 2> viewer.err";
   EXPECT_EQ(shell(command), 0) << readFile(dir / "viewer.err");
   return readFile(dir / "viewer.out");
 }
@@ -40,8 +38,8 @@ ImageRGBA8 renderHeadless(const std::filesystem::path& dir, const std::string& a
 }
 
 struct Comparison {
-  int maxOutside = 0;           // largest channel difference right of the panel
-  double meanInside = 0;        // mean channel difference inside the panel
+  int maxOutside = 0;     // largest channel difference right of the panel
+  double meanInside = 0;  // mean channel difference inside the panel
 };
 
 Comparison compare(const ImageRGBA8& shot, const ImageRGBA8& reference, int panelRight) {
@@ -53,8 +51,10 @@ Comparison compare(const ImageRGBA8& shot, const ImageRGBA8& reference, int pane
       for (int ch = 0; ch < 3; ++ch) {
         size_t i = (static_cast<size_t>(y) * shot.width + x) * 4 + ch;
         int d = std::abs(int(shot.pixels[i]) - int(reference.pixels[i]));
-        if (x >= panelRight) c.maxOutside = std::max(c.maxOutside, d);
-        else inside += d, ++insideCount;
+        if (x >= panelRight)
+          c.maxOutside = std::max(c.maxOutside, d);
+        else
+          inside += d, ++insideCount;
       }
   c.meanInside = insideCount ? inside / static_cast<double>(insideCount) : 0;
   return c;
@@ -111,7 +111,8 @@ TEST(Viewer, DroppingAMalformedFileKeepsTheSceneAndShowsTheError) {
   std::ofstream(dir / "broken.gltf") << "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ {";
   std::ofstream(dir / "script.txt") << "1 drop " << (dir / "broken.gltf").string() << "\n";
   std::string out = runViewer(dir, "--set voxel.resolution=32 --script script.txt --screenshot shot.png");
-  EXPECT_NE(out.find("viewer: error: " + (dir / "broken.gltf").string() + ": not valid JSON"), std::string::npos) << out;
+  EXPECT_NE(out.find("viewer: error: " + (dir / "broken.gltf").string() + ": not valid JSON"), std::string::npos)
+      << out;
   ImageRGBA8 shot = readPng(dir / "shot.png");
   ImageRGBA8 reference = renderHeadless(dir, "--set voxel.resolution=32");
   Comparison c = compare(shot, reference, panelRight(dir / "shot.png"));

@@ -3,6 +3,7 @@
 // scenes with analytic answers (closed box, open plane, emissive furnace, two sealed rooms).
 #include <array>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <random>
 #include <set>
 
@@ -11,8 +12,6 @@
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 #include "shader/program.h"
-
-#include <glm/gtc/matrix_transform.hpp>
 #include "voxel/mip_pass.h"
 
 namespace lucent {
@@ -61,7 +60,8 @@ VoxelSet referenceVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles
 std::vector<uint32_t> readVolume(const gl::Texture& texture) {
   const auto& d = texture.desc();
   std::vector<uint32_t> data(static_cast<size_t>(d.width) * d.height * d.depth);
-  glGetTextureImage(texture.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(data.size() * 4), data.data());
+  glGetTextureImage(texture.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(data.size() * 4),
+                    data.data());
   return data;
 }
 
@@ -102,7 +102,7 @@ std::vector<std::array<glm::dvec3, 3>> testTriangles(const std::string& kind, in
     if (kind == "random") out.push_back({p, p + d1 * 0.4, p + d2 * 0.4});
     if (kind == "subvoxel") out.push_back({p, p + d1 * 0.3 * voxel, p + d2 * 0.3 * voxel});  // far smaller than a voxel
     if (kind == "sliver") {
-      glm::dvec3 along = glm::normalize(d1) * 12.0 * voxel;          // 12 voxels long
+      glm::dvec3 along = glm::normalize(d1) * 12.0 * voxel;                   // 12 voxels long
       glm::dvec3 across = glm::normalize(glm::cross(d1, d2)) * 0.02 * voxel;  // 1/50 of a voxel wide
       out.push_back({p, p + along, p + along * 0.5 + across});
     }
@@ -351,7 +351,8 @@ TEST_F(VoxelTest, PlaneUnderOpenSkyHasLittleOcclusion) {
   b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, b.addMaterial(grey));
   b.addCamera(perspective(0.6f), {0, 0, 2}, {0, 0, 0});
   Scene scene = b.build();
-  Readback ao = renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]"});
+  Readback ao =
+      renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]"});
   Readback noLift = renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4",
                                        "voxel.volumeCenter=[0,0,0]", "cone.surfaceLift=0"});
   EXPECT_LT(ao.max(0), 0.2f);
@@ -363,8 +364,9 @@ TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
   // (irradiance / pi) must read L: this catches cone weights that do not integrate the cosine lobe to pi and
   // normalization errors (a wrong weight moves the mean by its whole share, 1/N or more). Mean within 5%: the cones
   // stop at the occlusion threshold (0.99) and lose that remaining fraction, and the narrow cones of the 16-cone set
-  // more often end on the blended last sample at the volume's boundary (measured 3.9% low; 4, 6 and 9 cones < 3%). Worst pixel within 12%: at the box's edges coarse
-  // footprints straddle two walls (as in PointInsideClosedBoxIsFullyOccluded; measured 0.895 L).
+  // more often end on the blended last sample at the volume's boundary (measured 3.9% low; 4, 6 and 9 cones < 3%).
+  // Worst pixel within 12%: at the box's edges coarse footprints straddle two walls (as in
+  // PointInsideClosedBoxIsFullyOccluded; measured 0.895 L).
   const float L = 2.0f;
   test::SceneBuilder b;
   Material emitter;
@@ -422,10 +424,10 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanTwoPercentThroughATwoVoxelWall) {
   glow.emissiveStrength = 10.0f;
   int g = b.addMaterial(grey), e = b.addMaterial(glow);
   const float wall = 2.0f * 2.0f / 64.0f;
-  b.addBox({-1, 0, -0.5f}, {1, 1, 0.5f}, true, g);                       // the hall
-  b.addBox({-0.5f * wall, 0, -0.5f}, {0.5f * wall, 1, 0.5f}, false, g);  // the dividing wall (a solid slab)
-  b.addQuad({-0.5f, 0.01f, 0}, {0.4f, 0, 0}, {0, 0, -0.4f}, e);          // glowing floor panel in room A, facing up
-  b.addCamera(perspective(1.0f), {0.9f, 0.8f, 0.0f}, {0.2f, 0.2f, 0.0f});  // in room B, facing its floor and the wall
+  b.addBox({-1, 0, -0.5f}, {1, 1, 0.5f}, true, g);                           // the hall
+  b.addBox({-0.5f * wall, 0, -0.5f}, {0.5f * wall, 1, 0.5f}, false, g);      // the dividing wall (a solid slab)
+  b.addQuad({-0.5f, 0.01f, 0}, {0.4f, 0, 0}, {0, 0, -0.4f}, e);              // glowing floor panel in room A, facing up
+  b.addCamera(perspective(1.0f), {0.9f, 0.8f, 0.0f}, {0.2f, 0.2f, 0.0f});    // in room B, facing its floor and the wall
   b.addCamera(perspective(1.0f), {-0.9f, 0.8f, 0.0f}, {-0.2f, 0.2f, 0.0f});  // the same view of room A
   Scene scene = b.build();
   std::vector<std::string> settings = {"render.debugView=indirect-diffuse", "voxel.volumeSize=2.0",
@@ -445,8 +447,8 @@ TEST_F(VoxelTest, MovingADynamicNodeMatchesAFullVoxelizationOfTheMovedScene) {
     grey.metallic = red.metallic = 0.0f;
     red.baseColorFactor = glm::vec4(0.9f, 0.1f, 0.1f, 1.0f);
     int g = b.addMaterial(grey), r = b.addMaterial(red);
-    b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 0, -1}, g);                      // floor, facing up
-    b.addBox({-0.6f, 0, -0.2f}, {-0.3f, 0.4f, 0.1f}, false, g);           // static block
+    b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 0, -1}, g);              // floor, facing up
+    b.addBox({-0.6f, 0, -0.2f}, {-0.3f, 0.4f, 0.1f}, false, g);  // static block
     size_t first = b.scene.nodes.size();
     b.addBox(glm::vec3(0.1f, 0, -0.1f) + offset, glm::vec3(0.35f, 0.3f, 0.15f) + offset, false, r);  // dynamic
     for (size_t i = first; i < b.scene.nodes.size(); ++i) {

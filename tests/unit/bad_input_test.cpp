@@ -1,12 +1,12 @@
 // Bad input never crashes: every broken file gives an Error whose one-line message names the file and the problem,
 // and `lucent render` prints that line and exits with status 1. Each file is made here by breaking a valid one.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
-#include <sys/wait.h>
 
 #include "core/error.h"
 #include "core/file.h"
@@ -19,9 +19,9 @@ namespace {
 using nlohmann::json;
 
 struct Case {
-  std::string name;       // file name written into the scratch directory
+  std::string name;  // file name written into the scratch directory
   std::string contents;
-  std::string expected;   // a fragment of the message that says what is wrong
+  std::string expected;  // a fragment of the message that says what is wrong
 };
 
 std::vector<Case> badFiles() {
@@ -85,7 +85,8 @@ std::vector<Case> badFiles() {
     json doc = triangle.json();
     doc["extensionsUsed"] = json::array({"KHR_draco_mesh_compression"});
     doc["extensionsRequired"] = json::array({"KHR_draco_mesh_compression"});
-    cases.push_back({"required_extension.gltf", doc.dump(), "requires unsupported extension KHR_draco_mesh_compression"});
+    cases.push_back(
+        {"required_extension.gltf", doc.dump(), "requires unsupported extension KHR_draco_mesh_compression"});
   }
   {
     json doc = triangle.json();
@@ -106,7 +107,9 @@ std::vector<Case> badFiles() {
   {
     json doc = triangle.json();
     doc["extensionsUsed"] = json::array({"KHR_lights_punctual"});
-    doc["extensions"] = {{"KHR_lights_punctual", {{"lights", json::array({{{"type", "spot"}, {"spot", {{"innerConeAngle", 1.0}, {"outerConeAngle", 0.5}}}}})}}}};
+    doc["extensions"] = {{"KHR_lights_punctual",
+                          {{"lights", json::array({{{"type", "spot"},
+                                                    {"spot", {{"innerConeAngle", 1.0}, {"outerConeAngle", 0.5}}}}})}}}};
     doc["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 0}}}};
     cases.push_back({"bad_spot.gltf", doc.dump(), "invalid cone angles"});
   }

@@ -1,8 +1,8 @@
+#include "ui/camera_controller.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
-
-#include "ui/camera_controller.h"
 
 namespace lucent {
 namespace {

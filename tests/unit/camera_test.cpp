@@ -1,9 +1,10 @@
+#include "render/camera.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
-#include "render/camera.h"
 
 namespace lucent {
 namespace {

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/file.h"
@@ -16,7 +15,8 @@ namespace {
 
 std::vector<std::filesystem::path> shippedAssets() {
   std::vector<std::filesystem::path> out;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets"))
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets"))
     if (entry.path().extension() == ".gltf" || entry.path().extension() == ".glb") out.push_back(entry.path());
   std::sort(out.begin(), out.end());
   return out;

@@ -1,10 +1,11 @@
+#include "scene/image_io.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "core/error.h"
 #include "core/file.h"
-#include "scene/image_io.h"
 
 namespace lucent {
 namespace {

@@ -1,9 +1,10 @@
+#include "shader/preprocessor.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
 
 #include "core/error.h"
-#include "shader/preprocessor.h"
 
 namespace lucent {
 namespace {
@@ -17,12 +18,12 @@ ShaderFileReader readerFor(const std::map<std::string, std::string>& files) {
 }
 
 TEST(Preprocessor, ExpandsIncludesOnceWithLineDirectives) {
-  auto read = readerFor({{"main.comp", "#version 450\nint a;\n#include \"lib/x.glsl\"\n#include \"lib/x.glsl\"\nint b;\n"},
-                         {"lib/x.glsl", "#pragma once\nint x;\n"}});
+  auto read =
+      readerFor({{"main.comp", "#version 450\nint a;\n#include \"lib/x.glsl\"\n#include \"lib/x.glsl\"\nint b;\n"},
+                 {"lib/x.glsl", "#pragma once\nint x;\n"}});
   ExpandedShader out = expandShader("main.comp", read, {"FOO 1"});
   EXPECT_EQ(out.files, (std::vector<std::string>{"main.comp", "lib/x.glsl"}));
-  EXPECT_EQ(out.source,
-            "#version 450\n#define FOO 1\n#line 2 0\nint a;\n#line 1 1\n\nint x;\n#line 4 0\n\nint b;\n");
+  EXPECT_EQ(out.source, "#version 450\n#define FOO 1\n#line 2 0\nint a;\n#line 1 1\n\nint x;\n#line 4 0\n\nint b;\n");
 }
 
 TEST(Preprocessor, MissingIncludeNamesTheIncludingFileAndLine) {

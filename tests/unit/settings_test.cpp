@@ -1,7 +1,8 @@
+#include "render/settings.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "render/settings.h"
 
 namespace lucent {
 namespace {

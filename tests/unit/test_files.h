@@ -3,10 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace lucent::test {
 
@@ -16,8 +15,8 @@ std::string base64(const std::string& bytes);
 struct TriangleFile {
   std::vector<float> positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   std::vector<uint16_t> indices = {0, 1, 2};
-  std::string binary() const;  // positions then indices, 4-byte aligned
-  nlohmann::json json() const; // buffer embedded as a data URI
+  std::string binary() const;   // positions then indices, 4-byte aligned
+  nlohmann::json json() const;  // buffer embedded as a data URI
 };
 
 // A .glb container around `json` and `bin`.
