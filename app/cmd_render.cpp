@@ -8,6 +8,7 @@
 #include "gl/debug.h"
 #include "platform/gl_context.h"
 #include "platform/gl_info.h"
+#include "render/passes/lighting_pass.h"
 #include "render/renderer.h"
 #include "scene/image_io.h"
 
@@ -79,8 +80,9 @@ int runRender(int argc, char** argv) {
 
   if (!quiet) {
     GlInfo info = queryGlInfo();
-    std::printf("scene     %s (%zu triangles, %zu materials, %zu lights, %zu cameras)\n", scene.source.c_str(),
-                scene.triangleCount(), scene.materials.size(), scene.lightNodes.size(), scene.cameraNodes.size());
+    std::printf("scene     %s (%zu triangles, %zu materials, %zu lights + %d random, %zu cameras)\n",
+                scene.source.c_str(), scene.triangleCount(), scene.materials.size(), scene.lightNodes.size(),
+                settings.lights.randomCount, scene.cameraNodes.size());
     std::printf("device    %s | %s | %s (%s)\n", info.renderer.c_str(), info.vendor.c_str(), info.version.c_str(),
                 context.platform().c_str());
     std::printf("image     %dx%d, %d frame(s)\n\n", width, height, settings.render.frames);
@@ -97,6 +99,13 @@ int runRender(int argc, char** argv) {
                   samples.size());
     }
     std::printf("  %-20s %9.3f\n\n", "sum of medians", total);
+    if (settings.lights.culling == LightCulling::tiled) {
+      gpu::LightCullStats stats = renderer.lightingPass().stats();
+      std::printf("tiled culling (%dpx tiles, capacity %d): %u tiles with surfaces, %u overflowed, largest list %u, "
+                  "%u list entries\n\n",
+                  settings.lights.tileSize, settings.lights.tileCapacity, stats.counters.w, stats.counters.x,
+                  stats.counters.z, stats.counters.y);
+    }
     std::printf("GPU memory (MiB)\n");
     size_t sum = 0;
     for (const MemoryEntry& entry : renderer.memory()) {

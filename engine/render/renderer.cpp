@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -43,7 +44,9 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   passes_.push_back(std::make_unique<DepthPrepass>());
   passes_.push_back(std::make_unique<GBufferPass>());
   passes_.push_back(std::make_unique<ConeTracePass>());
-  passes_.push_back(std::make_unique<LightingPass>());
+  auto lighting = std::make_unique<LightingPass>();
+  lightingPass_ = lighting.get();
+  passes_.push_back(std::move(lighting));
   passes_.push_back(std::make_unique<VoxelDebugPass>());
   passes_.push_back(std::make_unique<ToneMapPass>());
 }
@@ -57,8 +60,13 @@ void Renderer::setSettings(const Settings& settings) {
                         a.constantBias != b.constantBias || a.maxShadowedLights != b.maxShadowedLights;
   bool volumeChanged = voxelVolumeChanged(settings_.voxel, settings.voxel);
   bool bouncesChanged = settings_.voxel.bounces != settings.voxel.bounces;
+  const LightSettings& la = settings_.lights;
+  const LightSettings& lb = settings.lights;
+  bool randomLightsChanged = la.randomCount != lb.randomCount || la.randomSeed != lb.randomSeed ||
+                             la.randomRange != lb.randomRange || la.randomIntensity != lb.randomIntensity;
   settings_ = settings;
-  if (shadowsChanged) prepareLights();
+  if (shadowsChanged || randomLightsChanged) prepareLights();
+  if (randomLightsChanged && voxels_) voxels_->lightingValid = false;
   if (bouncesChanged && voxels_) voxels_->lightingValid = false;
   if (volumeChanged) {
     voxels_.reset();
@@ -173,6 +181,7 @@ void Renderer::prepareLights() {
     }
     lights_.push_back(g);
   }
+  appendRandomLights();
   static const gpu::GpuLight noLight{};
   lightBuffer_ = gl::Buffer("lights", std::max<size_t>(lights_.size(), 1) * sizeof(gpu::GpuLight),
                             lights_.empty() ? &noLight : lights_.data(), 0);
@@ -203,6 +212,30 @@ void Renderer::prepareLights() {
     shadows_.compareSampler.set(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   }
   shadows_.valid = false;
+}
+
+// lights.randomCount point lights, uniformly inside the scene's bounds, with random colours; the same seed gives the
+// same lights (std::mt19937 and the uniform distributions below are fully specified for a given seed... except
+// std::uniform_real_distribution, which is implementation-defined: Lucent is built with one standard library).
+void Renderer::appendRandomLights() {
+  const LightSettings& s = settings_.lights;
+  if (s.randomCount <= 0) return;
+  Bounds b = scene_.bounds;
+  if (b.empty()) b.extend(glm::vec3(-1.0f)), b.extend(glm::vec3(1.0f));
+  std::mt19937 random(static_cast<uint32_t>(s.randomSeed));
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  lights_.reserve(lights_.size() + static_cast<size_t>(s.randomCount));
+  for (int i = 0; i < s.randomCount; ++i) {
+    gpu::GpuLight g{};
+    glm::vec3 p = b.min + glm::vec3(unit(random), unit(random), unit(random)) * b.extent();
+    glm::vec3 color(unit(random), unit(random), unit(random));
+    color /= std::max({color.x, color.y, color.z, 1e-3f});
+    g.positionRange = glm::vec4(p, s.randomRange);
+    g.directionType = glm::vec4(0.0f, 0.0f, -1.0f, static_cast<float>(LightType::point));
+    g.color = glm::vec4(color * s.randomIntensity, 0.0f);
+    g.spotShadow = glm::vec4(1.0f, 0.0f, -1.0f, 0.0f);
+    lights_.push_back(g);
+  }
 }
 
 void Renderer::resizeTargets(int width, int height) {
@@ -299,6 +332,13 @@ ImageRGBA8 Renderer::readLdr() const {
     std::copy_n(&raw[static_cast<size_t>(image.height - 1 - y) * row], row,
                 &image.pixels[static_cast<size_t>(y) * row]);
   return image;
+}
+
+std::vector<float> Renderer::readDepth() const {
+  std::vector<float> depth(static_cast<size_t>(targets_.width) * static_cast<size_t>(targets_.height));
+  glGetTextureImage(targets_.depth.get(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * 4),
+                    depth.data());
+  return depth;
 }
 
 std::vector<MemoryEntry> Renderer::memory() const {

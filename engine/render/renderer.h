@@ -30,6 +30,7 @@ class Renderer {
 
   ImageRGBA32F readHdr() const;  // linear radiance, row 0 at the top
   ImageRGBA8 readLdr() const;    // tone-mapped sRGB, row 0 at the top
+  std::vector<float> readDepth() const;  // reversed depth, GL's order (row 0 at the bottom)
   GLuint ldrTexture() const { return targets_.ldr.get(); }
 
   gl::GpuTimers& timers() { return timers_; }
@@ -41,11 +42,13 @@ class Renderer {
   // Moves a mesh node (one flagged dynamic, typically) to a new world transform: its draws move, shadows are
   // re-rendered, and only the voxels it left and entered are voxelized again.
   void setNodeWorld(int node, const glm::mat4& world);
+  class LightingPass& lightingPass() { return *lightingPass_; }  // tiled-culling statistics and test hooks
 
  private:
   void prepareLights();
   void resizeTargets(int width, int height);
   void uploadVoxelUniforms();
+  void appendRandomLights();
 
   const Scene& scene_;
   Settings settings_;
@@ -59,6 +62,7 @@ class Renderer {
   gl::Sampler noShadowSampler_;
   gl::GpuTimers timers_;
   std::vector<std::unique_ptr<Pass>> passes_;
+  class LightingPass* lightingPass_ = nullptr;
 };
 
 }  // namespace lucent

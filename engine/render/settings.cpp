@@ -18,12 +18,12 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
   return {
       {"render.background", "radiance seen where no surface is (linear RGB)", 0, 1e6, {}, &s.render.background},
       {"render.debugView",
-       "what the image shows: the lit result, a G-buffer channel, a GI term or a voxel volume",
+       "what the image shows: the lit result, a G-buffer channel, a GI term, a voxel volume or the lights per tile",
        0,
-       15,
+       16,
        {"final", "albedo", "normal", "roughness", "metallic", "emissive", "depth", "shadow", "indirect",
         "indirect-diffuse", "indirect-specular", "ambient-occlusion", "voxel-albedo", "voxel-normal", "voxel-emission",
-        "voxel-radiance"},
+        "voxel-radiance", "light-count"},
        enumPointer(s.render.debugView)},
       {"render.voxelViewLevel",
        "voxel debug views: mip level shown (0 = full resolution)",
@@ -170,6 +170,15 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        {},
        &s.cone.aoStrength},
       {"cone.indirectScale", "multiplies indirect light (1 is energy-correct)", 0, 16, {}, &s.cone.indirectScale},
+      {"lights.culling", "how lighting finds the lights of a pixel: all lights, or per-tile lists", 0, 1,
+       {"brute-force", "tiled"}, enumPointer(s.lights.culling)},
+      {"lights.tileSize", "tile side in pixels for tiled culling (8, 16 or 32)", 8, 32, {}, &s.lights.tileSize},
+      {"lights.tileCapacity", "lights one tile's list holds; fuller tiles shade every light", 16, 4096, {},
+       &s.lights.tileCapacity},
+      {"lights.randomCount", "random point lights added to the scene (seeded)", 0, 1048576, {}, &s.lights.randomCount},
+      {"lights.randomSeed", "seed of the random lights", 0, 2147483647, {}, &s.lights.randomSeed},
+      {"lights.randomRange", "range of each random light in metres", 0, 1e4, {}, &s.lights.randomRange},
+      {"lights.randomIntensity", "intensity of each random light in candela", 0, 1e6, {}, &s.lights.randomIntensity},
       {"tonemap.operator",
        "HDR to display mapping",
        0,
@@ -261,6 +270,8 @@ json toJson(const SettingEntry& entry) {
 void validateSettings(const Settings& settings, const std::string& origin) {
   int resolution = settings.voxel.resolution;
   if ((resolution & (resolution - 1)) != 0) fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
+  int tile = settings.lights.tileSize;
+  if (tile != 8 && tile != 16 && tile != 32) fail("{}: lights.tileSize = {} must be 8, 16 or 32", origin, tile);
 }
 
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin) {

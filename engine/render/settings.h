@@ -44,7 +44,8 @@ enum class DebugView {
   voxelAlbedo,
   voxelNormal,
   voxelEmission,
-  voxelRadiance  // ray-marched voxel volumes
+  voxelRadiance,  // ray-marched voxel volumes
+  lightCount      // lights per tile (tiled culling), as a heat map
 };
 
 enum class ConservativeMode { automatic, hardware, geometryShader, off };
@@ -95,12 +96,27 @@ struct RenderSettings {
   int voxelViewDirection = 0;  // voxel radiance view: 0 isotropic base, 1..6 directional +X -X +Y -Y +Z -Z, [0, 6]
 };
 
+enum class LightCulling { bruteForce, tiled };
+
+// Many lights (engine/lighting): random lights added to any scene, and how the lighting pass finds the lights that
+// reach each pixel.
+struct LightSettings {
+  LightCulling culling = LightCulling::tiled;
+  int tileSize = 16;          // tile side in pixels: 8, 16 or 32
+  int tileCapacity = 512;     // lights a tile's list holds; a tile with more shades every light (never drops one)
+  int randomCount = 0;        // random point lights added to the scene, [0, 1048576]
+  int randomSeed = 1;         // their seed (the same seed gives the same lights), [0, 2^31)
+  float randomRange = 0.5f;   // their range in metres (attenuation reaches 0 there), [0, 1e4]
+  float randomIntensity = 0.5f;  // their intensity in candela, [0, 1e6]
+};
+
 struct Settings {
   RenderSettings render;
   ShadowSettings shadow;
   ToneMapSettings tonemap;
   VoxelSettings voxel;
   ConeSettings cone;
+  LightSettings lights;
 };
 
 // One row of the table: a pointer into a Settings instance plus its metadata.

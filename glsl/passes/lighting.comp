@@ -1,14 +1,41 @@
 #version 450 core
-// Deferred direct lighting in a compute shader: one thread per pixel reconstructs the surface from the G-buffer and
-// sums every punctual light through the glTF BRDF, with PCF shadows for lights that own shadow-map layers, plus
-// emission. Writes linear HDR radiance. Debug views replace the result with one G-buffer channel.
+// Deferred lighting in a compute shader: one thread per pixel reconstructs the surface from the G-buffer and sums
+// punctual lights through the glTF BRDF, with PCF shadows for lights that own shadow-map layers, plus emission and
+// cone-traced indirect light. Writes linear HDR radiance. Debug views replace the result with one channel.
+// Built twice: brute force (every light for every pixel), and with LUCENT_TILED, tiled deferred shading (Andersson
+// 2009; Olsson & Assarsson 2011): a work group per LUCENT_TILE_SIZE^2 tile finds the tile's depth range with shared
+// atomics, tests every light's bounding sphere against the tile's frustum, keeps the survivors in a shared list, and
+// each thread shades its pixel from that list. A list that overflows LUCENT_TILE_CAPACITY makes its tile shade every
+// light (counted in LightCullStats): slower, never wrong.
 #include "lib/common.glsl"
 #include "lib/packing.glsl"
 #include "lib/brdf.glsl"
 #include "lib/lights.glsl"
 #include "lib/shadows.glsl"
 
+#ifdef LUCENT_TILED
+layout(local_size_x = LUCENT_TILE_SIZE, local_size_y = LUCENT_TILE_SIZE) in;
+layout(std430, binding = LUCENT_SSBO_LIGHT_CULL_STATS) buffer LightCullStatsBlock { LightCullStats cullStats; };
+layout(std430, binding = LUCENT_SSBO_TILE_LISTS) writeonly buffer TileListBlock { uint tileLists[]; };
+layout(location = LUCENT_LOC_EXPORT_TILE_LISTS) uniform uint exportTileLists;
+shared uint tileMinDepthBits, tileMaxDepthBits, tileLightCount;
+shared uint tileLights[LUCENT_TILE_CAPACITY];
+shared vec4 tilePlanes[4];   // view-space side planes (xyz normal pointing in, w offset)
+shared vec2 tileDepthRange;  // view-space distance along -z of the nearest and farthest surface
+
+// A light's reach as a sphere: centre (view space) and radius; radius < 0 means unbounded (directional, range 0).
+vec4 lightSphere(GpuLight light) {
+  if (int(light.directionType.w) == LUCENT_LIGHT_DIRECTIONAL || light.positionRange.w <= 0.0) return vec4(0, 0, 0, -1);
+  return vec4((frame.view * vec4(light.positionRange.xyz, 1.0)).xyz, light.positionRange.w);
+}
+
+vec3 viewPoint(vec2 ndc, float depth) {
+  vec4 p = inverse(frame.projection) * vec4(ndc, depth, 1.0);
+  return p.xyz / p.w;
+}
+#else
 layout(local_size_x = LUCENT_LIGHTING_GROUP, local_size_y = LUCENT_LIGHTING_GROUP) in;
+#endif
 
 layout(binding = LUCENT_TEX_GBUFFER_ALBEDO) uniform sampler2D gbufferAlbedo;
 layout(binding = LUCENT_TEX_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
@@ -21,10 +48,85 @@ layout(binding = LUCENT_IMG_HDR, rgba16f) uniform writeonly image2D hdrImage;
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = ivec2(frame.viewport.xy);
-  if (pixel.x >= size.x || pixel.y >= size.y) return;
-
-  float depth = texelFetch(gbufferDepth, pixel, 0).r;
+  bool inside = pixel.x < size.x && pixel.y < size.y;  // tiles at the right and top edges are partly outside
+  float depth = inside ? texelFetch(gbufferDepth, pixel, 0).r : 0.0;
   uint view = frame.counts.y;
+
+#ifdef LUCENT_TILED
+  // 1. The tile's depth range over its surface pixels (sky pixels have reversed depth 0 and take no part).
+  if (gl_LocalInvocationIndex == 0u) {
+    tileMinDepthBits = 0xffffffffu;
+    tileMaxDepthBits = 0u;
+    tileLightCount = 0u;
+  }
+  barrier();
+  if (depth > 0.0) {
+    atomicMin(tileMinDepthBits, floatBitsToUint(depth));  // positive floats order like their bits
+    atomicMax(tileMaxDepthBits, floatBitsToUint(depth));
+  }
+  barrier();
+  bool tileHasSurface = tileMaxDepthBits != 0u;
+  // 2. The tile's frustum in view space: four side planes through its corners, and its depth range.
+  if (gl_LocalInvocationIndex == 0u && tileHasSurface) {
+    float nearDepth = uintBitsToFloat(tileMaxDepthBits), farDepth = uintBitsToFloat(tileMinDepthBits);
+    vec2 lo = vec2(gl_WorkGroupID.xy * uvec2(LUCENT_TILE_SIZE)) * frame.viewport.zw * 2.0 - 1.0;
+    vec2 hi = vec2((gl_WorkGroupID.xy + 1u) * uvec2(LUCENT_TILE_SIZE)) * frame.viewport.zw * 2.0 - 1.0;
+    vec2 corners[4] = vec2[4](lo, vec2(hi.x, lo.y), hi, vec2(lo.x, hi.y));
+    // Side planes from two fixed depths (the near plane and twice as far), not from the tile's own depth range:
+    // a tile whose surfaces all lie at one depth would give coincident corners and a degenerate plane.
+    vec3 nearCorners[4], farCorners[4];
+    vec3 centre = vec3(0.0);
+    for (int i = 0; i < 4; ++i) {
+      nearCorners[i] = viewPoint(corners[i], 1.0);
+      farCorners[i] = viewPoint(corners[i], 0.5);
+      centre += nearCorners[i] + farCorners[i];
+    }
+    centre /= 8.0;
+    for (int i = 0; i < 4; ++i) {
+      vec3 a = nearCorners[i], b = nearCorners[(i + 1) % 4], c = farCorners[i];
+      vec3 n = normalize(cross(b - a, c - a));
+      if (dot(n, centre - a) < 0.0) n = -n;
+      tilePlanes[i] = vec4(n, -dot(n, a));
+    }
+    tileDepthRange = vec2(-viewPoint(corners[0], nearDepth).z, -viewPoint(corners[0], farDepth).z);
+  }
+  barrier();
+  // 3. Every light against the tile, spread over the group's threads.
+  if (tileHasSurface) {
+    for (uint i = gl_LocalInvocationIndex; i < frame.counts.x; i += uint(LUCENT_TILE_SIZE * LUCENT_TILE_SIZE)) {
+      vec4 sphere = lightSphere(lights[i]);
+      bool touches = sphere.w < 0.0;
+      if (!touches) {
+        float distanceAlong = -sphere.z;
+        touches = distanceAlong + sphere.w >= tileDepthRange.x && distanceAlong - sphere.w <= tileDepthRange.y;
+        for (int p = 0; p < 4 && touches; ++p) touches = dot(tilePlanes[p].xyz, sphere.xyz) + tilePlanes[p].w >= -sphere.w;
+      }
+      if (touches) {
+        uint slot = atomicAdd(tileLightCount, 1u);
+        if (slot < uint(LUCENT_TILE_CAPACITY)) tileLights[slot] = i;
+      }
+    }
+  }
+  barrier();
+  uint listed = tileLightCount;
+  bool overflow = listed > uint(LUCENT_TILE_CAPACITY);
+  uint tileIndex = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+  if (gl_LocalInvocationIndex == 0u) {
+    if (overflow) atomicAdd(cullStats.counters.x, 1u);
+    atomicAdd(cullStats.counters.y, min(listed, uint(LUCENT_TILE_CAPACITY)));
+    atomicMax(cullStats.counters.z, listed);
+    if (tileHasSurface) atomicAdd(cullStats.counters.w, 1u);
+    if (exportTileLists != 0u) tileLists[tileIndex * uint(LUCENT_TILE_CAPACITY + 1)] = listed;
+  }
+  if (exportTileLists != 0u)
+    for (uint k = gl_LocalInvocationIndex; k < min(listed, uint(LUCENT_TILE_CAPACITY)); k += uint(LUCENT_TILE_SIZE * LUCENT_TILE_SIZE))
+      tileLists[tileIndex * uint(LUCENT_TILE_CAPACITY + 1) + 1u + k] = tileLights[k];
+  uint lightCount = overflow ? frame.counts.x : listed;
+#else
+  uint lightCount = frame.counts.x;
+#endif
+
+  if (!inside) return;
   if (depth <= 0.0) {  // reversed depth cleared to 0: nothing was drawn here
     imageStore(hdrImage, pixel, vec4(view == LUCENT_VIEW_FINAL ? frame.background.rgb : vec3(0.0), 1.0));
     return;
@@ -43,7 +145,12 @@ void main() {
 
   vec3 radiance = emissive;
   float shadowSum = 0.0;
-  for (uint i = 0u; i < frame.counts.x; ++i) {
+  for (uint k = 0u; k < lightCount; ++k) {
+#ifdef LUCENT_TILED
+    uint i = overflow ? k : tileLights[k];
+#else
+    uint i = k;
+#endif
     GpuLight light = lights[i];
     LightSample s = sampleLight(light, position);
     if (dot(N, s.L) <= 0.0 || max(s.irradiance.r, max(s.irradiance.g, s.irradiance.b)) <= 0.0) continue;
@@ -78,6 +185,17 @@ void main() {
   else if (view == LUCENT_VIEW_INDIRECT_DIFFUSE) result = indirectD.rgb;
   else if (view == LUCENT_VIEW_INDIRECT_SPECULAR) result = indirectS;
   else if (view == LUCENT_VIEW_AMBIENT_OCCLUSION) result = vec3(indirectD.a);
+  else if (view == LUCENT_VIEW_LIGHT_COUNT) {
+    // Heat map of the lights this pixel loops over: black 0, blue .. green .. red at the tile capacity, white past
+    // it (an overflowing tile shades every light). Brute force shows every pixel at the full light count.
+#ifdef LUCENT_TILED
+    float t = float(lightCount) / float(LUCENT_TILE_CAPACITY);
+#else
+    float t = lightCount > 0u ? 1.0 + float(lightCount) : 0.0;
+#endif
+    result = t > 1.0 ? vec3(1.0) : t <= 0.0 ? vec3(0.0)
+             : clamp(vec3(2.0 * t - 0.5, 1.0 - abs(2.0 * t - 1.0) * 1.5, 1.0 - 2.0 * t + 0.5), 0.0, 1.0);
+  }
   else if (view == LUCENT_VIEW_SHADOW) result = vec3(frame.counts.x > 0u ? shadowSum / float(frame.counts.x) : 1.0);
   // Keep NaN/Inf (a degenerate G-buffer texel, an absurd intensity) out of the HDR image.
   if (any(isnan(result)) || any(isinf(result))) result = vec3(0.0);

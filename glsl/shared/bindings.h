@@ -11,6 +11,8 @@
 #define LUCENT_SSBO_LIGHTS 2
 #define LUCENT_SSBO_SHADOW_VIEWS 3
 #define LUCENT_SSBO_VOXEL_STATS 4
+#define LUCENT_SSBO_LIGHT_CULL_STATS 5
+#define LUCENT_SSBO_TILE_LISTS 6   // tests only: every tile's light list ([count, index...] per tile)
 #define LUCENT_SSBO_LAYOUT_TEST 7
 
 // Texture units: material slots (G-buffer and shadow passes)
@@ -51,6 +53,7 @@
 #define LUCENT_LOC_SHADOW_LAYER 1
 #define LUCENT_LOC_VOXEL_REGION_MIN 2  // voxelization writes only voxels in [min, max)
 #define LUCENT_LOC_VOXEL_REGION_MAX 3
+#define LUCENT_LOC_EXPORT_TILE_LISTS 4  // lighting pass: 1 writes the tile lists to LUCENT_SSBO_TILE_LISTS
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

@@ -34,6 +34,14 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_VIEW_VOXEL_NORMAL 13
 #define LUCENT_VIEW_VOXEL_EMISSION 14
 #define LUCENT_VIEW_VOXEL_RADIANCE 15
+#define LUCENT_VIEW_LIGHT_COUNT 16  // lights per tile (tiled culling) as a heat map
+
+// Statistics of tiled light culling.
+LUCENT_STRUCT(LightCullStats) {
+  uvec4 counters;  // x tiles whose list overflowed (they shade every light instead), y list entries, z largest list,
+                   // w tiles with at least one surface pixel
+};
+LUCENT_SIZE_CHECK(LightCullStats, 16);
 
 LUCENT_STRUCT(FrameUniforms) {
   mat4 view;

@@ -1,10 +1,15 @@
 #include "render/passes/lighting_pass.h"
 
+#include <fmt/format.h>
+
 #include "glsl/shared/bindings.h"
 
 namespace lucent {
 
-LightingPass::LightingPass() : program_("deferred lighting", {"passes/lighting.comp"}) {}
+LightingPass::LightingPass() : bruteForce_("deferred lighting", {"passes/lighting.comp"}) {
+  gpu::LightCullStats zero{};
+  stats_ = gl::Buffer("light culling stats", sizeof(zero), &zero);
+}
 
 void LightingPass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
@@ -13,11 +18,49 @@ void LightingPass::execute(Frame& frame) {
   const GLuint noSamplers[4] = {0, 0, 0, 0};
   glBindSamplers(LUCENT_TEX_GBUFFER_ALBEDO, 4, noSamplers);
   glBindImageTexture(LUCENT_IMG_HDR, targets.hdr.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  program_.use();
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  glDispatchCompute((static_cast<GLuint>(targets.width) + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP,
-                    (static_cast<GLuint>(targets.height) + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP, 1);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  const LightSettings& s = frame.settings.lights;
+  GLuint width = static_cast<GLuint>(targets.width), height = static_cast<GLuint>(targets.height);
+  if (s.culling == LightCulling::bruteForce) {
+    bruteForce_.use();
+    glDispatchCompute((width + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP,
+                      (height + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP, 1);
+  } else {
+    auto key = std::make_pair(s.tileSize, s.tileCapacity);
+    auto it = tiled_.find(key);
+    if (it == tiled_.end())
+      it = tiled_
+               .emplace(key, gl::Program(fmt::format("tiled lighting {}px {}", s.tileSize, s.tileCapacity),
+                                         {"passes/lighting.comp"},
+                                         {"LUCENT_TILED", fmt::format("LUCENT_TILE_SIZE {}", s.tileSize),
+                                          fmt::format("LUCENT_TILE_CAPACITY {}", s.tileCapacity)}))
+               .first;
+    GLuint tile = static_cast<GLuint>(s.tileSize);
+    GLuint tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
+    gpu::LightCullStats zero{};
+    stats_.update(&zero, sizeof(zero));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_LIGHT_CULL_STATS, stats_.get());
+    size_t listBytes = static_cast<size_t>(tilesX) * tilesY * (static_cast<size_t>(s.tileCapacity) + 1) * 4;
+    if (exportLists_ && lists_.bytes() != listBytes) lists_ = gl::Buffer("tile lists (tests)", listBytes);
+    if (!lists_) lists_ = gl::Buffer("tile lists (unused)", 4);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_TILE_LISTS, lists_.get());
+    glProgramUniform1ui(it->second.get(), LUCENT_LOC_EXPORT_TILE_LISTS, exportLists_ ? 1u : 0u);
+    it->second.use();
+    glDispatchCompute(tilesX, tilesY, 1);
+  }
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+gpu::LightCullStats LightingPass::stats() const {
+  gpu::LightCullStats out{};
+  glGetNamedBufferSubData(stats_.get(), 0, sizeof(out), &out);
+  return out;
+}
+
+std::vector<uint32_t> LightingPass::tileLists() const {
+  std::vector<uint32_t> out(lists_.bytes() / 4);
+  if (!out.empty()) glGetNamedBufferSubData(lists_.get(), 0, static_cast<GLsizeiptr>(lists_.bytes()), out.data());
+  return out;
 }
 
 }  // namespace lucent

@@ -1,7 +1,11 @@
-// Deferred lighting (glsl/passes/lighting.comp): every punctual light per pixel, PCF shadows, emission, and the
-// cone-traced indirect light when voxel GI is on.
+// Deferred lighting (glsl/passes/lighting.comp): punctual lights per pixel (every light, or the lights of the
+// pixel's tile when lights.culling = tiled), PCF shadows, emission, and the cone-traced indirect light when voxel
+// GI is on. Tiled programs are compiled on first use for each (tile size, capacity).
 #pragma once
 
+#include <map>
+
+#include "glsl/shared/types.h"
 #include "render/frame.h"
 #include "shader/program.h"
 
@@ -13,8 +17,16 @@ class LightingPass final : public Pass {
   const char* name() const override { return "deferred lighting"; }
   void execute(Frame& frame) override;
 
+  gpu::LightCullStats stats() const;  // of the last frame (waits for the GPU)
+  // Tests: the next frames also write each tile's list ([count, indices...], capacity + 1 entries per tile).
+  void exportTileLists(bool enable) { exportLists_ = enable; }
+  std::vector<uint32_t> tileLists() const;
+
  private:
-  gl::Program program_;
+  gl::Program bruteForce_;
+  std::map<std::pair<int, int>, gl::Program> tiled_;
+  gl::Buffer stats_, lists_;
+  bool exportLists_ = false;
 };
 
 }  // namespace lucent

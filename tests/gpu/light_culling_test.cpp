@@ -1,0 +1,200 @@
+// Tiled light culling against brute force: every light that reaches a pixel (checked on the CPU from the depth
+// buffer, in double precision) is in the pixel's tile list, and the tiled image equals brute-force shading, across
+// tile sizes, an overflowing capacity, odd viewport sizes and the edge cases lights and cameras can take.
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "gpu_test.h"
+#include "render/passes/lighting_pass.h"
+#include "render/renderer.h"
+#include "scene/gltf_loader.h"
+
+namespace lucent {
+namespace {
+
+class LightCullingTest : public test::GpuTest {};
+
+Settings manyLights(int count, float range, const std::string& culling) {
+  Settings s;
+  applySetting(s, "voxel.enabled=false");
+  applySetting(s, "shadow.enabled=false");
+  applySetting(s, "lights.randomCount=" + std::to_string(count));
+  applySetting(s, "lights.randomRange=" + std::to_string(range));
+  applySetting(s, "lights.culling=" + culling);
+  return s;
+}
+
+ImageRGBA32F render(const Scene& scene, const Settings& settings, int width, int height, int camera = 0) {
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, camera, static_cast<float>(width) / static_cast<float>(height)), width, height);
+  return renderer.readHdr();
+}
+
+// The two images agree within half-float rounding: the sums run over the same lights in another order, and each
+// pixel is stored as RGBA16F (relative step 2^-10 at most, plus one step of the sum's last term).
+void expectSameImage(const ImageRGBA32F& a, const ImageRGBA32F& b) {
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  int bad = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    float tolerance = 2.0f * std::abs(a.pixels[i]) / 1024.0f + 1e-4f;
+    if (std::abs(a.pixels[i] - b.pixels[i]) > tolerance && bad++ < 5)
+      ADD_FAILURE() << "value " << i << ": " << a.pixels[i] << " vs " << b.pixels[i];
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+TEST_F(LightCullingTest, EveryLightThatReachesAPixelIsInItsTileList) {
+  Scene scene = loadDefaultScene();
+  const int width = 150, height = 100;  // not multiples of the tile sizes
+  for (int tile : {8, 16, 32}) {
+    SCOPED_TRACE(tile);
+    Settings settings = manyLights(1500, 0.2f, "tiled");
+    applySetting(settings, "lights.tileSize=" + std::to_string(tile));
+    applySetting(settings, "lights.tileCapacity=4096");
+    Renderer renderer(scene, settings);
+    CameraView view = sceneCamera(scene, 0, static_cast<float>(width) / height);
+    renderer.lightingPass().exportTileLists(true);
+    renderer.render(view, width, height);
+    std::vector<uint32_t> lists = renderer.lightingPass().tileLists();
+    std::vector<float> depth = renderer.readDepth();
+    const auto& lights = renderer.gpuLights();
+    glm::dmat4 inverseViewProjection = glm::inverse(glm::dmat4(view.projection) * glm::dmat4(view.view));
+    int tilesX = (width + tile - 1) / tile;
+    size_t stride = 4096 + 1, checked = 0, missing = 0;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        double d = depth[static_cast<size_t>(y) * width + x];
+        if (d <= 0.0) continue;
+        glm::dvec4 p = inverseViewProjection *
+                       glm::dvec4((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, d, 1.0);
+        glm::dvec3 world = glm::dvec3(p) / p.w;
+        size_t tileBase = static_cast<size_t>((y / tile) * tilesX + x / tile) * stride;
+        uint32_t count = lists[tileBase];
+        ASSERT_LE(count, 4096u);
+        for (size_t i = 0; i < lights.size(); ++i) {
+          double range = lights[i].positionRange.w;
+          double distance = glm::length(world - glm::dvec3(lights[i].positionRange));
+          // Lights within 1e-4 of their range of the surface reach it by less than float precision: skipped.
+          if (range > 0.0 && distance > range * (1.0 - 1e-4)) continue;
+          ++checked;
+          bool listed = false;
+          for (uint32_t k = 0; k < count && !listed; ++k) listed = lists[tileBase + 1 + k] == i;
+          missing += !listed;
+        }
+      }
+    EXPECT_GT(checked, 1000u);
+    EXPECT_EQ(missing, 0u) << "of " << checked << " (pixel, light) pairs";
+  }
+}
+
+TEST_F(LightCullingTest, TiledShadingEqualsBruteForce) {
+  Scene scene = loadDefaultScene();
+  ImageRGBA32F reference = render(scene, manyLights(1200, 0.25f, "brute-force"), 150, 100);
+  for (int tile : {8, 16, 32}) {
+    SCOPED_TRACE(tile);
+    Settings settings = manyLights(1200, 0.25f, "tiled");
+    applySetting(settings, "lights.tileSize=" + std::to_string(tile));
+    expectSameImage(render(scene, settings, 150, 100), reference);
+  }
+}
+
+TEST_F(LightCullingTest, OverflowingTilesShadeEveryLight) {
+  Scene scene = loadDefaultScene();
+  Settings settings = manyLights(1200, 0.4f, "tiled");
+  applySetting(settings, "lights.tileCapacity=16");
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, 0, 1.5f), 150, 100);
+  gpu::LightCullStats stats = renderer.lightingPass().stats();
+  EXPECT_GT(stats.counters.x, 0u) << "no tile overflowed: the test does not test overflow";
+  EXPECT_GT(stats.counters.z, 16u);
+  expectSameImage(renderer.readHdr(), render(scene, manyLights(1200, 0.4f, "brute-force"), 150, 100));
+}
+
+TEST_F(LightCullingTest, RangesZeroAndHugeAndAnOddViewport) {
+  Scene scene = loadDefaultScene();
+  // Range 0 is glTF's "infinite": no sphere to cull with, every tile keeps the light.
+  for (float range : {0.0f, 1e4f}) {
+    SCOPED_TRACE(range);
+    expectSameImage(render(scene, manyLights(40, range, "tiled"), 96, 64),
+                    render(scene, manyLights(40, range, "brute-force"), 96, 64));
+  }
+  expectSameImage(render(scene, manyLights(300, 0.2f, "tiled"), 1366, 768),
+                  render(scene, manyLights(300, 0.2f, "brute-force"), 1366, 768));
+}
+
+TEST_F(LightCullingTest, LightsBehindTheCameraAcrossTheNearPlaneAroundTheCameraAndExtremeSpots) {
+  test::SceneBuilder b;
+  Material grey;
+  grey.metallic = 0.0f;
+  int m = b.addMaterial(grey);
+  b.addQuad({0, 0, 0}, {2, 0, 0}, {0, 0, -2}, m);  // a floor, facing up
+  Camera camera;
+  camera.yfov = 1.0f;
+  camera.znear = 1e-3f;
+  camera.zfar = 1e5f;
+  const glm::vec3 eye(0, 1, 2);
+  b.addCamera(camera, eye, {0, 0, 0});
+  glm::vec3 forward = glm::normalize(glm::vec3(0) - eye);
+  Light point;
+  point.type = LightType::point;
+  point.intensity = 2.0f;
+  point.range = 1.5f;
+  b.addLight(point, eye - forward * 0.5f, {0, -1, 0});    // behind the camera, its sphere reaching past it
+  b.addLight(point, eye + forward * 1e-3f, {0, -1, 0});   // straddling the near plane
+  Light around = point;
+  around.range = 3.0f;
+  b.addLight(around, eye + glm::vec3(0.1f, 0, 0), {0, -1, 0});  // the camera inside its sphere
+  Light spot;
+  spot.type = LightType::spot;
+  spot.intensity = 5.0f;
+  spot.range = 3.0f;
+  spot.innerConeAngle = 0.0f;
+  spot.outerConeAngle = glm::radians(0.1f);
+  b.addLight(spot, {0.5f, 1.0f, -0.5f}, {0, -1, 0});
+  spot.innerConeAngle = glm::radians(89.0f);
+  spot.outerConeAngle = glm::radians(89.9f);
+  b.addLight(spot, {-0.5f, 0.5f, -0.5f}, {0, -1, 0});
+  Scene scene = b.build();
+  Settings tiled, brute;
+  for (Settings* s : {&tiled, &brute}) {
+    applySetting(*s, "voxel.enabled=false");
+    applySetting(*s, "shadow.enabled=false");
+  }
+  applySetting(brute, "lights.culling=brute-force");
+  ImageRGBA32F reference = render(scene, brute, 120, 80);
+  float brightest = 0.0f;
+  for (float v : reference.pixels) brightest = std::max(brightest, v);
+  EXPECT_GT(brightest, 1.0f);  // the lights do light the floor
+  expectSameImage(render(scene, tiled, 120, 80), reference);
+}
+
+TEST_F(LightCullingTest, AnAllSkyFrameKeepsNoLights) {
+  Scene scene = loadDefaultScene();  // the Cornell box, seen from its camera's position looking away from it
+  Settings settings = manyLights(500, 0.5f, "tiled");
+  Renderer renderer(scene, settings);
+  CameraView away = sceneCamera(scene, 0, 1.5f);
+  away.view = glm::lookAt(away.position, away.position + glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+  renderer.render(away, 96, 64);
+  gpu::LightCullStats stats = renderer.lightingPass().stats();
+  EXPECT_EQ(stats.counters.w, 0u);  // no tile has a surface
+  EXPECT_EQ(stats.counters.y, 0u);  // so no tile lists a light
+  ImageRGBA32F image = renderer.readHdr();
+  for (size_t i = 0; i < image.pixels.size(); i += 4) ASSERT_EQ(image.pixels[i], 0.0f);  // the black background
+}
+
+TEST_F(LightCullingTest, NoLights) {
+  test::SceneBuilder b;
+  Material grey;
+  b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, b.addMaterial(grey));
+  Scene scene = b.build();
+  Settings settings;
+  applySetting(settings, "voxel.enabled=false");
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, -1, 1.0f), 40, 40);
+  EXPECT_EQ(renderer.lightingPass().stats().counters.y, 0u);
+  for (float v : renderer.readHdr().pixels) EXPECT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace lucent
