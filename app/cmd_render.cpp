@@ -101,8 +101,8 @@ int runRender(int argc, char** argv) {
     std::printf("  %-20s %9.3f\n\n", "sum of medians", total);
     if (settings.lights.culling == LightCulling::tiled) {
       gpu::LightCullStats stats = renderer.lightingPass().stats();
-      std::printf("tiled culling (%dpx tiles, capacity %d): %u tiles with surfaces, %u overflowed, largest list %u, "
-                  "%u list entries\n\n",
+      std::printf("tiled culling (%dpx tiles, %d lights per round): %u tiles with surfaces, %u needed more than one "
+                  "round, largest list %u, %u list entries\n\n",
                   settings.lights.tileSize, settings.lights.tileCapacity, stats.counters.w, stats.counters.x,
                   stats.counters.z, stats.counters.y);
     }

@@ -5,8 +5,9 @@
 // Built twice: brute force (every light for every pixel), and with LUCENT_TILED, tiled deferred shading (Andersson
 // 2009; Olsson & Assarsson 2011): a work group per LUCENT_TILE_SIZE^2 tile finds the tile's depth range with shared
 // atomics, tests every light's bounding sphere against the tile's frustum, keeps the survivors in a shared list, and
-// each thread shades its pixel from that list. A list that overflows LUCENT_TILE_CAPACITY makes its tile shade every
-// light (counted in LightCullStats): slower, never wrong.
+// each thread shades its pixel from that list. Lights are culled in rounds of LUCENT_TILE_CAPACITY: a round's
+// survivors always fit the shared list, so no light is ever dropped, and a crowded tile only costs more rounds
+// (counted in LightCullStats), never a pass over every light for every pixel.
 #include "lib/common.glsl"
 #include "lib/packing.glsl"
 #include "lib/brdf.glsl"
@@ -17,7 +18,7 @@
 layout(local_size_x = LUCENT_TILE_SIZE, local_size_y = LUCENT_TILE_SIZE) in;
 layout(std430, binding = LUCENT_SSBO_LIGHT_CULL_STATS) buffer LightCullStatsBlock { LightCullStats cullStats; };
 layout(std430, binding = LUCENT_SSBO_TILE_LISTS) writeonly buffer TileListBlock { uint tileLists[]; };
-layout(location = LUCENT_LOC_EXPORT_TILE_LISTS) uniform uint exportTileLists;
+layout(location = LUCENT_LOC_EXPORT_TILE_LISTS) uniform uint exportStride;  // 0: off; else entries per tile
 shared uint tileMinDepthBits, tileMaxDepthBits, tileLightCount;
 shared uint tileLights[LUCENT_TILE_CAPACITY];
 shared vec4 tilePlanes[4];   // view-space side planes (xyz normal pointing in, w offset)
@@ -45,27 +46,57 @@ layout(binding = LUCENT_TEX_INDIRECT_DIFFUSE) uniform sampler2D indirectDiffuseT
 layout(binding = LUCENT_TEX_INDIRECT_SPECULAR) uniform sampler2D indirectSpecularTexture;
 layout(binding = LUCENT_IMG_HDR, rgba16f) uniform writeonly image2D hdrImage;
 
+// Outgoing radiance at the surface from light i (shadowed where it owns shadow maps); `visible` gets its shadow term.
+vec3 shadeLight(uint i, vec3 position, vec3 N, vec3 V, vec3 baseColor, float metallic, float roughness,
+                inout float shadowSum) {
+  GpuLight light = lights[i];
+  LightSample s = sampleLight(light, position);
+  if (dot(N, s.L) <= 0.0 || max(s.irradiance.r, max(s.irradiance.g, s.irradiance.b)) <= 0.0) return vec3(0.0);
+  float visible = shadowFactor(light, position, N, s.distance, frame.shadow.y, frame.shadow.x, frame.shadow.z);
+  shadowSum += visible;
+  return evaluateBrdfCosine(N, V, s.L, baseColor, metallic, roughness) * s.irradiance * visible;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = ivec2(frame.viewport.xy);
   bool inside = pixel.x < size.x && pixel.y < size.y;  // tiles at the right and top edges are partly outside
   float depth = inside ? texelFetch(gbufferDepth, pixel, 0).r : 0.0;
+  bool surface = depth > 0.0;  // reversed depth cleared to 0: nothing was drawn here
   uint view = frame.counts.y;
 
+  vec4 albedoOcclusion = vec4(0.0), normalRoughMetal = vec4(0.0);
+  vec3 emissive = vec3(0.0), N = vec3(0.0, 0.0, 1.0), position = vec3(0.0), V = vec3(0.0, 0.0, 1.0);
+  if (surface) {
+    albedoOcclusion = texelFetch(gbufferAlbedo, pixel, 0);
+    normalRoughMetal = texelFetch(gbufferNormal, pixel, 0);
+    emissive = texelFetch(gbufferEmissive, pixel, 0).rgb;
+    N = decodeOctahedral(normalRoughMetal.xy);
+    vec2 ndc = (vec2(pixel) + 0.5) * frame.viewport.zw * 2.0 - 1.0;
+    vec4 world = frame.inverseViewProjection * vec4(ndc, depth, 1.0);
+    position = world.xyz / world.w;
+    V = frame.cameraPosition.w > 0.0 ? -frame.cameraPosition.xyz  // orthographic: w flags a view direction
+                                     : normalize(frame.cameraPosition.xyz - position);
+  }
+  float roughness = normalRoughMetal.z, metallic = normalRoughMetal.w;
+  vec3 radiance = emissive;
+  float shadowSum = 0.0;
+
 #ifdef LUCENT_TILED
-  // 1. The tile's depth range over its surface pixels (sky pixels have reversed depth 0 and take no part).
+  const uint threads = uint(LUCENT_TILE_SIZE * LUCENT_TILE_SIZE);
+  const uint capacity = uint(LUCENT_TILE_CAPACITY);
+  // 1. The tile's depth range over its surface pixels (sky pixels take no part).
   if (gl_LocalInvocationIndex == 0u) {
     tileMinDepthBits = 0xffffffffu;
     tileMaxDepthBits = 0u;
-    tileLightCount = 0u;
   }
   barrier();
-  if (depth > 0.0) {
+  if (surface) {
     atomicMin(tileMinDepthBits, floatBitsToUint(depth));  // positive floats order like their bits
     atomicMax(tileMaxDepthBits, floatBitsToUint(depth));
   }
   barrier();
-  bool tileHasSurface = tileMaxDepthBits != 0u;
+  bool tileHasSurface = tileMaxDepthBits != 0u;  // the same for the whole group
   // 2. The tile's frustum in view space: four side planes through its corners, and its depth range.
   if (gl_LocalInvocationIndex == 0u && tileHasSurface) {
     float nearDepth = uintBitsToFloat(tileMaxDepthBits), farDepth = uintBitsToFloat(tileMinDepthBits);
@@ -91,9 +122,14 @@ void main() {
     tileDepthRange = vec2(-viewPoint(corners[0], nearDepth).z, -viewPoint(corners[0], farDepth).z);
   }
   barrier();
-  // 3. Every light against the tile, spread over the group's threads.
-  if (tileHasSurface) {
-    for (uint i = gl_LocalInvocationIndex; i < frame.counts.x; i += uint(LUCENT_TILE_SIZE * LUCENT_TILE_SIZE)) {
+  // 3. Rounds of `capacity` lights: cull them into the shared list, shade from it, go on.
+  uint tileIndex = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+  uint total = 0u, rounds = 0u;
+  for (uint base = 0u; tileHasSurface && base < frame.counts.x; base += capacity) {
+    if (gl_LocalInvocationIndex == 0u) tileLightCount = 0u;
+    barrier();
+    uint end = min(base + capacity, frame.counts.x);
+    for (uint i = base + gl_LocalInvocationIndex; i < end; i += threads) {
       vec4 sphere = lightSphere(lights[i]);
       bool touches = sphere.w < 0.0;
       if (!touches) {
@@ -101,62 +137,39 @@ void main() {
         touches = distanceAlong + sphere.w >= tileDepthRange.x && distanceAlong - sphere.w <= tileDepthRange.y;
         for (int p = 0; p < 4 && touches; ++p) touches = dot(tilePlanes[p].xyz, sphere.xyz) + tilePlanes[p].w >= -sphere.w;
       }
-      if (touches) {
-        uint slot = atomicAdd(tileLightCount, 1u);
-        if (slot < uint(LUCENT_TILE_CAPACITY)) tileLights[slot] = i;
-      }
+      if (touches) tileLights[atomicAdd(tileLightCount, 1u)] = i;  // at most `capacity` per round: always fits
     }
+    barrier();
+    uint listed = tileLightCount;
+    if (surface)
+      for (uint k = 0u; k < listed; ++k)
+        radiance += shadeLight(tileLights[k], position, N, V, albedoOcclusion.rgb, metallic, roughness, shadowSum);
+    if (exportStride != 0u)
+      for (uint k = gl_LocalInvocationIndex; k < listed && 1u + total + k < exportStride; k += threads)
+        tileLists[tileIndex * exportStride + 1u + total + k] = tileLights[k];
+    total += listed;
+    ++rounds;
+    barrier();  // everyone is done with this round's list before the next one overwrites it
   }
-  barrier();
-  uint listed = tileLightCount;
-  bool overflow = listed > uint(LUCENT_TILE_CAPACITY);
-  uint tileIndex = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
   if (gl_LocalInvocationIndex == 0u) {
-    if (overflow) atomicAdd(cullStats.counters.x, 1u);
-    atomicAdd(cullStats.counters.y, min(listed, uint(LUCENT_TILE_CAPACITY)));
-    atomicMax(cullStats.counters.z, listed);
+    if (total > capacity) atomicAdd(cullStats.counters.x, 1u);
+    atomicAdd(cullStats.counters.y, total);
+    atomicMax(cullStats.counters.z, total);
     if (tileHasSurface) atomicAdd(cullStats.counters.w, 1u);
-    if (exportTileLists != 0u) tileLists[tileIndex * uint(LUCENT_TILE_CAPACITY + 1)] = listed;
+    if (exportStride != 0u) tileLists[tileIndex * exportStride] = total;
   }
-  if (exportTileLists != 0u)
-    for (uint k = gl_LocalInvocationIndex; k < min(listed, uint(LUCENT_TILE_CAPACITY)); k += uint(LUCENT_TILE_SIZE * LUCENT_TILE_SIZE))
-      tileLists[tileIndex * uint(LUCENT_TILE_CAPACITY + 1) + 1u + k] = tileLights[k];
-  uint lightCount = overflow ? frame.counts.x : listed;
+  uint lightCount = total;
 #else
   uint lightCount = frame.counts.x;
+  if (surface)
+    for (uint i = 0u; i < lightCount; ++i)
+      radiance += shadeLight(i, position, N, V, albedoOcclusion.rgb, metallic, roughness, shadowSum);
 #endif
 
   if (!inside) return;
-  if (depth <= 0.0) {  // reversed depth cleared to 0: nothing was drawn here
+  if (!surface) {
     imageStore(hdrImage, pixel, vec4(view == LUCENT_VIEW_FINAL ? frame.background.rgb : vec3(0.0), 1.0));
     return;
-  }
-  vec4 albedoOcclusion = texelFetch(gbufferAlbedo, pixel, 0);
-  vec4 normalRoughMetal = texelFetch(gbufferNormal, pixel, 0);
-  vec3 emissive = texelFetch(gbufferEmissive, pixel, 0).rgb;
-  vec3 N = decodeOctahedral(normalRoughMetal.xy);
-  float roughness = normalRoughMetal.z, metallic = normalRoughMetal.w;
-
-  vec2 ndc = (vec2(pixel) + 0.5) * frame.viewport.zw * 2.0 - 1.0;
-  vec4 world = frame.inverseViewProjection * vec4(ndc, depth, 1.0);
-  vec3 position = world.xyz / world.w;
-  vec3 V = normalize(frame.cameraPosition.xyz - position);
-  if (frame.cameraPosition.w > 0.0) V = -frame.cameraPosition.xyz;  // orthographic: w flags a view direction
-
-  vec3 radiance = emissive;
-  float shadowSum = 0.0;
-  for (uint k = 0u; k < lightCount; ++k) {
-#ifdef LUCENT_TILED
-    uint i = overflow ? k : tileLights[k];
-#else
-    uint i = k;
-#endif
-    GpuLight light = lights[i];
-    LightSample s = sampleLight(light, position);
-    if (dot(N, s.L) <= 0.0 || max(s.irradiance.r, max(s.irradiance.g, s.irradiance.b)) <= 0.0) continue;
-    float visible = shadowFactor(light, position, N, s.distance, frame.shadow.y, frame.shadow.x, frame.shadow.z);
-    shadowSum += visible;
-    radiance += evaluateBrdfCosine(N, V, s.L, albedoOcclusion.rgb, metallic, roughness) * s.irradiance * visible;
   }
 
   // Cone-traced indirect light: diffuse irradiance / pi times the diffuse albedo, specular radiance times the
@@ -186,8 +199,8 @@ void main() {
   else if (view == LUCENT_VIEW_INDIRECT_SPECULAR) result = indirectS;
   else if (view == LUCENT_VIEW_AMBIENT_OCCLUSION) result = vec3(indirectD.a);
   else if (view == LUCENT_VIEW_LIGHT_COUNT) {
-    // Heat map of the lights this pixel loops over: black 0, blue .. green .. red at the tile capacity, white past
-    // it (an overflowing tile shades every light). Brute force shows every pixel at the full light count.
+    // Heat map of the lights this pixel's tile lists: black 0, blue .. green .. red at one round's capacity, white
+    // past it (the tile took several rounds). Brute force shows every pixel at the full light count.
 #ifdef LUCENT_TILED
     float t = float(lightCount) / float(LUCENT_TILE_CAPACITY);
 #else

@@ -38,8 +38,8 @@ LUCENT_BEGIN_SHARED
 
 // Statistics of tiled light culling.
 LUCENT_STRUCT(LightCullStats) {
-  uvec4 counters;  // x tiles whose list overflowed (they shade every light instead), y list entries, z largest list,
-                   // w tiles with at least one surface pixel
+  uvec4 counters;  // x tiles that needed more than one round (more lights than the capacity), y list entries,
+                   // z largest list of one tile, w tiles with at least one surface pixel
 };
 LUCENT_SIZE_CHECK(LightCullStats, 16);
 

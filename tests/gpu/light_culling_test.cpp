@@ -51,7 +51,7 @@ TEST_F(LightCullingTest, EveryLightThatReachesAPixelIsInItsTileList) {
     SCOPED_TRACE(tile);
     Settings settings = manyLights(1500, 0.2f, "tiled");
     applySetting(settings, "lights.tileSize=" + std::to_string(tile));
-    applySetting(settings, "lights.tileCapacity=4096");
+    applySetting(settings, "lights.tileCapacity=64");  // several rounds per tile: the export spans them all
     Renderer renderer(scene, settings);
     CameraView view = sceneCamera(scene, 0, static_cast<float>(width) / height);
     renderer.lightingPass().exportTileLists(true);
@@ -61,7 +61,7 @@ TEST_F(LightCullingTest, EveryLightThatReachesAPixelIsInItsTileList) {
     const auto& lights = renderer.gpuLights();
     glm::dmat4 inverseViewProjection = glm::inverse(glm::dmat4(view.projection) * glm::dmat4(view.view));
     int tilesX = (width + tile - 1) / tile;
-    size_t stride = 4096 + 1, checked = 0, missing = 0;
+    size_t stride = lights.size() + 1, checked = 0, missing = 0;
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
         double d = depth[static_cast<size_t>(y) * width + x];
@@ -71,7 +71,7 @@ TEST_F(LightCullingTest, EveryLightThatReachesAPixelIsInItsTileList) {
         glm::dvec3 world = glm::dvec3(p) / p.w;
         size_t tileBase = static_cast<size_t>((y / tile) * tilesX + x / tile) * stride;
         uint32_t count = lists[tileBase];
-        ASSERT_LE(count, 4096u);
+        ASSERT_LE(count, lights.size());
         for (size_t i = 0; i < lights.size(); ++i) {
           double range = lights[i].positionRange.w;
           double distance = glm::length(world - glm::dvec3(lights[i].positionRange));
@@ -99,14 +99,14 @@ TEST_F(LightCullingTest, TiledShadingEqualsBruteForce) {
   }
 }
 
-TEST_F(LightCullingTest, OverflowingTilesShadeEveryLight) {
+TEST_F(LightCullingTest, TilesWithMoreLightsThanTheCapacityTakeMoreRoundsAndDropNone) {
   Scene scene = loadDefaultScene();
   Settings settings = manyLights(1200, 0.4f, "tiled");
   applySetting(settings, "lights.tileCapacity=16");
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, 0, 1.5f), 150, 100);
   gpu::LightCullStats stats = renderer.lightingPass().stats();
-  EXPECT_GT(stats.counters.x, 0u) << "no tile overflowed: the test does not test overflow";
+  EXPECT_GT(stats.counters.x, 0u) << "no tile exceeded the capacity: the test does not test it";
   EXPECT_GT(stats.counters.z, 16u);
   expectSameImage(renderer.readHdr(), render(scene, manyLights(1200, 0.4f, "brute-force"), 150, 100));
 }

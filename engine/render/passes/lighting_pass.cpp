@@ -1,5 +1,7 @@
 #include "render/passes/lighting_pass.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "glsl/shared/bindings.h"
@@ -40,11 +42,11 @@ void LightingPass::execute(Frame& frame) {
     gpu::LightCullStats zero{};
     stats_.update(&zero, sizeof(zero));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_LIGHT_CULL_STATS, stats_.get());
-    size_t listBytes = static_cast<size_t>(tilesX) * tilesY * (static_cast<size_t>(s.tileCapacity) + 1) * 4;
-    if (exportLists_ && lists_.bytes() != listBytes) lists_ = gl::Buffer("tile lists (tests)", listBytes);
-    if (!lists_) lists_ = gl::Buffer("tile lists (unused)", 4);
+    GLuint stride = exportLists_ ? frame.uniforms.counts.x + 1u : 0u;
+    size_t listBytes = std::max<size_t>(static_cast<size_t>(tilesX) * tilesY * stride * 4, 4);
+    if (lists_.bytes() != listBytes) lists_ = gl::Buffer(exportLists_ ? "tile lists (tests)" : "tile lists (unused)", listBytes);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_TILE_LISTS, lists_.get());
-    glProgramUniform1ui(it->second.get(), LUCENT_LOC_EXPORT_TILE_LISTS, exportLists_ ? 1u : 0u);
+    glProgramUniform1ui(it->second.get(), LUCENT_LOC_EXPORT_TILE_LISTS, stride);
     it->second.use();
     glDispatchCompute(tilesX, tilesY, 1);
   }

@@ -18,7 +18,7 @@ class LightingPass final : public Pass {
   void execute(Frame& frame) override;
 
   gpu::LightCullStats stats() const;  // of the last frame (waits for the GPU)
-  // Tests: the next frames also write each tile's list ([count, indices...], capacity + 1 entries per tile).
+  // Tests: the next frames also write each tile's whole list ([count, indices...], light count + 1 entries per tile).
   void exportTileLists(bool enable) { exportLists_ = enable; }
   std::vector<uint32_t> tileLists() const;
 
