@@ -36,24 +36,20 @@ int SceneBuilder::addMaterial(const Material& material) {
   return static_cast<int>(scene.materials.size() - 1);
 }
 
-void SceneBuilder::addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int material) {
-  uint32_t first = static_cast<uint32_t>(scene.vertices.size());
-  glm::vec3 normal = glm::normalize(glm::cross(u, v));
-  glm::vec3 corners[4] = {center - u - v, center + u - v, center + u + v, center - u + v};
-  glm::vec2 uvs[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+// One mesh node holding one primitive made of `vertices` and `indices` (relative to its first vertex).
+static void addMeshNode(Scene& scene, const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,
+                        int material, const char* name) {
   Primitive primitive;
-  primitive.firstVertex = first;
-  primitive.vertexCount = 4;
+  primitive.firstVertex = static_cast<uint32_t>(scene.vertices.size());
+  primitive.vertexCount = static_cast<uint32_t>(vertices.size());
   primitive.firstIndex = static_cast<uint32_t>(scene.indices.size());
-  primitive.indexCount = 6;
+  primitive.indexCount = static_cast<uint32_t>(indices.size());
   primitive.material = material;
-  for (int i = 0; i < 4; ++i) {
-    scene.vertices.push_back(Vertex{corners[i], normal, glm::vec4(glm::normalize(u), 1.0f), uvs[i]});
-    primitive.bounds.extend(corners[i]);
-  }
-  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(i);
+  for (const Vertex& v : vertices) primitive.bounds.extend(v.position);
+  scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
+  scene.indices.insert(scene.indices.end(), indices.begin(), indices.end());
   Mesh mesh;
-  mesh.name = "quad";
+  mesh.name = name;
   mesh.primitives.push_back(primitive);
   scene.meshes.push_back(mesh);
   Node node;
@@ -61,28 +57,21 @@ void SceneBuilder::addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int mater
   scene.nodes.push_back(node);
 }
 
+void SceneBuilder::addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int material) {
+  glm::vec3 normal = glm::normalize(glm::cross(u, v));
+  glm::vec4 tangent(glm::normalize(u), 1.0f);
+  addMeshNode(scene,
+              {Vertex{center - u - v, normal, tangent, {0, 1}}, Vertex{center + u - v, normal, tangent, {1, 1}},
+               Vertex{center + u + v, normal, tangent, {1, 0}}, Vertex{center - u + v, normal, tangent, {0, 0}}},
+              {0, 1, 2, 0, 2, 3}, material, "quad");
+}
+
 void SceneBuilder::addTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int material) {
-  uint32_t first = static_cast<uint32_t>(scene.vertices.size());
   glm::vec3 n = glm::cross(b - a, c - a);
   n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
-  Primitive primitive;
-  primitive.firstVertex = first;
-  primitive.vertexCount = 3;
-  primitive.firstIndex = static_cast<uint32_t>(scene.indices.size());
-  primitive.indexCount = 3;
-  primitive.material = material;
-  for (glm::vec3 p : {a, b, c}) {
-    scene.vertices.push_back(Vertex{p, n, glm::vec4(1, 0, 0, 1), glm::vec2(0)});
-    primitive.bounds.extend(p);
-  }
-  for (uint32_t i : {0u, 1u, 2u}) scene.indices.push_back(i);
-  Mesh mesh;
-  mesh.name = "triangle";
-  mesh.primitives.push_back(primitive);
-  scene.meshes.push_back(mesh);
-  Node node;
-  node.mesh = static_cast<int>(scene.meshes.size() - 1);
-  scene.nodes.push_back(node);
+  glm::vec4 tangent(1, 0, 0, 1);
+  addMeshNode(scene, {Vertex{a, n, tangent, {0, 0}}, Vertex{b, n, tangent, {0, 0}}, Vertex{c, n, tangent, {0, 0}}},
+              {0, 1, 2}, material, "triangle");
 }
 
 void SceneBuilder::addBox(glm::vec3 lo, glm::vec3 hi, bool inward, int material) {
