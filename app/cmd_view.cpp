@@ -85,8 +85,10 @@ class Viewer {
   Viewer(Scene scene, Settings settings, int camera, WindowContext& window)
       : window_(window), settings_(std::move(settings)) {
     adopt(std::make_unique<Scene>(std::move(scene)));
-    cameraIndex_ = camera;
-    if (camera >= 0) controller_.fromView(sceneCamera(*scene_, camera, 1.0f), sceneRadius());
+    if (camera >= 0) {
+      cameraIndex_ = camera;
+      controller_.fromView(sceneCamera(*scene_, camera, 1.0f), sceneRadius());
+    }
   }
 
   void adopt(std::unique_ptr<Scene> scene) {
@@ -304,6 +306,7 @@ class Viewer {
       if (ImGui::Button("reset view")) adoptCamera();
       if (ImGui::Checkbox("vsync", &vsync_)) glfwSwapInterval(vsync_ ? 1 : 0);
     }
+    if (settings_.render.debugView == DebugView::lightCount) drawLightCountLegend();
     if (ImGui::CollapsingHeader("Settings", ImGuiTreeNodeFlags_DefaultOpen)) drawSettingsPanel(settings_);
     if (ImGui::CollapsingHeader("Files")) {
       ImGui::InputText("settings file", &settingsPath_);
@@ -322,6 +325,27 @@ class Viewer {
     ImVec2 framebufferScale = ImGui::GetIO().DisplayFramebufferScale;
     panelRect_ = {pos.x * framebufferScale.x, pos.y * framebufferScale.y, size.x * framebufferScale.x,
                   size.y * framebufferScale.y};
+  }
+
+  // Legend of the light-count heat map: the same ramp as glsl/passes/lighting.comp, 0 to one round's capacity.
+  void drawLightCountLegend() {
+    ImGui::Text("lights per tile");
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    ImVec2 origin = ImGui::GetCursorScreenPos();
+    float width = ImGui::GetContentRegionAvail().x, height = 14.0f;
+    const int steps = 48;
+    for (int i = 0; i < steps; ++i) {
+      float t = (static_cast<float>(i) + 0.5f) / steps;
+      float r = std::clamp(2.0f * t - 0.5f, 0.0f, 1.0f), g = std::clamp(1.0f - std::abs(2.0f * t - 1.0f) * 1.5f, 0.0f, 1.0f),
+            b = std::clamp(1.0f - 2.0f * t + 0.5f, 0.0f, 1.0f);
+      float x0 = origin.x + width * static_cast<float>(i) / steps, x1 = origin.x + width * static_cast<float>(i + 1) / steps;
+      draw->AddRectFilled(ImVec2(x0, origin.y), ImVec2(x1, origin.y + height), ImGui::GetColorU32(ImVec4(r, g, b, 1)));
+    }
+    ImGui::Dummy(ImVec2(width, height));
+    int capacity = settings_.lights.tileCapacity;
+    ImGui::Text("0%*d%*d", static_cast<int>(width / ImGui::CalcTextSize("0").x / 2), capacity / 2,
+                static_cast<int>(width / ImGui::CalcTextSize("0").x / 2) - 2, capacity);
+    ImGui::TextDisabled("black: none; white: more than %d (several culling rounds)", capacity);
   }
 
   // The free camera takes over the first scene camera's pose and field of view (or the framing camera's).

@@ -12,7 +12,8 @@ class VoxelDebugPass final : public Pass {
   VoxelDebugPass();
   const char* name() const override { return "voxel debug view"; }
   bool shouldRun(const Frame& frame) const override {
-    return frame.voxels && frame.settings.render.debugView >= DebugView::voxelAlbedo;
+    DebugView view = frame.settings.render.debugView;
+    return frame.voxels && view >= DebugView::voxelAlbedo && view <= DebugView::voxelRadiance;
   }
   void execute(Frame& frame) override;
 

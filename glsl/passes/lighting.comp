@@ -23,6 +23,9 @@ shared uint tileMinDepthBits, tileMaxDepthBits, tileLightCount;
 shared uint tileLights[LUCENT_TILE_CAPACITY];
 shared vec4 tilePlanes[4];   // view-space side planes (xyz normal pointing in, w offset)
 shared vec2 tileDepthRange;  // view-space distance along -z of the nearest and farthest surface
+shared vec3 tileBoxMin, tileBoxMax;  // view-space bounds of the tile's frustum between those depths
+shared float reduceMin[LUCENT_TILE_SIZE * LUCENT_TILE_SIZE], reduceMax[LUCENT_TILE_SIZE * LUCENT_TILE_SIZE];
+layout(location = LUCENT_LOC_TILE_OPTIONS) uniform uint tileOptions;  // bit 0: box test, bit 1: parallel reduction
 
 // A light's reach as a sphere: centre (view space) and radius; radius < 0 means unbounded (directional, range 0).
 vec4 lightSphere(GpuLight light) {
@@ -86,16 +89,36 @@ void main() {
   const uint threads = uint(LUCENT_TILE_SIZE * LUCENT_TILE_SIZE);
   const uint capacity = uint(LUCENT_TILE_CAPACITY);
   // 1. The tile's depth range over its surface pixels (sky pixels take no part).
-  if (gl_LocalInvocationIndex == 0u) {
-    tileMinDepthBits = 0xffffffffu;
-    tileMaxDepthBits = 0u;
+  //    Either shared-memory atomics on the depth bits, or a tree reduction in shared memory (lights.depthReduction).
+  if ((tileOptions & 2u) == 0u) {
+    if (gl_LocalInvocationIndex == 0u) {
+      tileMinDepthBits = 0xffffffffu;
+      tileMaxDepthBits = 0u;
+    }
+    barrier();
+    if (surface) {
+      atomicMin(tileMinDepthBits, floatBitsToUint(depth));  // positive floats order like their bits
+      atomicMax(tileMaxDepthBits, floatBitsToUint(depth));
+    }
+    barrier();
+  } else {
+    uint t = gl_LocalInvocationIndex;
+    reduceMin[t] = surface ? depth : 2.0;  // sentinels outside (0, 1]
+    reduceMax[t] = surface ? depth : 0.0;
+    barrier();
+    for (uint stride = threads / 2u; stride > 0u; stride /= 2u) {
+      if (t < stride) {
+        reduceMin[t] = min(reduceMin[t], reduceMin[t + stride]);
+        reduceMax[t] = max(reduceMax[t], reduceMax[t + stride]);
+      }
+      barrier();
+    }
+    if (t == 0u) {
+      tileMinDepthBits = reduceMax[0] > 0.0 ? floatBitsToUint(reduceMin[0]) : 0xffffffffu;
+      tileMaxDepthBits = floatBitsToUint(reduceMax[0]);
+    }
+    barrier();
   }
-  barrier();
-  if (surface) {
-    atomicMin(tileMinDepthBits, floatBitsToUint(depth));  // positive floats order like their bits
-    atomicMax(tileMaxDepthBits, floatBitsToUint(depth));
-  }
-  barrier();
   bool tileHasSurface = tileMaxDepthBits != 0u;  // the same for the whole group
   // 2. The tile's frustum in view space: four side planes through its corners, and its depth range.
   if (gl_LocalInvocationIndex == 0u && tileHasSurface) {
@@ -120,6 +143,15 @@ void main() {
       tilePlanes[i] = vec4(n, -dot(n, a));
     }
     tileDepthRange = vec2(-viewPoint(corners[0], nearDepth).z, -viewPoint(corners[0], farDepth).z);
+    // The frustum slab's box, for the optional box test: a sphere can touch all four planes' half-spaces near a
+    // frustum corner without touching the frustum; the box rejects most of those.
+    tileBoxMin = vec3(1e30);
+    tileBoxMax = vec3(-1e30);
+    for (int i = 0; i < 4; ++i) {
+      vec3 a = viewPoint(corners[i], nearDepth), b = viewPoint(corners[i], farDepth);
+      tileBoxMin = min(tileBoxMin, min(a, b));
+      tileBoxMax = max(tileBoxMax, max(a, b));
+    }
   }
   barrier();
   // 3. Rounds of `capacity` lights: cull them into the shared list, shade from it, go on.
@@ -136,6 +168,10 @@ void main() {
         float distanceAlong = -sphere.z;
         touches = distanceAlong + sphere.w >= tileDepthRange.x && distanceAlong - sphere.w <= tileDepthRange.y;
         for (int p = 0; p < 4 && touches; ++p) touches = dot(tilePlanes[p].xyz, sphere.xyz) + tilePlanes[p].w >= -sphere.w;
+        if (touches && (tileOptions & 1u) != 0u) {
+          vec3 nearest = clamp(sphere.xyz, tileBoxMin, tileBoxMax);
+          touches = dot(nearest - sphere.xyz, nearest - sphere.xyz) <= sphere.w * sphere.w;
+        }
       }
       if (touches) tileLights[atomicAdd(tileLightCount, 1u)] = i;  // at most `capacity` per round: always fits
     }

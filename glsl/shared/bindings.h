@@ -53,7 +53,8 @@
 #define LUCENT_LOC_SHADOW_LAYER 1
 #define LUCENT_LOC_VOXEL_REGION_MIN 2  // voxelization writes only voxels in [min, max)
 #define LUCENT_LOC_VOXEL_REGION_MAX 3
-#define LUCENT_LOC_EXPORT_TILE_LISTS 4  // lighting pass: 1 writes the tile lists to LUCENT_SSBO_TILE_LISTS
+#define LUCENT_LOC_EXPORT_TILE_LISTS 4  // lighting pass: entries per tile written to LUCENT_SSBO_TILE_LISTS (0: off)
+#define LUCENT_LOC_TILE_OPTIONS 5       // lighting pass: bit 0 box test, bit 1 depth range by parallel reduction
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

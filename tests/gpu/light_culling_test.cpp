@@ -99,6 +99,33 @@ TEST_F(LightCullingTest, TiledShadingEqualsBruteForce) {
   }
 }
 
+TEST_F(LightCullingTest, BoxTestAndDepthReductionChangeNoPixel) {
+  // The box test only removes lights whose sphere misses the tile's frustum slab (false positives of the plane
+  // tests), and the reduction computes the same depth range as the atomics: the lists shrink or stay, the image
+  // stays the brute-force image.
+  Scene scene = loadDefaultScene();
+  ImageRGBA32F reference = render(scene, manyLights(1500, 0.3f, "brute-force"), 150, 100);
+  auto statsFor = [&](bool box, bool reduction, ImageRGBA32F* image) {
+    Settings settings = manyLights(1500, 0.3f, "tiled");
+    applySetting(settings, std::string("lights.boxTest=") + (box ? "true" : "false"));
+    applySetting(settings, std::string("lights.depthReduction=") + (reduction ? "true" : "false"));
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.5f), 150, 100);
+    *image = renderer.readHdr();
+    return renderer.lightingPass().stats();
+  };
+  ImageRGBA32F planes, box, reduced;
+  gpu::LightCullStats withoutBox = statsFor(false, false, &planes);
+  gpu::LightCullStats withBox = statsFor(true, false, &box);
+  gpu::LightCullStats withReduction = statsFor(true, true, &reduced);
+  EXPECT_LT(withBox.counters.y, withoutBox.counters.y);  // fewer list entries
+  EXPECT_EQ(withReduction.counters.y, withBox.counters.y);
+  EXPECT_EQ(withReduction.counters.z, withBox.counters.z);
+  expectSameImage(planes, reference);
+  expectSameImage(box, reference);
+  expectSameImage(reduced, reference);
+}
+
 TEST_F(LightCullingTest, TilesWithMoreLightsThanTheCapacityTakeMoreRoundsAndDropNone) {
   Scene scene = loadDefaultScene();
   Settings settings = manyLights(1200, 0.4f, "tiled");
@@ -181,6 +208,32 @@ TEST_F(LightCullingTest, AnAllSkyFrameKeepsNoLights) {
   EXPECT_EQ(stats.counters.y, 0u);  // so no tile lists a light
   ImageRGBA32F image = renderer.readHdr();
   for (size_t i = 0; i < image.pixels.size(); i += 4) ASSERT_EQ(image.pixels[i], 0.0f);  // the black background
+}
+
+TEST_F(LightCullingTest, HeatMapShowsTheTileCounts) {
+  // With lights everywhere every surface tile lists some: no pixel of the surfaces is black in the light-count view
+  // (with voxel GI on, so no other debug pass may overwrite it), and tiles past one round's capacity are white.
+  Scene scene = loadDefaultScene();
+  Settings settings = manyLights(3000, 0.25f, "tiled");
+  applySetting(settings, "voxel.enabled=true");
+  applySetting(settings, "voxel.resolution=32");
+  applySetting(settings, "render.debugView=light-count");
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, 0, 1.0f), 64, 64);
+  ImageRGBA32F image = renderer.readHdr();
+  std::vector<float> depth = renderer.readDepth();
+  int surfaces = 0, black = 0, white = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      if (depth[static_cast<size_t>(63 - y) * 64 + x] <= 0.0f) continue;  // readDepth is bottom-up, the image top-down
+      const float* p = &image.pixels[(static_cast<size_t>(y) * 64 + x) * 4];
+      ++surfaces;
+      black += p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f;
+      white += p[0] == 1.0f && p[1] == 1.0f && p[2] == 1.0f;
+    }
+  EXPECT_GT(surfaces, 1000);
+  EXPECT_EQ(black, 0);
+  EXPECT_EQ(white > 0, renderer.lightingPass().stats().counters.x > 0);
 }
 
 TEST_F(LightCullingTest, NoLights) {

@@ -47,6 +47,8 @@ void LightingPass::execute(Frame& frame) {
     if (lists_.bytes() != listBytes) lists_ = gl::Buffer(exportLists_ ? "tile lists (tests)" : "tile lists (unused)", listBytes);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_TILE_LISTS, lists_.get());
     glProgramUniform1ui(it->second.get(), LUCENT_LOC_EXPORT_TILE_LISTS, stride);
+    glProgramUniform1ui(it->second.get(), LUCENT_LOC_TILE_OPTIONS,
+                        (s.boxTest ? 1u : 0u) | (s.depthReduction ? 2u : 0u));
     it->second.use();
     glDispatchCompute(tilesX, tilesY, 1);
   }
