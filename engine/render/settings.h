@@ -106,6 +106,7 @@ struct LightSettings {
   int tileCapacity = 512;     // lights culled per round into a tile's shared list; a tile with more takes more rounds
   bool boxTest = true;        // also test each light's sphere against the box around the tile's frustum slab
   bool depthReduction = false;  // tile depth range by a shared-memory tree reduction instead of atomics
+  bool depthMask = true;      // 2.5D culling: a 32-cell mask of the depths a tile's surfaces occupy (Harada 2012)
   int randomCount = 0;        // random point lights added to the scene, [0, 1048576]
   int randomSeed = 1;         // their seed (the same seed gives the same lights), [0, 2^31)
   float randomRange = 0.5f;   // their range in metres (attenuation reaches 0 there), [0, 1e4]

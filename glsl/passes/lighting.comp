@@ -25,7 +25,13 @@ shared vec4 tilePlanes[4];   // view-space side planes (xyz normal pointing in, 
 shared vec2 tileDepthRange;  // view-space distance along -z of the nearest and farthest surface
 shared vec3 tileBoxMin, tileBoxMax;  // view-space bounds of the tile's frustum between those depths
 shared float reduceMin[LUCENT_TILE_SIZE * LUCENT_TILE_SIZE], reduceMax[LUCENT_TILE_SIZE * LUCENT_TILE_SIZE];
-layout(location = LUCENT_LOC_TILE_OPTIONS) uniform uint tileOptions;  // bit 0: box test, bit 1: parallel reduction
+layout(location = LUCENT_LOC_TILE_OPTIONS) uniform uint tileOptions;  // bits: 0 box test, 1 reduction, 2 depth mask
+shared uint tileDepthMask;  // 2.5D culling (Harada 2012): which of 32 depth cells between near and far hold surfaces
+
+uint depthCell(float distanceAlong) {
+  float span = max(tileDepthRange.y - tileDepthRange.x, 1e-20);
+  return uint(clamp((distanceAlong - tileDepthRange.x) / span * 32.0, 0.0, 31.0));
+}
 
 // A light's reach as a sphere: centre (view space) and radius; radius < 0 means unbounded (directional, range 0).
 vec4 lightSphere(GpuLight light) {
@@ -154,6 +160,15 @@ void main() {
     }
   }
   barrier();
+  // 2.5D depth mask: each surface pixel marks its depth cell, so a light between two surfaces of a tile with a
+  // depth discontinuity (an edge) can be rejected although it lies inside the tile's depth range.
+  bool useMask = (tileOptions & 4u) != 0u;
+  if (useMask) {
+    if (gl_LocalInvocationIndex == 0u) tileDepthMask = 0u;
+    barrier();
+    if (surface && tileHasSurface) atomicOr(tileDepthMask, 1u << depthCell(-(frame.view * vec4(position, 1.0)).z));
+    barrier();
+  }
   // 3. Rounds of `capacity` lights: cull them into the shared list, shade from it, go on.
   uint tileIndex = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
   uint total = 0u, rounds = 0u;
@@ -168,6 +183,11 @@ void main() {
         float distanceAlong = -sphere.z;
         touches = distanceAlong + sphere.w >= tileDepthRange.x && distanceAlong - sphere.w <= tileDepthRange.y;
         for (int p = 0; p < 4 && touches; ++p) touches = dot(tilePlanes[p].xyz, sphere.xyz) + tilePlanes[p].w >= -sphere.w;
+        if (touches && useMask) {
+          uint lo = depthCell(distanceAlong - sphere.w), hi = depthCell(distanceAlong + sphere.w);
+          uint lightMask = (hi >= 31u ? 0xffffffffu : ((1u << (hi + 1u)) - 1u)) & ~((1u << lo) - 1u);
+          touches = (lightMask & tileDepthMask) != 0u;
+        }
         if (touches && (tileOptions & 1u) != 0u) {
           vec3 nearest = clamp(sphere.xyz, tileBoxMin, tileBoxMax);
           touches = dot(nearest - sphere.xyz, nearest - sphere.xyz) <= sphere.w * sphere.w;

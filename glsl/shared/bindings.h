@@ -54,7 +54,7 @@
 #define LUCENT_LOC_VOXEL_REGION_MIN 2  // voxelization writes only voxels in [min, max)
 #define LUCENT_LOC_VOXEL_REGION_MAX 3
 #define LUCENT_LOC_EXPORT_TILE_LISTS 4  // lighting pass: entries per tile written to LUCENT_SSBO_TILE_LISTS (0: off)
-#define LUCENT_LOC_TILE_OPTIONS 5       // lighting pass: bit 0 box test, bit 1 depth range by parallel reduction
+#define LUCENT_LOC_TILE_OPTIONS 5       // lighting pass: bit 0 box test, 1 depth range by reduction, 2 2.5D depth mask
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

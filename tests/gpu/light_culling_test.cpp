@@ -99,6 +99,23 @@ TEST_F(LightCullingTest, TiledShadingEqualsBruteForce) {
   }
 }
 
+TEST_F(LightCullingTest, DepthMaskRejectsLightsBetweenSurfacesAndChangesNoPixel) {
+  // Small lights (8 cm) in the Cornell box: in tiles that span a block's edge and the back wall, many lights lie
+  // in the empty depth between them; the 2.5D mask drops them from the lists, and the image stays brute force's.
+  Scene scene = loadDefaultScene();
+  ImageRGBA32F reference = render(scene, manyLights(4000, 0.08f, "brute-force"), 150, 100);
+  gpu::LightCullStats stats[2];
+  for (int mask = 0; mask < 2; ++mask) {
+    Settings settings = manyLights(4000, 0.08f, "tiled");
+    applySetting(settings, std::string("lights.depthMask=") + (mask ? "true" : "false"));
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.5f), 150, 100);
+    stats[mask] = renderer.lightingPass().stats();
+    expectSameImage(renderer.readHdr(), reference);
+  }
+  EXPECT_LT(stats[1].counters.y, stats[0].counters.y);
+}
+
 TEST_F(LightCullingTest, BoxTestAndDepthReductionChangeNoPixel) {
   // The box test only removes lights whose sphere misses the tile's frustum slab (false positives of the plane
   // tests), and the reduction computes the same depth range as the atomics: the lists shrink or stay, the image

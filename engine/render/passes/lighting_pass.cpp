@@ -48,7 +48,7 @@ void LightingPass::execute(Frame& frame) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_TILE_LISTS, lists_.get());
     glProgramUniform1ui(it->second.get(), LUCENT_LOC_EXPORT_TILE_LISTS, stride);
     glProgramUniform1ui(it->second.get(), LUCENT_LOC_TILE_OPTIONS,
-                        (s.boxTest ? 1u : 0u) | (s.depthReduction ? 2u : 0u));
+                        (s.boxTest ? 1u : 0u) | (s.depthReduction ? 2u : 0u) | (s.depthMask ? 4u : 0u));
     it->second.use();
     glDispatchCompute(tilesX, tilesY, 1);
   }
