@@ -36,5 +36,7 @@ Scene sceneFromArgs(const std::vector<std::string>& positional);
 int runRender(int argc, char** argv);
 int runInfo(int argc, char** argv);
 int runView(int argc, char** argv);
+int runReference(int argc, char** argv);
+int runCompare(int argc, char** argv);
 
 }  // namespace lucent::app

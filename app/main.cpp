@@ -1,4 +1,4 @@
-// lucent: real-time global illumination renderer. Subcommands: render, view, info.
+// lucent: real-time global illumination renderer. Subcommands: render, view, info, compare, reference.
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -14,6 +14,8 @@ commands:
   render [SCENE]   render a glTF scene (default: the built-in Cornell box) offscreen to PNG and EXR
   view [SCENE]     open a window on the scene
   info             print the OpenGL device and the optional extensions Lucent will use
+  reference [SCENE]  path trace the scene on the CPU (unbiased ground truth) to a linear EXR
+  compare TEST REF image error metrics (FLIP, HDR-FLIP, relMSE, SMAPE, bias, PSNR, SSIM) and a heat map
 
 `lucent COMMAND --help` describes each command's options.
 )";
@@ -30,6 +32,8 @@ int main(int argc, char** argv) {
     if (command == "render") return lucent::app::runRender(argc, argv);
     if (command == "info") return lucent::app::runInfo(argc, argv);
     if (command == "view") return lucent::app::runView(argc, argv);
+    if (command == "reference") return lucent::app::runReference(argc, argv);
+    if (command == "compare") return lucent::app::runCompare(argc, argv);
     std::fprintf(stderr, "lucent: unknown command '%s' (try lucent --help)\n", command.c_str());
     return 2;
   } catch (const lucent::app::UsageError& error) {

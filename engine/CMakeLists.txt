@@ -8,12 +8,17 @@ add_library(lucent_engine STATIC
   gl/debug.cpp
   gl/resources.cpp
   gl/timer.cpp
+  metrics/image_metrics.cpp
   platform/egl_context.cpp
   platform/gl_info.cpp
   platform/window_context.cpp
   shader/preprocessor.cpp
   shader/program.cpp
   scene/gltf_loader.cpp
+  lighting/forward_pass.cpp
+  lighting/light_assign_pass.cpp
+  lighting/light_grid.cpp
+  lighting/light_grid_cells_pass.cpp
   render/camera.cpp
   render/gpu_scene.cpp
   render/renderer.cpp
@@ -23,6 +28,7 @@ add_library(lucent_engine STATIC
   render/passes/lighting_pass.cpp
   render/passes/shadow_pass.cpp
   render/passes/tonemap_pass.cpp
+  reference/path_tracer.cpp
   ui/camera_controller.cpp
   ui/performance_panel.cpp
   ui/settings_panel.cpp
@@ -38,6 +44,10 @@ add_library(lucent::engine ALIAS lucent_engine)
 
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 target_link_libraries(lucent_engine PUBLIC PkgConfig::IMGUI)
+
+# The reference path tracer's ray queries (Debian's libembree-dev ships a CMake config with an imported target).
+find_package(embree 3 REQUIRED)
+target_link_libraries(lucent_engine PRIVATE embree)
 
 if(LUCENT_IMAGE_IO STREQUAL "oiio")
   target_sources(lucent_engine PRIVATE scene/image_io_oiio.cpp)

@@ -13,6 +13,7 @@ packages=(
   libopenimageio-dev                             # image decoding and PNG/EXR output
   libstb-dev libtinyexr-dev                      # image I/O for the small GPU-machine bundle (preset "gpu")
   libimgui-dev                                   # the viewer's panel
+  libembree-dev                                  # ray queries of the reference path tracer (Embree 3)
   libgtest-dev libgmock-dev                      # tests
 )
 

@@ -12,7 +12,9 @@ add_executable(lucent_unit_tests
   unit/gltf_import_test.cpp
   unit/bad_input_test.cpp
   unit/image_io_test.cpp
+  unit/metrics_test.cpp
   unit/preprocessor_test.cpp
+  unit/reference_test.cpp
   unit/settings_test.cpp
   unit/test_files.cpp)
 target_link_libraries(lucent_unit_tests PRIVATE lucent::engine GTest::gtest_main nlohmann_json::nlohmann_json
@@ -31,7 +33,8 @@ add_executable(lucent_gpu_tests
   gpu/voxel_test.cpp
   gpu/render_cli_test.cpp
   gpu/viewer_test.cpp
-  gpu/light_culling_test.cpp)
+  gpu/light_culling_test.cpp
+  gpu/forward_test.cpp)
 target_link_libraries(lucent_gpu_tests PRIVATE lucent::engine GTest::gtest_main lucent_warnings)
 target_compile_definitions(lucent_gpu_tests PRIVATE ${LUCENT_TEST_DEFINITIONS})
 add_dependencies(lucent_gpu_tests lucent)

@@ -84,6 +84,8 @@ Texture::Texture(std::string_view label, const TextureDesc& desc) : desc_(desc) 
   handle_ = Handle<detail::deleteTexture>(name);
   if (desc.target == GL_TEXTURE_2D)
     glTextureStorage2D(name, desc.levels, desc.format, desc.width, desc.height);
+  else if (desc.target == GL_TEXTURE_2D_MULTISAMPLE)
+    glTextureStorage2DMultisample(name, desc.samples, desc.format, desc.width, desc.height, GL_TRUE);
   else
     glTextureStorage3D(name, desc.levels, desc.format, desc.width, desc.height, desc.depth);
   labelObject(GL_TEXTURE, name, label);
@@ -93,7 +95,7 @@ Texture::Texture(std::string_view label, const TextureDesc& desc) : desc_(desc) 
     size_t h = static_cast<size_t>(std::max(desc.height >> level, 1));
     size_t d = desc.target == GL_TEXTURE_3D ? static_cast<size_t>(std::max(desc.depth >> level, 1))
                                             : static_cast<size_t>(desc.depth);
-    bytes_ += w * h * d * texelBytes;
+    bytes_ += w * h * d * texelBytes * static_cast<size_t>(std::max(desc.samples, 1));
   }
   liveBytes += static_cast<int64_t>(bytes_);
 }

@@ -50,6 +50,7 @@ struct TextureDesc {
   GLenum format = GL_RGBA8;              // sized internal format
   int width = 1, height = 1, depth = 1;  // depth: layers for arrays, slices for 3D
   int levels = 1;
+  int samples = 1;  // GL_TEXTURE_2D_MULTISAMPLE only: samples per pixel (fixed sample locations)
 };
 
 int mipLevelCount(int width, int height, int depth = 1);

@@ -22,7 +22,14 @@ struct FrameTargets {
   gl::Texture ldr;                              // RGBA8 display-referred, sRGB-encoded
   gl::Texture indirectDiffuse;                  // RGBA16F cone-traced irradiance / pi, AO in alpha (GI only)
   gl::Texture indirectSpecular;                 // RGBA16F cone-traced specular radiance (GI only)
-  gl::Framebuffer gbufferFramebuffer;
+  gl::Framebuffer gbufferFramebuffer;           // deferred shading only
+  // Forward shading: with MSAA, multisampled RGBA16F radiance and float depth resolved into `hdr`; without, the
+  // forward framebuffer draws into `hdr` and `depth` directly.
+  gl::Texture msaaColor, msaaDepth;
+  int samples = 1;  // samples per pixel the forward targets really have (render.msaa, within the driver's limits)
+  gl::Framebuffer forwardFramebuffer, resolveFramebuffer;
+  // The depth the depth pre-pass wrote (multisampled with MSAA): what light culling reads.
+  const gl::Texture& sceneDepth() const { return msaaDepth ? msaaDepth : depth; }
 };
 
 // Depth layers for shadowed lights: one per directional or spot light, six (a cube) per point light; allocated only
@@ -46,6 +53,7 @@ struct Frame {
   ShadowMaps& shadows;
   const gpu::FrameUniforms& uniforms;
   VoxelVolume* voxels;  // null when voxel GI is off
+  class LightGrid* grid;  // null unless shading reads per-tile or per-cluster lists (lighting/light_grid.h)
 };
 
 class Pass {

@@ -165,25 +165,30 @@ size_t GpuScene::textureBytes() const {
 }
 
 size_t GpuScene::drawAll(GLuint program, bool cullBackFaces, const std::function<bool(const DrawItem&)>& skip) const {
+  std::vector<const DrawItem*> items;
+  items.reserve(draws_.size());
+  for (const DrawItem& draw : draws_)
+    if (!skip || !skip(draw)) items.push_back(&draw);
+  return drawItems(program, cullBackFaces, items);
+}
+
+size_t GpuScene::drawItems(GLuint program, bool cullBackFaces, const std::vector<const DrawItem*>& items) const {
   glUseProgram(program);
   glBindVertexArray(vertexArray_.get());
   int boundMaterial = -1;
-  size_t issued = 0;
-  for (const DrawItem& draw : draws_) {
-    if (skip && skip(draw)) continue;
-    if (draw.material != boundMaterial) bindMaterial(boundMaterial = draw.material);
-    if (cullBackFaces && !draw.doubleSided)
+  for (const DrawItem* draw : items) {
+    if (draw->material != boundMaterial) bindMaterial(boundMaterial = draw->material);
+    if (cullBackFaces && !draw->doubleSided)
       glEnable(GL_CULL_FACE);
     else
       glDisable(GL_CULL_FACE);
-    glProgramUniform1ui(program, LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
-    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw.indexCount), GL_UNSIGNED_INT,
-                             reinterpret_cast<const void*>(static_cast<uintptr_t>(draw.firstIndex) * sizeof(uint32_t)),
-                             static_cast<GLint>(draw.baseVertex));
-    ++issued;
+    glProgramUniform1ui(program, LUCENT_LOC_DRAW_INDEX, draw->drawIndex);
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(draw->indexCount), GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(static_cast<uintptr_t>(draw->firstIndex) * sizeof(uint32_t)),
+                             static_cast<GLint>(draw->baseVertex));
   }
   glDisable(GL_CULL_FACE);
-  return issued;
+  return items.size();
 }
 
 void GpuScene::bindMaterial(int material) const {

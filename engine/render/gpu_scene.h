@@ -49,6 +49,8 @@ class GpuScene {
   // textures and setting LUCENT_LOC_DRAW_INDEX. cullBackFaces: cull single-sided materials' back faces (double-sided
   // ones never are). skip: draws for which it returns true are left out. Returns the number of draws issued.
   size_t drawAll(GLuint program, bool cullBackFaces, const std::function<bool(const DrawItem&)>& skip = {}) const;
+  // The same for the given draws, in the given order (transparent surfaces, sorted).
+  size_t drawItems(GLuint program, bool cullBackFaces, const std::vector<const DrawItem*>& items) const;
   // Moves a mesh node: updates its draws' transforms on the GPU; returns the world bounds before and after the move.
   Bounds setNodeWorld(int node, const glm::mat4& world);
 

@@ -8,7 +8,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "core/log.h"
 #include "glsl/shared/bindings.h"
+#include "lighting/forward_pass.h"
+#include "lighting/light_assign_pass.h"
+#include "lighting/light_grid.h"
+#include "lighting/light_grid_cells_pass.h"
 #include "render/passes/depth_prepass.h"
 #include "render/passes/gbuffer_pass.h"
 #include "render/passes/lighting_pass.h"
@@ -24,7 +29,7 @@
 namespace lucent {
 
 Renderer::Renderer(const Scene& scene, const Settings& settings)
-    : scene_(scene), settings_(settings), gpuScene_(scene) {
+    : scene_(scene), settings_(settings), gpuScene_(scene), grid_(std::make_unique<LightGrid>()) {
   // Depth is reversed everywhere (render/camera.h): clip z in [0, 1], near = 1.
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   frameBuffer_ = gl::Buffer("frame uniforms", sizeof(gpu::FrameUniforms));
@@ -43,10 +48,13 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   passes_.push_back(std::make_unique<VoxelMipPass>());
   passes_.push_back(std::make_unique<DepthPrepass>());
   passes_.push_back(std::make_unique<GBufferPass>());
+  passes_.push_back(std::make_unique<LightGridCellsPass>());
+  passes_.push_back(std::make_unique<LightAssignPass>());
   passes_.push_back(std::make_unique<ConeTracePass>());
   auto lighting = std::make_unique<LightingPass>();
   lightingPass_ = lighting.get();
   passes_.push_back(std::move(lighting));
+  passes_.push_back(std::make_unique<ForwardPass>());
   passes_.push_back(std::make_unique<VoxelDebugPass>());
   passes_.push_back(std::make_unique<ToneMapPass>());
 }
@@ -60,6 +68,8 @@ void Renderer::setSettings(const Settings& settings) {
                         a.constantBias != b.constantBias || a.maxShadowedLights != b.maxShadowedLights;
   bool volumeChanged = voxelVolumeChanged(settings_.voxel, settings.voxel);
   bool bouncesChanged = settings_.voxel.bounces != settings.voxel.bounces;
+  bool targetsChanged = settings_.render.shading != settings.render.shading ||
+                        (settings.render.shading == ShadingPath::forward && settings_.render.msaa != settings.render.msaa);
   const LightSettings& la = settings_.lights;
   const LightSettings& lb = settings.lights;
   bool randomLightsChanged = la.randomCount != lb.randomCount || la.randomSeed != lb.randomSeed ||
@@ -71,8 +81,8 @@ void Renderer::setSettings(const Settings& settings) {
   if (volumeChanged) {
     voxels_.reset();
     if (settings_.voxel.enabled) voxels_.emplace(createVoxelVolume(scene_, settings_.voxel));
-    targets_ = FrameTargets{};  // reallocates the indirect targets (or frees them) on the next render
   }
+  if (volumeChanged || targetsChanged) targets_ = FrameTargets{};  // reallocated for the new path on the next render
 }
 
 void Renderer::invalidateLighting() {
@@ -238,6 +248,8 @@ void Renderer::appendRandomLights() {
   }
 }
 
+// Allocates only what the shading path uses: the G-buffer and the cone-tracing targets for deferred shading; the
+// forward framebuffer (multisampled with MSAA) for forward shading.
 void Renderer::resizeTargets(int width, int height) {
   if (targets_.width == width && targets_.height == height) return;
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
@@ -245,12 +257,41 @@ void Renderer::resizeTargets(int width, int height) {
   targets_ = FrameTargets{};
   targets_.width = width;
   targets_.height = height;
+  targets_.hdr = gl::Texture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
+  targets_.ldr = gl::Texture("ldr", {GL_TEXTURE_2D, GL_RGBA8, width, height, 1, 1});
+  if (settings_.render.shading == ShadingPath::forward) {
+    int samples = std::min(settings_.render.msaa, maxMsaaSamples());
+    if (samples < settings_.render.msaa)
+      log(LogLevel::warning, "render.msaa = {}: this driver renders at most {} samples to RGBA16F and 32-bit depth; using {}",
+                 settings_.render.msaa, samples, samples);
+    targets_.forwardFramebuffer = gl::Framebuffer("forward");
+    if (samples > 1) {
+      targets_.msaaColor = gl::Texture(fmt::format("forward radiance {}x MSAA", samples),
+                                       {GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, width, height, 1, 1, samples});
+      targets_.msaaDepth = gl::Texture(fmt::format("forward depth {}x MSAA", samples),
+                                       {GL_TEXTURE_2D_MULTISAMPLE, GL_DEPTH_COMPONENT32F, width, height, 1, 1, samples});
+      GLint actual = 0;
+      glGetTextureLevelParameteriv(targets_.msaaColor.get(), 0, GL_TEXTURE_SAMPLES, &actual);
+      targets_.samples = actual;
+      targets_.forwardFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.msaaColor);
+      targets_.forwardFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.msaaDepth);
+      targets_.resolveFramebuffer = gl::Framebuffer("MSAA resolve");
+      targets_.resolveFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.hdr);
+      targets_.resolveFramebuffer.setDrawBuffers(1);
+      targets_.resolveFramebuffer.checkComplete("MSAA resolve");
+    } else {
+      targets_.depth = gl::Texture("forward depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
+      targets_.forwardFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.hdr);
+      targets_.forwardFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
+    }
+    targets_.forwardFramebuffer.setDrawBuffers(1);
+    targets_.forwardFramebuffer.checkComplete("forward");
+    return;
+  }
   targets_.albedo = gl::Texture("g-buffer albedo", {GL_TEXTURE_2D, GL_SRGB8_ALPHA8, width, height, 1, 1});
   targets_.normal = gl::Texture("g-buffer normal", {GL_TEXTURE_2D, GL_RGBA16, width, height, 1, 1});
   targets_.emissive = gl::Texture("g-buffer emissive", {GL_TEXTURE_2D, GL_R11F_G11F_B10F, width, height, 1, 1});
   targets_.depth = gl::Texture("g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
-  targets_.hdr = gl::Texture("hdr", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
-  targets_.ldr = gl::Texture("ldr", {GL_TEXTURE_2D, GL_RGBA8, width, height, 1, 1});
   if (voxels_) {
     targets_.indirectDiffuse = gl::Texture("indirect diffuse", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
     targets_.indirectSpecular = gl::Texture("indirect specular", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
@@ -264,6 +305,30 @@ void Renderer::resizeTargets(int width, int height) {
   targets_.gbufferFramebuffer.checkComplete("g-buffer");
 }
 
+// The most samples both forward targets (RGBA16F colour, 32-bit float depth) support on this driver.
+int Renderer::maxMsaaSamples() {
+  GLint color = 0, depth = 0, limit = 0;
+  glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &color);
+  glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
+  glGetIntegerv(GL_MAX_SAMPLES, &limit);
+  GLint formats[2] = {0, 0};
+  glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_SAMPLES, 1, &formats[0]);  // largest first
+  glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_DEPTH_COMPONENT32F, GL_SAMPLES, 1, &formats[1]);
+  return std::max(1, std::min({color, depth, limit, formats[0], formats[1]}));
+}
+
+bool Renderer::hasTransparentDraws() const {
+  for (const DrawItem& d : gpuScene_.draws())
+    if (scene_.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend) return true;
+  return false;
+}
+
+gpu::LightCullStats Renderer::lightCullStats() const {
+  if (LightGrid::used(settings_)) return grid_->stats();
+  if (settings_.lights.culling == LightCulling::tiled) return lightingPass_->stats();
+  return gpu::LightCullStats{};
+}
+
 void Renderer::render(const CameraView& camera, int width, int height) {
   resizeTargets(width, height);
   gpu::FrameUniforms u{};
@@ -273,8 +338,11 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   u.inverseViewProjection = glm::inverse(u.viewProjection);
   u.cameraPosition = camera.orthographic ? glm::vec4(camera.forward, 1.0f) : glm::vec4(camera.position, 0.0f);
   u.viewport = glm::vec4(width, height, 1.0f / static_cast<float>(width), 1.0f / static_cast<float>(height));
+  // counts.w: the light-count heat map's full scale (0 for brute force: every pixel takes every light).
+  uint32_t heatScale =
+      settings_.lights.culling == LightCulling::bruteForce ? 0u : static_cast<uint32_t>(settings_.lights.tileCapacity);
   u.counts = glm::uvec4(static_cast<uint32_t>(lights_.size()), static_cast<uint32_t>(settings_.render.debugView),
-                        static_cast<uint32_t>(settings_.tonemap.op), 0u);
+                        static_cast<uint32_t>(settings_.tonemap.op), heatScale);
   u.background = glm::vec4(settings_.render.background, 0.0f);
   u.shadow = glm::vec4(settings_.shadow.pcfRadius, settings_.shadow.normalOffset,
                        shadows_.resolution > 0 ? 1.0f / static_cast<float>(shadows_.resolution) : 0.0f, 0.0f);
@@ -300,7 +368,24 @@ void Renderer::render(const CameraView& camera, int width, int height) {
     if (settings_.voxel.revoxelizeEveryFrame) voxels_->geometryValid = false;
   }
 
-  Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u, voxels_ ? &*voxels_ : nullptr};
+  bool grid = LightGrid::used(settings_);
+  if (grid) {
+    // The grid's depth slices span the near plane to the farthest corner of any draw's current bounds.
+    glm::vec4 nearPoint = glm::inverse(camera.projection) * glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
+    float nearDistance = -nearPoint.z / nearPoint.w, farDistance = 0.0f;
+    for (const DrawItem& d : gpuScene_.draws())
+      for (int corner = 0; corner < 8; ++corner) {
+        glm::vec3 p((corner & 1) ? d.worldBounds.max.x : d.worldBounds.min.x,
+                    (corner & 2) ? d.worldBounds.max.y : d.worldBounds.min.y,
+                    (corner & 4) ? d.worldBounds.max.z : d.worldBounds.min.z);
+        farDistance = std::max(farDistance, -(camera.view * glm::vec4(p, 1.0f)).z);
+      }
+    bool transparent = settings_.render.shading == ShadingPath::forward && hasTransparentDraws();
+    grid_->prepare(settings_, width, height, static_cast<uint32_t>(lights_.size()), nearDistance, farDistance,
+                   transparent, targets_.samples);
+  }
+  Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u, voxels_ ? &*voxels_ : nullptr,
+              grid ? grid_.get() : nullptr};
   timers_.beginFrame();
   for (const auto& pass : passes_) {
     if (!pass->shouldRun(frame)) continue;
@@ -335,6 +420,7 @@ ImageRGBA8 Renderer::readLdr() const {
 }
 
 std::vector<float> Renderer::readDepth() const {
+  if (!targets_.depth) return {};  // forward shading with MSAA keeps only multisampled depth
   std::vector<float> depth(static_cast<size_t>(targets_.width) * static_cast<size_t>(targets_.height));
   glGetTextureImage(targets_.depth.get(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * 4),
                     depth.data());
@@ -343,9 +429,18 @@ std::vector<float> Renderer::readDepth() const {
 
 std::vector<MemoryEntry> Renderer::memory() const {
   std::vector<MemoryEntry> entries;
-  size_t gbuffer =
-      targets_.albedo.bytes() + targets_.normal.bytes() + targets_.emissive.bytes() + targets_.depth.bytes();
-  entries.push_back({fmt::format("g-buffer ({} B/pixel)", kGBufferBytesPerPixel), gbuffer});
+  if (settings_.render.shading == ShadingPath::deferred) {
+    size_t gbuffer =
+        targets_.albedo.bytes() + targets_.normal.bytes() + targets_.emissive.bytes() + targets_.depth.bytes();
+    entries.push_back({fmt::format("g-buffer ({} B/pixel)", kGBufferBytesPerPixel), gbuffer});
+  } else {
+    entries.push_back({fmt::format("forward radiance + depth ({}x MSAA)", targets_.samples),
+                       targets_.msaaColor.bytes() + targets_.msaaDepth.bytes() + targets_.depth.bytes()});
+  }
+  if (LightGrid::used(settings_)) {
+    entries.push_back({"light grid cells + headers", grid_->bytes() - grid_->listBytes()});
+    entries.push_back({"light grid lists (pool)", grid_->listBytes()});
+  }
   entries.push_back({"hdr target (RGBA16F)", targets_.hdr.bytes()});
   entries.push_back({"ldr target (RGBA8)", targets_.ldr.bytes()});
   entries.push_back({fmt::format("shadow maps ({} layer(s))", shadows_.views.size()), shadows_.depth.bytes()});

@@ -1,6 +1,9 @@
 // The renderer: owns the scene's GPU data, the frame's targets and the ordered pass list
-//   shadow maps -> g-buffer -> deferred lighting -> tone map
-// and runs it once per render() call. Needs a current OpenGL 4.5 context.
+//   shadow maps -> voxelize -> inject -> voxel mips -> depth pre-pass -> g-buffer (deferred) -> light grid cells ->
+//   light assignment (light grid) -> cone tracing (deferred) -> deferred lighting | forward shading ->
+//   voxel debug view -> tone map
+// and runs it once per render() call; each pass decides from the settings whether it runs. Needs a current OpenGL
+// 4.5 context.
 #pragma once
 
 #include <memory>
@@ -43,12 +46,18 @@ class Renderer {
   // re-rendered, and only the voxels it left and entered are voxelized again.
   void setNodeWorld(int node, const glm::mat4& world);
   class LightingPass& lightingPass() { return *lightingPass_; }  // tiled-culling statistics and test hooks
+  const class LightGrid& lightGrid() const { return *grid_; }   // per-cell lists (forward, clustered)
+  // Culling statistics of the last frame for the path in use (waits for the GPU); zeros for brute force.
+  gpu::LightCullStats lightCullStats() const;
+  int msaaSamples() const { return targets_.samples; }  // forward shading's real samples per pixel
+  static int maxMsaaSamples();                          // what this driver supports for the forward targets
 
  private:
   void prepareLights();
   void resizeTargets(int width, int height);
   void uploadVoxelUniforms();
   void appendRandomLights();
+  bool hasTransparentDraws() const;
 
   const Scene& scene_;
   Settings settings_;
@@ -58,6 +67,7 @@ class Renderer {
   FrameTargets targets_;
   ShadowMaps shadows_;
   std::optional<VoxelVolume> voxels_;
+  std::unique_ptr<class LightGrid> grid_;
   gl::Texture noShadowMaps_, blackTexture_;
   gl::Sampler noShadowSampler_;
   gl::GpuTimers timers_;

@@ -17,6 +17,9 @@ static int* enumPointer(Enum& value) {
 std::vector<SettingEntry> settingsTable(Settings& s) {
   return {
       {"render.background", "radiance seen where no surface is (linear RGB)", 0, 1e6, {}, &s.render.background},
+      {"render.shading", "deferred, or forward (Forward+ / clustered forward; MSAA and alpha blending)", 0, 1,
+       {"deferred", "forward"}, enumPointer(s.render.shading)},
+      {"render.msaa", "forward shading: samples per pixel (1, 2, 4 or 8; deferred ignores it)", 1, 8, {}, &s.render.msaa},
       {"render.debugView",
        "what the image shows: the lit result, a G-buffer channel, a GI term, a voxel volume or the lights per tile",
        0,
@@ -170,8 +173,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        {},
        &s.cone.aoStrength},
       {"cone.indirectScale", "multiplies indirect light (1 is energy-correct)", 0, 16, {}, &s.cone.indirectScale},
-      {"lights.culling", "how lighting finds the lights of a pixel: all lights, or per-tile lists", 0, 1,
-       {"brute-force", "tiled"}, enumPointer(s.lights.culling)},
+      {"lights.culling", "how shading finds the lights of a pixel: all lights, per-tile or per-cluster lists", 0, 2,
+       {"brute-force", "tiled", "clustered"}, enumPointer(s.lights.culling)},
       {"lights.tileSize", "tile side in pixels for tiled culling (8, 16 or 32)", 8, 32, {}, &s.lights.tileSize},
       {"lights.tileCapacity", "lights culled per round into a tile's shared list (more lights: more rounds)", 16, 4096,
        {}, &s.lights.tileCapacity},
@@ -181,6 +184,14 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        {}, &s.lights.depthMask},
       {"lights.depthReduction", "tile depth range by parallel reduction in shared memory instead of atomics", 0, 1, {},
        &s.lights.depthReduction},
+      {"lights.clusterTileSize", "cluster side in pixels (16, 32, 64 or 128)", 16, 128, {}, &s.lights.clusterTileSize},
+      {"lights.clusterSlices", "exponential depth slices of the clusters", 1, 128, {}, &s.lights.clusterSlices},
+      {"lights.clusterOccupancy", "only clusters that hold a visible surface take lights (not with MSAA or blending)",
+       0, 1, {}, &s.lights.clusterOccupancy},
+      {"lights.assignment", "light grid: a work group per cell tests every light, or each light visits its cells", 0,
+       1, {"brute-force", "binned"}, enumPointer(s.lights.assignment)},
+      {"lights.listCapacity", "light grid: list entries in the pool (cells past it shade with every light)", 1024,
+       268435456, {}, &s.lights.listCapacity},
       {"lights.randomCount", "random point lights added to the scene (seeded)", 0, 1048576, {}, &s.lights.randomCount},
       {"lights.randomSeed", "seed of the random lights", 0, 2147483647, {}, &s.lights.randomSeed},
       {"lights.randomRange", "range of each random light in metres", 0, 1e4, {}, &s.lights.randomRange},
@@ -278,6 +289,11 @@ void validateSettings(const Settings& settings, const std::string& origin) {
   if ((resolution & (resolution - 1)) != 0) fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
   int tile = settings.lights.tileSize;
   if (tile != 8 && tile != 16 && tile != 32) fail("{}: lights.tileSize = {} must be 8, 16 or 32", origin, tile);
+  int cluster = settings.lights.clusterTileSize;
+  if (cluster != 16 && cluster != 32 && cluster != 64 && cluster != 128)
+    fail("{}: lights.clusterTileSize = {} must be 16, 32, 64 or 128", origin, cluster);
+  int msaa = settings.render.msaa;
+  if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8) fail("{}: render.msaa = {} must be 1, 2, 4 or 8", origin, msaa);
 }
 
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin) {

@@ -86,8 +86,13 @@ struct ConeSettings {
   float indirectScale = 1.0f;        // multiplies indirect light, [0, 16]; 1 is energy-correct
 };
 
+enum class ShadingPath { deferred, forward };
+
 struct RenderSettings {
   glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel), [0, 1e6]
+  ShadingPath shading = ShadingPath::deferred;  // forward: Forward+ / clustered forward / every light, with MSAA and
+                                                // alpha blending (deferred draws blended materials opaque)
+  int msaa = 1;                // forward shading's samples per pixel: 1, 2, 4 or 8 (deferred ignores it)
   DebugView debugView = DebugView::final;
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
   bool depthPrepass = true;    // depth-only pass first, so the G-buffer shades each pixel once (overdraw is costly
@@ -96,10 +101,13 @@ struct RenderSettings {
   int voxelViewDirection = 0;  // voxel radiance view: 0 isotropic base, 1..6 directional +X -X +Y -Y +Z -Z, [0, 6]
 };
 
-enum class LightCulling { bruteForce, tiled };
+enum class LightCulling { bruteForce, tiled, clustered };
+enum class LightAssignment { bruteForce, binned };
 
-// Many lights (engine/lighting): random lights added to any scene, and how the lighting pass finds the lights that
-// reach each pixel.
+// Many lights (engine/lighting): random lights added to any scene, and how shading finds the lights that reach each
+// pixel. culling = tiled: deferred shading culls and shades in one pass per tile (lists in shared memory); forward
+// shading (Forward+) reads per-tile lists from the light grid. culling = clustered: both read per-cluster lists
+// from the light grid (tiles of clusterTileSize pixels times clusterSlices exponential depth slices).
 struct LightSettings {
   LightCulling culling = LightCulling::tiled;
   int tileSize = 16;          // tile side in pixels: 8, 16 or 32
@@ -107,6 +115,13 @@ struct LightSettings {
   bool boxTest = true;        // also test each light's sphere against the box around the tile's frustum slab
   bool depthReduction = false;  // tile depth range by a shared-memory tree reduction instead of atomics
   bool depthMask = true;      // 2.5D culling: a 32-cell mask of the depths a tile's surfaces occupy (Harada 2012)
+  int clusterTileSize = 32;   // cluster side in pixels: 16, 32, 64 or 128
+  int clusterSlices = 32;     // exponential depth slices between the near plane and the scene's far side, [1, 128]
+  bool clusterOccupancy = true;  // only clusters holding a visible surface take lights (off with MSAA or blending)
+  LightAssignment assignment = LightAssignment::binned;  // light grid: a work group per cell testing every light,
+                                                         // or a thread per light visiting the cells it covers
+  int listCapacity = 1 << 22;  // light grid: list entries the pool holds ([1024, 2^28]); cells past it shade with
+                               // every light (counted); the pool is no larger than cells x lights
   int randomCount = 0;        // random point lights added to the scene, [0, 1048576]
   int randomSeed = 1;         // their seed (the same seed gives the same lights), [0, 2^31)
   float randomRange = 0.5f;   // their range in metres (attenuation reaches 0 there), [0, 1e4]

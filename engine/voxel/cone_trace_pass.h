@@ -12,7 +12,9 @@ class ConeTracePass final : public Pass {
   ConeTracePass();
   const char* name() const override { return "cone tracing"; }
   bool shouldRun(const Frame& frame) const override {
-    return frame.voxels && (frame.settings.cone.diffuse || frame.settings.cone.specular);
+    // Forward shading traces its cones per fragment (forward.frag).
+    return frame.voxels && (frame.settings.cone.diffuse || frame.settings.cone.specular) &&
+           frame.settings.render.shading == ShadingPath::deferred;
   }
   void execute(Frame& frame) override;
 

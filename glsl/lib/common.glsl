@@ -10,4 +10,4 @@ layout(std430, binding = LUCENT_SSBO_MATERIALS) readonly buffer MaterialBlock { 
 layout(std430, binding = LUCENT_SSBO_LIGHTS) readonly buffer LightBlock { GpuLight lights[]; };
 layout(std430, binding = LUCENT_SSBO_SHADOW_VIEWS) readonly buffer ShadowViewBlock { GpuShadowView shadowViews[]; };
 
-const float PI = 3.14159265358979;
+// PI comes from shared/lang.h (through shared/types.h), the same constant C++ uses.

@@ -73,3 +73,43 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
   if (leftVolume) color += (1.0 - alpha) * voxel.sky.rgb;
   return vec4(color, alpha);
 }
+
+// Specular cone aperture from GGX roughness. GGX importance sampling (Walter et al. 2007) draws half-vector angles
+// with tan(theta_h) = alpha * sqrt(xi / (1 - xi)), alpha = roughness^2; the median (xi = 1/2) is tan(theta_h) = alpha.
+// Reflection doubles the angle between the half vector and the normal, so half the reflected lobe's directions lie
+// within 2 atan(alpha) of the mirror direction: that is the cone's half-angle (times the user's aperture scale),
+// kept below 60 degrees, where one cone stops being a useful model of the lobe.
+float specularConeTan(float roughness) {
+  float alpha = roughness * roughness;
+  float halfAngle = min(2.0 * atan(alpha) * voxel.coneShape.y, 1.0472);
+  return tan(halfAngle);
+}
+
+// The apex of a surface's cones: a few voxels off the surface, so a cone does not see the surface's own voxels.
+vec3 coneApex(vec3 position, vec3 N) { return position + N * voxel.cone.x * voxelSize(); }
+
+// Diffuse: the cone set over the hemisphere around N, whose weights integrate the cosine lobe (they sum to pi).
+// rgb: irradiance / pi, a: ambient occlusion. Zero when diffuse cones are off.
+vec4 traceDiffuseCones(vec3 position, vec3 N) {
+  if (voxel.toggles.x == 0u) return vec4(0.0);
+  vec3 apex = coneApex(position, N);
+  vec3 T = normalize(abs(N.x) < 0.9 ? cross(N, vec3(1, 0, 0)) : cross(N, vec3(0, 1, 0)));
+  vec3 B = cross(N, T);
+  float occlusion = 0.0;
+  vec3 irradiance = vec3(0.0);
+  uint count = uint(voxel.coneShape.z);
+  for (uint i = 0u; i < count; ++i) {
+    vec4 cone = voxel.coneDirections[i];
+    vec3 direction = normalize(T * cone.x + B * cone.y + N * cone.z);
+    vec4 traced = traceCone(apex, direction, voxel.coneShape.x, voxel.cone.z, N, voxel.sky.w);
+    irradiance += cone.w * traced.rgb;
+    occlusion += cone.w * traced.a;
+  }
+  return vec4(irradiance / PI, occlusion / PI);
+}
+
+// Specular: one cone along the mirror direction. Zero when specular cones are off.
+vec3 traceSpecularCone(vec3 position, vec3 N, vec3 V, float roughness) {
+  if (voxel.toggles.y == 0u) return vec3(0.0);
+  return traceCone(coneApex(position, N), reflect(-V, N), specularConeTan(roughness), voxel.cone.z, N, voxel.sky.w).rgb;
+}

@@ -1,5 +1,7 @@
 #version 450 core
-// G-buffer pass, vertex stage: object to world to clip; world-space normal and tangent frame for the fragment.
+// G-buffer pass and forward shading, vertex stage: object to world to clip; world-space position, normal and
+// tangent frame for the fragment. Forward shading with MSAA interpolates at the centroid (LUCENT_FORWARD), so a
+// fragment's shading point lies inside its triangle even where the pixel centre does not.
 #include "lib/common.glsl"
 
 layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
@@ -11,10 +13,16 @@ layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
 invariant gl_Position;  // matches depth_prepass.vert exactly, for the GL_EQUAL depth test
 
+#ifdef LUCENT_FORWARD
+#define LUCENT_INTERPOLATION centroid
+#else
+#define LUCENT_INTERPOLATION
+#endif
 out VertexOut {
-  vec3 normal;
-  vec4 tangent;
-  vec2 texcoord;
+  LUCENT_INTERPOLATION vec3 normal;
+  LUCENT_INTERPOLATION vec4 tangent;
+  LUCENT_INTERPOLATION vec2 texcoord;
+  LUCENT_INTERPOLATION vec3 position;
 } vout;
 
 void main() {
@@ -23,5 +31,6 @@ void main() {
   vout.normal = mat3(draw.normalMatrix) * inNormal;
   vout.tangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
   vout.texcoord = inTexcoord;
+  vout.position = world.xyz / world.w;
   gl_Position = frame.viewProjection * world;
 }

@@ -2,17 +2,26 @@
 // Deferred lighting in a compute shader: one thread per pixel reconstructs the surface from the G-buffer and sums
 // punctual lights through the glTF BRDF, with PCF shadows for lights that own shadow-map layers, plus emission and
 // cone-traced indirect light. Writes linear HDR radiance. Debug views replace the result with one channel.
-// Built twice: brute force (every light for every pixel), and with LUCENT_TILED, tiled deferred shading (Andersson
-// 2009; Olsson & Assarsson 2011): a work group per LUCENT_TILE_SIZE^2 tile finds the tile's depth range with shared
-// atomics, tests every light's bounding sphere against the tile's frustum, keeps the survivors in a shared list, and
-// each thread shades its pixel from that list. Lights are culled in rounds of LUCENT_TILE_CAPACITY: a round's
-// survivors always fit the shared list, so no light is ever dropped, and a crowded tile only costs more rounds
-// (counted in LightCullStats), never a pass over every light for every pixel.
+// Built three ways:
+// - brute force: every light for every pixel;
+// - LUCENT_TILED, tiled deferred shading (Andersson 2009; Olsson & Assarsson 2011): a work group per
+//   LUCENT_TILE_SIZE^2 tile finds the tile's depth range with shared atomics or a reduction, tests every light's
+//   bounding sphere against the tile's frustum, keeps the survivors in a shared list, and each thread shades its
+//   pixel from that list. Lights are culled in rounds of LUCENT_TILE_CAPACITY: a round's survivors always fit the
+//   shared list, so no light is ever dropped, and a crowded tile only costs more rounds (counted in
+//   LightCullStats), never a pass over every light for every pixel;
+// - LUCENT_LIGHT_GRID, clustered deferred shading: each pixel sums the list of its cluster, built beforehand by the
+//   light grid passes (engine/lighting).
 #include "lib/common.glsl"
 #include "lib/packing.glsl"
 #include "lib/brdf.glsl"
 #include "lib/lights.glsl"
 #include "lib/shadows.glsl"
+#include "lib/shading.glsl"
+#include "lib/light_culling.glsl"
+#ifdef LUCENT_LIGHT_GRID
+#include "lib/light_grid.glsl"
+#endif
 
 #ifdef LUCENT_TILED
 layout(local_size_x = LUCENT_TILE_SIZE, local_size_y = LUCENT_TILE_SIZE) in;
@@ -27,22 +36,6 @@ shared vec3 tileBoxMin, tileBoxMax;  // view-space bounds of the tile's frustum 
 shared float reduceMin[LUCENT_TILE_SIZE * LUCENT_TILE_SIZE], reduceMax[LUCENT_TILE_SIZE * LUCENT_TILE_SIZE];
 layout(location = LUCENT_LOC_TILE_OPTIONS) uniform uint tileOptions;  // bits: 0 box test, 1 reduction, 2 depth mask
 shared uint tileDepthMask;  // 2.5D culling (Harada 2012): which of 32 depth cells between near and far hold surfaces
-
-uint depthCell(float distanceAlong) {
-  float span = max(tileDepthRange.y - tileDepthRange.x, 1e-20);
-  return uint(clamp((distanceAlong - tileDepthRange.x) / span * 32.0, 0.0, 31.0));
-}
-
-// A light's reach as a sphere: centre (view space) and radius; radius < 0 means unbounded (directional, range 0).
-vec4 lightSphere(GpuLight light) {
-  if (int(light.directionType.w) == LUCENT_LIGHT_DIRECTIONAL || light.positionRange.w <= 0.0) return vec4(0, 0, 0, -1);
-  return vec4((frame.view * vec4(light.positionRange.xyz, 1.0)).xyz, light.positionRange.w);
-}
-
-vec3 viewPoint(vec2 ndc, float depth) {
-  vec4 p = inverse(frame.projection) * vec4(ndc, depth, 1.0);
-  return p.xyz / p.w;
-}
 #else
 layout(local_size_x = LUCENT_LIGHTING_GROUP, local_size_y = LUCENT_LIGHTING_GROUP) in;
 #endif
@@ -54,17 +47,6 @@ layout(binding = LUCENT_TEX_GBUFFER_DEPTH) uniform sampler2D gbufferDepth;
 layout(binding = LUCENT_TEX_INDIRECT_DIFFUSE) uniform sampler2D indirectDiffuseTexture;
 layout(binding = LUCENT_TEX_INDIRECT_SPECULAR) uniform sampler2D indirectSpecularTexture;
 layout(binding = LUCENT_IMG_HDR, rgba16f) uniform writeonly image2D hdrImage;
-
-// Outgoing radiance at the surface from light i (shadowed where it owns shadow maps); `visible` gets its shadow term.
-vec3 shadeLight(uint i, vec3 position, vec3 N, vec3 V, vec3 baseColor, float metallic, float roughness,
-                inout float shadowSum) {
-  GpuLight light = lights[i];
-  LightSample s = sampleLight(light, position);
-  if (dot(N, s.L) <= 0.0 || max(s.irradiance.r, max(s.irradiance.g, s.irradiance.b)) <= 0.0) return vec3(0.0);
-  float visible = shadowFactor(light, position, N, s.distance, frame.shadow.y, frame.shadow.x, frame.shadow.z);
-  shadowSum += visible;
-  return evaluateBrdfCosine(N, V, s.L, baseColor, metallic, roughness) * s.irradiance * visible;
-}
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -126,38 +108,22 @@ void main() {
     barrier();
   }
   bool tileHasSurface = tileMaxDepthBits != 0u;  // the same for the whole group
-  // 2. The tile's frustum in view space: four side planes through its corners, and its depth range.
+  // 2. The tile's frustum in view space: four side planes through its corners, its depth range, and the box
+  //    around the slab (a sphere can touch all four planes' half-spaces near a frustum corner without touching the
+  //    frustum; the box rejects most of those).
   if (gl_LocalInvocationIndex == 0u && tileHasSurface) {
+    mat4 inverseProjection = inverse(frame.projection);
     float nearDepth = uintBitsToFloat(tileMaxDepthBits), farDepth = uintBitsToFloat(tileMinDepthBits);
     vec2 lo = vec2(gl_WorkGroupID.xy * uvec2(LUCENT_TILE_SIZE)) * frame.viewport.zw * 2.0 - 1.0;
     vec2 hi = vec2((gl_WorkGroupID.xy + 1u) * uvec2(LUCENT_TILE_SIZE)) * frame.viewport.zw * 2.0 - 1.0;
-    vec2 corners[4] = vec2[4](lo, vec2(hi.x, lo.y), hi, vec2(lo.x, hi.y));
-    // Side planes from two fixed depths (the near plane and twice as far), not from the tile's own depth range:
-    // a tile whose surfaces all lie at one depth would give coincident corners and a degenerate plane.
-    vec3 nearCorners[4], farCorners[4];
-    vec3 centre = vec3(0.0);
-    for (int i = 0; i < 4; ++i) {
-      nearCorners[i] = viewPoint(corners[i], 1.0);
-      farCorners[i] = viewPoint(corners[i], 0.5);
-      centre += nearCorners[i] + farCorners[i];
-    }
-    centre /= 8.0;
-    for (int i = 0; i < 4; ++i) {
-      vec3 a = nearCorners[i], b = nearCorners[(i + 1) % 4], c = farCorners[i];
-      vec3 n = normalize(cross(b - a, c - a));
-      if (dot(n, centre - a) < 0.0) n = -n;
-      tilePlanes[i] = vec4(n, -dot(n, a));
-    }
-    tileDepthRange = vec2(-viewPoint(corners[0], nearDepth).z, -viewPoint(corners[0], farDepth).z);
-    // The frustum slab's box, for the optional box test: a sphere can touch all four planes' half-spaces near a
-    // frustum corner without touching the frustum; the box rejects most of those.
-    tileBoxMin = vec3(1e30);
-    tileBoxMax = vec3(-1e30);
-    for (int i = 0; i < 4; ++i) {
-      vec3 a = viewPoint(corners[i], nearDepth), b = viewPoint(corners[i], farDepth);
-      tileBoxMin = min(tileBoxMin, min(a, b));
-      tileBoxMax = max(tileBoxMax, max(a, b));
-    }
+    vec4 planes[4];
+    rectanglePlanes(inverseProjection, lo, hi, planes);
+    for (int i = 0; i < 4; ++i) tilePlanes[i] = planes[i];
+    tileDepthRange = vec2(-viewPoint(inverseProjection, lo, nearDepth).z, -viewPoint(inverseProjection, lo, farDepth).z);
+    vec3 boxMin, boxMax;
+    rectangleBox(inverseProjection, lo, hi, tileDepthRange.x, tileDepthRange.y, boxMin, boxMax);
+    tileBoxMin = boxMin;
+    tileBoxMax = boxMax;
   }
   barrier();
   // 2.5D depth mask: each surface pixel marks its depth cell, so a light between two surfaces of a tile with a
@@ -166,12 +132,15 @@ void main() {
   if (useMask) {
     if (gl_LocalInvocationIndex == 0u) tileDepthMask = 0u;
     barrier();
-    if (surface && tileHasSurface) atomicOr(tileDepthMask, 1u << depthCell(-(frame.view * vec4(position, 1.0)).z));
+    if (surface && tileHasSurface)
+      atomicOr(tileDepthMask,
+               1u << depthCell(-(frame.view * vec4(position, 1.0)).z, tileDepthRange.x, tileDepthRange.y));
     barrier();
   }
   // 3. Rounds of `capacity` lights: cull them into the shared list, shade from it, go on.
   uint tileIndex = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
   uint total = 0u, rounds = 0u;
+  vec4 planes[4] = vec4[4](tilePlanes[0], tilePlanes[1], tilePlanes[2], tilePlanes[3]);
   for (uint base = 0u; tileHasSurface && base < frame.counts.x; base += capacity) {
     if (gl_LocalInvocationIndex == 0u) tileLightCount = 0u;
     barrier();
@@ -181,17 +150,11 @@ void main() {
       bool touches = sphere.w < 0.0;
       if (!touches) {
         float distanceAlong = -sphere.z;
-        touches = distanceAlong + sphere.w >= tileDepthRange.x && distanceAlong - sphere.w <= tileDepthRange.y;
-        for (int p = 0; p < 4 && touches; ++p) touches = dot(tilePlanes[p].xyz, sphere.xyz) + tilePlanes[p].w >= -sphere.w;
-        if (touches && useMask) {
-          uint lo = depthCell(distanceAlong - sphere.w), hi = depthCell(distanceAlong + sphere.w);
-          uint lightMask = (hi >= 31u ? 0xffffffffu : ((1u << (hi + 1u)) - 1u)) & ~((1u << lo) - 1u);
-          touches = (lightMask & tileDepthMask) != 0u;
-        }
-        if (touches && (tileOptions & 1u) != 0u) {
-          vec3 nearest = clamp(sphere.xyz, tileBoxMin, tileBoxMax);
-          touches = dot(nearest - sphere.xyz, nearest - sphere.xyz) <= sphere.w * sphere.w;
-        }
+        touches = distanceAlong + sphere.w >= tileDepthRange.x && distanceAlong - sphere.w <= tileDepthRange.y &&
+                  sphereInsidePlanes(sphere, planes);
+        if (touches && useMask)
+          touches = (sphereDepthMask(sphere, tileDepthRange.x, tileDepthRange.y) & tileDepthMask) != 0u;
+        if (touches && (tileOptions & 1u) != 0u) touches = sphereTouchesBox(sphere, tileBoxMin, tileBoxMax);
       }
       if (touches) tileLights[atomicAdd(tileLightCount, 1u)] = i;  // at most `capacity` per round: always fits
     }
@@ -215,6 +178,12 @@ void main() {
     if (exportStride != 0u) tileLists[tileIndex * exportStride] = total;
   }
   uint lightCount = total;
+#elif defined(LUCENT_LIGHT_GRID)
+  uint lightCount = 0u;
+  if (surface) {
+    uint cell = gridCellOf(pixel, -(frame.view * vec4(position, 1.0)).z);
+    radiance += shadeGridCell(cell, position, N, V, albedoOcclusion.rgb, metallic, roughness, shadowSum, lightCount);
+  }
 #else
   uint lightCount = frame.counts.x;
   if (surface)
@@ -228,45 +197,25 @@ void main() {
     return;
   }
 
-  // Cone-traced indirect light: diffuse irradiance / pi times the diffuse albedo, specular radiance times the
-  // Fresnel of the view angle; the material's occlusion texture and (optionally) cone AO scale both.
-  vec4 indirectD = vec4(0.0);
-  vec3 indirectS = vec3(0.0), indirect = vec3(0.0);
+  SurfaceTerms terms;
+  terms.indirectD = vec4(0.0);
+  terms.indirectS = vec3(0.0);
+  terms.indirect = vec3(0.0);
   if (frame.indirect.x > 0.0) {
-    indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);
-    indirectS = texelFetch(indirectSpecularTexture, pixel, 0).rgb;
-    vec3 f0 = mix(vec3(0.04), albedoOcclusion.rgb, metallic);
-    vec3 F = fresnelSchlick(f0, max(dot(N, V), 0.0));
-    float visibility = albedoOcclusion.a * (1.0 - frame.indirect.y * indirectD.a);
-    indirect = ((1.0 - F) * (1.0 - metallic) * albedoOcclusion.rgb * indirectD.rgb + F * indirectS) * visibility *
-               frame.indirect.z;
-    radiance += indirect;
+    terms.indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);
+    terms.indirectS = texelFetch(indirectSpecularTexture, pixel, 0).rgb;
+    terms.indirect = composeIndirect(terms.indirectD, terms.indirectS, N, V, albedoOcclusion.rgb, metallic,
+                                     albedoOcclusion.a);
+    radiance += terms.indirect;
   }
-
-  vec3 result = radiance;
-  if (view == LUCENT_VIEW_ALBEDO) result = albedoOcclusion.rgb;
-  else if (view == LUCENT_VIEW_NORMAL) result = N * 0.5 + 0.5;
-  else if (view == LUCENT_VIEW_ROUGHNESS) result = vec3(roughness);
-  else if (view == LUCENT_VIEW_METALLIC) result = vec3(metallic);
-  else if (view == LUCENT_VIEW_EMISSIVE) result = emissive;
-  else if (view == LUCENT_VIEW_DEPTH) result = vec3(depth);
-  else if (view == LUCENT_VIEW_INDIRECT) result = indirect;
-  else if (view == LUCENT_VIEW_INDIRECT_DIFFUSE) result = indirectD.rgb;
-  else if (view == LUCENT_VIEW_INDIRECT_SPECULAR) result = indirectS;
-  else if (view == LUCENT_VIEW_AMBIENT_OCCLUSION) result = vec3(indirectD.a);
-  else if (view == LUCENT_VIEW_LIGHT_COUNT) {
-    // Heat map of the lights this pixel's tile lists: black 0, blue .. green .. red at one round's capacity, white
-    // past it (the tile took several rounds). Brute force shows every pixel at the full light count.
-#ifdef LUCENT_TILED
-    float t = float(lightCount) / float(LUCENT_TILE_CAPACITY);
-#else
-    float t = lightCount > 0u ? 1.0 + float(lightCount) : 0.0;
-#endif
-    result = t > 1.0 ? vec3(1.0) : t <= 0.0 ? vec3(0.0)
-             : clamp(vec3(2.0 * t - 0.5, 1.0 - abs(2.0 * t - 1.0) * 1.5, 1.0 - 2.0 * t + 0.5), 0.0, 1.0);
-  }
-  else if (view == LUCENT_VIEW_SHADOW) result = vec3(frame.counts.x > 0u ? shadowSum / float(frame.counts.x) : 1.0);
-  // Keep NaN/Inf (a degenerate G-buffer texel, an absurd intensity) out of the HDR image.
-  if (any(isnan(result)) || any(isinf(result))) result = vec3(0.0);
-  imageStore(hdrImage, pixel, vec4(min(result, vec3(65504.0)), 1.0));
+  terms.baseColor = albedoOcclusion.rgb;
+  terms.occlusion = albedoOcclusion.a;
+  terms.N = N;
+  terms.roughness = roughness;
+  terms.metallic = metallic;
+  terms.emissive = emissive;
+  terms.depth = depth;
+  terms.shadowSum = shadowSum;
+  terms.lightCount = lightCount;
+  imageStore(hdrImage, pixel, vec4(safeRadiance(debugViewResult(view, radiance, terms)), 1.0));
 }

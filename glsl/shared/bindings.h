@@ -4,6 +4,7 @@
 // Uniform blocks
 #define LUCENT_UBO_FRAME 0
 #define LUCENT_UBO_VOXEL 1
+#define LUCENT_UBO_LIGHT_GRID 2
 
 // Shader storage blocks
 #define LUCENT_SSBO_DRAWS 0
@@ -14,6 +15,9 @@
 #define LUCENT_SSBO_LIGHT_CULL_STATS 5
 #define LUCENT_SSBO_TILE_LISTS 6   // tests only: every tile's light list ([count, index...] per tile)
 #define LUCENT_SSBO_LAYOUT_TEST 7
+#define LUCENT_SSBO_GRID_CELLS 8    // LightGridCell per tile/cluster
+#define LUCENT_SSBO_GRID_HEADERS 9  // uvec4 per cell: list offset, light count, fill cursor, occupancy mark
+#define LUCENT_SSBO_GRID_LIST 10    // the lists: light indices
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -33,6 +37,7 @@
 #define LUCENT_TEX_VOXEL_RADIANCE 13     // base radiance volume (isotropic, full resolution)
 #define LUCENT_TEX_VOXEL_DIRECTIONAL 14  // 6 units: +X -X +Y -Y +Z -Z directional mip volumes (14..19)
 #define LUCENT_TEX_VOXEL_SOURCE 20       // input of filtering/mip passes
+#define LUCENT_TEX_SCENE_DEPTH 21        // light grid: the depth pre-pass's depth (multisampled with MSAA)
 
 // Image units
 #define LUCENT_IMG_HDR 0
@@ -65,3 +70,4 @@
 // Compute work-group sizes
 #define LUCENT_LIGHTING_GROUP 8
 #define LUCENT_TONEMAP_GROUP 8
+#define LUCENT_GRID_GROUP 64  // light grid passes that run a thread per cell or per light

@@ -17,3 +17,20 @@
 #define LUCENT_STRUCT(name) struct name
 #define LUCENT_SIZE_CHECK(name, bytes)
 #endif
+
+// Shared functions (shared/brdf.h, shared/lights.h) are written in the common subset of GLSL and C++ with GLM: float
+// literals carry an f suffix (GLSL accepts it, and C++ then stays in float), swizzles are spelled as constructors
+// (vec3(v) for v.xyz), and LUCENT_FUNCTION makes them inline in C++. LUCENT_BEGIN_SHARED_CODE opens the C++
+// namespace with GLSL's vector types and built-ins.
+#ifdef __cplusplus
+#include <cmath>
+#define LUCENT_BEGIN_SHARED_CODE namespace lucent::gpu { using vec2 = glm::vec2; using vec3 = glm::vec3; \
+  using vec4 = glm::vec4; using glm::clamp; using glm::cross; using glm::dot; using glm::length; using glm::max; \
+  using glm::min; using glm::mix; using glm::normalize; using std::sqrt;
+#define LUCENT_FUNCTION inline
+namespace lucent::gpu { inline constexpr float PI = 3.14159265358979f; }
+#else
+#define LUCENT_BEGIN_SHARED_CODE
+#define LUCENT_FUNCTION
+const float PI = 3.14159265358979;
+#endif

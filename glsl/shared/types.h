@@ -34,14 +34,42 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_VIEW_VOXEL_NORMAL 13
 #define LUCENT_VIEW_VOXEL_EMISSION 14
 #define LUCENT_VIEW_VOXEL_RADIANCE 15
-#define LUCENT_VIEW_LIGHT_COUNT 16  // lights per tile (tiled culling) as a heat map
+#define LUCENT_VIEW_LIGHT_COUNT 16  // lights per tile or cluster as a heat map
 
-// Statistics of tiled light culling.
+// Light grid flags (LightGridUniforms::options.y)
+#define LUCENT_GRID_CLUSTERS 1u     // cells are clusters (tiles x exponential depth slices); else screen tiles
+#define LUCENT_GRID_DEPTH_MASK 2u   // tiles: 2.5D depth mask test
+#define LUCENT_GRID_BOX_TEST 4u     // also test light spheres against each cell's view-space box
+#define LUCENT_GRID_TRANSPARENT 8u  // tiles: bound only the far side (transparent surfaces lie in front)
+#define LUCENT_GRID_OCCUPANCY 16u   // clusters: only clusters that hold a visible surface take lights
+
+// Statistics of light culling: one-pass tiled deferred, and the light grid.
 LUCENT_STRUCT(LightCullStats) {
-  uvec4 counters;  // x tiles that needed more than one round (more lights than the capacity), y list entries,
-                   // z largest list of one tile, w tiles with at least one surface pixel
+  uvec4 counters;  // x tiled deferred: tiles that needed more than one round (more lights than the capacity);
+                   //   light grid: cells whose list did not fit the pool (shaded with every light instead)
+                   // y list entries (light grid: wanted, including those that did not fit)
+                   // z largest list of one tile or cell, w tiles with a surface pixel / cells that can hold lights
 };
 LUCENT_SIZE_CHECK(LightCullStats, 16);
+
+// The light grid (engine/lighting/light_grid.h): screen tiles (Forward+) or clusters (tiles x exponential depth
+// slices), each with a compact list of the lights whose range reaches it.
+LUCENT_STRUCT(LightGridUniforms) {
+  uvec4 cells;    // x cells across, y cells down, z depth slices (1 for tiles), w cell side in pixels
+  vec4 depth;     // depth slices (glsl/shared/light_grid.h): x near distance, y far distance, z slices / ln(far /
+                  // near), w unused
+  uvec4 options;  // x list pool capacity (entries), y flags (LUCENT_GRID_*), z light count, w MSAA samples
+};
+LUCENT_SIZE_CHECK(LightGridUniforms, 48);
+
+LUCENT_STRUCT(LightGridCell) {
+  vec4 planes[4];  // view-space side planes of the cell's screen rectangle (xyz normal pointing in, w offset)
+  vec4 boxMin;     // xyz view-space box around the cell; w view distance (along -z) where the cell begins
+  vec4 boxMax;     // xyz; w view distance where the cell ends
+  uvec4 state;     // x 1 when the cell can hold lights (tiles: a surface; clusters: occupied), y 2.5D depth mask
+                   // (tiles: 32 cells between the distances in boxMin.w and boxMax.w), zw unused
+};
+LUCENT_SIZE_CHECK(LightGridCell, 7 * 16);
 
 LUCENT_STRUCT(FrameUniforms) {
   mat4 view;

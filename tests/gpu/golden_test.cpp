@@ -1,5 +1,7 @@
-// Golden image of the built-in default scene. There is no analytic answer for the whole Cornell box, so this
-// catches regressions; tests/gpu/lighting_test.cpp checks the lighting itself against analytic answers.
+// Golden images of the built-in default scene, and of transparent panes in a room. There is no analytic answer for
+// whole scenes, so these catch regressions; lighting_test.cpp checks the lighting itself against analytic answers
+// and forward_test.cpp MSAA's resolve and blending's composition. On llvmpipe a 2x MSAA request is given 4 samples
+// and 8x is clamped to 4 (forward_test.cpp checks both rules), so those goldens show 4x here.
 // Regenerate after an intended change with LUCENT_UPDATE_GOLDEN=1 and look at the image before committing it.
 #include <cstdlib>
 
@@ -41,7 +43,43 @@ Difference compareImages(const ImageRGBA8& a, const ImageRGBA8& b, int threshold
 struct GoldenCase {
   std::string name;                   // tests/golden/<name>.png
   std::vector<std::string> settings;  // --set style assignments
+  bool panes = false;                 // the transparent-panes scene instead of the Cornell box
 };
+
+// A grey room lit by a point light, seen through three alpha-blended panes at different depths (red, green and
+// blue, alpha 0.3 to 0.6, one double-sided and seen from behind) in front of a white block.
+Scene transparentPanes() {
+  test::SceneBuilder b;
+  Material wall;
+  wall.baseColorFactor = glm::vec4(0.7f, 0.7f, 0.7f, 1.0f);
+  wall.metallic = 0.0f;
+  wall.roughness = 0.8f;
+  b.addBox({-1, 0, -1}, {1, 2, 1}, true, b.addMaterial(wall));
+  Material block = wall;
+  block.baseColorFactor = glm::vec4(0.9f, 0.9f, 0.9f, 1.0f);
+  b.addBox({-0.2f, 0, -0.6f}, {0.2f, 0.8f, -0.2f}, false, b.addMaterial(block));
+  auto pane = [&](glm::vec3 color, float alpha, bool doubleSided) {
+    Material m;
+    m.baseColorFactor = glm::vec4(color, alpha);
+    m.metallic = 0.0f;
+    m.roughness = 0.3f;
+    m.alphaMode = AlphaMode::blend;
+    m.doubleSided = doubleSided;
+    return b.addMaterial(m);
+  };
+  b.addQuad({-0.35f, 0.7f, 0.0f}, {0.3f, 0, 0}, {0, 0.4f, 0}, pane({1, 0.1f, 0.1f}, 0.5f, false));
+  b.addQuad({0.0f, 0.9f, 0.3f}, {0.3f, 0, 0}, {0, 0.4f, 0}, pane({0.1f, 1, 0.1f}, 0.3f, false));
+  b.addQuad({0.35f, 0.7f, -0.1f}, {0, 0.4f, 0}, {0.3f, 0, 0}, pane({0.1f, 0.1f, 1}, 0.6f, true));  // faces away
+  Light light;
+  light.type = LightType::point;
+  light.intensity = 3.0f;
+  light.range = 5.0f;
+  b.addLight(light, {0.3f, 1.7f, 0.5f}, {0, -1, 0});
+  Camera camera;
+  camera.yfov = 1.0f;
+  b.addCamera(camera, {0, 1.0f, 0.95f}, {0, 0.7f, -0.5f});
+  return b.build();
+}
 
 void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 
@@ -56,13 +94,20 @@ const std::vector<GoldenCase> kGoldenCases = {
     {"cornell_box_voxel_radiance_l1_py_128",
      {"voxel.resolution=64", "render.debugView=voxel-radiance", "render.voxelViewLevel=1",
       "render.voxelViewDirection=3"}},
+    {"cornell_box_forward_msaa4_gi_128", {"voxel.resolution=64", "render.shading=forward", "render.msaa=4"}},
+    {"cornell_box_forward_msaa2_direct_128", {"voxel.enabled=false", "render.shading=forward", "render.msaa=2"}},
+    {"cornell_box_clustered_forward_msaa8_128",
+     {"voxel.enabled=false", "render.shading=forward", "render.msaa=8", "lights.culling=clustered",
+      "lights.randomCount=300", "lights.randomRange=0.3"}},
+    {"transparent_panes_forward_msaa4_128", {"voxel.enabled=false", "render.shading=forward", "render.msaa=4"}, true},
+    {"transparent_panes_forward_gi_128", {"voxel.resolution=64", "render.shading=forward"}, true},
 };
 
 class GoldenImages : public test::GpuTest, public ::testing::WithParamInterface<GoldenCase> {};
 
 TEST_P(GoldenImages, DefaultSceneMatchesGolden) {
   const GoldenCase& c = GetParam();
-  Scene scene = loadDefaultScene();
+  Scene scene = c.panes ? transparentPanes() : loadDefaultScene();
   Settings settings;
   for (const std::string& assignment : c.settings) applySetting(settings, assignment);
   Renderer renderer(scene, settings);

@@ -1,11 +1,15 @@
-// Tiled light culling against brute force: every light that reaches a pixel (checked on the CPU from the depth
-// buffer, in double precision) is in the pixel's tile list, and the tiled image equals brute-force shading, across
-// tile sizes, an overflowing capacity, odd viewport sizes and the edge cases lights and cameras can take.
+// Light culling against brute force, for every path: tiled deferred (one pass), Forward+ (tiles from the light
+// grid), clustered deferred and clustered forward, with both ways of assigning lights to the grid. Every light that
+// reaches a pixel (checked on the CPU from the depth buffer, in double precision) is in the pixel's tile or cluster
+// list, and each path's image equals brute-force shading on the same path (deferred or forward), across tile and
+// cluster sizes, overflowing capacities, odd viewport sizes and the edge cases lights and cameras can take.
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "glsl/shared/light_grid.h"
 #include "gpu_test.h"
+#include "lighting/light_grid.h"
 #include "render/passes/lighting_pass.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
@@ -14,6 +18,34 @@ namespace lucent {
 namespace {
 
 class LightCullingTest : public test::GpuTest {};
+
+// A culling path: its settings on top of the test's, and the brute-force path its image must equal.
+struct CullingPath {
+  std::string name;
+  std::vector<std::string> settings;
+  bool forward = false;
+};
+
+const std::vector<CullingPath> kPaths = {
+    {"tiled-deferred", {"lights.culling=tiled"}},
+    {"forward-plus-binned", {"lights.culling=tiled", "render.shading=forward"}, true},
+    {"forward-plus-brute", {"lights.culling=tiled", "render.shading=forward", "lights.assignment=brute-force"}, true},
+    {"clustered-deferred-binned", {"lights.culling=clustered"}},
+    {"clustered-deferred-brute", {"lights.culling=clustered", "lights.assignment=brute-force"}},
+    {"clustered-forward", {"lights.culling=clustered", "render.shading=forward"}, true},
+};
+
+Settings withPath(Settings s, const CullingPath& path) {
+  for (const std::string& assignment : path.settings) applySetting(s, assignment);
+  return s;
+}
+
+// Brute force on the same shading path (forward and deferred differ by the G-buffer's quantization).
+Settings bruteForceFor(Settings s, const CullingPath& path) {
+  applySetting(s, "lights.culling=brute-force");
+  if (path.forward) applySetting(s, "render.shading=forward");
+  return s;
+}
 
 Settings manyLights(int count, float range, const std::string& culling) {
   Settings s;
@@ -264,6 +296,237 @@ TEST_F(LightCullingTest, NoLights) {
   renderer.render(sceneCamera(scene, -1, 1.0f), 40, 40);
   EXPECT_EQ(renderer.lightingPass().stats().counters.y, 0u);
   for (float v : renderer.readHdr().pixels) EXPECT_TRUE(std::isfinite(v));
+}
+
+// --- The light grid: Forward+ tiles and clusters -------------------------------------------------------------
+
+// Every (pixel, light) pair where the light reaches the pixel's surface point has the light in the pixel's cell
+// list, unless that list did not fit the pool (then the cell is shaded with every light, which the shading tests
+// check). The cell comes from glsl/shared/light_grid.h, the same arithmetic the shaders use; clusters are widened
+// by 1e-3 in depth, so a pixel that float rounding puts in the neighbouring slice is in both.
+void expectListsHoldReachingLights(const Scene& scene, const Settings& settings, int width, int height,
+                                   size_t minimumPairs) {
+  Renderer renderer(scene, settings);
+  CameraView view = sceneCamera(scene, 0, static_cast<float>(width) / static_cast<float>(height));
+  renderer.render(view, width, height);
+  const LightGrid& grid = renderer.lightGrid();
+  std::vector<glm::uvec4> headers = grid.headers();
+  std::vector<uint32_t> lists = grid.lists();
+  std::vector<float> depth = renderer.readDepth();
+  ASSERT_EQ(depth.size(), static_cast<size_t>(width) * height);
+  const auto& lights = renderer.gpuLights();
+  const gpu::LightGridUniforms& u = grid.uniforms();
+  glm::dmat4 inverseViewProjection = glm::inverse(glm::dmat4(view.projection) * glm::dmat4(view.view));
+  size_t checked = 0, missing = 0, overflowed = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      double d = depth[static_cast<size_t>(y) * width + x];
+      if (d <= 0.0) continue;
+      glm::dvec4 p = inverseViewProjection *
+                     glm::dvec4((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, d, 1.0);
+      glm::dvec3 world = glm::dvec3(p) / p.w;
+      float distanceAlong = static_cast<float>(-(glm::dmat4(view.view) * glm::dvec4(world, 1.0)).z);
+      uint32_t cell = gpu::lightGridCell(static_cast<uint32_t>(x), static_cast<uint32_t>(y), distanceAlong, u.cells,
+                                         u.depth);
+      ASSERT_LT(cell, headers.size());
+      glm::uvec4 h = headers[cell];
+      bool fits = h.y <= u.options.x && h.x <= u.options.x - h.y;
+      for (size_t i = 0; i < lights.size(); ++i) {
+        double range = lights[i].positionRange.w;
+        double distance = glm::length(world - glm::dvec3(lights[i].positionRange));
+        if (range > 0.0 && distance > range * (1.0 - 1e-4)) continue;  // within float precision of the range
+        ++checked;
+        if (!fits) {
+          ++overflowed;
+          continue;
+        }
+        bool listed = false;
+        for (uint32_t k = 0; k < h.y && !listed; ++k) listed = lists[h.x + k] == i;
+        missing += !listed;
+      }
+    }
+  EXPECT_GT(checked, minimumPairs);
+  EXPECT_EQ(missing, 0u) << "of " << checked << " (pixel, light) pairs (" << overflowed << " in overflowed cells)";
+}
+
+TEST_F(LightCullingTest, ForwardPlusTileListsHoldEveryLightThatReachesAPixel) {
+  Scene scene = loadDefaultScene();
+  for (const char* assignment : {"binned", "brute-force"})
+    for (int tile : {8, 16, 32}) {
+      SCOPED_TRACE(std::string(assignment) + " " + std::to_string(tile));
+      Settings settings = manyLights(1500, 0.2f, "tiled");
+      applySetting(settings, "render.shading=forward");
+      applySetting(settings, std::string("lights.assignment=") + assignment);
+      applySetting(settings, "lights.tileSize=" + std::to_string(tile));
+      expectListsHoldReachingLights(scene, settings, 150, 100, 1000);
+    }
+}
+
+TEST_F(LightCullingTest, ClusterListsHoldEveryLightThatReachesAPixel) {
+  Scene scene = loadDefaultScene();
+  for (const char* assignment : {"binned", "brute-force"})
+    for (int size : {16, 64})
+      for (int slices : {1, 8, 32}) {
+        SCOPED_TRACE(std::string(assignment) + " " + std::to_string(size) + "px " + std::to_string(slices));
+        Settings settings = manyLights(1500, 0.2f, "clustered");
+        applySetting(settings, std::string("lights.assignment=") + assignment);
+        applySetting(settings, "lights.clusterTileSize=" + std::to_string(size));
+        applySetting(settings, "lights.clusterSlices=" + std::to_string(slices));
+        expectListsHoldReachingLights(scene, settings, 150, 100, 1000);
+      }
+}
+
+TEST_F(LightCullingTest, EveryPathShadesLikeBruteForce) {
+  Scene scene = loadDefaultScene();
+  Settings base = manyLights(1200, 0.25f, "tiled");
+  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 150, 100);
+  ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), 150, 100);
+  for (const CullingPath& path : kPaths) {
+    SCOPED_TRACE(path.name);
+    expectSameImage(render(scene, withPath(base, path), 150, 100), path.forward ? forward : deferred);
+  }
+}
+
+TEST_F(LightCullingTest, EveryPathHandlesRangesZeroAndHuge) {
+  Scene scene = loadDefaultScene();
+  for (float range : {0.0f, 1e4f}) {
+    Settings base = manyLights(40, range, "tiled");
+    ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 96, 64);
+    ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), 96, 64);
+    for (const CullingPath& path : kPaths) {
+      SCOPED_TRACE(path.name + " range " + std::to_string(range));
+      expectSameImage(render(scene, withPath(base, path), 96, 64), path.forward ? forward : deferred);
+    }
+  }
+}
+
+TEST_F(LightCullingTest, GridPathsAtAnOddViewport) {
+  Scene scene = loadDefaultScene();
+  Settings base = manyLights(300, 0.2f, "tiled");
+  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 1366, 768);
+  ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), 1366, 768);
+  for (const CullingPath& path : {kPaths[1], kPaths[3]}) {
+    SCOPED_TRACE(path.name);
+    expectSameImage(render(scene, withPath(base, path), 1366, 768), path.forward ? forward : deferred);
+  }
+}
+
+TEST_F(LightCullingTest, GridListsThatOverflowThePoolShadeWithEveryLight) {
+  // 1200 lights of 40 cm want far more than 1024 entries: most cells do not fit, are counted, and shade with every
+  // light; the image is still brute force's.
+  Scene scene = loadDefaultScene();
+  Settings base = manyLights(1200, 0.4f, "tiled");
+  applySetting(base, "lights.listCapacity=1024");
+  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 150, 100);
+  ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), 150, 100);
+  for (const CullingPath& path : {kPaths[1], kPaths[3], kPaths[5]}) {
+    SCOPED_TRACE(path.name);
+    Renderer renderer(scene, withPath(base, path));
+    renderer.render(sceneCamera(scene, 0, 1.5f), 150, 100);
+    gpu::LightCullStats stats = renderer.lightCullStats();
+    EXPECT_GT(stats.counters.x, 0u) << "no list overflowed: the test does not test it";
+    EXPECT_GT(stats.counters.y, 1024u);
+    expectSameImage(renderer.readHdr(), path.forward ? forward : deferred);
+  }
+}
+
+TEST_F(LightCullingTest, EveryPathHandlesCamerasAndLightsAtTheExtremes) {
+  test::SceneBuilder b;
+  Material grey;
+  grey.metallic = 0.0f;
+  int m = b.addMaterial(grey);
+  b.addQuad({0, 0, 0}, {2, 0, 0}, {0, 0, -2}, m);  // a floor, facing up
+  Camera camera;
+  camera.yfov = 1.0f;
+  camera.znear = 1e-3f;
+  camera.zfar = 1e5f;
+  const glm::vec3 eye(0, 1, 2);
+  b.addCamera(camera, eye, {0, 0, 0});
+  glm::vec3 forward = glm::normalize(glm::vec3(0) - eye);
+  Light point;
+  point.type = LightType::point;
+  point.intensity = 2.0f;
+  point.range = 1.5f;
+  b.addLight(point, eye - forward * 0.5f, {0, -1, 0});    // behind the camera, its sphere reaching past it
+  b.addLight(point, eye + forward * 1e-3f, {0, -1, 0});   // straddling the near plane
+  Light around = point;
+  around.range = 3.0f;
+  b.addLight(around, eye + glm::vec3(0.1f, 0, 0), {0, -1, 0});  // the camera inside its sphere
+  Light spot;
+  spot.type = LightType::spot;
+  spot.intensity = 5.0f;
+  spot.range = 3.0f;
+  spot.innerConeAngle = 0.0f;
+  spot.outerConeAngle = glm::radians(0.1f);
+  b.addLight(spot, {0.5f, 1.0f, -0.5f}, {0, -1, 0});
+  spot.innerConeAngle = glm::radians(89.0f);
+  spot.outerConeAngle = glm::radians(89.9f);
+  b.addLight(spot, {-0.5f, 0.5f, -0.5f}, {0, -1, 0});
+  Scene scene = b.build();
+  Settings base;
+  applySetting(base, "voxel.enabled=false");
+  applySetting(base, "shadow.enabled=false");
+  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 120, 80);
+  ImageRGBA32F forwardImage = render(scene, bruteForceFor(base, kPaths[1]), 120, 80);
+  for (const CullingPath& path : kPaths) {
+    SCOPED_TRACE(path.name);
+    expectSameImage(render(scene, withPath(base, path), 120, 80), path.forward ? forwardImage : deferred);
+  }
+}
+
+TEST_F(LightCullingTest, GridPathsGiveSkyAndEmptyCellsNoLights) {
+  Scene scene = loadDefaultScene();
+  for (const CullingPath& path : {kPaths[1], kPaths[3], kPaths[5]}) {
+    SCOPED_TRACE(path.name);
+    Renderer renderer(scene, withPath(manyLights(500, 0.5f, "tiled"), path));
+    CameraView away = sceneCamera(scene, 0, 1.5f);
+    away.view = glm::lookAt(away.position, away.position + glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+    renderer.render(away, 96, 64);
+    gpu::LightCullStats stats = renderer.lightCullStats();
+    EXPECT_EQ(stats.counters.w, 0u);  // no tile has a surface, no cluster is occupied (no blended materials here)
+    EXPECT_EQ(stats.counters.y, 0u);
+    ImageRGBA32F image = renderer.readHdr();
+    for (size_t i = 0; i < image.pixels.size(); i += 4) ASSERT_EQ(image.pixels[i], 0.0f);
+  }
+}
+
+TEST_F(LightCullingTest, GridPathsWithNoLights) {
+  test::SceneBuilder b;
+  Material grey;
+  b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, b.addMaterial(grey));
+  Scene scene = b.build();
+  for (const CullingPath& path : kPaths) {
+    SCOPED_TRACE(path.name);
+    Settings settings;
+    applySetting(settings, "voxel.enabled=false");
+    Renderer renderer(scene, withPath(settings, path));
+    renderer.render(sceneCamera(scene, -1, 1.0f), 40, 40);
+    EXPECT_EQ(renderer.lightCullStats().counters.y, 0u);
+    for (float v : renderer.readHdr().pixels) EXPECT_TRUE(std::isfinite(v));
+  }
+}
+
+TEST_F(LightCullingTest, GridHeatMapHasNoBlackSurfaceWhereLightsAreEverywhere) {
+  Scene scene = loadDefaultScene();
+  for (const CullingPath& path : {kPaths[1], kPaths[3]}) {
+    SCOPED_TRACE(path.name);
+    Settings settings = withPath(manyLights(3000, 0.25f, "tiled"), path);
+    applySetting(settings, "render.debugView=light-count");
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.0f), 64, 64);
+    ImageRGBA32F image = renderer.readHdr();
+    std::vector<float> depth = renderer.readDepth();
+    int surfaces = 0, black = 0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        if (depth[static_cast<size_t>(63 - y) * 64 + x] <= 0.0f) continue;
+        const float* p = &image.pixels[(static_cast<size_t>(y) * 64 + x) * 4];
+        ++surfaces;
+        black += p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f;
+      }
+    EXPECT_GT(surfaces, 1000);
+    EXPECT_EQ(black, 0);
+  }
 }
 
 }  // namespace

@@ -261,7 +261,7 @@ TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
   FrameTargets targets;
   ShadowMaps shadows;
   gpu::FrameUniforms uniforms{};
-  Frame frame{settings, gpuScene, timers, targets, shadows, uniforms, &volume};
+  Frame frame{settings, gpuScene, timers, targets, shadows, uniforms, &volume, nullptr};
   VoxelMipPass pass;
   pass.execute(frame);
 

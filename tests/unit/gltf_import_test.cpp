@@ -2,6 +2,7 @@
 // with nlohmann::json, independently of tinygltf and the importer).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -106,6 +107,137 @@ TEST(GltfImport, CornellBoxHierarchyComposesTransforms) {
   }
   EXPECT_NEAR(scene.bounds.min.y, 0.0f, 1e-5f);
   EXPECT_NEAR(scene.bounds.max.y, 1.0f, 1e-5f);
+}
+
+// The GI test scenes with known answers (assets/README.md): the facts each answer rests on are in the files.
+Scene loadAsset(const std::string& file) {
+  return loadGltf(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets" / file);
+}
+
+int findNode(const Scene& scene, const std::string& name) {
+  for (size_t i = 0; i < scene.nodes.size(); ++i)
+    if (scene.nodes[i].name == name) return static_cast<int>(i);
+  ADD_FAILURE() << "no node named " << name;
+  return 0;
+}
+
+glm::vec3 nodePosition(const Scene& scene, int node) {
+  return glm::vec3(scene.nodes[static_cast<size_t>(node)].world[3]);
+}
+
+Bounds meshNodeBounds(const Scene& scene, const std::string& name) {
+  const Node& node = scene.nodes[static_cast<size_t>(findNode(scene, name))];
+  Bounds bounds;
+  if (node.mesh >= 0)
+    for (const Primitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives)
+      bounds.extend(transformBounds(p.bounds, node.world));
+  return bounds;
+}
+
+// The material of the first primitive of the mesh node called `name`.
+const Material& firstMaterial(const Scene& scene, const std::string& name) {
+  const Node& node = scene.nodes[static_cast<size_t>(findNode(scene, name))];
+  const Mesh& mesh = scene.meshes[static_cast<size_t>(std::max(node.mesh, 0))];
+  return scene.materials[static_cast<size_t>(mesh.primitives.at(0).material)];
+}
+
+glm::vec3 emittedRadiance(const Material& m) { return m.emissiveFactor * m.emissiveStrength; }
+
+bool inside(const glm::vec3& p, const Bounds& b) {
+  return glm::all(glm::greaterThan(p, b.min)) && glm::all(glm::lessThan(p, b.max));
+}
+
+// Positions are written with 6 decimals and read as floats: 1e-5 m absorbs both roundings.
+constexpr float kPositionTolerance = 1e-5f;
+
+void expectBounds(const Bounds& b, glm::vec3 min, glm::vec3 max) {
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(b.min[i], min[i], kPositionTolerance) << "axis " << i;
+    EXPECT_NEAR(b.max[i], max[i], kPositionTolerance) << "axis " << i;
+  }
+}
+
+TEST(GltfImport, GiTestScenesHoldWhatTheirKnownAnswersAssume) {
+  struct Expected {
+    std::string file;
+    size_t meshes, nodes, lights, emissiveMaterials;
+    glm::vec3 min, max;
+    bool cameraInside;  // within the bounds (all but the open showcase, seen from in front)
+  };
+  const glm::vec3 leakMin(-3.2f, -0.4f, -1.6f), leakMax(3.2f, 2.8f, 1.6f);
+  const std::vector<Expected> scenes = {
+      {"furnace_box.gltf", 1, 2, 0, 1, {-1, 0, -1}, {1, 2, 1}, true},
+      {"two_room_leak_0.25vox.gltf", 3, 5, 1, 1, leakMin, leakMax, true},
+      {"two_room_leak_0.5vox.gltf", 3, 5, 1, 1, leakMin, leakMax, true},
+      {"two_room_leak_1vox.gltf", 3, 5, 1, 1, leakMin, leakMax, true},
+      {"two_room_leak_2vox.gltf", 3, 5, 1, 1, leakMin, leakMax, true},
+      {"two_room_leak_4vox.gltf", 3, 5, 1, 1, leakMin, leakMax, true},
+      {"open_plane_dome.gltf", 2, 3, 0, 1, {-10, 0, -10}, {10, 10, 10}, true},
+      {"glossy_floor_cubes.gltf", 8, 10, 0, 4, {-3, 0, -3}, {3, 3, 3}, false},
+      {"sunlit_courtyard.gltf", 5, 7, 1, 0, {-4.25f, -0.2f, -4.25f}, {4.25f, 3.25f, 4.25f}, true},
+  };
+  for (const Expected& e : scenes) {
+    SCOPED_TRACE(e.file);
+    Scene scene = loadAsset(e.file);
+    EXPECT_EQ(scene.meshes.size(), e.meshes);
+    EXPECT_EQ(scene.nodes.size(), e.nodes);
+    EXPECT_EQ(scene.lights.size(), e.lights);
+    EXPECT_EQ(scene.lightNodes.size(), e.lights);
+    EXPECT_EQ(
+        std::count_if(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.emits(); }),
+        static_cast<std::ptrdiff_t>(e.emissiveMaterials));
+    ASSERT_EQ(scene.cameraNodes.size(), 1u);
+    EXPECT_TRUE(scene.cameras[0].perspective);
+    expectBounds(scene.bounds, e.min, e.max);
+    EXPECT_EQ(inside(nodePosition(scene, scene.cameraNodes[0]), scene.bounds), e.cameraInside);
+  }
+
+  // Furnace: one inward-facing material of albedo 0.5 (dielectric, roughness 1) emitting radiance 1.
+  Scene furnace = loadAsset("furnace_box.gltf");
+  ASSERT_EQ(furnace.materials.size(), 1u);
+  EXPECT_EQ(furnace.materials[0].baseColorFactor, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  EXPECT_EQ(furnace.materials[0].metallic, 0.0f);
+  EXPECT_EQ(furnace.materials[0].roughness, 1.0f);
+  EXPECT_EQ(emittedRadiance(furnace.materials[0]), glm::vec3(1.0f));
+
+  // Leak: the divider is T voxels of 0.1 m thick; the point light and the emitter are in room A, the camera in B.
+  const std::vector<std::pair<std::string, float>> thicknesses = {
+      {"0.25", 0.25f}, {"0.5", 0.5f}, {"1", 1.0f}, {"2", 2.0f}, {"4", 4.0f}};
+  for (const auto& [label, voxels] : thicknesses) {
+    SCOPED_TRACE(label);
+    Scene leak = loadAsset("two_room_leak_" + label + "vox.gltf");
+    Bounds divider = meshNodeBounds(leak, "divider");
+    EXPECT_NEAR(divider.extent().x, 0.1f * voxels, kPositionTolerance);
+    EXPECT_NEAR(divider.center().x, 0.05f, kPositionTolerance);
+    EXPECT_NEAR(divider.min.y, 0.0f, kPositionTolerance);  // floor to ceiling, wall to wall: no gap around it
+    EXPECT_NEAR(divider.max.y, 2.4f, kPositionTolerance);
+    EXPECT_NEAR(divider.extent().z, 2.4f, kPositionTolerance);
+    ASSERT_EQ(leak.lights.size(), 1u);
+    EXPECT_EQ(leak.lights[0].type, LightType::point);
+    EXPECT_LT(nodePosition(leak, leak.lightNodes[0]).x, divider.min.x);
+    EXPECT_LT(meshNodeBounds(leak, "panel_room_a").max.x, divider.min.x);
+    EXPECT_GT(nodePosition(leak, leak.cameraNodes[0]).x, divider.max.x);
+  }
+
+  // Dome: an albedo-0.5 ground under a black dome of radiance 1 whose rim meets the ground's.
+  Scene dome = loadAsset("open_plane_dome.gltf");
+  const Material& ground = firstMaterial(dome, "ground");
+  const Material& sky = firstMaterial(dome, "dome");
+  EXPECT_EQ(ground.baseColorFactor, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  EXPECT_FALSE(ground.emits());
+  EXPECT_EQ(emittedRadiance(sky), glm::vec3(1.0f));
+  EXPECT_EQ(glm::vec3(sky.baseColorFactor), glm::vec3(0.0f));
+  expectBounds(meshNodeBounds(dome, "ground"), {-10, 0, -10}, {10, 0, 10});
+
+  // Courtyard: a directional sun travelling down and towards +Z (from the covered half), through a roof over z < 0.
+  Scene courtyard = loadAsset("sunlit_courtyard.gltf");
+  ASSERT_EQ(courtyard.lights.size(), 1u);
+  EXPECT_EQ(courtyard.lights[0].type, LightType::directional);
+  glm::vec3 travel = glm::vec3(courtyard.nodes[static_cast<size_t>(courtyard.lightNodes[0])].world *
+                               glm::vec4(0.0f, 0.0f, -1.0f, 0.0f));
+  EXPECT_LT(travel.y, 0.0f);
+  EXPECT_GT(travel.z, 0.0f);
+  expectBounds(meshNodeBounds(courtyard, "roof"), {-4.25f, 3.0f, -4.25f}, {4.25f, 3.25f, 0.0f});
 }
 
 TEST(GltfImport, GlbAndGeneratedAttributes) {

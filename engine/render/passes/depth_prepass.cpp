@@ -8,7 +8,8 @@ DepthPrepass::DepthPrepass() : program_("depth pre-pass", {"passes/depth_prepass
 
 void DepthPrepass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
-  GLuint framebuffer = targets.gbufferFramebuffer.get();
+  bool forward = frame.settings.render.shading == ShadingPath::forward;
+  GLuint framebuffer = forward ? targets.forwardFramebuffer.get() : targets.gbufferFramebuffer.get();
   const float clearDepth = 0.0f;  // reversed depth: 0 is the far plane
   glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -18,7 +19,10 @@ void DepthPrepass::execute(Frame& frame) {
   glDepthFunc(GL_GREATER);
   glDepthMask(GL_TRUE);
   glFrontFace(GL_CCW);
-  frame.scene.drawAll(program_.get(), true);
+  const Scene& scene = frame.scene.scene();
+  frame.scene.drawAll(program_.get(), true, [&](const DrawItem& d) {
+    return forward && scene.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend;
+  });
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

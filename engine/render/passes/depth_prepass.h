@@ -1,5 +1,6 @@
 // Depth pre-pass: every draw's depth (alpha-masked materials tested) before the G-buffer, which then shades only
-// the visible fragment of each pixel (GL_EQUAL). render.depthPrepass turns it off.
+// the visible fragment of each pixel (GL_EQUAL). render.depthPrepass turns it off for deferred shading. Forward
+// shading leaves alpha-blended draws out (they are drawn over the opaque depth, back to front).
 #pragma once
 
 #include "render/frame.h"
@@ -11,7 +12,10 @@ class DepthPrepass final : public Pass {
  public:
   DepthPrepass();
   const char* name() const override { return "depth pre-pass"; }
-  bool shouldRun(const Frame& frame) const override { return frame.settings.render.depthPrepass; }
+  // Forward shading always has one: it shades only the visible fragment, and light culling reads its depth.
+  bool shouldRun(const Frame& frame) const override {
+    return frame.settings.render.depthPrepass || frame.settings.render.shading == ShadingPath::forward;
+  }
   void execute(Frame& frame) override;
 
  private:

@@ -18,6 +18,9 @@ class GBufferPass final : public Pass {
  public:
   GBufferPass();
   const char* name() const override { return "g-buffer"; }
+  bool shouldRun(const Frame& frame) const override {
+    return frame.settings.render.shading == ShadingPath::deferred;
+  }
   void execute(Frame& frame) override;
 
  private:

@@ -8,7 +8,9 @@
 
 namespace lucent {
 
-LightingPass::LightingPass() : bruteForce_("deferred lighting", {"passes/lighting.comp"}) {
+LightingPass::LightingPass()
+    : bruteForce_("deferred lighting", {"passes/lighting.comp"}),
+      clustered_("clustered deferred lighting", {"passes/lighting.comp"}, {"LUCENT_LIGHT_GRID"}) {
   gpu::LightCullStats zero{};
   stats_ = gl::Buffer("light culling stats", sizeof(zero), &zero);
 }
@@ -23,8 +25,8 @@ void LightingPass::execute(Frame& frame) {
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   const LightSettings& s = frame.settings.lights;
   GLuint width = static_cast<GLuint>(targets.width), height = static_cast<GLuint>(targets.height);
-  if (s.culling == LightCulling::bruteForce) {
-    bruteForce_.use();
+  if (s.culling != LightCulling::tiled) {
+    (s.culling == LightCulling::clustered ? clustered_ : bruteForce_).use();
     glDispatchCompute((width + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP,
                       (height + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP, 1);
   } else {

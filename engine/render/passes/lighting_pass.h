@@ -1,5 +1,5 @@
 // Deferred lighting (glsl/passes/lighting.comp): punctual lights per pixel (every light, or the lights of the
-// pixel's tile when lights.culling = tiled), PCF shadows, emission, and the cone-traced indirect light when voxel
+// pixel's tile when lights.culling = tiled, or of its cluster from the light grid when clustered), PCF shadows, emission, and the cone-traced indirect light when voxel
 // GI is on. Tiled programs are compiled on first use for each (tile size, capacity).
 #pragma once
 
@@ -15,6 +15,9 @@ class LightingPass final : public Pass {
  public:
   LightingPass();
   const char* name() const override { return "deferred lighting"; }
+  bool shouldRun(const Frame& frame) const override {
+    return frame.settings.render.shading == ShadingPath::deferred;
+  }
   void execute(Frame& frame) override;
 
   gpu::LightCullStats stats() const;  // of the last frame (waits for the GPU)
@@ -23,7 +26,7 @@ class LightingPass final : public Pass {
   std::vector<uint32_t> tileLists() const;
 
  private:
-  gl::Program bruteForce_;
+  gl::Program bruteForce_, clustered_;
   std::map<std::pair<int, int>, gl::Program> tiled_;
   gl::Buffer stats_, lists_;
   bool exportLists_ = false;

@@ -1,0 +1,27 @@
+// Forward shading (glsl/passes/gbuffer.vert + forward.frag), render.shading = forward: after the depth pre-pass,
+// opaque and alpha-masked draws are shaded where their depth equals the pre-pass's, then alpha-blended draws back
+// to front (by their bounds' centres) without depth writes. Lights come from the light grid (Forward+ tiles or
+// clusters) or, with brute-force culling, every light; cone-traced GI is traced per fragment when voxel GI is on.
+// With MSAA the targets are multisampled and resolved into the HDR target (a box filter of linear radiance).
+#pragma once
+
+#include <map>
+
+#include "render/frame.h"
+#include "shader/program.h"
+
+namespace lucent {
+
+class ForwardPass final : public Pass {
+ public:
+  const char* name() const override { return "forward shading"; }
+  bool shouldRun(const Frame& frame) const override {
+    return frame.settings.render.shading == ShadingPath::forward;
+  }
+  void execute(Frame& frame) override;
+
+ private:
+  std::map<std::pair<bool, bool>, gl::Program> programs_;  // (light grid, cone-traced GI)
+};
+
+}  // namespace lucent

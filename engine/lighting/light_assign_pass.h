@@ -1,0 +1,25 @@
+// Light grid, second pass (glsl/passes/light_grid_assign.comp, light_grid_scan.comp): counts each cell's lights,
+// turns the counts into offsets in one pool, and fills the lists; lights.assignment picks a work group per cell
+// (brute force) or a thread per light (binned).
+#pragma once
+
+#include <map>
+
+#include "render/frame.h"
+#include "shader/program.h"
+
+namespace lucent {
+
+class LightAssignPass final : public Pass {
+ public:
+  LightAssignPass();
+  const char* name() const override { return "light assignment"; }
+  bool shouldRun(const Frame& frame) const override { return frame.grid != nullptr; }
+  void execute(Frame& frame) override;
+
+ private:
+  gl::Program scan_;
+  std::map<std::pair<bool, bool>, gl::Program> assign_;  // (binned, fill phase)
+};
+
+}  // namespace lucent
