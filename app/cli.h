@@ -38,5 +38,6 @@ int runInfo(int argc, char** argv);
 int runView(int argc, char** argv);
 int runReference(int argc, char** argv);
 int runCompare(int argc, char** argv);
+int runBench(int argc, char** argv);
 
 }  // namespace lucent::app

@@ -27,9 +27,10 @@ sampling with BSDF sampling, Russian roulette after 3 bounces. The same seed giv
 options:
   -o FILE              output .exr (default out/<scene>_reference.exr)
   --spp N              samples per pixel (default 64)
-  --bounces B          indirect bounces (default -1: unlimited). Vertex 0 is the surface the camera sees; B collects
-                       direct light (emitters, lights, background) at vertices 0..B: 0 = direct lighting only,
-                       1 = direct plus one bounce of indirect light (what a one-bounce cone tracer computes)
+  --bounces B          indirect bounces (default -1: unlimited, ended by Russian roulette). Vertex 0 is the surface
+                       the camera sees; counted are its emission and the direct light (emitters, lights,
+                       background) at vertices 0..B: 0 = direct lighting only, 1 = direct plus one bounce of
+                       indirect light (what a one-bounce cone tracer computes)
   --seed S             random seed (default 0)
   --width W            image width in pixels (default 1280)
   --height H           image height in pixels (default 720)
@@ -104,10 +105,9 @@ int runReference(int argc, char** argv) {
   options.background = settings.render.background;
 
   Scene scene = sceneFromArgs(positional);
-  std::filesystem::path path = output ? std::filesystem::path(*output)
-                                      : std::filesystem::path("out") / (scene.name + "_reference.exr");
-  CameraView view =
-      sceneCamera(scene, camera, static_cast<float>(options.width) / static_cast<float>(options.height));
+  std::filesystem::path path =
+      output ? std::filesystem::path(*output) : std::filesystem::path("out") / (scene.name + "_reference.exr");
+  CameraView view = sceneCamera(scene, camera, static_cast<float>(options.width) / static_cast<float>(options.height));
   PathTracer tracer(scene, options.threads);
   Progress progress;
   if (!quiet) options.progress = std::ref(progress);
@@ -133,8 +133,9 @@ int runReference(int argc, char** argv) {
                 static_cast<double>(result.rays) / seconds * 1e-6);
     std::printf("discarded %llu NaN/Inf sample(s) of %llu\n", static_cast<unsigned long long>(result.discardedSamples),
                 static_cast<unsigned long long>(result.samples));
-    if (saturated > 0) std::printf("saturated %zu channel value(s) above %.0f (the EXR's half-float limit)\n", saturated,
-                                   static_cast<double>(kHalfMax));
+    if (saturated > 0)
+      std::printf("saturated %zu channel value(s) above %.0f (the EXR's half-float limit)\n", saturated,
+                  static_cast<double>(kHalfMax));
   }
   std::printf("wrote %s\n", path.string().c_str());
   return 0;

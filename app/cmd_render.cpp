@@ -99,12 +99,21 @@ int runRender(int argc, char** argv) {
                   samples.size());
     }
     std::printf("  %-20s %9.3f\n\n", "sum of medians", total);
-    if (settings.lights.culling == LightCulling::tiled) {
-      gpu::LightCullStats stats = renderer.lightingPass().stats();
+    gpu::LightCullStats stats = renderer.lightCullStats();
+    const LightSettings& l = settings.lights;
+    bool forward = settings.render.shading == ShadingPath::forward;
+    if (l.culling == LightCulling::tiled && !forward) {
       std::printf("tiled culling (%dpx tiles, %d lights per round): %u tiles with surfaces, %u needed more than one "
                   "round, largest list %u, %u list entries\n\n",
-                  settings.lights.tileSize, settings.lights.tileCapacity, stats.counters.w, stats.counters.x,
-                  stats.counters.z, stats.counters.y);
+                  l.tileSize, l.tileCapacity, stats.counters.w, stats.counters.x, stats.counters.z, stats.counters.y);
+    } else if (l.culling != LightCulling::bruteForce) {
+      bool clustered = l.culling == LightCulling::clustered;
+      std::printf("light grid (%s, %s assignment): %u cells take lights, largest list %u, %u list entries wanted, "
+                  "%u cells did not fit the pool and shaded with every light\n\n",
+                  clustered ? fmt::format("{}px clusters x {} slices", l.clusterTileSize, l.clusterSlices).c_str()
+                            : fmt::format("{}px tiles", l.tileSize).c_str(),
+                  l.assignment == LightAssignment::binned ? "binned" : "brute-force", stats.counters.w,
+                  stats.counters.z, stats.counters.y, stats.counters.x);
     }
     std::printf("GPU memory (MiB)\n");
     size_t sum = 0;

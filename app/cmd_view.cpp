@@ -329,7 +329,7 @@ class Viewer {
 
   // Legend of the light-count heat map: the same ramp as glsl/passes/lighting.comp, 0 to one round's capacity.
   void drawLightCountLegend() {
-    ImGui::Text("lights per tile");
+    ImGui::Text(settings_.lights.culling == LightCulling::clustered ? "lights per cluster" : "lights per tile");
     ImDrawList* draw = ImGui::GetWindowDrawList();
     ImVec2 origin = ImGui::GetCursorScreenPos();
     float width = ImGui::GetContentRegionAvail().x, height = 14.0f;
@@ -345,7 +345,7 @@ class Viewer {
     int capacity = settings_.lights.tileCapacity;
     ImGui::Text("0%*d%*d", static_cast<int>(width / ImGui::CalcTextSize("0").x / 2), capacity / 2,
                 static_cast<int>(width / ImGui::CalcTextSize("0").x / 2) - 2, capacity);
-    ImGui::TextDisabled("black: none; white: more than %d (several culling rounds)", capacity);
+    ImGui::TextDisabled("black: none; white: more than %d (tiled deferred: several culling rounds)", capacity);
   }
 
   // The free camera takes over the first scene camera's pose and field of view (or the framing camera's).

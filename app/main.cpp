@@ -16,6 +16,7 @@ commands:
   info             print the OpenGL device and the optional extensions Lucent will use
   reference [SCENE]  path trace the scene on the CPU (unbiased ground truth) to a linear EXR
   compare TEST REF image error metrics (FLIP, HDR-FLIP, relMSE, SMAPE, bias, PSNR, SSIM) and a heat map
+  bench SWEEP.json run a settings sweep: per-pass GPU times, memory and error vs a reference, to CSV and JSON
 
 `lucent COMMAND --help` describes each command's options.
 )";
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     if (command == "view") return lucent::app::runView(argc, argv);
     if (command == "reference") return lucent::app::runReference(argc, argv);
     if (command == "compare") return lucent::app::runCompare(argc, argv);
+    if (command == "bench") return lucent::app::runBench(argc, argv);
     std::fprintf(stderr, "lucent: unknown command '%s' (try lucent --help)\n", command.c_str());
     return 2;
   } catch (const lucent::app::UsageError& error) {

@@ -34,7 +34,8 @@ add_executable(lucent_gpu_tests
   gpu/render_cli_test.cpp
   gpu/viewer_test.cpp
   gpu/light_culling_test.cpp
-  gpu/forward_test.cpp)
+  gpu/forward_test.cpp
+  gpu/bench_test.cpp)
 target_link_libraries(lucent_gpu_tests PRIVATE lucent::engine GTest::gtest_main lucent_warnings)
 target_compile_definitions(lucent_gpu_tests PRIVATE ${LUCENT_TEST_DEFINITIONS})
 add_dependencies(lucent_gpu_tests lucent)

@@ -29,8 +29,8 @@ using reference::Rng;
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
-constexpr int kMaxVertices = 1024;       // unlimited bounces: Russian roulette ends paths long before this
-constexpr int kRouletteFromVertex = 3;   // Russian roulette after 3 bounces
+constexpr int kMaxVertices = 1024;      // unlimited bounces: Russian roulette ends paths long before this
+constexpr int kRouletteFromVertex = 3;  // Russian roulette after 3 bounces
 constexpr int kTileSize = 16;
 
 struct WorldVertex {
@@ -50,8 +50,7 @@ const std::array<float, 256>& srgbToLinear() {
     std::array<float, 256> t{};
     for (int i = 0; i < 256; ++i) {
       double c = i / 255.0;
-      t[static_cast<size_t>(i)] =
-          static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+      t[static_cast<size_t>(i)] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
     }
     return t;
   }();
@@ -206,14 +205,13 @@ struct PathTracer::Impl {
     if (image.width <= 0 || image.height <= 0 ||
         image.rgba.size() < static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4)
       return glm::vec4(1.0f);
-    SamplerDesc sampler =
-        ref.sampler >= 0 && static_cast<size_t>(ref.sampler) < scene.samplers.size()
-            ? scene.samplers[static_cast<size_t>(ref.sampler)]
-            : SamplerDesc{};
+    SamplerDesc sampler = ref.sampler >= 0 && static_cast<size_t>(ref.sampler) < scene.samplers.size()
+                              ? scene.samplers[static_cast<size_t>(ref.sampler)]
+                              : SamplerDesc{};
     const std::array<float, 256>& decode = srgbToLinear();
     auto texel = [&](int x, int y) {
-      const uint8_t* p = &image.rgba[(static_cast<size_t>(y) * static_cast<size_t>(image.width) +
-                                      static_cast<size_t>(x)) * 4];
+      const uint8_t* p =
+          &image.rgba[(static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4];
       if (srgb) return glm::vec4(decode[p[0]], decode[p[1]], decode[p[2]], p[3] / 255.0f);
       return glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
     };
@@ -268,16 +266,24 @@ struct PathTracer::Impl {
     return p + (glm::dot(direction, normal) >= 0.0f ? normal : -normal) * distance;
   }
 
-  Hit intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+  // Embree's context, extended (Embree 3 passes it through to filters): `salt` is the tracing sample's random number
+  // for the stochastic transparency of blended materials.
+  struct TraceContext {
+    RTCIntersectContext embree;
+    uint32_t salt;
+  };
+
+  Hit intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, uint32_t salt) const {
+    TraceContext context;
+    rtcInitIntersectContext(&context.embree);
+    context.salt = salt;
     RTCRayHit rh;
     rh.ray.org_x = origin.x, rh.ray.org_y = origin.y, rh.ray.org_z = origin.z;
     rh.ray.dir_x = direction.x, rh.ray.dir_y = direction.y, rh.ray.dir_z = direction.z;
     rh.ray.tnear = tnear, rh.ray.tfar = tfar;
     rh.ray.time = 0.0f, rh.ray.mask = 0xffffffffu, rh.ray.id = 0, rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(rtcScene, &context, &rh);
+    rtcIntersect1(rtcScene, &context.embree, &rh);
     Hit hit;
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
     hit.found = true;
@@ -286,15 +292,16 @@ struct PathTracer::Impl {
     return hit;
   }
 
-  bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tfar) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+  bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tfar, uint32_t salt) const {
+    TraceContext context;
+    rtcInitIntersectContext(&context.embree);
+    context.salt = salt;
     RTCRay ray;
     ray.org_x = origin.x, ray.org_y = origin.y, ray.org_z = origin.z;
     ray.dir_x = direction.x, ray.dir_y = direction.y, ray.dir_z = direction.z;
     ray.tnear = 0.0f, ray.tfar = tfar;
     ray.time = 0.0f, ray.mask = 0xffffffffu, ray.id = 0, ray.flags = 0;
-    rtcOccluded1(rtcScene, &context, &ray);
+    rtcOccluded1(rtcScene, &context.embree, &ray);
     return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
   }
 
@@ -360,18 +367,19 @@ struct PathTracer::Impl {
       glm::vec3 origin = offset(s.position, s.geometricNormal, ls.L);
       float tfar = ls.distance > 0.0f ? ls.distance * (1.0f - 1e-5f) : kInfinity;
       ++rays;
-      if (!occluded(origin, ls.L, tfar)) sum += f * ls.irradiance;
+      if (!occluded(origin, ls.L, tfar, rng.next())) sum += f * ls.irradiance;
     }
     if (emitters.empty()) return sum;
     float pick = rng.uniform();
     glm::vec2 u = rng.uniform2();
-    size_t index = static_cast<size_t>(std::upper_bound(emitterCdf.begin(), emitterCdf.end(), pick) -
-                                       emitterCdf.begin());
+    size_t index =
+        static_cast<size_t>(std::upper_bound(emitterCdf.begin(), emitterCdf.end(), pick) - emitterCdf.begin());
     index = std::min(index, emitters.size() - 1);
     const Triangle& tri = triangles[emitters[index]];
     glm::vec2 bary = reference::sampleTriangle(u);
     const glm::vec3& a = vertices[tri.vertices[0]].position;
-    glm::vec3 q = a + bary.x * (vertices[tri.vertices[1]].position - a) + bary.y * (vertices[tri.vertices[2]].position - a);
+    glm::vec3 q =
+        a + bary.x * (vertices[tri.vertices[1]].position - a) + bary.y * (vertices[tri.vertices[2]].position - a);
     glm::vec3 toLight = q - s.position;
     float distanceSquared = glm::dot(toLight, toLight);
     if (!(distanceSquared > 0.0f)) return sum;
@@ -397,13 +405,14 @@ struct PathTracer::Impl {
     float tfar = shadowLength * (1.0f - 1e-5f) - epsilon;  // stop short of the emitter itself
     if (!(tfar > 0.0f)) return sum;
     ++rays;
-    if (occluded(origin, shadowDirection, tfar)) return sum;
+    if (occluded(origin, shadowDirection, tfar, rng.next())) return sum;
     float weight = reference::powerHeuristic(pdfLight, bsdf.pdf(L));
     return sum + f * emitted * (weight / pdfLight);
   }
 
   // Embree filter of the alpha-tested geometry (ID 1): rejects hits where the material lets the ray through. The
-  // random number of blended materials is a hash of the ray and the triangle, so a ray's fate is deterministic.
+  // random number of blended materials hashes the sample's salt, the ray and the triangle: deterministic, and
+  // independent between the layers one ray crosses.
   static void alphaFilter(const RTCFilterFunctionNArguments* args) {
     const Impl& impl = *static_cast<const Impl*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
@@ -414,12 +423,13 @@ struct PathTracer::Impl {
       if (tri.material->alphaMode == AlphaMode::blend) {
         auto bits = [&](float x) { return static_cast<uint64_t>(std::bit_cast<uint32_t>(x)); };
         RTCRayN* ray = args->ray;
-        uint64_t key = reference::hash64(bits(RTCRayN_org_x(ray, args->N, i)) |
-                                         bits(RTCRayN_org_y(ray, args->N, i)) << 32) ^
-                       reference::hash64(bits(RTCRayN_org_z(ray, args->N, i)) |
-                                         bits(RTCRayN_dir_x(ray, args->N, i)) << 32) ^
-                       reference::hash64(bits(RTCRayN_dir_y(ray, args->N, i)) |
-                                         bits(RTCRayN_dir_z(ray, args->N, i)) << 32 ^ prim);
+        unsigned n = args->N;
+        uint64_t salt = reinterpret_cast<const TraceContext*>(args->context)->salt;
+        uint64_t key = reference::hash64(salt) ^
+                       reference::hash64(bits(RTCRayN_org_x(ray, n, i)) | (bits(RTCRayN_org_y(ray, n, i)) << 32)) ^
+                       reference::hash64(bits(RTCRayN_org_z(ray, n, i)) | (bits(RTCRayN_dir_x(ray, n, i)) << 32)) ^
+                       reference::hash64(bits(RTCRayN_dir_y(ray, n, i)) | (bits(RTCRayN_dir_z(ray, n, i)) << 32)) ^
+                       prim;
         random = static_cast<float>(reference::hash64(key) >> 40) * 0x1p-24f;
       }
       if (!impl.opaqueAt(tri, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i), random))
@@ -431,7 +441,7 @@ struct PathTracer::Impl {
   glm::vec3 radiance(glm::vec3 origin, glm::vec3 direction, float tnear, float tfar, const ReferenceOptions& options,
                      Rng& rng, uint64_t& rays) const {
     ++rays;
-    Hit hit = intersect(origin, direction, tnear, tfar);
+    Hit hit = intersect(origin, direction, tnear, tfar, rng.next());
     if (!hit.found) return options.background;
     Surface s = surfaceAt(hit, direction);
     glm::vec3 L = s.emission;
@@ -451,7 +461,7 @@ struct PathTracer::Impl {
       }
       origin = offset(s.position, s.geometricNormal, direction);
       ++rays;
-      hit = intersect(origin, direction, 0.0f, kInfinity);
+      hit = intersect(origin, direction, 0.0f, kInfinity, rng.next());
       if (!hit.found) {
         L += throughput * options.background;  // no light sampling of the background: BSDF sampling takes it all
         break;
@@ -518,14 +528,14 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
         std::array<uint32_t, 3> idx;
         for (uint32_t k = 0; k < 3; ++k) {
           uint32_t local = scene.indices[primitive.firstIndex + i + k];
-          if (local >= primitive.vertexCount) fail("{}: a triangle index is out of its primitive's range", scene.source);
+          if (local >= primitive.vertexCount)
+            fail("{}: a triangle index is out of its primitive's range", scene.source);
           idx[k] = base + local;
         }
         if (mirrored) std::swap(idx[1], idx[2]);
         // Degenerate triangles have no area to hit or emit from.
         const glm::vec3& p0 = vertices[idx[0]].position;
-        if (!(glm::length(glm::cross(vertices[idx[1]].position - p0, vertices[idx[2]].position - p0)) > 0.0f))
-          continue;
+        if (!(glm::length(glm::cross(vertices[idx[1]].position - p0, vertices[idx[2]].position - p0)) > 0.0f)) continue;
         triangles.push_back(Triangle{idx, material});
       }
     }
@@ -578,12 +588,10 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
     if (list.empty()) continue;
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // Embree reads vertex buffers with 16-byte loads: one float of padding past the last vertex.
-    auto* positions = static_cast<float*>(
-        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                vertices.size() + 1));
-    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
-                                                                   RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
-                                                                   list.size()));
+    auto* positions = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size() + 1));
+    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(uint32_t), list.size()));
     if (!positions || !indices) fail("Embree: out of memory for {} triangles", list.size());
     for (size_t v = 0; v < vertices.size(); ++v)
       for (int k = 0; k < 3; ++k) positions[3 * v + static_cast<size_t>(k)] = vertices[v].position[k];
@@ -612,7 +620,8 @@ size_t PathTracer::emissiveTriangleCount() const { return impl_->emitters.size()
 float PathTracer::rayOffset() const { return impl_->epsilon; }
 
 ReferenceResult PathTracer::render(const CameraView& view, const ReferenceOptions& options) const {
-  if (options.width <= 0 || options.height <= 0) fail("reference image size {}x{} is empty", options.width, options.height);
+  if (options.width <= 0 || options.height <= 0)
+    fail("reference image size {}x{} is empty", options.width, options.height);
   if (options.samplesPerPixel <= 0) fail("reference: {} samples per pixel", options.samplesPerPixel);
   auto start = std::chrono::steady_clock::now();
   const Impl& impl = *impl_;
@@ -682,7 +691,8 @@ ReferenceResult PathTracer::render(const CameraView& view, const ReferenceOption
         }
         if (kept > 0) {
           glm::dvec3 mean = sum / static_cast<double>(kept);
-          for (int c = 0; c < 3; ++c) result.image.pixels[pixel * 4 + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
+          for (int c = 0; c < 3; ++c)
+            result.image.pixels[pixel * 4 + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
           if (kept > 1) {
             glm::dvec3 sampleVariance =
                 glm::max(sumSquares - static_cast<double>(kept) * mean * mean, glm::dvec3(0.0)) / (kept - 1.0);
@@ -726,8 +736,8 @@ ReferenceResult PathTracer::render(const CameraView& view, const ReferenceOption
   for (std::thread& worker : workers) worker.join();
   if (options.progress) options.progress(tileCount, tileCount);
 
-  result.samples = static_cast<uint64_t>(width) * static_cast<uint64_t>(height) *
-                   static_cast<uint64_t>(options.samplesPerPixel);
+  result.samples =
+      static_cast<uint64_t>(width) * static_cast<uint64_t>(height) * static_cast<uint64_t>(options.samplesPerPixel);
   result.discardedSamples = discarded.load();
   result.rays = rays.load();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -43,13 +43,13 @@ struct ReferenceOptions {
 };
 
 struct ReferenceResult {
-  ImageRGBA32F image;            // mean radiance per pixel (alpha 1), row 0 at the top
-  std::vector<float> variance;   // 3 per pixel: variance of each channel's pixel mean (sample variance / samples
-                                 // kept); 0 where fewer than 2 samples were kept
-  uint64_t samples = 0;          // radiance samples taken
-  uint64_t discardedSamples = 0; // NaN or infinite samples, left out of their pixel's mean
-  uint64_t rays = 0;             // rays traced: closest hit and shadow
-  double seconds = 0;            // wall time of render()
+  ImageRGBA32F image;             // mean radiance per pixel (alpha 1), row 0 at the top
+  std::vector<float> variance;    // 3 per pixel: variance of each channel's pixel mean (sample variance / samples
+                                  // kept); 0 where fewer than 2 samples were kept
+  uint64_t samples = 0;           // radiance samples taken
+  uint64_t discardedSamples = 0;  // NaN or infinite samples, left out of their pixel's mean
+  uint64_t rays = 0;              // rays traced: closest hit and shadow
+  double seconds = 0;             // wall time of render()
 };
 
 class PathTracer {

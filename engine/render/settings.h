@@ -120,8 +120,8 @@ struct LightSettings {
   bool clusterOccupancy = true;  // only clusters holding a visible surface take lights (off with MSAA or blending)
   LightAssignment assignment = LightAssignment::binned;  // light grid: a work group per cell testing every light,
                                                          // or a thread per light visiting the cells it covers
-  int listCapacity = 1 << 22;  // light grid: list entries the pool holds ([1024, 2^28]); cells past it shade with
-                               // every light (counted); the pool is no larger than cells x lights
+  int listCapacity = 1 << 24;  // light grid: list entries the pool may hold ([1024, 2^28]; 64 MiB); cells past it
+                               // shade with every light (counted); the pool is never larger than cells x lights
   int randomCount = 0;        // random point lights added to the scene, [0, 1048576]
   int randomSeed = 1;         // their seed (the same seed gives the same lights), [0, 2^31)
   float randomRange = 0.5f;   // their range in metres (attenuation reaches 0 there), [0, 1e4]

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 #include "core/file.h"
 #include "reference/path_tracer.h"
@@ -111,7 +112,8 @@ PixelRay pixelRay(const CameraView& view, int x, int y, int width, int height) {
   if (view.orthographic)
     return {glm::dvec3(cameraToWorld * glm::dvec4(ndcX / sx, ndcY / sy, 0.0, 1.0)),
             glm::normalize(glm::dvec3(cameraToWorld * glm::dvec4(0, 0, -1, 0)))};
-  return {glm::dvec3(cameraToWorld[3]), glm::normalize(glm::dvec3(cameraToWorld * glm::dvec4(ndcX / sx, ndcY / sy, -1, 0)))};
+  return {glm::dvec3(cameraToWorld[3]),
+          glm::normalize(glm::dvec3(cameraToWorld * glm::dvec4(ndcX / sx, ndcY / sy, -1, 0)))};
 }
 
 glm::vec3 pixel(const ReferenceResult& r, int x, int y) {
@@ -300,7 +302,8 @@ TEST(ReferenceDirect, DirectionalLightGivesLuxTimesCosine) {
   p.view = sceneCamera(p.t.scene, 0, 1.0f);
   PathTracer tracer(p.t.scene);
   ReferenceResult r = renderDirect(p, tracer);
-  expectPlanePixels(p, r, [&](glm::dvec3) { return albedo / kPi * (3.0 * -travel.y); }, 1e-5);
+  expectPlanePixels(
+      p, r, [&](glm::dvec3) { return albedo / kPi * (3.0 * -travel.y); }, 1e-5);
 }
 
 // The glTF BRDF (not Lambert) under a point light, against an independent double-precision formula.
@@ -311,7 +314,8 @@ double brdfCosine(glm::dvec3 n, glm::dvec3 v, glm::dvec3 l, double base, double 
   double NdotH = glm::dot(n, h), VdotH = glm::dot(v, h);
   double alpha = std::max(roughness * roughness, 2e-3), a2 = alpha * alpha;
   double dd = NdotH * NdotH * (a2 - 1) + 1, D = a2 / (kPi * dd * dd);
-  double vis = 0.5 / (NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2));
+  double vis =
+      0.5 / (NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2));
   double f0 = 0.04 * (1 - metallic) + base * metallic, F = f0 + (1 - f0) * std::pow(1 - VdotH, 5.0);
   return ((1 - F) * (1 - metallic) * base / kPi + F * D * vis) * NdotL;
 }
@@ -347,6 +351,126 @@ TEST(ReferenceDirect, GltfBrdfUnderAPointLightMatchesTheFormula) {
   }
 }
 
+// Alpha: a masked occluder casts a shadow only where alpha >= cutoff; a blended one lets 1 - alpha through on average.
+TEST(ReferenceDirect, AlphaMaskCutsOutAndAlphaBlendTransmits) {
+  const glm::dvec3 lightPosition(2.5, 1.0, 0.0);
+  auto render = [&](AlphaMode mode, float alpha, int spp) {
+    PlaneView p = planeScene(diffuse(glm::vec3(0.5f)));
+    Material occluder = diffuse(glm::vec3(0.5f));
+    occluder.alphaMode = mode;
+    occluder.baseColorFactor.w = alpha;
+    // At x 1.3..1.7, height 0.5: outside the view, its shadow falls on x 0.1..0.9.
+    p.t.quad({1.5f, 0.5f, 0.0f}, {0.2f, 0, 0}, {0, 0, -3.0f}, p.t.material(occluder));
+    Light light;
+    light.intensity = 3.0f;
+    p.t.light(light, glm::vec3(lightPosition), {0, -1, 0});
+    p.view = sceneCamera(p.t.scene, 0, 1.0f);
+    PathTracer tracer(p.t.scene);
+    ReferenceOptions o;
+    o.width = o.height = PlaneView::size;
+    o.samplesPerPixel = spp;
+    o.bounces = 0;
+    o.jitter = false;
+    o.lambertOnly = true;
+    return std::make_pair(p, tracer.render(p.view, o));
+  };
+  auto unshadowed = [&](glm::dvec3 point) {
+    glm::dvec3 toLight = lightPosition - point;
+    double d2 = glm::dot(toLight, toLight);
+    return glm::dvec3(0.5 / kPi * 3.0 * toLight.y / std::sqrt(d2) / d2);
+  };
+  auto inShadow = [](glm::dvec3 point) { return point.x > 0.12 && point.x < 0.88; };  // 0.1..0.9, off the edges
+  {
+    auto [p, r] = render(AlphaMode::mask, 0.3f, 1);  // below the cutoff: cut out, no shadow anywhere
+    expectPlanePixels(p, r, unshadowed, 1e-4);
+  }
+  {
+    auto [p, r] = render(AlphaMode::mask, 0.7f, 1);
+    expectPlanePixels(
+        p, r, [&](glm::dvec3 point) { return inShadow(point) ? glm::dvec3(0.0) : unshadowed(point); }, 1e-4);
+  }
+  {
+    auto [p, r] = render(AlphaMode::blend, 0.3f, 64);
+    double ratio = 0;
+    int count = 0;
+    for (int y = 0; y < PlaneView::size; ++y)
+      for (int x = 0; x < PlaneView::size; ++x) {
+        PixelRay ray = pixelRay(p.view, x, y, PlaneView::size, PlaneView::size);
+        glm::dvec3 point = ray.origin + ray.direction * (-ray.origin.y / ray.direction.y);
+        if (!inShadow(point)) continue;
+        ratio += pixel(r, x, y).x / unshadowed(point).x;
+        ++count;
+      }
+    ASSERT_GT(count, 100);
+    // Each pixel averages 64 coin flips of probability 0.7 (sd 0.057); over >100 pixels the mean's sd is < 0.006.
+    EXPECT_NEAR(ratio / count, 0.7, 0.025);
+  }
+}
+
+// Base colour and emissive textures are sRGB (decoded before use); emission is factor x strength x texture.
+TEST(ReferenceDirect, TexturesDecodeSrgbAndEmissiveStrengthScales) {
+  Material m = diffuse(glm::vec3(1.0f, 0.5f, 1.0f));
+  m.baseColor.image = 0;
+  m.emissive.image = 1;
+  m.emissiveFactor = glm::vec3(0.5f, 1.0f, 1.0f);
+  m.emissiveStrength = 4.0f;
+  PlaneView p = planeScene(m);
+  p.t.scene.images.push_back(Image{"base", 1, 1, {128, 64, 255, 255}});
+  p.t.scene.images.push_back(Image{"emissive", 1, 1, {200, 10, 0, 255}});
+  Light light;
+  light.intensity = 2.0f;
+  const glm::dvec3 lightPosition(0.0, 0.8, 0.0);
+  p.t.light(light, glm::vec3(lightPosition), {0, -1, 0});
+  p.view = sceneCamera(p.t.scene, 0, 1.0f);
+  PathTracer tracer(p.t.scene);
+  ReferenceResult r = renderDirect(p, tracer);
+  auto decode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+  glm::dvec3 albedo(decode(128 / 255.0), 0.5 * decode(64 / 255.0), 1.0);
+  glm::dvec3 emission = glm::dvec3(0.5, 1.0, 1.0) * 4.0 * glm::dvec3(decode(200 / 255.0), decode(10 / 255.0), 0.0);
+  expectPlanePixels(
+      p, r,
+      [&](glm::dvec3 point) {
+        glm::dvec3 toLight = lightPosition - point;
+        double d2 = glm::dot(toLight, toLight);
+        return emission + albedo / kPi * (2.0 * toLight.y / std::sqrt(d2) / d2);
+      },
+      1e-4);
+}
+
+// Numerics: a 1e30 cd light stays finite and exact; infinite emission is discarded sample by sample and counted.
+TEST(ReferenceDirect, HugeIntensitiesStayFiniteAndNonFiniteSamplesAreCounted) {
+  {
+    PlaneView p = planeScene(diffuse(glm::vec3(0.5f)));
+    Light light;
+    light.intensity = 1e30f;
+    p.t.light(light, {0.0f, 1.0f, 0.0f}, {0, -1, 0});
+    p.view = sceneCamera(p.t.scene, 0, 1.0f);
+    PathTracer tracer(p.t.scene);
+    ReferenceResult r = renderDirect(p, tracer);
+    EXPECT_EQ(r.discardedSamples, 0u);
+    expectPlanePixels(
+        p, r,
+        [&](glm::dvec3 point) {
+          glm::dvec3 toLight = glm::dvec3(0, 1, 0) - point;
+          double d2 = glm::dot(toLight, toLight);
+          return glm::dvec3(0.5 / kPi * 1e30 * toLight.y / std::sqrt(d2) / d2);
+        },
+        1e-4);
+  }
+  {
+    Material glowing = diffuse(glm::vec3(0.5f));
+    glowing.emissiveFactor = glm::vec3(1.0f);
+    glowing.emissiveStrength = std::numeric_limits<float>::infinity();
+    PlaneView p = planeScene(glowing);
+    p.view = sceneCamera(p.t.scene, 0, 1.0f);
+    PathTracer tracer(p.t.scene);
+    EXPECT_EQ(tracer.emissiveTriangleCount(), 0u);  // an infinite power cannot be sampled by power
+    ReferenceResult r = renderDirect(p, tracer);
+    EXPECT_EQ(r.discardedSamples, r.samples);
+    for (float v : r.image.pixels) EXPECT_TRUE(std::isfinite(v));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // (d) An emissive square over a plane. The irradiance from a polygon of uniform radiance L at a point is exact
 // (Lambert's contour formula): E = L/2 sum_i angle(v_i, v_i+1) (n . unit(v_i x v_i+1)), v_i the corners seen from
@@ -368,7 +492,8 @@ TEST(ReferenceArea, PolygonIrradianceOracleAgreesWithTheDiskFormula) {
   // The test's own oracle: a 512-gon of radius r at height h, seen from below its centre: E = pi L r^2 / (h^2 + r^2).
   double r = 0.4, h = 0.7, L = 3.0;
   std::vector<glm::dvec3> corners;
-  for (int i = 0; i < 512; ++i) corners.push_back({r * std::cos(2 * kPi * i / 512), h, r * std::sin(2 * kPi * i / 512)});
+  for (int i = 0; i < 512; ++i)
+    corners.push_back({r * std::cos(2 * kPi * i / 512), h, r * std::sin(2 * kPi * i / 512)});
   double disk = kPi * L * r * r / (h * h + r * r);
   EXPECT_NEAR(polygonIrradiance(corners, {0, 0, 0}, {0, 1, 0}, L), disk, 1e-4 * disk);  // polygon vs circle area
 }
@@ -391,7 +516,10 @@ AreaScene areaScene(const Material& floor) {
   light.emissiveStrength = static_cast<float>(s.radiance);
   float h = static_cast<float>(s.height), a = static_cast<float>(s.half);
   s.t.quad({0, h, 0}, {a, 0, 0}, {0, 0, a}, s.t.material(light));  // cross((a,0,0), (0,0,a)) points down
-  s.corners = {{-s.half, s.height, -s.half}, {s.half, s.height, -s.half}, {s.half, s.height, s.half}, {-s.half, s.height, s.half}};
+  s.corners = {{-s.half, s.height, -s.half},
+               {s.half, s.height, -s.half},
+               {s.half, s.height, s.half},
+               {-s.half, s.height, s.half}};
   Camera c;
   c.yfov = 1.1f;
   c.znear = 0.01f;
@@ -583,16 +711,15 @@ TEST(ReferenceDeterminism, SeedsAgreeWithinNoiseAndThreadsDoNotChangeABit) {
 
 std::pair<int, std::string> runLucent(const std::string& arguments, const std::filesystem::path& dir) {
   std::filesystem::path errors = dir / "stderr.txt";
-  std::string command = std::string(LUCENT_EXECUTABLE) + " " + arguments + " >" + (dir / "stdout.txt").string() +
-                        " 2>" + errors.string();
+  std::string command =
+      std::string(LUCENT_EXECUTABLE) + " " + arguments + " >" + (dir / "stdout.txt").string() + " 2>" + errors.string();
   int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(errors)};
 }
 
 TEST(ReferenceCli, RendersTheCornellBoxToAnExr) {
   auto dir = test::scratchDir("reference_cli");
-  auto [status, err] =
-      runLucent("reference --width 16 --height 16 --spp 1 -o " + (dir / "ref.exr").string(), dir);
+  auto [status, err] = runLucent("reference --width 16 --height 16 --spp 1 -o " + (dir / "ref.exr").string(), dir);
   ASSERT_EQ(status, 0) << err;
   ImageRGBA32F image = readExr(dir / "ref.exr");
   ASSERT_EQ(image.width, 16);
@@ -612,9 +739,10 @@ TEST(ReferenceCli, SameSeedSameFileWithAnyThreadCount) {
   // Each run builds its own BVH: the bits must not depend on the build or on the threads either.
   auto dir = test::scratchDir("reference_cli_threads");
   for (int threads : {1, 2}) {
-    auto [status, err] = runLucent("reference --width 16 --height 12 --spp 2 --seed 5 --bounces 2 --threads " +
-                                       std::to_string(threads) + " -o " + (dir / (std::to_string(threads) + ".exr")).string(),
-                                   dir);
+    auto [status, err] =
+        runLucent("reference --width 16 --height 12 --spp 2 --seed 5 --bounces 2 --threads " + std::to_string(threads) +
+                      " -o " + (dir / (std::to_string(threads) + ".exr")).string(),
+                  dir);
     ASSERT_EQ(status, 0) << err;
   }
   ImageRGBA32F one = readExr(dir / "1.exr"), two = readExr(dir / "2.exr");
