@@ -58,8 +58,8 @@ sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
     "points": [{}, {"cone.stepFactor": 0.25}]        explicit setting maps (one knob at a time)
   }
   Setting keys and values are those of `lucent render --print-settings` / --set. The points are the grid's
-  combinations, each with every entry of "points" applied on top (a missing grid is one empty combination, missing
-  points one empty point). "{width}" and "{height}" in a reference path are replaced by the point's resolution;
+  combinations (keys in alphabetical order, the first varying slowest), each with every entry of "points" applied
+  on top (a missing grid is one empty combination, missing points one empty point). "{width}" and "{height}" in a reference path are replaced by the point's resolution;
   a reference whose size differs from a resolution it is used at is an error before anything renders.
 )";
 
@@ -166,7 +166,7 @@ Sweep parseSweep(const fs::path& file) {
     if (std::find(sweep.sweptKeys.begin(), sweep.sweptKeys.end(), key) == sweep.sweptKeys.end())
       sweep.sweptKeys.push_back(key);
   };
-  // The grid's cartesian product, the first key varying slowest.
+  // The grid's cartesian product, the first key varying slowest (nlohmann::json orders keys alphabetically).
   std::vector<SweepPoint> combinations(1);
   if (document.contains("grid")) {
     const json& grid = document["grid"];
@@ -220,7 +220,8 @@ fs::path referencePath(const Sweep& sweep, const std::string& pattern, int width
   std::string path = pattern;
   const std::pair<std::string, int> tokens[] = {{"{width}", width}, {"{height}", height}};
   for (const auto& [token, value] : tokens)
-    for (size_t at; (at = path.find(token)) != std::string::npos;) path.replace(at, token.size(), std::to_string(value));
+    for (size_t at; (at = path.find(token)) != std::string::npos;)
+      path.replace(at, token.size(), std::to_string(value));
   fs::path result(path);
   return result.is_absolute() ? result : sweep.file.parent_path() / result;
 }
@@ -335,28 +336,28 @@ std::vector<std::string> passColumns(const std::vector<PointResult>& results) {
 void writeCsv(const fs::path& path, const Sweep& sweep, const std::vector<PointResult>& results) {
   std::vector<std::string> passes = passColumns(results);
   std::string out = "scene,width,height,point,settings_hash";
-  for (const std::string& key : sweep.sweptKeys) out += "," + csvField(key);
+  for (const std::string& key : sweep.sweptKeys) out += fmt::format(",{}", csvField(key));
   out += ",total_ms";
-  for (const std::string& pass : passes) out += ",pass_" + sanitize(pass) + "_ms";
+  for (const std::string& pass : passes) out += fmt::format(",pass_{}_ms", sanitize(pass));
   out += ",memory_mib,flip,hdrflip,relmse,smape,bias,psnr,ssim,flip_1b,hdrflip_1b,relmse_1b\n";
   for (const PointResult& r : results) {
     out += fmt::format("{},{},{},{},{}", csvField(r.scene), r.width, r.height, r.point, r.hash);
-    for (const auto& [key, value] : r.swept) out += "," + csvField(value);
-    out += "," + number(r.totalMs);
+    for (const auto& [key, value] : r.swept) out += fmt::format(",{}", csvField(value));
+    out += fmt::format(",{}", number(r.totalMs));
     for (const std::string& pass : passes) {
       auto it = std::find_if(r.passes.begin(), r.passes.end(), [&](const PassTime& p) { return p.name == pass; });
-      out += "," + (it == r.passes.end() ? std::string() : number(it->median));
+      out += fmt::format(",{}", (it == r.passes.end() ? std::string() : number(it->median)));
     }
-    out += "," + number(r.memoryMiB);
+    out += fmt::format(",{}", number(r.memoryMiB));
     if (r.metrics)
       for (double v : {r.metrics->flip, r.metrics->hdrflip, r.metrics->relmse, r.metrics->smape, r.metrics->bias,
                        r.metrics->psnr, r.metrics->ssim})
-        out += "," + number(v);
+        out += fmt::format(",{}", number(v));
     else
       out += ",,,,,,,";
     if (r.metricsOneBounce)
       for (double v : {r.metricsOneBounce->flip, r.metricsOneBounce->hdrflip, r.metricsOneBounce->relmse})
-        out += "," + number(v);
+        out += fmt::format(",{}", number(v));
     else
       out += ",,,";
     out += "\n";
@@ -377,8 +378,11 @@ void writeJson(const fs::path& path, const Sweep& sweep, const GlInfo& info, con
   document["name"] = sweep.name;
   document["sweep"] = sweep.file.string();
   document["date"] = date;
-  document["gpu"] = {{"renderer", info.renderer}, {"vendor", info.vendor}, {"version", info.version},
-                     {"glsl", info.glsl},         {"platform", platform}};
+  document["gpu"] = {{"renderer", info.renderer},
+                     {"vendor", info.vendor},
+                     {"version", info.version},
+                     {"glsl", info.glsl},
+                     {"platform", platform}};
   document["warmup"] = sweep.warmup;
   document["frames"] = sweep.frames;
   document["swept_keys"] = sweep.sweptKeys;
@@ -432,7 +436,8 @@ std::string utcDate() {
 std::string duration(double seconds) {
   int s = static_cast<int>(std::lround(seconds));
   return s >= 3600 ? fmt::format("{}h{:02}m", s / 3600, s / 60 % 60)
-                   : s >= 60 ? fmt::format("{}m{:02}s", s / 60, s % 60) : fmt::format("{}s", s);
+         : s >= 60 ? fmt::format("{}m{:02}s", s / 60, s % 60)
+                   : fmt::format("{}s", s);
 }
 
 }  // namespace
@@ -481,8 +486,7 @@ int runBench(int argc, char** argv) {
       const ImageRGBA32F* reference = loadReference(references, sweep, sweepScene.reference, width, height);
       const ImageRGBA32F* referenceOneBounce =
           loadReference(references, sweep, sweepScene.referenceOneBounce, width, height);
-      CameraView view =
-          sceneCamera(scene, sweepScene.camera, static_cast<float>(width) / static_cast<float>(height));
+      CameraView view = sceneCamera(scene, sweepScene.camera, static_cast<float>(width) / static_cast<float>(height));
       for (size_t pointIndex = 0; pointIndex < sweep.points.size(); ++pointIndex) {
         const Settings& settings = settingsOfPoint[pointIndex];
         PointResult result;
@@ -496,8 +500,7 @@ int runBench(int argc, char** argv) {
         result.hash = fmt::format("{:016x}", fnv1a64(settingsJson));
         for (const std::string& key : sweep.sweptKeys) {
           size_t dot = key.find('.');
-          result.swept.emplace_back(key,
-                                    settingValueText(result.settings[key.substr(0, dot)][key.substr(dot + 1)]));
+          result.swept.emplace_back(key, settingValueText(result.settings[key.substr(0, dot)][key.substr(dot + 1)]));
         }
 
         // A fresh renderer per point: every setting then takes effect exactly as in `lucent render`.
@@ -538,8 +541,8 @@ int runBench(int argc, char** argv) {
         }
         std::string imageName = fmt::format("{} {}x{} point {}", scene.name, width, height, pointIndex);
         if (reference)
-          result.metrics = measure(image, *reference, imageName,
-                                   referencePath(sweep, sweepScene.reference, width, height).string());
+          result.metrics =
+              measure(image, *reference, imageName, referencePath(sweep, sweepScene.reference, width, height).string());
         if (referenceOneBounce)
           result.metricsOneBounce =
               measure(image, *referenceOneBounce, imageName,

@@ -1,4 +1,4 @@
-// lucent: real-time global illumination renderer. Subcommands: render, view, info, compare, reference.
+// lucent: real-time global illumination renderer. Subcommands: render, view, info, compare, reference, bench.
 #include <cstdio>
 #include <cstring>
 #include <string>

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots the results.csv that `lucent bench` writes (docs/ACCURACY.md, "Benchmark sweeps").
 
 usage: scripts/plot_bench.py RESULTS.csv [-o DIR] [--metric hdrflip|flip|relmse|smape|...] [--json results.json]
@@ -10,7 +10,8 @@ Writes into DIR (default: plots/ next to the CSV), each only when the CSV has wh
   time_vs_voxel_resolution.png, time_vs_screen_resolution.png, time_vs_light_count.png,
   memory_vs_voxel_resolution.png
                            one line per group of points that agree on everything else that was swept
-The title names the GPU from results.json next to the CSV (or --json). Needs python3-matplotlib (scripts/deps.sh).
+The title names the GPU from results.json next to the CSV (or --json). Needs Debian's python3-matplotlib
+(scripts/deps.sh), hence /usr/bin/python3 rather than whichever python3 is first on PATH.
 """
 import argparse
 import csv

@@ -17,6 +17,7 @@
 #include "glsl/shared/brdf.h"
 #include "glsl/shared/lights.h"
 #include "reference/sampling.h"
+#include "render/gpu_light.h"
 
 namespace lucent {
 
@@ -485,20 +486,6 @@ void embreeError(void*, RTCError code, const char* message) {
   (void)code, (void)message;
 }
 
-// The GPU light record, encoded as Renderer::prepareLights encodes it for the lighting pass.
-gpu::GpuLight gpuLight(const Light& light, const glm::mat4& world) {
-  gpu::GpuLight g{};
-  glm::vec3 position(world[3]);
-  glm::vec3 direction = glm::normalize(-glm::vec3(world[2]));  // lights shine down local -Z
-  g.positionRange = glm::vec4(position, light.range);
-  g.directionType = glm::vec4(direction, static_cast<float>(light.type));
-  g.color = glm::vec4(light.color * light.intensity, 0.0f);
-  float cosOuter = std::cos(light.outerConeAngle), cosInner = std::cos(light.innerConeAngle);
-  float scale = 1.0f / std::max(cosInner - cosOuter, 1e-4f);
-  g.spotShadow = glm::vec4(scale, -cosOuter * scale, -1.0f, 0.0f);
-  return g;
-}
-
 }  // namespace
 
 PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
@@ -544,7 +531,7 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
   for (int nodeIndex : scene.lightNodes) {
     const Node& node = scene.nodes[static_cast<size_t>(nodeIndex)];
     if (node.light >= 0 && static_cast<size_t>(node.light) < scene.lights.size())
-      lights.push_back(gpuLight(scene.lights[static_cast<size_t>(node.light)], node.world));
+      lights.push_back(encodeLight(scene.lights[static_cast<size_t>(node.light)], node.world));
   }
 
   // Emitters by power.

@@ -14,6 +14,7 @@
 #include "lighting/light_assign_pass.h"
 #include "lighting/light_grid.h"
 #include "lighting/light_grid_cells_pass.h"
+#include "render/gpu_light.h"
 #include "render/passes/depth_prepass.h"
 #include "render/passes/gbuffer_pass.h"
 #include "render/passes/lighting_pass.h"
@@ -147,15 +148,8 @@ void Renderer::prepareLights() {
   for (int nodeIndex : scene_.lightNodes) {
     const Node& node = scene_.nodes[static_cast<size_t>(nodeIndex)];
     const Light& light = scene_.lights[static_cast<size_t>(node.light)];
-    glm::vec3 position(node.world[3]);
-    glm::vec3 direction = glm::normalize(-glm::vec3(node.world[2]));  // lights shine down local -Z
-    gpu::GpuLight g{};
-    g.positionRange = glm::vec4(position, light.range);
-    g.directionType = glm::vec4(direction, static_cast<float>(light.type));
-    g.color = glm::vec4(light.color * light.intensity, 0.0f);
-    float cosOuter = std::cos(light.outerConeAngle), cosInner = std::cos(light.innerConeAngle);
-    float scale = 1.0f / std::max(cosInner - cosOuter, 1e-4f);
-    g.spotShadow = glm::vec4(scale, -cosOuter * scale, -1.0f, 0.0f);
+    gpu::GpuLight g = encodeLight(light, node.world);
+    glm::vec3 position(g.positionRange), direction(g.directionType);
     if (settings_.shadow.enabled && shadowed < settings_.shadow.maxShadowedLights && !scene_.bounds.empty()) {
       ++shadowed;
       g.spotShadow.z = static_cast<float>(views.size());

@@ -67,10 +67,10 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
   std::vector<std::string> lines = splitLines(readFile(dir / "out/results.csv"));
   ASSERT_EQ(lines.size(), 4u) << "a header and one row per point";
   std::vector<std::string> header = splitCsv(lines[0]);
-  const std::vector<std::string> leading = {"scene",  "width", "height", "point", "settings_hash", "cone.diffuseCones",
-                                            "cone.stepFactor", "total_ms"};
-  const std::vector<std::string> trailing = {"memory_mib", "flip",  "hdrflip", "relmse",     "smape",     "bias",
-                                             "psnr",       "ssim",  "flip_1b", "hdrflip_1b", "relmse_1b"};
+  const std::vector<std::string> leading = {
+      "scene", "width", "height", "point", "settings_hash", "cone.diffuseCones", "cone.stepFactor", "total_ms"};
+  const std::vector<std::string> trailing = {"memory_mib", "flip", "hdrflip", "relmse",     "smape",    "bias",
+                                             "psnr",       "ssim", "flip_1b", "hdrflip_1b", "relmse_1b"};
   ASSERT_GT(header.size(), leading.size() + trailing.size()) << lines[0];
   for (size_t i = 0; i < leading.size(); ++i) EXPECT_EQ(header[i], leading[i]) << lines[0];
   for (size_t i = 0; i < trailing.size(); ++i)
@@ -92,8 +92,8 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
     EXPECT_EQ(fields[2], "48");
     EXPECT_EQ(fields[3], std::to_string(row - 1));
     EXPECT_TRUE(std::regex_match(fields[4], std::regex("[0-9a-f]{16}"))) << fields[4];
-    for (const char* name : {"total_ms", "pass_g_buffer_ms", "memory_mib", "flip", "hdrflip", "relmse", "smape",
-                             "bias", "psnr", "ssim", "flip_1b", "hdrflip_1b", "relmse_1b"})
+    for (const char* name : {"total_ms", "pass_g_buffer_ms", "memory_mib", "flip", "hdrflip", "relmse", "smape", "bias",
+                             "psnr", "ssim", "flip_1b", "hdrflip_1b", "relmse_1b"})
       EXPECT_TRUE(isNumber(fields[column(name)])) << name << " = '" << fields[column(name)] << "' in " << lines[row];
     EXPECT_GT(std::stod(fields[column("total_ms")]), 0.0);
     EXPECT_GT(std::stod(fields[column("memory_mib")]), 0.0);
@@ -114,8 +114,8 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
   EXPECT_GT(std::stod(second[column("relmse")]), std::stod(first[column("relmse")]));
 
   std::string json = readFile(dir / "out/results.json");
-  for (const char* expected : {"\"renderer\"", "\"version\"", "\"settings_hash\"", "\"iqr_ms\"", "\"date\"",
-                               "\"voxel\"", "\"memory\""})
+  for (const char* expected :
+       {"\"renderer\"", "\"version\"", "\"settings_hash\"", "\"iqr_ms\"", "\"date\"", "\"voxel\"", "\"memory\""})
     EXPECT_NE(json.find(expected), std::string::npos) << expected;
   EXPECT_TRUE(std::filesystem::exists(dir / "out/images/cornell_box_64x48_2.exr"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/images/cornell_box_64x48_2.png"));
@@ -139,8 +139,7 @@ TEST(BenchCommand, BadSweepFilesGiveOneLineNamingTheFile) {
       {"unknown_key.json", "{" + scene + R"(, "points": [{"voxel.nonsense": 1}]})", "voxel.nonsense"},
       {"bad_value.json", "{" + scene + R"(, "grid": {"voxel.resolution": [48]}})", "voxel.resolution"},
       {"missing_scene.json", R"({"scenes": [{"path": "no/such/scene.gltf"}]})", "no/such/scene.gltf"},
-      {"missing_reference.json", R"({"scenes": [{"path": "default", "reference": "nothing.exr"}]})",
-       "nothing.exr"},
+      {"missing_reference.json", R"({"scenes": [{"path": "default", "reference": "nothing.exr"}]})", "nothing.exr"},
       {"wrong_size.json", R"({"scenes": [{"path": "default", "reference": "small.exr"}], "resolutions": [[16, 16]]})",
        "small.exr is 8x8 but is used at 16x16"},
   };

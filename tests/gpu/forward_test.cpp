@@ -13,6 +13,16 @@ namespace {
 
 class ForwardTest : public test::GpuTest {};
 
+// An orthographic camera at z = 2 looking down -z at the square [-1, 1]^2.
+void addFrontCamera(test::SceneBuilder& b) {
+  Camera camera;
+  camera.perspective = false;
+  camera.xmag = camera.ymag = 1.0f;
+  camera.znear = 0.1f;
+  camera.zfar = 10.0f;
+  b.addCamera(camera, {0, 0, 2}, {0, 0, 0});
+}
+
 ImageRGBA32F render(const Scene& scene, const Settings& settings, int width, int height, int camera = 0) {
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, camera, static_cast<float>(width) / static_cast<float>(height)), width, height);
@@ -54,12 +64,7 @@ TEST_F(ForwardTest, MsaaResolvesToTheCoveredFractionOfSamples) {
   glow.emissiveFactor = glm::vec3(1, 0, 0);
   glow.metallic = 0.0f;
   b.addTriangle({-0.9f, -0.8f, 0}, {0.85f, -0.3f, 0}, {-0.2f, 0.9f, 0}, b.addMaterial(glow));
-  Camera camera;
-  camera.perspective = false;
-  camera.xmag = camera.ymag = 1.0f;
-  camera.znear = 0.1f;
-  camera.zfar = 10.0f;
-  b.addCamera(camera, {0, 0, 2}, {0, 0, 0});
+  addFrontCamera(b);
   Scene scene = b.build();
   for (int requested : {1, 2, 4, 8}) {
     SCOPED_TRACE(requested);
@@ -109,12 +114,7 @@ TEST_F(ForwardTest, BlendedSurfacesCompositeBackToFront) {
   };
   b.addQuad({0.3f, 0, -1}, {0.6f, 0, 0}, {0, 0.6f, 0}, pane({0, 1, 0}, 0.25f));  // near, right
   b.addQuad({-0.3f, 0, -2}, {0.6f, 0, 0}, {0, 0.6f, 0}, pane({1, 0, 0}, 0.5f));  // far, left
-  Camera camera;
-  camera.perspective = false;
-  camera.xmag = camera.ymag = 1.0f;
-  camera.znear = 0.1f;
-  camera.zfar = 10.0f;
-  b.addCamera(camera, {0, 0, 2}, {0, 0, 0});
+  addFrontCamera(b);
   Scene scene = b.build();
   Settings settings;
   applySetting(settings, "voxel.enabled=false");

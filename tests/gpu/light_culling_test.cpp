@@ -199,7 +199,9 @@ TEST_F(LightCullingTest, RangesZeroAndHugeAndAnOddViewport) {
                   render(scene, manyLights(300, 0.2f, "brute-force"), 1366, 768));
 }
 
-TEST_F(LightCullingTest, LightsBehindTheCameraAcrossTheNearPlaneAroundTheCameraAndExtremeSpots) {
+// A floor seen from a camera with a 1e-3 near and 1e5 far plane, lit by lights behind the camera, straddling the near
+// plane, around the camera, and spots of 0.1 and 89.9 degrees.
+Scene extremesScene() {
   test::SceneBuilder b;
   Material grey;
   grey.metallic = 0.0f;
@@ -231,7 +233,11 @@ TEST_F(LightCullingTest, LightsBehindTheCameraAcrossTheNearPlaneAroundTheCameraA
   spot.innerConeAngle = glm::radians(89.0f);
   spot.outerConeAngle = glm::radians(89.9f);
   b.addLight(spot, {-0.5f, 0.5f, -0.5f}, {0, -1, 0});
-  Scene scene = b.build();
+  return b.build();
+}
+
+TEST_F(LightCullingTest, LightsBehindTheCameraAcrossTheNearPlaneAroundTheCameraAndExtremeSpots) {
+  Scene scene = extremesScene();
   Settings tiled, brute;
   for (Settings* s : {&tiled, &brute}) {
     applySetting(*s, "voxel.enabled=false");
@@ -431,38 +437,7 @@ TEST_F(LightCullingTest, GridListsThatOverflowThePoolShadeWithEveryLight) {
 }
 
 TEST_F(LightCullingTest, EveryPathHandlesCamerasAndLightsAtTheExtremes) {
-  test::SceneBuilder b;
-  Material grey;
-  grey.metallic = 0.0f;
-  int m = b.addMaterial(grey);
-  b.addQuad({0, 0, 0}, {2, 0, 0}, {0, 0, -2}, m);  // a floor, facing up
-  Camera camera;
-  camera.yfov = 1.0f;
-  camera.znear = 1e-3f;
-  camera.zfar = 1e5f;
-  const glm::vec3 eye(0, 1, 2);
-  b.addCamera(camera, eye, {0, 0, 0});
-  glm::vec3 forward = glm::normalize(glm::vec3(0) - eye);
-  Light point;
-  point.type = LightType::point;
-  point.intensity = 2.0f;
-  point.range = 1.5f;
-  b.addLight(point, eye - forward * 0.5f, {0, -1, 0});    // behind the camera, its sphere reaching past it
-  b.addLight(point, eye + forward * 1e-3f, {0, -1, 0});   // straddling the near plane
-  Light around = point;
-  around.range = 3.0f;
-  b.addLight(around, eye + glm::vec3(0.1f, 0, 0), {0, -1, 0});  // the camera inside its sphere
-  Light spot;
-  spot.type = LightType::spot;
-  spot.intensity = 5.0f;
-  spot.range = 3.0f;
-  spot.innerConeAngle = 0.0f;
-  spot.outerConeAngle = glm::radians(0.1f);
-  b.addLight(spot, {0.5f, 1.0f, -0.5f}, {0, -1, 0});
-  spot.innerConeAngle = glm::radians(89.0f);
-  spot.outerConeAngle = glm::radians(89.9f);
-  b.addLight(spot, {-0.5f, 0.5f, -0.5f}, {0, -1, 0});
-  Scene scene = b.build();
+  Scene scene = extremesScene();
   Settings base;
   applySetting(base, "voxel.enabled=false");
   applySetting(base, "shadow.enabled=false");
