@@ -7,7 +7,10 @@
 
 namespace lucent {
 
-LightAssignPass::LightAssignPass() : scan_("light grid scan", {"passes/light_grid_scan.comp"}) {}
+LightAssignPass::LightAssignPass()
+    : scan_{gl::Program("light grid scan blocks", {"passes/light_grid_scan.comp"}, {"LUCENT_SCAN_PHASE 0"}),
+            gl::Program("light grid scan block offsets", {"passes/light_grid_scan.comp"}, {"LUCENT_SCAN_PHASE 1"}),
+            gl::Program("light grid scan add", {"passes/light_grid_scan.comp"}, {"LUCENT_SCAN_PHASE 2"})} {}
 
 void LightAssignPass::execute(Frame& frame) {
   LightGrid& grid = *frame.grid;
@@ -27,19 +30,19 @@ void LightAssignPass::execute(Frame& frame) {
                .first;
     }
     it->second.use();
-    if (binned) {
-      GLuint lights = grid.uniforms().options.z;
-      if (lights > 0) glDispatchCompute((lights + LUCENT_GRID_GROUP - 1) / LUCENT_GRID_GROUP, 1, 1);
-    } else {
-      GLuint cells = grid.cellCount(), x = std::min<GLuint>(cells, 65535u);
-      glDispatchCompute(x, (cells + x - 1) / x, 1);
-    }
+    // A work group per light (binned) or per cell (brute force), in two dimensions past 65535 groups.
+    GLuint groups = binned ? grid.uniforms().options.z : grid.cellCount();
+    GLuint x = std::min<GLuint>(groups, 65535u);
+    if (groups > 0) glDispatchCompute(x, (groups + x - 1) / x, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   };
   dispatch(false);
-  scan_.use();
-  glDispatchCompute(1, 1, 1);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  GLuint blocks = (grid.cellCount() + 1023) / 1024;
+  for (int phase = 0; phase < 3; ++phase) {
+    scan_[phase].use();
+    glDispatchCompute(phase == 1 ? 1 : blocks, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  }
   dispatch(true);
 }
 

@@ -1,6 +1,6 @@
 // Light grid, second pass (glsl/passes/light_grid_assign.comp, light_grid_scan.comp): counts each cell's lights,
 // turns the counts into offsets in one pool, and fills the lists; lights.assignment picks a work group per cell
-// (brute force) or a thread per light (binned).
+// (brute force) or a work group per light visiting only the cells it covers (binned).
 #pragma once
 
 #include <map>
@@ -18,7 +18,7 @@ class LightAssignPass final : public Pass {
   void execute(Frame& frame) override;
 
  private:
-  gl::Program scan_;
+  gl::Program scan_[3];  // prefix-sum phases: blocks, block offsets, add
   std::map<std::pair<bool, bool>, gl::Program> assign_;  // (binned, fill phase)
 };
 

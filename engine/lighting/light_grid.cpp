@@ -50,6 +50,7 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
   if (cells_.bytes() != cellCount * sizeof(gpu::LightGridCell)) {
     cells_ = gl::Buffer("light grid cells", cellCount * sizeof(gpu::LightGridCell));
     headers_ = gl::Buffer("light grid headers", cellCount * sizeof(glm::uvec4));
+    blocks_ = gl::Buffer("light grid scan blocks", 2 * ((cellCount + 1023) / 1024) * sizeof(uint32_t));
   }
   if (list_.bytes() != pool * sizeof(uint32_t)) list_ = gl::Buffer("light grid lists", pool * sizeof(uint32_t));
   if (!stats_) stats_ = gl::Buffer("light grid stats", sizeof(gpu::LightCullStats));
@@ -59,6 +60,7 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_CELLS, cells_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_HEADERS, headers_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_LIST, list_.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_BLOCKS, blocks_.get());
 }
 
 gpu::LightCullStats LightGrid::stats() const {

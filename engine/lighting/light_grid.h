@@ -36,12 +36,14 @@ class LightGrid {
   gpu::LightCullStats stats() const;          // of the last frame (waits for the GPU)
   std::vector<glm::uvec4> headers() const;    // per cell: list offset, light count, cursor, occupancy (tests)
   std::vector<uint32_t> lists() const;        // the pool (tests)
-  size_t bytes() const { return uniformBuffer_.bytes() + cells_.bytes() + headers_.bytes() + list_.bytes(); }
+  size_t bytes() const {
+    return uniformBuffer_.bytes() + cells_.bytes() + headers_.bytes() + blocks_.bytes() + list_.bytes();
+  }
   size_t listBytes() const { return list_.bytes(); }
 
  private:
   gpu::LightGridUniforms uniforms_{};
-  gl::Buffer uniformBuffer_, cells_, headers_, list_, stats_;
+  gl::Buffer uniformBuffer_, cells_, headers_, list_, stats_, blocks_;
 };
 
 }  // namespace lucent

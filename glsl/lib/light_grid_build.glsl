@@ -10,12 +10,13 @@ layout(std430, binding = LUCENT_SSBO_GRID_CELLS) buffer GridCellBlock { LightGri
 layout(std430, binding = LUCENT_SSBO_GRID_HEADERS) buffer GridHeaderBlock { uvec4 cellHeaders[]; };
 layout(std430, binding = LUCENT_SSBO_GRID_LIST) buffer GridListBlock { uint cellLights[]; };
 layout(std430, binding = LUCENT_SSBO_LIGHT_CULL_STATS) buffer LightCullStatsBlock { LightCullStats cullStats; };
+layout(std430, binding = LUCENT_SSBO_GRID_BLOCKS) buffer GridBlockBlock { uint blockSums[]; };  // prefix-sum blocks
 
 uint gridCellCount() { return grid.cells.x * grid.cells.y * grid.cells.z; }
 
 bool sphereTouchesCell(vec4 sphere, uint cell) {
+  if (cells[cell].state.x == 0u) return false;  // a sky tile, or a cluster with no surface in it: 4 bytes read
   LightGridCell c = cells[cell];
-  if (c.state.x == 0u) return false;  // a sky tile, or a cluster with no surface in it
   if (sphere.w < 0.0) return true;    // unbounded light
   float distanceAlong = -sphere.z;
   if (distanceAlong + sphere.w < c.boxMin.w || distanceAlong - sphere.w > c.boxMax.w) return false;

@@ -29,11 +29,14 @@ float shadowFactor(GpuLight light, vec3 position, vec3 N, float lightDistance, f
   vec3 p = clip.xyz / clip.w;
   vec2 uv = p.xy * 0.5 + 0.5;
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z <= 0.0) return 1.0;
-  if (pcfRadius <= 0.0) return texture(shadowMaps, vec4(uv, float(layer), p.z));
+  // textureGrad with zero gradients (the maps have one level): no implicit derivatives, which in a fragment shader
+  // would keep a divergent per-light loop in lockstep with its helper invocations.
+  if (pcfRadius <= 0.0) return textureGrad(shadowMaps, vec4(uv, float(layer), p.z), vec2(0.0), vec2(0.0));
   int taps = int(ceil(pcfRadius));
   float step = pcfRadius / float(taps) * inverseResolution;
   float sum = 0.0;
   for (int y = -taps; y <= taps; ++y)
-    for (int x = -taps; x <= taps; ++x) sum += texture(shadowMaps, vec4(uv + vec2(x, y) * step, float(layer), p.z));
+    for (int x = -taps; x <= taps; ++x)
+      sum += textureGrad(shadowMaps, vec4(uv + vec2(x, y) * step, float(layer), p.z), vec2(0.0), vec2(0.0));
   return sum / float((2 * taps + 1) * (2 * taps + 1));
 }

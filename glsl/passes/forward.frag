@@ -18,6 +18,9 @@
 #include "lib/cone_trace.glsl"
 #endif
 
+// The pass writes no depth (the pre-pass did), so testing depth before shading is exact even for alpha-masked
+// materials that discard, and occluded fragments are never shaded.
+layout(early_fragment_tests) in;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
 in VertexOut {

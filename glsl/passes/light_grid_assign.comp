@@ -4,8 +4,10 @@
 // offsets, and LUCENT_PHASE_FILL writes the indices. The lists are compact (no per-cell capacity); a list that
 // does not fit the pool is not written and its cell is shaded with every light.
 // Two ways to enumerate the pairs:
-// - LUCENT_ASSIGN_BINNED (for very many lights): a thread per light visits only the cells its sphere's
-//   screen-space bounds and depth span cover (a counting sort of (cell, light) pairs by cell);
+// - LUCENT_ASSIGN_BINNED (for very many lights): a work group per light visits only the cells its sphere's
+//   screen-space bounds and depth span cover, its threads striding over them (a counting sort of (cell, light)
+//   pairs by cell). A thread per light was tried first: a light around the camera covers every cell, and its one
+//   thread's serial loop set the pass's time (31 ms for 65k clusters on an H100, whatever the light count);
 // - otherwise brute force: a work group per cell tests every light.
 #include "lib/common.glsl"
 #include "lib/light_grid_build.glsl"
@@ -55,8 +57,8 @@ void sphereTiles(vec4 sphere, float nearPlane, out uvec2 lo, out uvec2 hi) {
 }
 
 void main() {
-  uint light = gl_GlobalInvocationID.x;
-  if (light >= grid.options.z) return;
+  uint light = gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y;
+  if (light >= grid.options.z) return;  // the same for the whole group
   vec4 sphere = lightSphere(lights[light]);
   mat4 inverseProjection = inverse(frame.projection);
   float nearPlane = -viewPoint(inverseProjection, vec2(0.0), 1.0).z;
@@ -68,12 +70,13 @@ void main() {
     sliceLo = lightGridSlice(max(-sphere.z - sphere.w, 0.0) * (1.0 - 1e-3), grid.depth, grid.cells.z);
     sliceHi = lightGridSlice((-sphere.z + sphere.w) * (1.0 + 1e-3), grid.depth, grid.cells.z);
   }
-  for (uint k = sliceLo; k <= sliceHi; ++k)
-    for (uint y = lo.y; y <= hi.y; ++y)
-      for (uint x = lo.x; x <= hi.x; ++x) {
-        uint cell = x + grid.cells.x * (y + grid.cells.y * k);
-        if (sphereTouchesCell(sphere, cell)) record(cell, light);
-      }
+  if (hi.x < lo.x || hi.y < lo.y || sliceHi < sliceLo) return;
+  uint nx = hi.x - lo.x + 1u, ny = hi.y - lo.y + 1u, nk = sliceHi - sliceLo + 1u;
+  for (uint i = gl_LocalInvocationIndex; i < nx * ny * nk; i += uint(LUCENT_GRID_GROUP)) {
+    uint x = lo.x + i % nx, y = lo.y + (i / nx) % ny, k = sliceLo + i / (nx * ny);
+    uint cell = x + grid.cells.x * (y + grid.cells.y * k);
+    if (sphereTouchesCell(sphere, cell)) record(cell, light);
+  }
 }
 #else
 void main() {

@@ -18,6 +18,7 @@
 #define LUCENT_SSBO_GRID_CELLS 8    // LightGridCell per tile/cluster
 #define LUCENT_SSBO_GRID_HEADERS 9  // uvec4 per cell: list offset, light count, fill cursor, occupancy mark
 #define LUCENT_SSBO_GRID_LIST 10    // the lists: light indices
+#define LUCENT_SSBO_GRID_BLOCKS 11  // the prefix sum's per-block totals (1024 cells a block)
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
