@@ -111,8 +111,12 @@ int runCompare(int argc, char** argv) {
   const char* normalisedNote = result.normalised ? "" : "  (reference is black: not normalised)";
   std::printf("relMSE     %.6g%s\n", result.relMse, normalisedNote);
   std::printf("SMAPE      %.6g%s\n", result.smape, normalisedNote);
-  std::printf("bias       %+.4f%%  (mean luminance %.6g vs %.6g)\n", 100.0 * result.bias, result.testMeanLuminance,
-              result.referenceMeanLuminance);
+  if (result.normalised)
+    std::printf("bias       %+.4f%%  (mean luminance %.6g vs %.6g)\n", 100.0 * result.bias, result.testMeanLuminance,
+                result.referenceMeanLuminance);
+  else  // relative to nothing: the plain difference of mean luminances
+    std::printf("bias       %+.6g  (absolute: the reference is black; mean luminance %.6g vs %.6g)\n", result.bias,
+                result.testMeanLuminance, result.referenceMeanLuminance);
   if (std::isinf(result.psnr))
     std::printf("PSNR       inf dB  (identical after tone mapping)\n");
   else

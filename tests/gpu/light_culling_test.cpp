@@ -504,5 +504,22 @@ TEST_F(LightCullingTest, GridHeatMapHasNoBlackSurfaceWhereLightsAreEverywhere) {
   }
 }
 
+TEST_F(LightCullingTest, ClustersPastAMillionCellsScanInChunks) {
+  // 16 px clusters x 128 slices at 2560x1024: 160 x 64 x 128 = 1.3M cells, 1280 blocks of the prefix sum, more than
+  // its block-offset phase takes in one step (1024): the chunked carry must be right, or lists land on each other.
+  Scene scene = loadDefaultScene();
+  Settings base = manyLights(200, 0.3f, "clustered");
+  applySetting(base, "lights.clusterTileSize=16");
+  applySetting(base, "lights.clusterSlices=128");
+  applySetting(base, "lights.clusterOccupancy=false");  // every cluster takes lights: the offsets span the pool
+  Renderer renderer(scene, base);
+  renderer.render(sceneCamera(scene, 0, 2.5f), 2560, 1024);
+  EXPECT_GT(renderer.lightGrid().cellCount(), 1024u * 1024u);
+  EXPECT_EQ(renderer.lightCullStats().counters.x, 0u);  // nothing overflowed: the lists below are all real
+  ImageRGBA32F clustered = renderer.readHdr();
+  applySetting(base, "lights.culling=brute-force");
+  expectSameImage(clustered, render(scene, base, 2560, 1024));
+}
+
 }  // namespace
 }  // namespace lucent
