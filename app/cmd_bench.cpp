@@ -47,6 +47,7 @@ sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
   {
     "name": "gi",                      label stored in results.json
     "warmup": 3, "frames": 16,         frames drawn before measuring, frames measured (defaults 3, 16)
+    "warmup_ms": 500,                  the warm-up also lasts at least this many milliseconds (GPU clocks ramp up)
     "save_images": false,              also write DIR/images/<scene>_<W>x<H>_<point>.exr and .png
     "scenes": [{"path": "assets/cornell_box.gltf",   glTF path relative to the current directory, or "default"
                 "camera": 0,                        the scene's camera (default 0; a framing camera if none)
@@ -79,6 +80,7 @@ struct Sweep {
   fs::path file;
   std::string name;
   int warmup = 3, frames = 16;
+  int warmupMs = 500;  // the warm-up also lasts at least this long (GPU clocks ramp up after the CPU-only gaps)
   bool saveImages = false;
   std::vector<SweepScene> scenes;
   std::vector<std::pair<int, int>> resolutions;
@@ -118,14 +120,15 @@ Sweep parseSweep(const fs::path& file) {
   json document = json::parse(readFile(file), nullptr, false);
   if (document.is_discarded()) fail("{}: not valid JSON", origin);
   if (!document.is_object()) fail("{}: the top level must be an object", origin);
-  static const std::set<std::string> known = {"name",        "warmup", "frames", "save_images", "scenes",
-                                              "resolutions", "base",   "grid",   "points"};
+  static const std::set<std::string> known = {"name",   "warmup",      "warmup_ms", "frames", "save_images",
+                                              "scenes", "resolutions", "base",      "grid",   "points"};
   for (const auto& [key, value] : document.items())
     if (!known.count(key)) fail("{}: unknown member \"{}\"", origin, key);
   sweep.name = stringMember(document, "name", origin, "the top-level");
   if (sweep.name.empty()) sweep.name = file.stem().string();
   sweep.warmup = intMember(document, "warmup", 3, 0, 10000, origin);
   sweep.frames = intMember(document, "frames", 16, 1, 10000, origin);
+  sweep.warmupMs = intMember(document, "warmup_ms", 500, 0, 600000, origin);
   if (document.contains("save_images")) {
     if (!document["save_images"].is_boolean()) fail("{}: \"save_images\" must be true or false", origin);
     sweep.saveImages = document["save_images"].get<bool>();
@@ -384,6 +387,7 @@ void writeJson(const fs::path& path, const Sweep& sweep, const GlInfo& info, con
                      {"glsl", info.glsl},
                      {"platform", platform}};
   document["warmup"] = sweep.warmup;
+  document["warmup_ms"] = sweep.warmupMs;
   document["frames"] = sweep.frames;
   document["swept_keys"] = sweep.sweptKeys;
   json points = json::array();
@@ -507,7 +511,16 @@ int runBench(int argc, char** argv) {
         ImageRGBA32F image;
         {
           Renderer renderer(scene, settings);
-          for (int frame = 0; frame < sweep.warmup; ++frame) renderer.render(view, width, height);
+          // Warm up for `warmup` frames and at least `warmup_ms`: each point follows seconds of CPU work (loading,
+          // metrics) during which the GPU idles and clocks down; the first sweep on an H100 measured the same pass
+          // 0.6 to 3.2 ms apart between points with 3 frames of warm-up.
+          auto warmStart = std::chrono::steady_clock::now();
+          for (int frame = 0; frame < sweep.warmup ||
+                              std::chrono::steady_clock::now() - warmStart < std::chrono::milliseconds(sweep.warmupMs);
+               ++frame) {
+            renderer.render(view, width, height);
+            glFinish();
+          }
           renderer.timers().finish();
           renderer.timers().clearSamples();
           for (int frame = 0; frame < sweep.frames; ++frame) renderer.render(view, width, height);
