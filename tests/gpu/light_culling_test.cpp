@@ -382,39 +382,31 @@ TEST_F(LightCullingTest, ClusterListsHoldEveryLightThatReachesAPixel) {
       }
 }
 
-TEST_F(LightCullingTest, EveryPathShadesLikeBruteForce) {
-  Scene scene = loadDefaultScene();
-  Settings base = manyLights(1200, 0.25f, "tiled");
-  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 150, 100);
-  ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), 150, 100);
-  for (const CullingPath& path : kPaths) {
+// Each path's image equals brute force on the same shading path (deferred or forward).
+void expectPathsMatchBruteForce(const Scene& scene, const Settings& base, int width, int height,
+                                const std::vector<CullingPath>& paths = kPaths) {
+  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), width, height);
+  ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), width, height);
+  for (const CullingPath& path : paths) {
     SCOPED_TRACE(path.name);
-    expectSameImage(render(scene, withPath(base, path), 150, 100), path.forward ? forward : deferred);
+    expectSameImage(render(scene, withPath(base, path), width, height), path.forward ? forward : deferred);
   }
+}
+
+TEST_F(LightCullingTest, EveryPathShadesLikeBruteForce) {
+  expectPathsMatchBruteForce(loadDefaultScene(), manyLights(1200, 0.25f, "tiled"), 150, 100);
 }
 
 TEST_F(LightCullingTest, EveryPathHandlesRangesZeroAndHuge) {
   Scene scene = loadDefaultScene();
   for (float range : {0.0f, 1e4f}) {
-    Settings base = manyLights(40, range, "tiled");
-    ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 96, 64);
-    ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), 96, 64);
-    for (const CullingPath& path : kPaths) {
-      SCOPED_TRACE(path.name + " range " + std::to_string(range));
-      expectSameImage(render(scene, withPath(base, path), 96, 64), path.forward ? forward : deferred);
-    }
+    SCOPED_TRACE(range);
+    expectPathsMatchBruteForce(scene, manyLights(40, range, "tiled"), 96, 64);
   }
 }
 
 TEST_F(LightCullingTest, GridPathsAtAnOddViewport) {
-  Scene scene = loadDefaultScene();
-  Settings base = manyLights(300, 0.2f, "tiled");
-  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 1366, 768);
-  ImageRGBA32F forward = render(scene, bruteForceFor(base, kPaths[1]), 1366, 768);
-  for (const CullingPath& path : {kPaths[1], kPaths[3]}) {
-    SCOPED_TRACE(path.name);
-    expectSameImage(render(scene, withPath(base, path), 1366, 768), path.forward ? forward : deferred);
-  }
+  expectPathsMatchBruteForce(loadDefaultScene(), manyLights(300, 0.2f, "tiled"), 1366, 768, {kPaths[1], kPaths[3]});
 }
 
 TEST_F(LightCullingTest, GridListsThatOverflowThePoolShadeWithEveryLight) {
@@ -437,16 +429,10 @@ TEST_F(LightCullingTest, GridListsThatOverflowThePoolShadeWithEveryLight) {
 }
 
 TEST_F(LightCullingTest, EveryPathHandlesCamerasAndLightsAtTheExtremes) {
-  Scene scene = extremesScene();
   Settings base;
   applySetting(base, "voxel.enabled=false");
   applySetting(base, "shadow.enabled=false");
-  ImageRGBA32F deferred = render(scene, bruteForceFor(base, kPaths[0]), 120, 80);
-  ImageRGBA32F forwardImage = render(scene, bruteForceFor(base, kPaths[1]), 120, 80);
-  for (const CullingPath& path : kPaths) {
-    SCOPED_TRACE(path.name);
-    expectSameImage(render(scene, withPath(base, path), 120, 80), path.forward ? forwardImage : deferred);
-  }
+  expectPathsMatchBruteForce(extremesScene(), base, 120, 80);
 }
 
 TEST_F(LightCullingTest, GridPathsGiveSkyAndEmptyCellsNoLights) {
