@@ -17,7 +17,6 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
                         float farDistance, bool transparent, int samples) {
   const LightSettings& s = settings.lights;
   bool clustered = s.culling == LightCulling::clustered;
-  int msaa = samples;
   uint32_t side = static_cast<uint32_t>(clustered ? s.clusterTileSize : s.tileSize);
   uint32_t slices = clustered ? static_cast<uint32_t>(s.clusterSlices) : 1u;
   gpu::LightGridUniforms u{};
@@ -32,7 +31,7 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
     flags |= LUCENT_GRID_CLUSTERS;
     // A fragment shaded at its centroid may sit in a cluster none of its pixel's depth samples marked: with MSAA or
     // blended surfaces (not in the depth buffer at all) every cluster takes lights.
-    if (s.clusterOccupancy && msaa == 1 && !transparent) flags |= LUCENT_GRID_OCCUPANCY;
+    if (s.clusterOccupancy && samples == 1 && !transparent) flags |= LUCENT_GRID_OCCUPANCY;
   } else {
     if (s.depthMask && !transparent) flags |= LUCENT_GRID_DEPTH_MASK;
     if (transparent) flags |= LUCENT_GRID_TRANSPARENT;
@@ -42,7 +41,7 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
   // The pool: the capacity setting, but never more than every cell listing every light.
   uint64_t pool = std::min<uint64_t>(static_cast<uint64_t>(s.listCapacity),
                                      std::max<uint64_t>(static_cast<uint64_t>(cellCount) * lightCount, 1));
-  u.options = glm::uvec4(static_cast<uint32_t>(pool), flags, lightCount, static_cast<uint32_t>(msaa));
+  u.options = glm::uvec4(static_cast<uint32_t>(pool), flags, lightCount, static_cast<uint32_t>(samples));
   uniforms_ = u;
 
   if (!uniformBuffer_) uniformBuffer_ = gl::Buffer("light grid uniforms", sizeof(gpu::LightGridUniforms));
