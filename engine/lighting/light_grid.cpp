@@ -33,7 +33,8 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
     // blended surfaces (not in the depth buffer at all) every cluster takes lights.
     if (s.clusterOccupancy && samples == 1 && !transparent) flags |= LUCENT_GRID_OCCUPANCY;
   } else {
-    if (s.depthMask && !transparent) flags |= LUCENT_GRID_DEPTH_MASK;
+    // With MSAA a fragment is shaded at its centroid, whose depth may lie a little outside its samples' depth cells.
+    if (s.depthMask && !transparent && samples == 1) flags |= LUCENT_GRID_DEPTH_MASK;
     if (transparent) flags |= LUCENT_GRID_TRANSPARENT;
   }
   if (s.boxTest) flags |= LUCENT_GRID_BOX_TEST;

@@ -180,7 +180,7 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        {}, &s.lights.tileCapacity},
       {"lights.boxTest", "also test light spheres against the box around each tile's frustum (fewer false positives)",
        0, 1, {}, &s.lights.boxTest},
-      {"lights.depthMask", "2.5D culling: reject lights between a tile's surfaces (32-cell depth mask per tile)", 0, 1,
+      {"lights.depthMask", "2.5D culling: reject lights between a tile's surfaces (32-cell depth mask per tile; Forward+ without MSAA)", 0, 1,
        {}, &s.lights.depthMask},
       {"lights.depthReduction", "tile depth range by parallel reduction in shared memory instead of atomics", 0, 1, {},
        &s.lights.depthReduction},

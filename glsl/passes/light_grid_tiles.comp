@@ -57,7 +57,9 @@ void main() {
     float nearPlane = -viewPoint(inverseProjection, vec2(0.0), 1.0).z;
     float nearest = hasSurface ? -viewPoint(inverseProjection, vec2(0.0), uintBitsToFloat(maxDepthBits)).z : 0.0;
     float farthest = hasSurface ? -viewPoint(inverseProjection, vec2(0.0), uintBitsToFloat(minDepthBits)).z : grid.depth.y;
-    distances = vec2(transparent ? nearPlane : nearest, farthest);
+    // Widened by 1e-3: a fragment shaded at its centroid (MSAA), or at a rounding of the same point, lies a little
+    // outside the depth range of the samples the pre-pass wrote.
+    distances = vec2(transparent ? nearPlane : nearest * (1.0 - 1e-3), farthest * (1.0 + 1e-3));
   }
   barrier();
   if (hasSurface && !transparent && inside)
