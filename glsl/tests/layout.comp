@@ -3,6 +3,7 @@
 // the driver reports each member's offset.
 #include "lib/common.glsl"
 #include "lib/voxel_atomics.glsl"
+#include "lib/light_grid_build.glsl"
 
 layout(local_size_x = 1) in;
 layout(std430, binding = LUCENT_SSBO_LAYOUT_TEST) writeonly buffer Sink { vec4 sink[]; };
@@ -21,5 +22,9 @@ void main() {
   s += voxel.volumeMin + voxel.volume + vec4(voxel.modes) + voxel.emission + voxel.cone + voxel.coneShape +
        vec4(voxel.toggles) + voxel.sky + vec4(voxel.voxelization) + voxel.coneDirections[gl_GlobalInvocationID.x % 16u];
   s += vec4(voxelStats.counters);
+  s += vec4(grid.cells) + grid.depth + vec4(grid.options);
+  LightGridCell c = cells[gl_GlobalInvocationID.x];
+  s += c.planes[0] + c.boxMin + c.boxMax + vec4(c.state);
+  s += vec4(cullStats.counters);
   sink[gl_GlobalInvocationID.x] = s;
 }

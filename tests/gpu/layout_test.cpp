@@ -68,6 +68,19 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
                sizeof(VoxelUniforms), false);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "voxelStats.", {{"counters", offsetof(VoxelStats, counters)}},
                sizeof(VoxelStats), false);
+  expectLayout(program.get(), GL_UNIFORM, "grid.",
+               {{"cells", offsetof(LightGridUniforms, cells)},
+                {"depth", offsetof(LightGridUniforms, depth)},
+                {"options", offsetof(LightGridUniforms, options)}},
+               sizeof(LightGridUniforms), false);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "cells[0].",
+               {{"planes[0]", offsetof(LightGridCell, planes)},
+                {"boxMin", offsetof(LightGridCell, boxMin)},
+                {"boxMax", offsetof(LightGridCell, boxMax)},
+                {"state", offsetof(LightGridCell, state)}},
+               sizeof(LightGridCell), true);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "cullStats.", {{"counters", offsetof(LightCullStats, counters)}},
+               sizeof(LightCullStats), false);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "lights[0].",
                {{"positionRange", offsetof(GpuLight, positionRange)},
                 {"directionType", offsetof(GpuLight, directionType)},

@@ -76,6 +76,21 @@ void expectSameImage(const ImageRGBA32F& a, const ImageRGBA32F& b) {
   EXPECT_EQ(bad, 0);
 }
 
+// Calls fn(x, y, world) for every pixel with a surface (depth in GL's order, row 0 at the bottom), the surface
+// point reconstructed in double precision.
+template <class Fn>
+void forEachSurfacePixel(const CameraView& view, const std::vector<float>& depth, int width, int height, Fn fn) {
+  glm::dmat4 inverseViewProjection = glm::inverse(glm::dmat4(view.projection) * glm::dmat4(view.view));
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      double d = depth[static_cast<size_t>(y) * width + x];
+      if (d <= 0.0) continue;
+      glm::dvec4 p = inverseViewProjection *
+                     glm::dvec4((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, d, 1.0);
+      fn(x, y, glm::dvec3(p) / p.w);
+    }
+}
+
 TEST_F(LightCullingTest, EveryLightThatReachesAPixelIsInItsTileList) {
   Scene scene = loadDefaultScene();
   const int width = 150, height = 100;  // not multiples of the tile sizes
@@ -91,30 +106,23 @@ TEST_F(LightCullingTest, EveryLightThatReachesAPixelIsInItsTileList) {
     std::vector<uint32_t> lists = renderer.lightingPass().tileLists();
     std::vector<float> depth = renderer.readDepth();
     const auto& lights = renderer.gpuLights();
-    glm::dmat4 inverseViewProjection = glm::inverse(glm::dmat4(view.projection) * glm::dmat4(view.view));
     int tilesX = (width + tile - 1) / tile;
     size_t stride = lights.size() + 1, checked = 0, missing = 0;
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x) {
-        double d = depth[static_cast<size_t>(y) * width + x];
-        if (d <= 0.0) continue;
-        glm::dvec4 p = inverseViewProjection *
-                       glm::dvec4((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, d, 1.0);
-        glm::dvec3 world = glm::dvec3(p) / p.w;
-        size_t tileBase = static_cast<size_t>((y / tile) * tilesX + x / tile) * stride;
-        uint32_t count = lists[tileBase];
-        ASSERT_LE(count, lights.size());
-        for (size_t i = 0; i < lights.size(); ++i) {
-          double range = lights[i].positionRange.w;
-          double distance = glm::length(world - glm::dvec3(lights[i].positionRange));
-          // Lights within 1e-4 of their range of the surface reach it by less than float precision: skipped.
-          if (range > 0.0 && distance > range * (1.0 - 1e-4)) continue;
-          ++checked;
-          bool listed = false;
-          for (uint32_t k = 0; k < count && !listed; ++k) listed = lists[tileBase + 1 + k] == i;
-          missing += !listed;
-        }
+    forEachSurfacePixel(view, depth, width, height, [&](int x, int y, glm::dvec3 world) {
+      size_t tileBase = static_cast<size_t>((y / tile) * tilesX + x / tile) * stride;
+      uint32_t count = lists[tileBase];
+      ASSERT_LE(count, lights.size());  // leaves this pixel only
+      for (size_t i = 0; i < lights.size(); ++i) {
+        double range = lights[i].positionRange.w;
+        double distance = glm::length(world - glm::dvec3(lights[i].positionRange));
+        // Lights within 1e-4 of their range of the surface reach it by less than float precision: skipped.
+        if (range > 0.0 && distance > range * (1.0 - 1e-4)) continue;
+        ++checked;
+        bool listed = false;
+        for (uint32_t k = 0; k < count && !listed; ++k) listed = lists[tileBase + 1 + k] == i;
+        missing += !listed;
       }
+    });
     EXPECT_GT(checked, 1000u);
     EXPECT_EQ(missing, 0u) << "of " << checked << " (pixel, light) pairs";
   }
@@ -322,35 +330,28 @@ void expectListsHoldReachingLights(const Scene& scene, const Settings& settings,
   ASSERT_EQ(depth.size(), static_cast<size_t>(width) * height);
   const auto& lights = renderer.gpuLights();
   const gpu::LightGridUniforms& u = grid.uniforms();
-  glm::dmat4 inverseViewProjection = glm::inverse(glm::dmat4(view.projection) * glm::dmat4(view.view));
   size_t checked = 0, missing = 0, overflowed = 0;
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      double d = depth[static_cast<size_t>(y) * width + x];
-      if (d <= 0.0) continue;
-      glm::dvec4 p = inverseViewProjection *
-                     glm::dvec4((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, d, 1.0);
-      glm::dvec3 world = glm::dvec3(p) / p.w;
-      float distanceAlong = static_cast<float>(-(glm::dmat4(view.view) * glm::dvec4(world, 1.0)).z);
-      uint32_t cell = gpu::lightGridCell(static_cast<uint32_t>(x), static_cast<uint32_t>(y), distanceAlong, u.cells,
-                                         u.depth);
-      ASSERT_LT(cell, headers.size());
-      glm::uvec4 h = headers[cell];
-      bool fits = h.y <= u.options.x && h.x <= u.options.x - h.y;
-      for (size_t i = 0; i < lights.size(); ++i) {
-        double range = lights[i].positionRange.w;
-        double distance = glm::length(world - glm::dvec3(lights[i].positionRange));
-        if (range > 0.0 && distance > range * (1.0 - 1e-4)) continue;  // within float precision of the range
-        ++checked;
-        if (!fits) {
-          ++overflowed;
-          continue;
-        }
-        bool listed = false;
-        for (uint32_t k = 0; k < h.y && !listed; ++k) listed = lists[h.x + k] == i;
-        missing += !listed;
+  forEachSurfacePixel(view, depth, width, height, [&](int x, int y, glm::dvec3 world) {
+    float distanceAlong = static_cast<float>(-(glm::dmat4(view.view) * glm::dvec4(world, 1.0)).z);
+    uint32_t cell = gpu::lightGridCell(static_cast<uint32_t>(x), static_cast<uint32_t>(y), distanceAlong, u.cells,
+                                       u.depth);
+    ASSERT_LT(cell, headers.size());  // leaves this pixel only
+    glm::uvec4 h = headers[cell];
+    bool fits = h.y <= u.options.x && h.x <= u.options.x - h.y;
+    for (size_t i = 0; i < lights.size(); ++i) {
+      double range = lights[i].positionRange.w;
+      double distance = glm::length(world - glm::dvec3(lights[i].positionRange));
+      if (range > 0.0 && distance > range * (1.0 - 1e-4)) continue;  // within float precision of the range
+      ++checked;
+      if (!fits) {
+        ++overflowed;
+        continue;
       }
+      bool listed = false;
+      for (uint32_t k = 0; k < h.y && !listed; ++k) listed = lists[h.x + k] == i;
+      missing += !listed;
     }
+  });
   EXPECT_GT(checked, minimumPairs);
   EXPECT_EQ(missing, 0u) << "of " << checked << " (pixel, light) pairs (" << overflowed << " in overflowed cells)";
 }
