@@ -1,6 +1,8 @@
 // Light grid, second pass (glsl/passes/light_grid_assign.comp, light_grid_scan.comp): counts each cell's lights,
 // turns the counts into offsets in one pool, and fills the lists; lights.assignment picks a work group per cell
-// (brute force) or a work group per light visiting only the cells it covers (binned).
+// (brute force) or binned: lights visit only the cells they may touch, 64 lights a work group sharing the work,
+// and lights that may touch more than 256 cells a work group each (an indirect dispatch of those the count phase
+// found).
 #pragma once
 
 #include <map>
@@ -19,7 +21,8 @@ class LightAssignPass final : public Pass {
 
  private:
   gl::Program scan_[3];  // prefix-sum phases: blocks, block offsets, add
-  std::map<std::pair<bool, bool>, gl::Program> assign_;  // (binned, fill phase)
+  enum class Kind { bruteForce, binned, large };
+  std::map<std::pair<Kind, bool>, gl::Program> assign_;  // (kind, fill phase)
 };
 
 }  // namespace lucent

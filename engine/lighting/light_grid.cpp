@@ -25,7 +25,7 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
   // Exponential slices need a positive near distance (an orthographic camera's may be 0) and a far one beyond it.
   float nearSlice = std::max({nearDistance, farDistance * 1e-5f, 1e-6f});
   float farSlice = std::max(farDistance * 1.01f, nearSlice * 1.01f);
-  u.depth = glm::vec4(nearSlice, farSlice, static_cast<float>(slices) / std::log(farSlice / nearSlice), 0.0f);
+  u.depth = glm::vec4(nearSlice, farSlice, static_cast<float>(slices) / std::log(farSlice / nearSlice), nearDistance);
   uint32_t flags = 0;
   if (clustered) {
     flags |= LUCENT_GRID_CLUSTERS;
@@ -54,6 +54,13 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
   }
   if (list_.bytes() != pool * sizeof(uint32_t)) list_ = gl::Buffer("light grid lists", pool * sizeof(uint32_t));
   if (!stats_) stats_ = gl::Buffer("light grid stats", sizeof(gpu::LightCullStats));
+  size_t largeBytes = (4 + static_cast<size_t>(std::max(lightCount, 1u))) * sizeof(uint32_t);
+  if (s.assignment == LightAssignment::binned && largeLights_.bytes() != largeBytes)
+    largeLights_ = gl::Buffer("light grid large lights", largeBytes);
+  if (largeLights_) {
+    const uint32_t none[4] = {0, 0, 1, 0};  // no work groups yet, none listed
+    glNamedBufferSubData(largeLights_.get(), 0, sizeof(none), none);
+  }
   glClearNamedBufferData(headers_.get(), GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
   glClearNamedBufferData(stats_.get(), GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
   glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_LIGHT_GRID, uniformBuffer_.get());
@@ -61,12 +68,19 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_HEADERS, headers_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_LIST, list_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_BLOCKS, blocks_.get());
+  if (largeLights_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_GRID_LARGE_LIGHTS, largeLights_.get());
 }
 
 gpu::LightCullStats LightGrid::stats() const {
   gpu::LightCullStats out{};
   if (stats_) glGetNamedBufferSubData(stats_.get(), 0, sizeof(out), &out);
   return out;
+}
+
+uint32_t LightGrid::largeLightCount() const {
+  glm::uvec4 dispatch(0);
+  if (largeLights_) glGetNamedBufferSubData(largeLights_.get(), 0, sizeof(dispatch), &dispatch);
+  return dispatch.w;
 }
 
 std::vector<glm::uvec4> LightGrid::headers() const {

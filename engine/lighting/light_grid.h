@@ -32,18 +32,22 @@ class LightGrid {
   uint32_t cellCount() const { return uniforms_.cells.x * uniforms_.cells.y * uniforms_.cells.z; }
   int tileSize() const { return static_cast<int>(uniforms_.cells.w); }
   const gl::Buffer& statsBuffer() const { return stats_; }
+  // Binned assignment's large lights: indirect dispatch (3 uints), their count, their indices.
+  const gl::Buffer& largeLightBuffer() const { return largeLights_; }
 
   gpu::LightCullStats stats() const;          // of the last frame (waits for the GPU)
   std::vector<glm::uvec4> headers() const;    // per cell: list offset, light count, cursor, occupancy (tests)
   std::vector<uint32_t> lists() const;        // the pool (tests)
+  uint32_t largeLightCount() const;           // binned: lights assigned a work group each last frame (tests)
   size_t bytes() const {
-    return uniformBuffer_.bytes() + cells_.bytes() + headers_.bytes() + blocks_.bytes() + list_.bytes();
+    return uniformBuffer_.bytes() + cells_.bytes() + headers_.bytes() + blocks_.bytes() + list_.bytes() +
+           largeLights_.bytes();
   }
   size_t listBytes() const { return list_.bytes(); }
 
  private:
   gpu::LightGridUniforms uniforms_{};
-  gl::Buffer uniformBuffer_, cells_, headers_, list_, stats_, blocks_;
+  gl::Buffer uniformBuffer_, cells_, headers_, list_, stats_, blocks_, largeLights_;
 };
 
 }  // namespace lucent

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string_view>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -186,6 +187,15 @@ void Renderer::prepareLights() {
     lights_.push_back(g);
   }
   appendRandomLights();
+  // llvmpipe ends an invocation's loops after 65,535 iterations in all (Mesa's LP_MAX_TGSI_LOOP_ITERATIONS), without
+  // an error: a pixel that loops over more lights than that is missing the rest. The light grid's passes bound
+  // their loops below it; shading loops over a pixel's lights cannot.
+  const char* glRenderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (lights_.size() > 65535 && glRenderer && std::string_view(glRenderer).find("llvmpipe") != std::string_view::npos)
+    log(LogLevel::warning,
+        "{} lights: llvmpipe stops a shader's loops after 65,535 iterations, so pixels that loop over more lights "
+        "(brute force, lists that overflow) miss some on this driver",
+        lights_.size());
   static const gpu::GpuLight noLight{};
   lightBuffer_ = gl::Buffer("lights", std::max<size_t>(lights_.size(), 1) * sizeof(gpu::GpuLight),
                             lights_.empty() ? &noLight : lights_.data(), 0);

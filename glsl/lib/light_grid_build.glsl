@@ -11,6 +11,12 @@ layout(std430, binding = LUCENT_SSBO_GRID_HEADERS) buffer GridHeaderBlock { uvec
 layout(std430, binding = LUCENT_SSBO_GRID_LIST) buffer GridListBlock { uint cellLights[]; };
 layout(std430, binding = LUCENT_SSBO_LIGHT_CULL_STATS) buffer LightCullStatsBlock { LightCullStats cullStats; };
 layout(std430, binding = LUCENT_SSBO_GRID_BLOCKS) buffer GridBlockBlock { uint blockSums[]; };  // prefix-sum blocks
+// Binned assignment's large lights (light_grid_assign.comp): the indirect dispatch of the pass that visits their
+// cells (xyz: work groups, w: how many), and their indices.
+layout(std430, binding = LUCENT_SSBO_GRID_LARGE_LIGHTS) buffer GridLargeLightBlock {
+  uvec4 largeDispatch;
+  uint largeLights[];
+};
 
 uint gridCellCount() { return grid.cells.x * grid.cells.y * grid.cells.z; }
 

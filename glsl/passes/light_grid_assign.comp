@@ -4,15 +4,29 @@
 // offsets, and LUCENT_PHASE_FILL writes the indices. The lists are compact (no per-cell capacity); a list that
 // does not fit the pool is not written and its cell is shaded with every light.
 // Two ways to enumerate the pairs:
-// - LUCENT_ASSIGN_BINNED (for very many lights): a work group per light visits only the cells its sphere's
-//   screen-space bounds and depth span cover, its threads striding over them (a counting sort of (cell, light)
-//   pairs by cell). A thread per light was tried first: a light around the camera covers every cell, and its one
-//   thread's serial loop set the pass's time (31 ms for 65k clusters on an H100, whatever the light count);
+// - LUCENT_ASSIGN_BINNED (for very many lights): a counting sort of (cell, light) pairs by cell, over each light's
+//   candidate cells (its sphere's screen-space tiles times its depth slices). Each thread of a work group bounds
+//   one light; the group lays the candidates of its lights that have at most LARGE_LIGHT_CELLS of them end to end
+//   with a prefix sum in shared memory, and its threads stride over that concatenation, each finding its light by
+//   binary search, so the work is balanced whatever the lights' sizes and each light is bounded once. Lights with
+//   more candidates are appended to a list in the count phase; LUCENT_ASSIGN_LARGE visits each with a work group of
+//   its own (an indirect dispatch). The split also bounds every thread's loop (at most LARGE_LIGHT_CELLS
+//   iterations, or cells / LUCENT_GRID_LARGE_GROUP), which llvmpipe needs: it ends any loop nest after 65,535
+//   iterations, silently. Two earlier designs, measured on the GPU: a thread per light (a light around the camera
+//   covers every cell, and its one thread's serial loop set the pass's time: 31 ms for 65k clusters on an H100),
+//   and a work group per light (every thread bounding the same light, 2^20 groups in each phase: 3.8 ms for 2^20
+//   small lights at 1080p on an H200);
 // - otherwise brute force: a work group per cell tests every light.
 #include "lib/common.glsl"
 #include "lib/light_grid_build.glsl"
 
+#ifdef LUCENT_ASSIGN_LARGE
+#define LUCENT_ASSIGN_BINNED
+layout(local_size_x = LUCENT_GRID_LARGE_GROUP) in;
+#else
 layout(local_size_x = LUCENT_GRID_GROUP) in;
+#endif
+const uint LARGE_LIGHT_CELLS = 256u;
 
 #ifndef LUCENT_ASSIGN_BINNED
 shared uint groupCount;
@@ -56,28 +70,98 @@ void sphereTiles(vec4 sphere, float nearPlane, out uvec2 lo, out uvec2 hi) {
   hi = uvec2(clamp(floor(pixelMax / size), vec2(0.0), vec2(grid.cells.xy - 1u)));
 }
 
-void main() {
-  uint light = gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y;
-  if (light >= grid.options.z) return;  // the same for the whole group
-  vec4 sphere = lightSphere(lights[light]);
-  mat4 inverseProjection = inverse(frame.projection);
-  float nearPlane = -viewPoint(inverseProjection, vec2(0.0), 1.0).z;
+#ifndef LUCENT_ASSIGN_LARGE
+#if LUCENT_GRID_GROUP != 64
+#error "the binary search below is written out for 64 lights a group"
+#endif
+// The group's lights: view-space spheres, their candidate cells (x and y tile origin, first slice, nx | ny << 16),
+// and the inclusive prefix sum of their candidate counts.
+shared vec4 groupSpheres[LUCENT_GRID_GROUP];
+shared uvec4 groupRanges[LUCENT_GRID_GROUP];
+shared uint groupEnds[LUCENT_GRID_GROUP];
+#endif
+
+// How many cells light `light` may touch, and which (a box of tiles times a run of slices); 0 when it touches none.
+uint candidateCells(uint light, out vec4 sphere, out uvec4 range) {
+  sphere = vec4(0.0);
+  range = uvec4(0u);
+  if (light >= grid.options.z) return 0u;
+  sphere = lightSphere(lights[light]);
   uvec2 lo = uvec2(0u), hi = grid.cells.xy - 1u;
   uint sliceLo = 0u, sliceHi = grid.cells.z - 1u;
   if (sphere.w >= 0.0) {
-    if (-sphere.z + sphere.w < nearPlane && frame.cameraPosition.w == 0.0) return;  // wholly in front of the near plane
+    float nearPlane = grid.depth.w;
+    if (-sphere.z + sphere.w < nearPlane && frame.cameraPosition.w == 0.0) return 0u;  // wholly before the near plane
     sphereTiles(sphere, nearPlane, lo, hi);
     sliceLo = lightGridSlice(max(-sphere.z - sphere.w, 0.0) * (1.0 - 1e-3), grid.depth, grid.cells.z);
     sliceHi = lightGridSlice((-sphere.z + sphere.w) * (1.0 + 1e-3), grid.depth, grid.cells.z);
   }
-  if (hi.x < lo.x || hi.y < lo.y || sliceHi < sliceLo) return;
-  uint nx = hi.x - lo.x + 1u, ny = hi.y - lo.y + 1u, nk = sliceHi - sliceLo + 1u;
-  for (uint i = gl_LocalInvocationIndex; i < nx * ny * nk; i += uint(LUCENT_GRID_GROUP)) {
-    uint x = lo.x + i % nx, y = lo.y + (i / nx) % ny, k = sliceLo + i / (nx * ny);
-    uint cell = x + grid.cells.x * (y + grid.cells.y * k);
+  if (hi.x < lo.x || hi.y < lo.y || sliceHi < sliceLo) return 0u;
+  uint nx = hi.x - lo.x + 1u, ny = hi.y - lo.y + 1u;
+  range = uvec4(lo, sliceLo, nx | (ny << 16));  // a grid is at most 65535 cells wide and high
+  return nx * ny * (sliceHi - sliceLo + 1u);    // at most the cell count
+}
+
+#ifdef LUCENT_ASSIGN_LARGE
+void main() {
+  uint index = gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y;
+  if (index >= largeDispatch.w) return;  // the same for the whole group
+  uint light = largeLights[index];
+  vec4 sphere;
+  uvec4 r;
+  uint count = candidateCells(light, sphere, r);  // every thread bounds the light: no barrier, few such lights
+  uint nx = r.w & 0xffffu, ny = r.w >> 16;
+  for (uint i = gl_LocalInvocationIndex; i < count; i += uint(LUCENT_GRID_LARGE_GROUP)) {
+    uint cell = r.x + i % nx + grid.cells.x * (r.y + (i / nx) % ny + grid.cells.y * (r.z + i / (nx * ny)));
     if (sphereTouchesCell(sphere, cell)) record(cell, light);
   }
 }
+#else
+void main() {
+  uint t = gl_LocalInvocationIndex;
+  uint firstLight = (gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y) * uint(LUCENT_GRID_GROUP);
+  vec4 sphere;
+  uvec4 range;
+  uint count = candidateCells(firstLight + t, sphere, range);
+  if (count > LARGE_LIGHT_CELLS) {
+#ifndef LUCENT_PHASE_FILL
+    // The large-light pass's groups: x up to 65535, y rows of them (the pass skips indices past the count).
+    uint index = atomicAdd(largeDispatch.w, 1u);
+    largeLights[index] = firstLight + t;
+    atomicMax(largeDispatch.x, min(index + 1u, 65535u));
+    atomicMax(largeDispatch.y, index / 65535u + 1u);
+#endif
+    count = 0u;
+  }
+  groupSpheres[t] = sphere;
+  groupRanges[t] = range;
+  groupEnds[t] = count;
+  barrier();
+  // Inclusive prefix sum (Hillis-Steele); at most 64 x LARGE_LIGHT_CELLS.
+  for (uint offset = 1u; offset < uint(LUCENT_GRID_GROUP); offset *= 2u) {
+    uint before = t >= offset ? groupEnds[t - offset] : 0u;
+    barrier();
+    groupEnds[t] += before;
+    barrier();
+  }
+  uint total = groupEnds[LUCENT_GRID_GROUP - 1];
+  for (uint i = t; i < total; i += uint(LUCENT_GRID_GROUP)) {
+    // The light whose run holds i: how many runs end at or before it (a binary search written out, so that it adds
+    // no loop iterations; see the note on llvmpipe above).
+    uint j = groupEnds[31] <= i ? 32u : 0u;
+    j += groupEnds[j + 15u] <= i ? 16u : 0u;
+    j += groupEnds[j + 7u] <= i ? 8u : 0u;
+    j += groupEnds[j + 3u] <= i ? 4u : 0u;
+    j += groupEnds[j + 1u] <= i ? 2u : 0u;
+    j += groupEnds[j] <= i ? 1u : 0u;
+    uint local = i - (j > 0u ? groupEnds[j - 1u] : 0u);
+    uvec4 r = groupRanges[j];
+    uint nx = r.w & 0xffffu, ny = r.w >> 16;
+    uint cell = r.x + local % nx + grid.cells.x * (r.y + (local / nx) % ny + grid.cells.y * (r.z + local / (nx * ny)));
+    if (sphereTouchesCell(groupSpheres[j], cell)) record(cell, firstLight + j);
+  }
+}
+#endif
 #else
 void main() {
   uint cell = gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y;

@@ -19,6 +19,7 @@
 #define LUCENT_SSBO_GRID_HEADERS 9  // uvec4 per cell: list offset, light count, fill cursor, occupancy mark
 #define LUCENT_SSBO_GRID_LIST 10    // the lists: light indices
 #define LUCENT_SSBO_GRID_BLOCKS 11  // the prefix sum's per-block totals (1024 cells a block)
+#define LUCENT_SSBO_GRID_LARGE_LIGHTS 12  // binned assignment: the indirect dispatch, count and indices of large lights
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -72,3 +73,4 @@
 #define LUCENT_LIGHTING_GROUP 8
 #define LUCENT_TONEMAP_GROUP 8
 #define LUCENT_GRID_GROUP 64  // light grid passes that run a thread per cell or per light
+#define LUCENT_GRID_LARGE_GROUP 256  // binned assignment: the work group that visits one large light's cells

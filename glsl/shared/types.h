@@ -57,7 +57,7 @@ LUCENT_SIZE_CHECK(LightCullStats, 16);
 LUCENT_STRUCT(LightGridUniforms) {
   uvec4 cells;    // x cells across, y cells down, z depth slices (1 for tiles), w cell side in pixels
   vec4 depth;     // depth slices (glsl/shared/light_grid.h): x near distance, y far distance, z slices / ln(far /
-                  // near), w unused
+                  // near), w the camera's near-plane distance (perspective)
   uvec4 options;  // x list pool capacity (entries), y flags (LUCENT_GRID_*), z light count, w MSAA samples
 };
 LUCENT_SIZE_CHECK(LightGridUniforms, 48);

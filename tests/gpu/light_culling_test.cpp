@@ -317,9 +317,11 @@ TEST_F(LightCullingTest, NoLights) {
 // Every (pixel, light) pair where the light reaches the pixel's surface point has the light in the pixel's cell
 // list, unless that list did not fit the pool (then the cell is shaded with every light, which the shading tests
 // check). The cell comes from glsl/shared/light_grid.h, the same arithmetic the shaders use; clusters are widened
-// by 1e-3 in depth, so a pixel that float rounding puts in the neighbouring slice is in both.
+// by 1e-3 in depth, so a pixel that float rounding puts in the neighbouring slice is in both. largeLights (if
+// given) gets how many lights binned assignment gave a work group each (more candidate cells than the shared pass
+// takes).
 void expectListsHoldReachingLights(const Scene& scene, const Settings& settings, int width, int height,
-                                   size_t minimumPairs) {
+                                   size_t minimumPairs, uint32_t* largeLights = nullptr) {
   Renderer renderer(scene, settings);
   CameraView view = sceneCamera(scene, 0, static_cast<float>(width) / static_cast<float>(height));
   renderer.render(view, width, height);
@@ -354,6 +356,7 @@ void expectListsHoldReachingLights(const Scene& scene, const Settings& settings,
   });
   EXPECT_GT(checked, minimumPairs);
   EXPECT_EQ(missing, 0u) << "of " << checked << " (pixel, light) pairs (" << overflowed << " in overflowed cells)";
+  if (largeLights) *largeLights = grid.largeLightCount();
 }
 
 TEST_F(LightCullingTest, ForwardPlusTileListsHoldEveryLightThatReachesAPixel) {
@@ -371,6 +374,7 @@ TEST_F(LightCullingTest, ForwardPlusTileListsHoldEveryLightThatReachesAPixel) {
 
 TEST_F(LightCullingTest, ClusterListsHoldEveryLightThatReachesAPixel) {
   Scene scene = loadDefaultScene();
+  uint32_t fewest = 1500, most = 0;  // binned: lights with a work group of their own, fewest and most of a config
   for (const char* assignment : {"binned", "brute-force"})
     for (int size : {16, 64})
       for (int slices : {1, 8, 32}) {
@@ -379,8 +383,15 @@ TEST_F(LightCullingTest, ClusterListsHoldEveryLightThatReachesAPixel) {
         applySetting(settings, std::string("lights.assignment=") + assignment);
         applySetting(settings, "lights.clusterTileSize=" + std::to_string(size));
         applySetting(settings, "lights.clusterSlices=" + std::to_string(slices));
-        expectListsHoldReachingLights(scene, settings, 150, 100, 1000);
+        uint32_t large = 0;
+        expectListsHoldReachingLights(scene, settings, 150, 100, 1000, &large);
+        if (std::string(assignment) == "binned") fewest = std::min(fewest, large), most = std::max(most, large);
       }
+  // Both of binned assignment's passes took lights (a config with 16 px clusters and 32 slices has lights of more
+  // than 256 candidate cells; the 64 px tiles have none).
+  EXPECT_EQ(fewest, 0u);
+  EXPECT_GT(most, 0u);
+  EXPECT_LT(most, 1500u);
 }
 
 // Each path's image equals brute force on the same shading path (deferred or forward).
