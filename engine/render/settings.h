@@ -119,7 +119,8 @@ struct LightSettings {
   int clusterSlices = 32;     // exponential depth slices between the near plane and the scene's far side, [1, 128]
   bool clusterOccupancy = true;  // only clusters holding a visible surface take lights (off with MSAA or blending)
   LightAssignment assignment = LightAssignment::binned;  // light grid: a work group per cell testing every light,
-                                                         // or a work group per light visiting the cells it covers
+                                                         // or binned: lights visit only the cells they may touch
+                                                         // (64 a work group; past 256 cells, one a work group)
   int listCapacity = 1 << 24;  // light grid: list entries the pool may hold ([1024, 2^28]; 64 MiB); cells past it
                                // shade with every light (counted); the pool is never larger than cells x lights
   int randomCount = 0;        // random point lights added to the scene, [0, 1048576]
