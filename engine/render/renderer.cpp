@@ -442,7 +442,7 @@ std::vector<MemoryEntry> Renderer::memory() const {
                        targets_.msaaColor.bytes() + targets_.msaaDepth.bytes() + targets_.depth.bytes()});
   }
   if (LightGrid::used(settings_)) {
-    entries.push_back({"light grid cells + headers", grid_->bytes() - grid_->listBytes()});
+    entries.push_back({"light grid cells, headers, scan, large lights", grid_->bytes() - grid_->listBytes()});
     entries.push_back({"light grid lists (pool)", grid_->listBytes()});
   }
   entries.push_back({"hdr target (RGBA16F)", targets_.hdr.bytes()});
