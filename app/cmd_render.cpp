@@ -11,6 +11,7 @@
 #include "render/passes/lighting_pass.h"
 #include "render/renderer.h"
 #include "scene/image_io.h"
+#include "voxel/voxel_volume.h"
 
 namespace lucent::app {
 
@@ -114,6 +115,15 @@ int runRender(int argc, char** argv) {
                             : fmt::format("{}px tiles", l.tileSize).c_str(),
                   l.assignment == LightAssignment::binned ? "binned" : "brute-force", stats.counters.w,
                   stats.counters.z, stats.counters.y, stats.counters.x);
+    }
+    if (VoxelVolume* voxels = renderer.voxels()) {
+      gpu::VoxelStats v{};
+      glGetNamedBufferSubData(voxels->stats.get(), 0, sizeof(v), &v);
+      std::printf("voxel stats: %u fragment writes dropped (compare-and-swap retries exhausted), %u scatter texels hit "
+                  "a voxel",
+                  v.counters.x, v.counters.z);
+      if (v.counters.y != 0 || v.counters.w != 0) std::printf(", instrumentation y %u w %u", v.counters.y, v.counters.w);
+      std::printf("\n\n");
     }
     std::printf("GPU memory (MiB)\n");
     size_t sum = 0;

@@ -37,7 +37,8 @@ LUCENT_STRUCT(VoxelUniforms) {
 LUCENT_SIZE_CHECK(VoxelUniforms, 9 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);
 
 LUCENT_STRUCT(VoxelStats) {
-  uvec4 counters;  // x dropped fragments (CAS retries exhausted), y fragments written, z scatter texels that hit a voxel, w unused
+  uvec4 counters;  // x dropped fragments (CAS retries exhausted), z scatter texels that hit a voxel; y, w unused
+                   // (free for instrumenting a shader: `lucent render` prints them when non-zero)
 };
 LUCENT_SIZE_CHECK(VoxelStats, 16);
 
