@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Markdown tables of a many-lights sweep (bench/lights_sweep.json run by `lucent bench`) for docs/BENCHMARKS.md.
+
+  python3 scripts/lights_table.py DIR/results.json
+
+One table per screen resolution: a row per light count (and range), a column per path, each cell the medians of the
+passes that cull and shade (ms): deferred lighting for the one-pass paths; light grid cells + light assignment /
+deferred lighting or forward shading for the grid paths. Then the grid's memory per point (MiB): the list pool and
+the cells, headers, scan and large-light buffers.
+"""
+import json
+import sys
+
+PATHS = [
+    ("brute force", lambda s: s["lights"]["culling"] == "brute-force"),
+    ("tiled deferred", lambda s: s["lights"]["culling"] == "tiled" and s["render"]["shading"] == "deferred"
+     and not s["lights"]["depthMask"]),
+    ("tiled + 2.5D", lambda s: s["lights"]["culling"] == "tiled" and s["render"]["shading"] == "deferred"
+     and s["lights"]["depthMask"]),
+    ("Forward+", lambda s: s["lights"]["culling"] == "tiled" and s["render"]["shading"] == "forward"),
+    ("clustered deferred", lambda s: s["lights"]["culling"] == "clustered" and s["render"]["shading"] == "deferred"),
+    ("clustered forward", lambda s: s["lights"]["culling"] == "clustered" and s["render"]["shading"] == "forward"),
+]
+
+
+def passes(point):
+    return {p["name"]: p["median_ms"] for p in point["passes"]}
+
+
+def cell(point):
+    t = passes(point)
+    if "light assignment" in t:
+        cull = t.get("light grid cells", 0.0) + t["light assignment"]
+        shade = t.get("deferred lighting", t.get("forward shading", 0.0))
+        return f"{cull:.3f} / {shade:.3f}"
+    return f"{t.get('deferred lighting', float('nan')):.3f}"
+
+
+def memory(point):
+    m = {e["resource"]: e["mib"] for e in point["memory"]}
+    pool = sum(v for k, v in m.items() if k.startswith("light grid lists"))
+    cells = sum(v for k, v in m.items() if k.startswith("light grid") and not k.startswith("light grid lists"))
+    return pool, cells
+
+
+def main():
+    data = json.load(open(sys.argv[1]))
+    gpu = data["gpu"]
+    print(f"GPU: {gpu.get('renderer', gpu)} | {gpu.get('version', '')}\n")
+    points = data["points"]
+    for size in sorted({(p["width"], p["height"]) for p in points}):
+        rows = {}
+        mem = {}
+        for p in points:
+            if (p["width"], p["height"]) != size:
+                continue
+            s = p["settings"]
+            key = (s["lights"]["randomCount"], s["lights"]["randomRange"])
+            for name, test in PATHS:
+                if test(s):
+                    rows.setdefault(key, {})[name] = cell(p)
+                    if name in ("Forward+", "clustered deferred"):
+                        mem.setdefault(key, {})[name] = memory(p)
+        print(f"{size[0]}x{size[1]}, ms (grid paths: cells + assignment / shading)\n")
+        print("| lights | range (m) | " + " | ".join(n for n, _ in PATHS) + " |")
+        print("| ---: | ---: |" + " ---: |" * len(PATHS))
+        for key in sorted(rows):
+            r = rows[key]
+            print(f"| {key[0]:,} | {key[1]:g} | " + " | ".join(r.get(n, "—") for n, _ in PATHS) + " |")
+        print("\nlight grid memory, MiB (pool + cells, headers, scan, large lights)\n")
+        print("| lights | range (m) | tiles (Forward+) | clusters |")
+        print("| ---: | ---: | ---: | ---: |")
+        for key in sorted(mem):
+            m = mem[key]
+            f = m.get("Forward+")
+            c = m.get("clustered deferred")
+            fmt = lambda v: f"{v[0]:.1f} + {v[1]:.1f}" if v else "—"
+            print(f"| {key[0]:,} | {key[1]:g} | {fmt(f)} | {fmt(c)} |")
+        print()
+
+
+if __name__ == "__main__":
+    main()
