@@ -39,6 +39,8 @@ class GpuScene {
   }
   const gl::Buffer& drawBuffer() const { return drawBuffer_; }
   const gl::Buffer& materialBuffer() const { return materialBuffer_; }
+  const gl::Buffer& vertexBuffer() const { return vertexBuffer_; }  // Vertex array (the compute voxelizer reads it)
+  const gl::Buffer& indexBuffer() const { return indexBuffer_; }
 
   size_t geometryBytes() const { return vertexBuffer_.bytes() + indexBuffer_.bytes(); }
   size_t textureBytes() const;

@@ -99,6 +99,13 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        1e6,
        {},
        &s.voxel.volumeCenter},
+      {"voxel.voxelizer",
+       "voxelization by the hardware rasterizer (conservative; see voxel.conservative) or by a compute shader "
+       "(always exact coverage)",
+       0,
+       1,
+       {"rasterizer", "compute"},
+       enumPointer(s.voxel.voxelizer)},
       {"voxel.conservative",
        "conservative voxelization: hardware (GL_NV_conservative_raster), geometry-shader "
        "expansion, off, or automatic (hardware when present)",

@@ -48,6 +48,7 @@ enum class DebugView {
   lightCount      // lights per tile (tiled culling), as a heat map
 };
 
+enum class Voxelizer { rasterizer, compute };
 enum class ConservativeMode { automatic, hardware, geometryShader, off };
 enum class InjectionMethod { shadowMapScatter, voxelGather };
 enum class MipFilter { none, box, gaussian };
@@ -59,8 +60,11 @@ struct VoxelSettings {
   int resolution = 128;          // voxels per side, a power of two in [32, 512]
   float volumeSize = 0.0f;       // metres per side; 0 fits the scene's bounds (cubic, with a one-voxel margin)
   glm::vec3 volumeCenter{0.0f};  // world centre when volumeSize > 0
+  // rasterizer: the hardware rasterizer with conservative rasterization (the OpenGL Insights method); compute: a
+  // compute shader with the same exact coverage, for GPUs with little raster and fragment throughput
+  Voxelizer voxelizer = Voxelizer::rasterizer;
   ConservativeMode conservative =
-      ConservativeMode::automatic;  // automatic: hardware when present, else geometry shader
+      ConservativeMode::automatic;  // rasterizer: automatic is hardware when present, else geometry shader
   bool exactCoverage = true;        // with conservative rasterization, write only voxels the triangle overlaps (a
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too
   InjectionMethod injection = InjectionMethod::voxelGather;

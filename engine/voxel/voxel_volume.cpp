@@ -102,7 +102,7 @@ void bindVoxelTextures(const VoxelVolume& v) {
 bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b) {
   return a.enabled != b.enabled || a.resolution != b.resolution || a.volumeSize != b.volumeSize ||
          a.exactCoverage != b.exactCoverage || a.volumeCenter != b.volumeCenter || a.conservative != b.conservative ||
-         a.injection != b.injection || a.mipFilter != b.mipFilter;
+         a.injection != b.injection || a.mipFilter != b.mipFilter || a.voxelizer != b.voxelizer;
 }
 
 std::vector<std::pair<std::string, size_t>> VoxelVolume::memory() const {

@@ -1,5 +1,7 @@
 #include "voxel/voxelize_pass.h"
 
+#include <algorithm>
+
 #include "glsl/shared/bindings.h"
 
 #ifndef GL_CONSERVATIVE_RASTERIZATION_NV
@@ -11,6 +13,14 @@ namespace lucent {
 VoxelizePass::VoxelizePass()
     : program_("voxelize", {"passes/voxelize.vert", "passes/voxelize.geom", "passes/voxelize.frag"}),
       framebuffer_("voxelize (no attachments)") {}
+
+namespace {
+// A partial pass skips draws that cannot reach the region.
+bool outside(const DrawItem& draw, const Bounds& region) {
+  return glm::any(glm::lessThan(draw.worldBounds.max, region.min)) ||
+         glm::any(glm::greaterThan(draw.worldBounds.min, region.max));
+}
+}  // namespace
 
 void VoxelizePass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
@@ -29,11 +39,38 @@ void VoxelizePass::execute(Frame& frame) {
     for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
       if (*t) glClearTexImage(t->get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   }
-  glProgramUniform3i(program_.get(), LUCENT_LOC_VOXEL_REGION_MIN, lo.x, lo.y, lo.z);
-  glProgramUniform3i(program_.get(), LUCENT_LOC_VOXEL_REGION_MAX, hi.x, hi.y, hi.z);
+  bool useCompute = frame.settings.voxel.voxelizer == Voxelizer::compute;
+  if (useCompute && !compute_) {
+    compute_ = gl::Program("voxelize compute", {"passes/voxelize_compute.comp"});
+    computeLarge_ =
+        gl::Program("voxelize compute large triangles", {"passes/voxelize_compute.comp"}, {"LUCENT_VOXELIZE_LARGE"});
+  }
+  for (GLuint program : {program_.get(), compute_ ? compute_.get() : 0u, computeLarge_ ? computeLarge_.get() : 0u})
+    if (program) {
+      glProgramUniform3i(program, LUCENT_LOC_VOXEL_REGION_MIN, lo.x, lo.y, lo.z);
+      glProgramUniform3i(program, LUCENT_LOC_VOXEL_REGION_MAX, hi.x, hi.y, hi.z);
+    }
   Bounds region;
   region.extend(v.min + glm::vec3(lo) * v.voxelSize);
   region.extend(v.min + glm::vec3(hi) * v.voxelSize);
+  glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, v.albedo.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, v.normal.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(LUCENT_IMG_VOXEL_EMISSION, v.emission ? v.emission.get() : v.dummy.get(), 0, GL_TRUE, 0,
+                     GL_READ_WRITE, GL_R32UI);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
+  if (useCompute)
+    compute(frame, partial, region);
+  else
+    rasterize(frame, partial, region);
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+  v.geometryValid = true;
+  v.regionPending = false;
+  v.lightingValid = false;
+  ++(partial ? v.counters.partialVoxelizations : v.counters.voxelizations);
+}
+
+void VoxelizePass::rasterize(Frame& frame, bool partial, const Bounds& region) {
+  VoxelVolume& v = *frame.voxels;
   glNamedFramebufferParameteri(framebuffer_.get(), GL_FRAMEBUFFER_DEFAULT_WIDTH, v.resolution);
   glNamedFramebufferParameteri(framebuffer_.get(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, v.resolution);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
@@ -42,24 +79,47 @@ void VoxelizePass::execute(Frame& frame) {
   glDisable(GL_CULL_FACE);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   if (v.conservativeMode == LUCENT_CONSERVATIVE_HARDWARE) glEnable(GL_CONSERVATIVE_RASTERIZATION_NV);
-  glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, v.albedo.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
-  glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, v.normal.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
-  glBindImageTexture(LUCENT_IMG_VOXEL_EMISSION, v.emission ? v.emission.get() : v.dummy.get(), 0, GL_TRUE, 0,
-                     GL_READ_WRITE, GL_R32UI);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
-  v.counters.drawsVoxelized += frame.scene.drawAll(program_.get(), false, [&](const DrawItem& draw) {
-    // A partial pass skips draws that cannot reach the region.
-    return partial && (glm::any(glm::lessThan(draw.worldBounds.max, region.min)) ||
-                       glm::any(glm::greaterThan(draw.worldBounds.min, region.max)));
-  });
+  v.counters.drawsVoxelized += frame.scene.drawAll(
+      program_.get(), false, [&](const DrawItem& draw) { return partial && outside(draw, region); });
   if (v.conservativeMode == LUCENT_CONSERVATIVE_HARDWARE) glDisable(GL_CONSERVATIVE_RASTERIZATION_NV);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-  v.geometryValid = true;
-  v.regionPending = false;
-  v.lightingValid = false;
-  ++(partial ? v.counters.partialVoxelizations : v.counters.voxelizations);
+}
+
+void VoxelizePass::compute(Frame& frame, bool partial, const Bounds& region) {
+  VoxelVolume& v = *frame.voxels;
+  const GpuScene& scene = frame.scene;
+  uint32_t mostTriangles = 0;
+  for (const DrawItem& draw : scene.draws()) mostTriangles = std::max(mostTriangles, draw.indexCount / 3);
+  size_t largeBytes = (4 + static_cast<size_t>(std::max(mostTriangles, 1u))) * sizeof(uint32_t);
+  if (largeTriangles_.bytes() < largeBytes) largeTriangles_ = gl::Buffer("voxelize large triangles", largeBytes);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_VERTICES, scene.vertexBuffer().get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_INDICES, scene.indexBuffer().get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_LARGE_TRIANGLES, largeTriangles_.get());
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, largeTriangles_.get());
+  for (const DrawItem& draw : scene.draws()) {
+    if (partial && outside(draw, region)) continue;
+    uint32_t triangles = draw.indexCount / 3;
+    if (triangles == 0) continue;
+    scene.bindMaterial(draw.material);
+    const uint32_t none[4] = {0, 0, 1, 0};  // no large triangles listed yet
+    glNamedBufferSubData(largeTriangles_.get(), 0, sizeof(none), none);
+    for (GLuint program : {compute_.get(), computeLarge_.get()}) {
+      glProgramUniform1ui(program, LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
+      glProgramUniform3ui(program, LUCENT_LOC_VOXEL_TRIANGLES, draw.firstIndex, triangles, draw.baseVertex);
+    }
+    compute_.use();
+    GLuint groups = (triangles + LUCENT_VOXELIZE_GROUP - 1) / LUCENT_VOXELIZE_GROUP;
+    GLuint x = std::min<GLuint>(groups, 65535u);
+    glDispatchCompute(x, (groups + x - 1) / x, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    computeLarge_.use();
+    glDispatchComputeIndirect(0);
+    // The next draw's dispatch resets the list this one reads.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    ++v.counters.drawsVoxelized;
+  }
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
 }
 
 }  // namespace lucent

@@ -1,7 +1,9 @@
 // Voxelization (glsl/passes/voxelize.*): every draw rasterized once along its triangles' dominant axes into the
-// albedo, normal and emission volumes with atomic moving averages. Runs only when the geometry changed: everything
-// once, then, when dynamic nodes move, only the box of voxels they left and entered: those voxels are cleared and
-// every draw overlapping the box (static ones too, to restore what they had there) is voxelized into it alone.
+// albedo, normal and emission volumes with atomic moving averages (voxel.voxelizer = rasterizer), or the same done
+// by a compute shader, a dispatch per draw (voxel.voxelizer = compute, voxelize_compute.comp). Runs only when the
+// geometry changed: everything once, then, when dynamic nodes move, only the box of voxels they left and entered: those
+// voxels are cleared and every draw overlapping the box (static ones too, to restore what they had there) is voxelized
+// into it alone.
 #pragma once
 
 #include "render/frame.h"
@@ -19,8 +21,13 @@ class VoxelizePass final : public Pass {
   void execute(Frame& frame) override;
 
  private:
+  void rasterize(Frame& frame, bool partial, const Bounds& region);
+  void compute(Frame& frame, bool partial, const Bounds& region);
+
   gl::Program program_;
-  gl::Framebuffer framebuffer_;  // no attachments: the fragment shader writes images only
+  gl::Program compute_, computeLarge_;  // compute voxelizer: 64 triangles a group; one large triangle a group
+  gl::Buffer largeTriangles_;           // compute voxelizer: indirect dispatch (3 uints), count, indices
+  gl::Framebuffer framebuffer_;         // no attachments: the fragment shader writes images only
 };
 
 }  // namespace lucent

@@ -3,6 +3,7 @@
 // voxel of the pixel column that the triangle touches (one voxel when conservative voxelization is off).
 #include "lib/common.glsl"
 #include "lib/voxel_atomics.glsl"
+#include "lib/voxel_coverage.glsl"
 
 layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(binding = LUCENT_TEX_EMISSIVE) uniform sampler2D emissiveTexture;
@@ -25,36 +26,9 @@ in GeometryOut {
   flat vec3 corner2;
 } fin;
 
-// Triangle / unit-box overlap by the separating axis theorem (Akenine-Moller, "Fast 3D Triangle-Box Overlap
-// Testing", 2001): the 3 box normals, the triangle normal and the 9 edge-cross-axis directions. Used in
-// exact-coverage mode to keep only the voxels the triangle really touches out of the conservative candidates.
-bool separatedOn(vec3 axis, vec3 v0, vec3 v1, vec3 v2) {
-  float p0 = dot(v0, axis), p1 = dot(v1, axis), p2 = dot(v2, axis);
-  float r = 0.5 * (abs(axis.x) + abs(axis.y) + abs(axis.z)) * (1.0 + 1e-5);  // a hair wider than the box
-  return min(p0, min(p1, p2)) > r || max(p0, max(p1, p2)) < -r;
-}
-
-bool overlapsVoxel(ivec3 swizzledVoxel) {
-  vec3 c = vec3(swizzledVoxel) + 0.5;
-  vec3 v0 = fin.corner0 - c, v1 = fin.corner1 - c, v2 = fin.corner2 - c;
-  vec3 e0 = v1 - v0, e1 = v2 - v1, e2 = v0 - v2;
-  if (separatedOn(vec3(1, 0, 0), v0, v1, v2) || separatedOn(vec3(0, 1, 0), v0, v1, v2) ||
-      separatedOn(vec3(0, 0, 1), v0, v1, v2) || separatedOn(cross(e0, e1), v0, v1, v2))
-    return false;
-  vec3 edges[3] = vec3[3](e0, e1, e2);
-  for (int i = 0; i < 3; ++i) {
-    if (separatedOn(cross(vec3(1, 0, 0), edges[i]), v0, v1, v2)) return false;
-    if (separatedOn(cross(vec3(0, 1, 0), edges[i]), v0, v1, v2)) return false;
-    if (separatedOn(cross(vec3(0, 0, 1), edges[i]), v0, v1, v2)) return false;
-  }
-  return true;
-}
-
 LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, voxelAlbedo)
 LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, voxelNormal)
 LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, voxelEmission)
-
-ivec3 unswizzle(ivec3 s, int axis) { return axis == 0 ? s.zxy : axis == 1 ? s.yzx : s; }
 
 void main() {
   vec2 pixel = gl_FragCoord.xy;
@@ -82,8 +56,8 @@ void main() {
   ivec2 column = ivec2(floor(pixel));
   bool exact = conservative && voxel.voxelization.x != 0u;
   for (int layer = first; layer <= last; ++layer) {
-    if (exact && !overlapsVoxel(ivec3(column, layer))) continue;
-    ivec3 v = unswizzle(ivec3(column, layer), fin.axis);
+    if (exact && !triangleOverlapsVoxel(ivec3(column, layer), fin.corner0, fin.corner1, fin.corner2)) continue;
+    ivec3 v = voxelUnswizzle(ivec3(column, layer), fin.axis);
     if (any(lessThan(v, regionMin)) || any(greaterThanEqual(v, regionMax))) continue;
     averageAlbedo(v, baseColor.rgb);
     averageNormal(v, N * 0.5 + 0.5);

@@ -6,6 +6,7 @@
 // over-covering expanded triangle to the original's bounding box and covers the depth range the triangle spans
 // inside each pixel column, so no voxel the triangle touches is missed.
 #include "lib/voxel.glsl"
+#include "lib/voxel_coverage.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -28,17 +29,14 @@ out GeometryOut {
   flat vec3 corner2;
 } gout;
 
-vec3 swizzle(vec3 p, int axis) { return axis == 0 ? p.yzx : axis == 1 ? p.zxy : p; }
-
 void main() {
   vec3 v[3];
   for (int i = 0; i < 3; ++i) v[i] = worldToVoxel(gin[i].world);
   vec3 n = cross(v[1] - v[0], v[2] - v[0]);
-  vec3 an = abs(n);
-  int axis = an.x >= an.y && an.x >= an.z ? 0 : (an.y >= an.z ? 1 : 2);
+  int axis = dominantAxis(n);
   vec3 s[3];
-  for (int i = 0; i < 3; ++i) s[i] = swizzle(v[i], axis);
-  vec3 sn = swizzle(n, axis);
+  for (int i = 0; i < 3; ++i) s[i] = voxelSwizzle(v[i], axis);
+  vec3 sn = voxelSwizzle(n, axis);
   if (abs(sn.z) < 1e-20) return;  // zero-area triangle
   // Depth on the triangle's plane: d(x, y) = s0.z + gx (x - s0.x) + gy (y - s0.y), |gx|, |gy| <= 1.
   float gx = -sn.x / sn.z, gy = -sn.y / sn.z;

@@ -20,6 +20,9 @@
 #define LUCENT_SSBO_GRID_LIST 10    // the lists: light indices
 #define LUCENT_SSBO_GRID_BLOCKS 11  // the prefix sum's per-block totals (1024 cells a block)
 #define LUCENT_SSBO_GRID_LARGE_LIGHTS 12  // binned assignment: the indirect dispatch, count and indices of large lights
+#define LUCENT_SSBO_SCENE_VERTICES 13        // compute voxelizer: the scene's vertex buffer (Vertex, 12 floats)
+#define LUCENT_SSBO_SCENE_INDICES 14         // compute voxelizer: the scene's index buffer
+#define LUCENT_SSBO_VOXEL_LARGE_TRIANGLES 15  // compute voxelizer: indirect dispatch, count and indices of large triangles
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -62,6 +65,7 @@
 #define LUCENT_LOC_VOXEL_REGION_MAX 3
 #define LUCENT_LOC_EXPORT_TILE_LISTS 4  // lighting pass: entries per tile written to LUCENT_SSBO_TILE_LISTS (0: off)
 #define LUCENT_LOC_TILE_OPTIONS 5       // lighting pass: bit 0 box test, 1 depth range by reduction, 2 2.5D depth mask
+#define LUCENT_LOC_VOXEL_TRIANGLES 6    // compute voxelizer: the draw's first index, triangle count, base vertex
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0
@@ -74,3 +78,5 @@
 #define LUCENT_TONEMAP_GROUP 8
 #define LUCENT_GRID_GROUP 64  // light grid passes that run a thread per cell or per light
 #define LUCENT_GRID_LARGE_GROUP 256  // binned assignment: the work group that visits one large light's cells
+#define LUCENT_VOXELIZE_GROUP 64          // compute voxelizer: triangles a work group shares out
+#define LUCENT_VOXELIZE_LARGE_GROUP 256   // compute voxelizer: the work group of one large triangle

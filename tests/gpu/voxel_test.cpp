@@ -66,6 +66,7 @@ std::vector<uint32_t> readVolume(const gl::Texture& texture) {
 }
 
 // Voxelizes `triangles` (inside the unit cube) at `resolution` and returns the occupied voxels.
+// conservative "compute": the compute voxelizer (always exact).
 VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int resolution, const char* conservative,
                    bool exact = false) {
   test::SceneBuilder b;
@@ -77,7 +78,10 @@ VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int 
   applySetting(settings, "voxel.resolution=" + std::to_string(resolution));
   applySetting(settings, "voxel.volumeSize=1");
   applySetting(settings, "voxel.volumeCenter=[0.5, 0.5, 0.5]");
-  applySetting(settings, std::string("voxel.conservative=") + conservative);
+  if (std::string(conservative) == "compute")
+    applySetting(settings, "voxel.voxelizer=compute");
+  else
+    applySetting(settings, std::string("voxel.conservative=") + conservative);
   applySetting(settings, std::string("voxel.exactCoverage=") + (exact ? "true" : "false"));
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, -1, 1.0f), 8, 8);
@@ -91,7 +95,7 @@ VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int 
 }
 
 std::vector<std::array<glm::dvec3, 3>> testTriangles(const std::string& kind, int resolution) {
-  std::mt19937 random(kind == "random" ? 1 : kind == "subvoxel" ? 2 : 3);
+  std::mt19937 random(kind == "random" ? 1 : kind == "subvoxel" ? 2 : kind == "sliver" ? 3 : 4);
   std::uniform_real_distribution<double> unit(0.1, 0.9);
   std::vector<std::array<glm::dvec3, 3>> out;
   double voxel = 1.0 / resolution;
@@ -100,6 +104,8 @@ std::vector<std::array<glm::dvec3, 3>> testTriangles(const std::string& kind, in
     glm::dvec3 d1(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
     glm::dvec3 d2(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
     if (kind == "random") out.push_back({p, p + d1 * 0.4, p + d2 * 0.4});
+    if (kind == "large" && i < 8)
+      out.push_back({glm::dvec3(0.5) + d1 * 1.6, glm::dvec3(0.5) + d2 * 1.6, p});            // many columns
     if (kind == "subvoxel") out.push_back({p, p + d1 * 0.3 * voxel, p + d2 * 0.3 * voxel});  // far smaller than a voxel
     if (kind == "sliver") {
       glm::dvec3 along = glm::normalize(d1) * 12.0 * voxel;                   // 12 voxels long
@@ -138,19 +144,25 @@ TEST_F(VoxelTest, ConservativeVoxelizationCoversEveryReferenceVoxel) {
 
 TEST_F(VoxelTest, ExactCoverageMarksExactlyTheReferenceVoxels) {
   // Exact coverage keeps, of the conservative candidates, only voxels that pass the same triangle/box test the CPU
-  // reference uses (in float on the GPU, double here, with the GPU's box a hair wider): the sets must be equal.
+  // reference uses (in float on the GPU, double here, with the GPU's box a hair wider): the sets must be equal. The
+  // compute voxelizer tests the same candidates the same way; its large triangles (more than 256 candidate columns)
+  // take its second pass.
   const int resolution = 32;
-  for (const char* kind : {"random", "subvoxel", "sliver"}) {
-    SCOPED_TRACE(kind);
-    auto triangles = testTriangles(kind, resolution);
-    VoxelSet reference = referenceVoxels(triangles, resolution);
-    VoxelSet gpu = gpuVoxels(triangles, resolution, "geometry-shader", true);
-    size_t missing = 0, extra = 0;
-    for (const auto& v : reference) missing += !gpu.count(v);
-    for (const auto& v : gpu) extra += !reference.count(v);
-    EXPECT_EQ(missing, 0u) << "of " << reference.size();
-    EXPECT_EQ(extra, 0u);
-  }
+  for (const char* voxelizer : {"geometry-shader", "compute"})
+    for (const char* kind : {"random", "subvoxel", "sliver", "large"}) {
+      SCOPED_TRACE(std::string(voxelizer) + " " + kind);
+      auto triangles = testTriangles(kind, resolution);
+      VoxelSet reference = referenceVoxels(triangles, resolution);
+      VoxelSet gpu = gpuVoxels(triangles, resolution, voxelizer, true);
+      size_t missing = 0, extra = 0;
+      for (const auto& v : reference) missing += !gpu.count(v);
+      for (const auto& v : gpu) extra += !reference.count(v);
+      EXPECT_EQ(missing, 0u) << "of " << reference.size();
+      EXPECT_EQ(extra, 0u);
+      if (std::string(kind) == "large") {
+        EXPECT_GT(reference.size(), 8u * 256u);  // large triangles: many voxels each
+      }
+    }
 }
 
 TEST_F(VoxelTest, WithoutConservativeRasterizationSliversFallBetweenVoxels) {
@@ -457,41 +469,91 @@ TEST_F(VoxelTest, MovingADynamicNodeMatchesAFullVoxelizationOfTheMovedScene) {
     }
     return b.build();
   };
-  Settings settings;
-  for (const char* a : {"voxel.resolution=32", "voxel.volumeSize=2.2", "voxel.volumeCenter=[0, 0.5, 0]"})
-    applySetting(settings, a);
-  const glm::vec3 offset(0.2f, 0.1f, -0.3f);
-  std::vector<int> dynamicNodes;
-  Scene scene = build(glm::vec3(0.0f), &dynamicNodes);
-  Renderer moving(scene, settings);
-  CameraView view = sceneCamera(scene, -1, 1.0f);
-  moving.render(view, 8, 8);
-  size_t drawsAfterFirst = moving.voxels()->counters.drawsVoxelized;
-  for (int node : dynamicNodes) moving.setNodeWorld(node, glm::translate(glm::mat4(1.0f), offset));
-  moving.render(view, 8, 8);
-  const VoxelCounters& c = moving.voxels()->counters;
-  EXPECT_EQ(c.voxelizations, 1u);
-  EXPECT_EQ(c.partialVoxelizations, 1u);
-  EXPECT_LT(c.drawsVoxelized - drawsAfterFirst, drawsAfterFirst) << "the partial pass skips draws far from the block";
+  for (const char* voxelizer : {"rasterizer", "compute"}) {
+    SCOPED_TRACE(voxelizer);
+    Settings settings;
+    for (const char* a : {"voxel.resolution=32", "voxel.volumeSize=2.2", "voxel.volumeCenter=[0, 0.5, 0]"})
+      applySetting(settings, a);
+    applySetting(settings, std::string("voxel.voxelizer=") + voxelizer);
+    const glm::vec3 offset(0.2f, 0.1f, -0.3f);
+    std::vector<int> dynamicNodes;
+    Scene scene = build(glm::vec3(0.0f), &dynamicNodes);
+    Renderer moving(scene, settings);
+    CameraView view = sceneCamera(scene, -1, 1.0f);
+    moving.render(view, 8, 8);
+    size_t drawsAfterFirst = moving.voxels()->counters.drawsVoxelized;
+    for (int node : dynamicNodes) moving.setNodeWorld(node, glm::translate(glm::mat4(1.0f), offset));
+    moving.render(view, 8, 8);
+    const VoxelCounters& c = moving.voxels()->counters;
+    EXPECT_EQ(c.voxelizations, 1u);
+    EXPECT_EQ(c.partialVoxelizations, 1u);
+    EXPECT_LT(c.drawsVoxelized - drawsAfterFirst, drawsAfterFirst) << "the partial pass skips draws far from the block";
 
-  Scene moved = build(offset, nullptr);
-  Renderer fresh(moved, settings);
-  fresh.render(view, 8, 8);
-  std::vector<uint32_t> a = readVolume(moving.voxels()->albedo), b = readVolume(fresh.voxels()->albedo);
-  ASSERT_EQ(a.size(), b.size());
-  size_t occupied = 0, differ = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    bool oa = a[i] >> 24, ob = b[i] >> 24;
-    occupied += oa;
-    differ += oa != ob;
-    if (oa && ob) {  // same fragments in another order: averages may differ by a rounding step or two per channel
-      for (int channel = 0; channel < 3; ++channel) {
-        EXPECT_LE(std::abs(int((a[i] >> (8 * channel)) & 255u) - int((b[i] >> (8 * channel)) & 255u)), 2) << i;
+    Scene moved = build(offset, nullptr);
+    Renderer fresh(moved, settings);
+    fresh.render(view, 8, 8);
+    std::vector<uint32_t> a = readVolume(moving.voxels()->albedo), b = readVolume(fresh.voxels()->albedo);
+    ASSERT_EQ(a.size(), b.size());
+    size_t occupied = 0, differ = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      bool oa = a[i] >> 24, ob = b[i] >> 24;
+      occupied += oa;
+      differ += oa != ob;
+      if (oa && ob) {  // same fragments in another order: averages may differ by a rounding step or two per channel
+        for (int channel = 0; channel < 3; ++channel) {
+          EXPECT_LE(std::abs(int((a[i] >> (8 * channel)) & 255u) - int((b[i] >> (8 * channel)) & 255u)), 2) << i;
+        }
       }
     }
+    EXPECT_GT(occupied, 100u);
+    EXPECT_EQ(differ, 0u) << "voxels occupied in one volume and not the other";
   }
-  EXPECT_GT(occupied, 100u);
-  EXPECT_EQ(differ, 0u) << "voxels occupied in one volume and not the other";
+}
+
+TEST_F(VoxelTest, ComputeVoxelizerMatchesTheRasterizer) {
+  // The default scene (flat-coloured box walls and blocks, an emissive ceiling panel) at 64^3: the compute voxelizer
+  // marks exactly the voxels the rasterizer does with exact coverage (the same candidates and test). Where both took
+  // the same number of triangles, it writes the same albedo, normal and emission, up to the rounding of averages
+  // taken in another order (its attributes come from another point of the triangle, which on flat faces of one
+  // colour changes nothing). The counts differ only where a triangle merely touches a voxel's face: the overlap test
+  // (a hair wider than the voxel) takes it, and the compute voxelizer offers that voxel as a candidate, while
+  // the rasterizer takes only the layer its plane's depth falls in (a plane exactly on a layer boundary touches two).
+  // The fitted volume's one-voxel margin puts the box's outer walls exactly on such boundaries, so that happens along
+  // the volume's faces: 331 of 25,944 occupied voxels (1.3 %) here.
+  Scene scene = loadDefaultScene();
+  auto volumes = [&](const char* voxelizer) {
+    Settings settings;
+    applySetting(settings, "voxel.resolution=64");
+    applySetting(settings, "voxel.conservative=geometry-shader");
+    applySetting(settings, std::string("voxel.voxelizer=") + voxelizer);
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.0f), 8, 8);
+    const VoxelVolume& v = *renderer.voxels();
+    return std::array<std::vector<uint32_t>, 3>{readVolume(v.albedo), readVolume(v.normal), readVolume(v.emission)};
+  };
+  auto raster = volumes("rasterizer"), compute = volumes("compute");
+  for (int volume = 0; volume < 3; ++volume) {
+    SCOPED_TRACE(volume);
+    const auto &a = raster[static_cast<size_t>(volume)], &b = compute[static_cast<size_t>(volume)];
+    ASSERT_EQ(a.size(), b.size());
+    size_t occupied = 0, differ = 0, otherCounts = 0, far = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      bool oa = a[i] >> 24, ob = b[i] >> 24;
+      occupied += oa;
+      differ += oa != ob;
+      if (!oa || !ob) continue;
+      if ((a[i] >> 24) != (b[i] >> 24)) {
+        ++otherCounts;
+        continue;
+      }
+      for (int channel = 0; channel < 3; ++channel)
+        far += std::abs(int((a[i] >> (8 * channel)) & 255u) - int((b[i] >> (8 * channel)) & 255u)) > 2;
+    }
+    EXPECT_GT(occupied, 1000u);
+    EXPECT_EQ(differ, 0u) << "voxels occupied by one voxelizer and not the other";
+    EXPECT_EQ(far, 0u) << "channels more than two steps apart";
+    EXPECT_LT(otherCounts * 50, occupied) << "voxels that took another number of triangles";
+  }
 }
 
 TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {

@@ -1,0 +1,196 @@
+#version 450 core
+// Voxelization in a compute shader (voxel.voxelizer = compute), one dispatch per draw: the rasterizer path's result
+// with exact coverage, for GPUs whose raster and fragment stages are a small part of the chip (the H100 and H200 run
+// the same per-pixel arithmetic 34x slower in a fragment shader than in compute: ../shared/docs/GPU.md). Each
+// triangle is projected along its dominant axis; every voxel column under its projection's bounding box is a
+// candidate, and in each column the layers its plane crosses within the column are tested with the exact
+// triangle/voxel overlap test and written with the same compare-and-swap moving average (lib/voxel_atomics.glsl).
+// A voxel's attributes come from the point of the triangle nearest the voxel's centre (barycentrics clamped to the
+// triangle), its textures from the level whose texel matches a voxel (what the rasterizer's derivatives pick).
+// Work: 64 triangles a work group bound their candidates once each and share them out evenly (a prefix sum in
+// shared memory, as light_grid_assign.comp does for lights); a triangle of more than LARGE_TRIANGLE_COLUMNS columns
+// is listed and gets a work group of its own (LUCENT_VOXELIZE_LARGE, an indirect dispatch). Every loop stays far
+// below llvmpipe's limit of 65,535 iterations per invocation.
+#include "lib/common.glsl"
+#include "lib/voxel_atomics.glsl"
+#include "lib/voxel_coverage.glsl"
+
+#ifdef LUCENT_VOXELIZE_LARGE
+layout(local_size_x = LUCENT_VOXELIZE_LARGE_GROUP) in;
+#else
+layout(local_size_x = LUCENT_VOXELIZE_GROUP) in;
+#if LUCENT_VOXELIZE_GROUP != 64
+#error "the binary search below is written out for 64 triangles a group"
+#endif
+#endif
+const uint LARGE_TRIANGLE_COLUMNS = 256u;
+
+layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
+layout(binding = LUCENT_TEX_EMISSIVE) uniform sampler2D emissiveTexture;
+layout(binding = LUCENT_IMG_VOXEL_ALBEDO, r32ui) uniform coherent volatile uimage3D voxelAlbedo;
+layout(binding = LUCENT_IMG_VOXEL_NORMAL, r32ui) uniform coherent volatile uimage3D voxelNormal;
+layout(binding = LUCENT_IMG_VOXEL_EMISSION, r32ui) uniform coherent volatile uimage3D voxelEmission;
+layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
+layout(location = LUCENT_LOC_VOXEL_REGION_MIN) uniform ivec3 regionMin;
+layout(location = LUCENT_LOC_VOXEL_REGION_MAX) uniform ivec3 regionMax;
+layout(location = LUCENT_LOC_VOXEL_TRIANGLES) uniform uvec3 triangles;  // first index, triangle count, base vertex
+
+// The scene's vertices (engine/scene/scene.h Vertex: position, normal, tangent, texcoord; 12 floats) and indices.
+layout(std430, binding = LUCENT_SSBO_SCENE_VERTICES) readonly buffer VertexBlock { float vertexData[]; };
+layout(std430, binding = LUCENT_SSBO_SCENE_INDICES) readonly buffer IndexBlock { uint indexData[]; };
+// Large triangles: the indirect dispatch of their pass (xyz: work groups, w: how many), and their indices.
+layout(std430, binding = LUCENT_SSBO_VOXEL_LARGE_TRIANGLES) buffer LargeTriangleBlock {
+  uvec4 largeDispatch;
+  uint largeTriangles[];
+};
+
+LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, voxelAlbedo)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, voxelNormal)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, voxelEmission)
+
+struct Triangle {
+  vec4 s0, s1, s2;  // corners in voxel units, dominant axis last; w: s0 depth gradient x, s1 gradient y, s2 axis
+  uvec4 columns;    // first candidate column (x, y), columns across, columns down
+  vec4 uv01;        // texcoords of corners 0 and 1
+  vec4 uv2;         // texcoord of corner 2, texture levels of the base colour and emissive textures
+  vec4 n0, n1, n2;  // world normals
+};
+
+float textureLevel(vec2 size, float uvArea, float worldArea) {
+  float texelsPerMetre = sqrt(uvArea * size.x * size.y / max(worldArea, 1e-30));
+  return log2(max(texelsPerMetre * voxelSize(), 1e-8));
+}
+
+// Sets up triangle t of the draw; returns its number of candidate columns (0: none, or degenerate).
+uint setupTriangle(uint t, out Triangle tri) {
+  tri = Triangle(vec4(0.0), vec4(0.0), vec4(0.0), uvec4(0u), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+  if (t >= triangles.y) return 0u;
+  GpuDraw draw = draws[drawIndex];
+  vec3 world[3], v[3], n[3];
+  vec2 uv[3];
+  for (int i = 0; i < 3; ++i) {
+    uint base = (indexData[triangles.x + 3u * t + uint(i)] + triangles.z) * 12u;
+    vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
+    n[i] = mat3(draw.normalMatrix) * vec3(vertexData[base + 3u], vertexData[base + 4u], vertexData[base + 5u]);
+    uv[i] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
+    world[i] = (draw.model * vec4(position, 1.0)).xyz;
+    v[i] = worldToVoxel(world[i]);
+  }
+  vec3 normal = cross(v[1] - v[0], v[2] - v[0]);
+  int axis = dominantAxis(normal);
+  vec3 s0 = voxelSwizzle(v[0], axis), s1 = voxelSwizzle(v[1], axis), s2 = voxelSwizzle(v[2], axis);
+  vec3 sn = voxelSwizzle(normal, axis);
+  if (abs(sn.z) < 1e-20) return 0u;  // zero-area triangle (the rasterizer path drops it too)
+  float resolution = voxel.volume.x;
+  vec3 lo = min(s0, min(s1, s2)), hi = max(s0, max(s1, s2));
+  if (any(greaterThanEqual(lo, vec3(resolution))) || any(lessThan(hi, vec3(0.0)))) return 0u;  // outside
+  ivec2 first = clamp(ivec2(floor(lo.xy - 1e-4)), ivec2(0), ivec2(resolution - 1.0));
+  ivec2 last = clamp(ivec2(floor(hi.xy + 1e-4)), ivec2(0), ivec2(resolution - 1.0));
+  float worldArea = 0.5 * length(cross(world[1] - world[0], world[2] - world[0]));
+  vec2 e0 = uv[1] - uv[0], e1 = uv[2] - uv[0];
+  float uvArea = 0.5 * abs(e0.x * e1.y - e0.y * e1.x);
+  tri.s0 = vec4(s0, -sn.x / sn.z);  // depth on the plane: s0.z + gx (x - s0.x) + gy (y - s0.y)
+  tri.s1 = vec4(s1, -sn.y / sn.z);
+  tri.s2 = vec4(s2, float(axis));
+  tri.columns = uvec4(first, last - first + 1);
+  tri.uv01 = vec4(uv[0], uv[1]);
+  tri.uv2 = vec4(uv[2], textureLevel(vec2(textureSize(baseColorTexture, 0)), uvArea, worldArea),
+                 textureLevel(vec2(textureSize(emissiveTexture, 0)), uvArea, worldArea));
+  tri.n0 = vec4(n[0], 0.0);
+  tri.n1 = vec4(n[1], 0.0);
+  tri.n2 = vec4(n[2], 0.0);
+  return tri.columns.z * tri.columns.w;
+}
+
+// Barycentric weights of the point of the triangle nearest p (p projected on its plane, clamped into it).
+vec3 nearestBarycentrics(vec3 p, vec3 a, vec3 b, vec3 c) {
+  vec3 e0 = b - a, e1 = c - a, d = p - a;
+  float d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1), d20 = dot(d, e0), d21 = dot(d, e1);
+  float denominator = d00 * d11 - d01 * d01;
+  if (!(abs(denominator) > 1e-30)) return vec3(1.0 / 3.0);
+  float wb = (d11 * d20 - d01 * d21) / denominator, wc = (d00 * d21 - d01 * d20) / denominator;
+  vec3 w = max(vec3(1.0 - wb - wc, wb, wc), vec3(0.0));
+  return w / max(w.x + w.y + w.z, 1e-30);
+}
+
+// Writes the triangle into the voxels of candidate column `local` that it overlaps.
+void voxelizeColumn(Triangle tri, uint local) {
+  int x = int(tri.columns.x + local % tri.columns.z), y = int(tri.columns.y + local / tri.columns.z);
+  vec3 s0 = tri.s0.xyz, s1 = tri.s1.xyz, s2 = tri.s2.xyz;
+  float gx = tri.s0.w, gy = tri.s1.w;
+  int axis = int(tri.s2.w);
+  // The layers the plane crosses inside the column, within the triangle's own depth extent.
+  float centre = s0.z + gx * (float(x) + 0.5 - s0.x) + gy * (float(y) + 0.5 - s0.y);
+  float halfChange = 0.5 * (abs(gx) + abs(gy));
+  float lo = max(min(s0.z, min(s1.z, s2.z)), centre - halfChange);
+  float hi = min(max(s0.z, max(s1.z, s2.z)), centre + halfChange);
+  int resolution = voxelResolution();
+  if (hi < 0.0 || lo >= float(resolution)) return;
+  int firstLayer = clamp(int(floor(lo - 1e-4)), 0, resolution - 1), lastLayer = clamp(int(floor(hi + 1e-4)), 0, resolution - 1);
+  GpuMaterial material = materials[draws[drawIndex].indices.x];
+  for (int layer = firstLayer; layer <= lastLayer; ++layer) {
+    ivec3 swizzled = ivec3(x, y, layer);
+    if (!triangleOverlapsVoxel(swizzled, s0, s1, s2)) continue;
+    ivec3 v = voxelUnswizzle(swizzled, axis);
+    if (any(lessThan(v, regionMin)) || any(greaterThanEqual(v, regionMax))) continue;
+    vec3 w = nearestBarycentrics(vec3(swizzled) + 0.5, s0, s1, s2);
+    vec2 uv = w.x * tri.uv01.xy + w.y * tri.uv01.zw + w.z * tri.uv2.xy;
+    vec4 baseColor = material.baseColorFactor * textureLod(baseColorTexture, uv, tri.uv2.z);
+    if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) continue;
+    vec3 N = normalize(w.x * tri.n0.xyz + w.y * tri.n1.xyz + w.z * tri.n2.xyz);
+    averageAlbedo(v, baseColor.rgb);
+    averageNormal(v, N * 0.5 + 0.5);
+    if (voxel.modes.z != 0u) {
+      vec3 emission = material.emissive.rgb * textureLod(emissiveTexture, uv, tri.uv2.w).rgb;
+      averageEmission(v, emission / voxel.emission.x);
+    }
+  }
+}
+
+#ifdef LUCENT_VOXELIZE_LARGE
+void main() {
+  uint index = gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y;
+  if (index >= largeDispatch.w) return;  // the same for the whole group
+  Triangle tri;
+  uint count = setupTriangle(largeTriangles[index], tri);  // every thread sets it up: no barrier, few such triangles
+  for (uint i = gl_LocalInvocationIndex; i < count; i += uint(LUCENT_VOXELIZE_LARGE_GROUP)) voxelizeColumn(tri, i);
+}
+#else
+shared Triangle groupTriangles[LUCENT_VOXELIZE_GROUP];
+shared uint groupEnds[LUCENT_VOXELIZE_GROUP];  // inclusive prefix sum of the candidate columns
+
+void main() {
+  uint t = gl_LocalInvocationIndex;
+  uint triangle = (gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y) * uint(LUCENT_VOXELIZE_GROUP) + t;
+  Triangle tri;
+  uint count = setupTriangle(triangle, tri);
+  if (count > LARGE_TRIANGLE_COLUMNS) {
+    // The large-triangle pass's groups: x up to 65535, y rows of them (the pass skips indices past the count).
+    uint index = atomicAdd(largeDispatch.w, 1u);
+    largeTriangles[index] = triangle;
+    atomicMax(largeDispatch.x, min(index + 1u, 65535u));
+    atomicMax(largeDispatch.y, index / 65535u + 1u);
+    count = 0u;
+  }
+  groupTriangles[t] = tri;
+  groupEnds[t] = count;
+  barrier();
+  for (uint offset = 1u; offset < uint(LUCENT_VOXELIZE_GROUP); offset *= 2u) {
+    uint before = t >= offset ? groupEnds[t - offset] : 0u;
+    barrier();
+    groupEnds[t] += before;
+    barrier();
+  }
+  uint total = groupEnds[LUCENT_VOXELIZE_GROUP - 1];  // at most 64 x LARGE_TRIANGLE_COLUMNS
+  for (uint i = t; i < total; i += uint(LUCENT_VOXELIZE_GROUP)) {
+    // The triangle whose run holds i: how many runs end at or before it (written out: no loop iterations).
+    uint j = groupEnds[31] <= i ? 32u : 0u;
+    j += groupEnds[j + 15u] <= i ? 16u : 0u;
+    j += groupEnds[j + 7u] <= i ? 8u : 0u;
+    j += groupEnds[j + 3u] <= i ? 4u : 0u;
+    j += groupEnds[j + 1u] <= i ? 2u : 0u;
+    j += groupEnds[j] <= i ? 1u : 0u;
+    voxelizeColumn(groupTriangles[j], i - (j > 0u ? groupEnds[j - 1u] : 0u));
+  }
+}
+#endif
