@@ -34,6 +34,7 @@ add_library(lucent_engine STATIC
   ui/settings_panel.cpp
   voxel/cone_sets.cpp
   voxel/cone_trace_pass.cpp
+  voxel/cone_upsample_pass.cpp
   voxel/inject_pass.cpp
   voxel/mip_pass.cpp
   voxel/voxel_debug_pass.cpp

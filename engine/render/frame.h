@@ -22,6 +22,9 @@ struct FrameTargets {
   gl::Texture ldr;                              // RGBA8 display-referred, sRGB-encoded
   gl::Texture indirectDiffuse;                  // RGBA16F cone-traced irradiance / pi, AO in alpha (GI only)
   gl::Texture indirectSpecular;                 // RGBA16F cone-traced specular radiance (GI only)
+  // cone.downsample > 1: what the cones traced, one texel per block: diffuse as above, specular rgb with the traced
+  // pixel's index in its block in alpha (cone_upsample_pass.h)
+  gl::Texture coneDiffuse, coneSpecular;
   gl::Framebuffer gbufferFramebuffer;           // deferred shading only
   // Forward shading: with MSAA, multisampled RGBA16F radiance and float depth resolved into `hdr`; without, the
   // forward framebuffer draws into `hdr` and `depth` directly.

@@ -22,6 +22,7 @@
 #include "render/passes/shadow_pass.h"
 #include "render/passes/tonemap_pass.h"
 #include "voxel/cone_sets.h"
+#include "voxel/cone_upsample_pass.h"
 #include "voxel/cone_trace_pass.h"
 #include "voxel/inject_pass.h"
 #include "voxel/mip_pass.h"
@@ -53,6 +54,7 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   passes_.push_back(std::make_unique<LightGridCellsPass>());
   passes_.push_back(std::make_unique<LightAssignPass>());
   passes_.push_back(std::make_unique<ConeTracePass>());
+  passes_.push_back(std::make_unique<ConeUpsamplePass>());
   auto lighting = std::make_unique<LightingPass>();
   lightingPass_ = lighting.get();
   passes_.push_back(std::move(lighting));
@@ -71,6 +73,7 @@ void Renderer::setSettings(const Settings& settings) {
   bool volumeChanged = voxelVolumeChanged(settings_.voxel, settings.voxel);
   bool bouncesChanged = settings_.voxel.bounces != settings.voxel.bounces;
   bool targetsChanged = settings_.render.shading != settings.render.shading ||
+                        settings_.cone.downsample != settings.cone.downsample ||
                         (settings.render.shading == ShadingPath::forward && settings_.render.msaa != settings.render.msaa);
   const LightSettings& la = settings_.lights;
   const LightSettings& lb = settings.lights;
@@ -299,6 +302,11 @@ void Renderer::resizeTargets(int width, int height) {
   if (voxels_) {
     targets_.indirectDiffuse = gl::Texture("indirect diffuse", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
     targets_.indirectSpecular = gl::Texture("indirect specular", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
+    if (int d = settings_.cone.downsample; d > 1) {
+      int w = (width + d - 1) / d, h = (height + d - 1) / d;
+      targets_.coneDiffuse = gl::Texture("cone-traced diffuse (downsampled)", {GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1});
+      targets_.coneSpecular = gl::Texture("cone-traced specular (downsampled)", {GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1});
+    }
   }
   targets_.gbufferFramebuffer = gl::Framebuffer("g-buffer");
   targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.albedo);
@@ -453,7 +461,8 @@ std::vector<MemoryEntry> Renderer::memory() const {
   if (voxels_) {
     for (const auto& [name, bytes] : voxels_->memory()) entries.push_back({name, bytes});
     entries.push_back(
-        {"indirect diffuse + specular targets", targets_.indirectDiffuse.bytes() + targets_.indirectSpecular.bytes()});
+        {"indirect diffuse + specular targets", targets_.indirectDiffuse.bytes() + targets_.indirectSpecular.bytes() +
+                                                    targets_.coneDiffuse.bytes() + targets_.coneSpecular.bytes()});
   }
   entries.push_back(
       {"draws, materials, lights, frame", gpuScene_.bufferBytes() + lightBuffer_.bytes() + frameBuffer_.bytes()});

@@ -151,6 +151,12 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        3,
        {"4", "6", "9", "16"},
        enumPointer(s.cone.diffuseCones)},
+      {"cone.downsample",
+       "deferred shading: cones traced per pixel (1) or per 2x2 (2) or 4x4 (4) block, upsampled by depth and normal",
+       1,
+       4,
+       {},
+       &s.cone.downsample},
       {"cone.apertureScale", "multiplies every cone's half-angle", 0.25, 2, {}, &s.cone.apertureScale},
       {"cone.stepFactor",
        "march step in cone diameters (smaller: slower, more accurate)",
@@ -299,6 +305,9 @@ void validateSettings(const Settings& settings, const std::string& origin) {
   int cluster = settings.lights.clusterTileSize;
   if (cluster != 16 && cluster != 32 && cluster != 64 && cluster != 128)
     fail("{}: lights.clusterTileSize = {} must be 16, 32, 64 or 128", origin, cluster);
+  int downsample = settings.cone.downsample;
+  if (downsample != 1 && downsample != 2 && downsample != 4)
+    fail("{}: cone.downsample = {} must be 1, 2 or 4", origin, downsample);
   int msaa = settings.render.msaa;
   if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8) fail("{}: render.msaa = {} must be 1, 2, 4 or 8", origin, msaa);
 }

@@ -14,13 +14,16 @@ void ConeTracePass::execute(Frame& frame) {
   glBindTextureUnit(LUCENT_TEX_GBUFFER_DEPTH, gbuffer[1]);
   glBindSampler(LUCENT_TEX_GBUFFER_NORMAL, 0);
   glBindSampler(LUCENT_TEX_GBUFFER_DEPTH, 0);
-  glBindImageTexture(LUCENT_IMG_INDIRECT_DIFFUSE, targets.indirectDiffuse.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                     GL_RGBA16F);
-  glBindImageTexture(LUCENT_IMG_INDIRECT_SPECULAR, targets.indirectSpecular.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                     GL_RGBA16F);
+  // Downsampled (cone.downsample > 1): one trace per block into the small targets; ConeUpsamplePass fills the rest.
+  int d = frame.settings.cone.downsample;
+  const gl::Texture& diffuse = d > 1 ? targets.coneDiffuse : targets.indirectDiffuse;
+  const gl::Texture& specular = d > 1 ? targets.coneSpecular : targets.indirectSpecular;
+  glBindImageTexture(LUCENT_IMG_INDIRECT_DIFFUSE, diffuse.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(LUCENT_IMG_INDIRECT_SPECULAR, specular.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glProgramUniform1i(program_.get(), LUCENT_LOC_CONE_DOWNSAMPLE, d);
   program_.use();
-  glDispatchCompute((static_cast<GLuint>(targets.width) + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP,
-                    (static_cast<GLuint>(targets.height) + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, 1);
+  GLuint w = static_cast<GLuint>((targets.width + d - 1) / d), h = static_cast<GLuint>((targets.height + d - 1) / d);
+  glDispatchCompute((w + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, (h + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   ++frame.voxels->counters.coneTraces;
 }

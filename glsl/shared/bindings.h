@@ -43,6 +43,8 @@
 #define LUCENT_TEX_VOXEL_DIRECTIONAL 14  // 6 units: +X -X +Y -Y +Z -Z directional mip volumes (14..19)
 #define LUCENT_TEX_VOXEL_SOURCE 20       // input of filtering/mip passes
 #define LUCENT_TEX_SCENE_DEPTH 21        // light grid: the depth pre-pass's depth (multisampled with MSAA)
+#define LUCENT_TEX_CONE_DIFFUSE 22       // cone.downsample > 1: the downsampled traces the upsampling reads
+#define LUCENT_TEX_CONE_SPECULAR 23
 
 // Image units
 #define LUCENT_IMG_HDR 0
@@ -66,6 +68,7 @@
 #define LUCENT_LOC_EXPORT_TILE_LISTS 4  // lighting pass: entries per tile written to LUCENT_SSBO_TILE_LISTS (0: off)
 #define LUCENT_LOC_TILE_OPTIONS 5       // lighting pass: bit 0 box test, 1 depth range by reduction, 2 2.5D depth mask
 #define LUCENT_LOC_VOXEL_TRIANGLES 6    // compute voxelizer: the draw's first index, triangle count, base vertex
+#define LUCENT_LOC_CONE_DOWNSAMPLE 7    // cone tracing and its upsampling: block side in pixels (cone.downsample)
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

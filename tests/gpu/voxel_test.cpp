@@ -388,15 +388,59 @@ TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
   emitter.emissiveStrength = L;
   b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(emitter));
   b.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
-  for (const char* cones : {"4", "6", "9", "16"}) {
+  // Downsampled tracing (one trace per 2x2 or 4x4 block, upsampled by depth and normal) must keep the answer: its
+  // weights are normalized, so pixels between traces of the same value get that value.
+  for (const char* cones : {"4", "6", "9", "16", "6 downsample=2", "6 downsample=4"}) {
     SCOPED_TRACE(cones);
-    Readback irradiance =
-        renderView(b.build(), {"render.debugView=indirect-diffuse", std::string("cone.diffuseCones=") + cones});
+    std::string set(cones);
+    std::string downsample = set.size() > 2 ? set.substr(set.find('=') + 1) : "1";
+    Readback irradiance = renderView(b.build(), {"render.debugView=indirect-diffuse",
+                                                 "cone.diffuseCones=" + set.substr(0, set.find(' ')),
+                                                 "cone.downsample=" + downsample});
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(irradiance.mean(c), L, 0.05 * L) << c;
       EXPECT_GT(irradiance.min(c), 0.88f * L) << c;
       EXPECT_LT(irradiance.max(c), 1.02f * L) << c;
     }
+  }
+}
+
+TEST_F(VoxelTest, DownsampledConeTracingStaysCloseToFullResolution) {
+  // The default scene's indirect diffuse light traced per pixel and per 2x2 / 4x4 block (96x96 pixels, 64^3). The
+  // image's mean moves only a little: the upsampling's weights are normalized, and the traced pixel of a block is its
+  // nearest surface, a pixel or two from the others (measured +1.4 % / +3.0 %). Per pixel, the full-resolution trace
+  // changes from pixel to pixel with the voxels its cones cross, which the upsampling smooths: the median pixel
+  // differs by 2.3 % / 7.8 % of the image's mean (90th percentile 14 % / 37 %, at contact shadows and edges). These
+  // bounds guard the upsampling against gross errors (a wrong block, unnormalized weights); its error against the
+  // path-traced reference is what docs/ACCURACY.md measures.
+  Scene scene = loadDefaultScene();
+  auto indirect = [&](int downsample) {
+    Settings settings;
+    applySetting(settings, "voxel.resolution=64");
+    applySetting(settings, "render.debugView=indirect-diffuse");
+    applySetting(settings, "cone.downsample=" + std::to_string(downsample));
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.0f), 96, 96);
+    return renderer.readHdr();
+  };
+  ImageRGBA32F full = indirect(1);
+  double fullMean = 0;
+  for (size_t i = 0; i < full.pixels.size(); i += 4) fullMean += full.pixels[i + 1];
+  fullMean /= static_cast<double>(full.pixels.size() / 4);
+  ASSERT_GT(fullMean, 0.01);
+  for (int downsample : {2, 4}) {
+    SCOPED_TRACE(downsample);
+    ImageRGBA32F low = indirect(downsample);
+    double mean = 0;
+    std::vector<double> differences;
+    for (size_t i = 0; i < low.pixels.size(); i += 4) {
+      mean += low.pixels[i + 1];
+      differences.push_back(std::abs(low.pixels[i + 1] - full.pixels[i + 1]) / fullMean);
+    }
+    mean /= static_cast<double>(low.pixels.size() / 4);
+    std::nth_element(differences.begin(), differences.begin() + differences.size() / 2, differences.end());
+    EXPECT_NEAR(mean, fullMean, (downsample == 2 ? 0.03 : 0.06) * fullMean);
+    EXPECT_LT(differences[differences.size() / 2], downsample == 2 ? 0.05 : 0.15);
   }
 }
 
