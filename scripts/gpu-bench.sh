@@ -29,6 +29,12 @@ done
 for mode in hardware geometry-shader; do
   run "sponza GI 256^3 1080p conservative=$mode" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.conservative=$mode $dyn -o /tmp/x.png
 done
+for res in 64 256 512; do
+  run "sponza GI ${res}^3 1080p voxelizer=compute, full dynamic frame" $S --width 1920 --height 1080 --set voxel.resolution=$res --set voxel.voxelizer=compute $dyn -o /tmp/x.png
+done
+for d in 2 4; do
+  run "sponza GI 256^3 1080p cone.downsample=$d (static frame)" $S --width 1920 --height 1080 --set voxel.resolution=256 --set cone.downsample=$d -o /tmp/x.png
+done
 run "sponza GI 256^3 1080p exactCoverage=false" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.exactCoverage=false $dyn -o /tmp/x.png
 for inj in shadow-map-scatter voxel-gather; do
   run "sponza GI 256^3 1080p injection=$inj" $S --width 1920 --height 1080 --set voxel.resolution=256 --set voxel.injection=$inj $dyn -o /tmp/x.png
