@@ -17,6 +17,7 @@ for s in cornell_box furnace_box sunlit_courtyard; do
     --bounces 1 >> "$work/ref_$s.txt" 2>&1
 done
 .gpu/run lucent bench bench/gi_sweep.json -o "$work/gi" > "$work/gi.log" 2>&1
+tar czf "${OUT:-out}/accuracy.tgz" -C "$work" .  # again below: what is done comes back if the call runs out of time
 if [[ $sponzaFull -gt 0 ]]; then
   S=.scenes/sponza/Sponza.gltf
   .gpu/run lucent reference $S -o refs/sponza.exr --width 960 --height 540 --spp "$sponzaFull" > "$work/ref_sponza.txt" 2>&1
