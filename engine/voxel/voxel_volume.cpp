@@ -116,6 +116,7 @@ std::vector<std::pair<std::string, size_t>> VoxelVolume::memory() const {
   size_t directionalBytes = 0;
   for (const gl::Texture& t : directional) directionalBytes += t.bytes();
   out.emplace_back(fmt::format("voxel directional 6 x {}^3 + mips", resolution / 2), directionalBytes);
+  if (largeTriangles) out.emplace_back("compute voxelizer: large-triangle list", largeTriangles.bytes());
   return out;
 }
 

@@ -41,6 +41,7 @@ struct VoxelVolume {
   gl::Texture dummy;  // 1^3 r32ui bound where an optional volume is absent
   gl::Sampler trilinear;
   gl::Buffer uniforms, stats;
+  gl::Buffer largeTriangles;  // compute voxelizer only: indirect dispatch, count and indices of a draw's large triangles
 
   bool geometryValid = false;  // false: voxelize everything before the next injection
   // Dynamic nodes moved: clear these voxels (inclusive min, exclusive max) and voxelize again only what overlaps them.

@@ -92,18 +92,18 @@ void VoxelizePass::compute(Frame& frame, bool partial, const Bounds& region) {
   uint32_t mostTriangles = 0;
   for (const DrawItem& draw : scene.draws()) mostTriangles = std::max(mostTriangles, draw.indexCount / 3);
   size_t largeBytes = (4 + static_cast<size_t>(std::max(mostTriangles, 1u))) * sizeof(uint32_t);
-  if (largeTriangles_.bytes() < largeBytes) largeTriangles_ = gl::Buffer("voxelize large triangles", largeBytes);
+  if (v.largeTriangles.bytes() < largeBytes) v.largeTriangles = gl::Buffer("voxelize large triangles", largeBytes);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_VERTICES, scene.vertexBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_INDICES, scene.indexBuffer().get());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_LARGE_TRIANGLES, largeTriangles_.get());
-  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, largeTriangles_.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_LARGE_TRIANGLES, v.largeTriangles.get());
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, v.largeTriangles.get());
   for (const DrawItem& draw : scene.draws()) {
     if (partial && outside(draw, region)) continue;
     uint32_t triangles = draw.indexCount / 3;
     if (triangles == 0) continue;
     scene.bindMaterial(draw.material);
     const uint32_t none[4] = {0, 0, 1, 0};  // no large triangles listed yet
-    glNamedBufferSubData(largeTriangles_.get(), 0, sizeof(none), none);
+    glNamedBufferSubData(v.largeTriangles.get(), 0, sizeof(none), none);
     for (GLuint program : {compute_.get(), computeLarge_.get()}) {
       glProgramUniform1ui(program, LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
       glProgramUniform3ui(program, LUCENT_LOC_VOXEL_TRIANGLES, draw.firstIndex, triangles, draw.baseVertex);

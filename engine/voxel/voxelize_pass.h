@@ -26,7 +26,6 @@ class VoxelizePass final : public Pass {
 
   gl::Program program_;
   gl::Program compute_, computeLarge_;  // compute voxelizer: 64 triangles a group; one large triangle a group
-  gl::Buffer largeTriangles_;           // compute voxelizer: indirect dispatch (3 uints), count, indices
   gl::Framebuffer framebuffer_;         // no attachments: the fragment shader writes images only
 };
 
