@@ -72,13 +72,13 @@ void sphereTiles(vec4 sphere, float nearPlane, out uvec2 lo, out uvec2 hi) {
 
 #ifndef LUCENT_ASSIGN_LARGE
 #if LUCENT_GRID_GROUP != 64
-#error "the binary search below is written out for 64 lights a group"
+#error "lib/group_runs.glsl shares work among 64 invocations"
 #endif
-// The group's lights: view-space spheres, their candidate cells (x and y tile origin, first slice, nx | ny << 16),
-// and the inclusive prefix sum of their candidate counts.
+#include "lib/group_runs.glsl"
+// The group's lights: view-space spheres and candidate cells (x and y tile origin, first slice, nx | ny << 16),
+// their counts laid end to end by lib/group_runs.glsl.
 shared vec4 groupSpheres[LUCENT_GRID_GROUP];
 shared uvec4 groupRanges[LUCENT_GRID_GROUP];
-shared uint groupEnds[LUCENT_GRID_GROUP];
 #endif
 
 // How many cells light `light` may touch, and which (a box of tiles times a run of slices); 0 when it touches none.
@@ -136,25 +136,11 @@ void main() {
   groupSpheres[t] = sphere;
   groupRanges[t] = range;
   groupEnds[t] = count;
-  barrier();
-  // Inclusive prefix sum (Hillis-Steele); at most 64 x LARGE_LIGHT_CELLS.
-  for (uint offset = 1u; offset < uint(LUCENT_GRID_GROUP); offset *= 2u) {
-    uint before = t >= offset ? groupEnds[t - offset] : 0u;
-    barrier();
-    groupEnds[t] += before;
-    barrier();
-  }
-  uint total = groupEnds[LUCENT_GRID_GROUP - 1];
+  LUCENT_GROUP_RUNS_SCAN(t)
+  uint total = groupEnds[LUCENT_GRID_GROUP - 1];  // at most 64 x LARGE_LIGHT_CELLS
   for (uint i = t; i < total; i += uint(LUCENT_GRID_GROUP)) {
-    // The light whose run holds i: how many runs end at or before it (a binary search written out, so that it adds
-    // no loop iterations; see the note on llvmpipe above).
-    uint j = groupEnds[31] <= i ? 32u : 0u;
-    j += groupEnds[j + 15u] <= i ? 16u : 0u;
-    j += groupEnds[j + 7u] <= i ? 8u : 0u;
-    j += groupEnds[j + 3u] <= i ? 4u : 0u;
-    j += groupEnds[j + 1u] <= i ? 2u : 0u;
-    j += groupEnds[j] <= i ? 1u : 0u;
-    uint local = i - (j > 0u ? groupEnds[j - 1u] : 0u);
+    uint j = groupRunHolding(i);
+    uint local = i - groupRunStart(j);
     uvec4 r = groupRanges[j];
     uint nx = r.w & 0xffffu, ny = r.w >> 16;
     uint cell = r.x + local % nx + grid.cells.x * (r.y + (local / nx) % ny + grid.cells.y * (r.z + local / (nx * ny)));

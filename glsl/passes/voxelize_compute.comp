@@ -20,7 +20,7 @@ layout(local_size_x = LUCENT_VOXELIZE_LARGE_GROUP) in;
 #else
 layout(local_size_x = LUCENT_VOXELIZE_GROUP) in;
 #if LUCENT_VOXELIZE_GROUP != 64
-#error "the binary search below is written out for 64 triangles a group"
+#error "lib/group_runs.glsl shares work among 64 invocations"
 #endif
 #endif
 const uint LARGE_TRIANGLE_COLUMNS = 256u;
@@ -157,7 +157,7 @@ void main() {
 }
 #else
 shared Triangle groupTriangles[LUCENT_VOXELIZE_GROUP];
-shared uint groupEnds[LUCENT_VOXELIZE_GROUP];  // inclusive prefix sum of the candidate columns
+#include "lib/group_runs.glsl"
 
 void main() {
   uint t = gl_LocalInvocationIndex;
@@ -174,23 +174,11 @@ void main() {
   }
   groupTriangles[t] = tri;
   groupEnds[t] = count;
-  barrier();
-  for (uint offset = 1u; offset < uint(LUCENT_VOXELIZE_GROUP); offset *= 2u) {
-    uint before = t >= offset ? groupEnds[t - offset] : 0u;
-    barrier();
-    groupEnds[t] += before;
-    barrier();
-  }
+  LUCENT_GROUP_RUNS_SCAN(t)
   uint total = groupEnds[LUCENT_VOXELIZE_GROUP - 1];  // at most 64 x LARGE_TRIANGLE_COLUMNS
   for (uint i = t; i < total; i += uint(LUCENT_VOXELIZE_GROUP)) {
-    // The triangle whose run holds i: how many runs end at or before it (written out: no loop iterations).
-    uint j = groupEnds[31] <= i ? 32u : 0u;
-    j += groupEnds[j + 15u] <= i ? 16u : 0u;
-    j += groupEnds[j + 7u] <= i ? 8u : 0u;
-    j += groupEnds[j + 3u] <= i ? 4u : 0u;
-    j += groupEnds[j + 1u] <= i ? 2u : 0u;
-    j += groupEnds[j] <= i ? 1u : 0u;
-    voxelizeColumn(groupTriangles[j], i - (j > 0u ? groupEnds[j - 1u] : 0u));
+    uint j = groupRunHolding(i);
+    voxelizeColumn(groupTriangles[j], i - groupRunStart(j));
   }
 }
 #endif
