@@ -1,8 +1,8 @@
 // Light grid, second pass (glsl/passes/light_grid_assign.comp, light_grid_scan.comp): counts each cell's lights,
 // turns the counts into offsets in one pool, and fills the lists; lights.assignment picks a work group per cell
 // (brute force) or binned: lights visit only the cells they may touch, 64 lights a work group sharing the work,
-// and lights that may touch more than 256 cells a work group each (an indirect dispatch of those the count phase
-// found).
+// and lights that may touch more than lights.groupCellLimit cells a work group each (an indirect dispatch of those
+// the count phase found).
 #pragma once
 
 #include <map>

@@ -43,6 +43,7 @@ void LightGrid::prepare(const Settings& settings, int width, int height, uint32_
   uint64_t pool = std::min<uint64_t>(static_cast<uint64_t>(s.listCapacity),
                                      std::max<uint64_t>(static_cast<uint64_t>(cellCount) * lightCount, 1));
   u.options = glm::uvec4(static_cast<uint32_t>(pool), flags, lightCount, static_cast<uint32_t>(samples));
+  u.assign = glm::uvec4(static_cast<uint32_t>(std::clamp(s.groupCellLimit, 0, 1024)), 0, 0, 0);
   uniforms_ = u;
 
   if (!uniformBuffer_) uniformBuffer_ = gl::Buffer("light grid uniforms", sizeof(gpu::LightGridUniforms));

@@ -126,7 +126,9 @@ struct LightSettings {
   bool clusterOccupancy = true;  // only clusters holding a visible surface take lights (off with MSAA or blending)
   LightAssignment assignment = LightAssignment::binned;  // light grid: a work group per cell testing every light,
                                                          // or binned: lights visit only the cells they may touch
-                                                         // (64 a work group; past 256 cells, one a work group)
+                                                         // (64 a work group; past groupCellLimit, one a group)
+  int groupCellLimit = 256;   // binned: lights of at most this many candidate cells share a work group, 64 at a
+                              // time; a light with more gets a work group of its own, [0, 1024]
   int listCapacity = 1 << 24;  // light grid: list entries the pool may hold ([1024, 2^28]; 64 MiB); cells past it
                                // shade with every light (counted); the pool is never larger than cells x lights
   int randomCount = 0;        // random point lights added to the scene, [0, 1048576]

@@ -6,11 +6,11 @@
 // Two ways to enumerate the pairs:
 // - LUCENT_ASSIGN_BINNED (for very many lights): a counting sort of (cell, light) pairs by cell, over each light's
 //   candidate cells (its sphere's screen-space tiles times its depth slices). Each thread of a work group bounds
-//   one light; the group lays the candidates of its lights that have at most LARGE_LIGHT_CELLS of them end to end
+//   one light; the group lays the candidates of its lights that have at most grid.assign.x of them end to end
 //   with a prefix sum in shared memory, and its threads stride over that concatenation, each finding its light by
 //   binary search, so the work is balanced whatever the lights' sizes and each light is bounded once. Lights with
 //   more candidates are appended to a list in the count phase; LUCENT_ASSIGN_LARGE visits each with a work group of
-//   its own (an indirect dispatch). The split also bounds every thread's loop (at most LARGE_LIGHT_CELLS
+//   its own (an indirect dispatch). The split also bounds every thread's loop (at most grid.assign.x
 //   iterations, or cells / LUCENT_GRID_LARGE_GROUP), which llvmpipe needs: it ends any loop nest after 65,535
 //   iterations, silently. Two earlier designs, measured on the GPU: a thread per light (a light around the camera
 //   covers every cell, and its one thread's serial loop set the pass's time: 31 ms for 65k clusters on an H100),
@@ -26,7 +26,6 @@ layout(local_size_x = LUCENT_GRID_LARGE_GROUP) in;
 #else
 layout(local_size_x = LUCENT_GRID_GROUP) in;
 #endif
-const uint LARGE_LIGHT_CELLS = 256u;
 
 #ifndef LUCENT_ASSIGN_BINNED
 shared uint groupCount;
@@ -123,7 +122,7 @@ void main() {
   vec4 sphere;
   uvec4 range;
   uint count = candidateCells(firstLight + t, sphere, range);
-  if (count > LARGE_LIGHT_CELLS) {
+  if (count > min(grid.assign.x, 1024u)) {
 #ifndef LUCENT_PHASE_FILL
     // The large-light pass's groups: x up to 65535, y rows of them (the pass skips indices past the count).
     uint index = atomicAdd(largeDispatch.w, 1u);
@@ -137,7 +136,7 @@ void main() {
   groupRanges[t] = range;
   groupEnds[t] = count;
   LUCENT_GROUP_RUNS_SCAN(t)
-  uint total = groupEnds[LUCENT_GRID_GROUP - 1];  // at most 64 x LARGE_LIGHT_CELLS
+  uint total = groupEnds[LUCENT_GRID_GROUP - 1];  // at most 64 x 1024
   for (uint i = t; i < total; i += uint(LUCENT_GRID_GROUP)) {
     uint j = groupRunHolding(i);
     uint local = i - groupRunStart(j);

@@ -59,8 +59,10 @@ LUCENT_STRUCT(LightGridUniforms) {
   vec4 depth;     // depth slices (glsl/shared/light_grid.h): x near distance, y far distance, z slices / ln(far /
                   // near), w the camera's near-plane distance (perspective)
   uvec4 options;  // x list pool capacity (entries), y flags (LUCENT_GRID_*), z light count, w MSAA samples
+  uvec4 assign;   // binned assignment: x the most candidate cells a light may have and still share a work group
+                  // (LightSettings::groupCellLimit; a light with more gets a work group of its own), yzw unused
 };
-LUCENT_SIZE_CHECK(LightGridUniforms, 48);
+LUCENT_SIZE_CHECK(LightGridUniforms, 64);
 
 LUCENT_STRUCT(LightGridCell) {
   vec4 planes[4];  // view-space side planes of the cell's screen rectangle (xyz normal pointing in, w offset)

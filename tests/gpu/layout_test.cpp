@@ -71,7 +71,8 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
   expectLayout(program.get(), GL_UNIFORM, "grid.",
                {{"cells", offsetof(LightGridUniforms, cells)},
                 {"depth", offsetof(LightGridUniforms, depth)},
-                {"options", offsetof(LightGridUniforms, options)}},
+                {"options", offsetof(LightGridUniforms, options)},
+                {"assign", offsetof(LightGridUniforms, assign)}},
                sizeof(LightGridUniforms), false);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "cells[0].",
                {{"planes[0]", offsetof(LightGridCell, planes)},

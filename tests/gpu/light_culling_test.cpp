@@ -394,6 +394,28 @@ TEST_F(LightCullingTest, ClusterListsHoldEveryLightThatReachesAPixel) {
   EXPECT_LT(most, 1500u);
 }
 
+TEST_F(LightCullingTest, ListsHoldEveryReachingLightWhateverTheGroupCellLimit) {
+  // lights.groupCellLimit only moves lights between binned assignment's two passes (shared work groups, or a group
+  // each): 0 gives every light with a candidate cell a group of its own, 1024 none here but the widest.
+  Scene scene = loadDefaultScene();
+  for (const char* culling : {"tiled", "clustered"})
+    for (int limit : {0, 16, 1024}) {
+      SCOPED_TRACE(std::string(culling) + " " + std::to_string(limit));
+      Settings settings = manyLights(1500, 0.2f, culling);
+      applySetting(settings, "render.shading=forward");
+      applySetting(settings, "lights.clusterTileSize=16");
+      applySetting(settings, "lights.groupCellLimit=" + std::to_string(limit));
+      uint32_t large = 0;
+      expectListsHoldReachingLights(scene, settings, 150, 100, 1000, &large);
+      if (limit == 0) {
+        EXPECT_GT(large, 1000u);  // most lights are on screen
+      }
+      if (limit == 16) {
+        EXPECT_GT(large, 0u);
+      }
+    }
+}
+
 // Each path's image equals brute force on the same shading path (deferred or forward).
 void expectPathsMatchBruteForce(const Scene& scene, const Settings& base, int width, int height,
                                 const std::vector<CullingPath>& paths = kPaths) {
