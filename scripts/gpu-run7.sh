@@ -24,5 +24,5 @@ for rr in 0.25 1.0; do for limit in 256 64 16 0; do
 done; done
 echo "--- lights sweep" >> "$log"
 mkdir -p "$out/lights"
-timeout 420 .gpu/run lucent bench bench/lights_sweep.json -o "$out/lights" > "$out/lights/bench.log" 2>&1
+timeout 360 .gpu/run lucent bench bench/lights_sweep.json -o "$out/lights" > "$out/lights/bench.log" 2>&1
 echo "sweep rc $?" >> "$log"
