@@ -464,34 +464,42 @@ TEST_F(VoxelTest, SecondBounceAddsAlbedoTimesTheFirst) {
   EXPECT_NEAR(two.mean(1), (1 + a) * L, 0.05 * (1 + a) * L);
 }
 
-TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanTwoPercentThroughATwoVoxelWall) {
-  // Two rooms side by side in a 2 x 1 x 1 m hall split at x = 0 by a wall two voxels thick (64^3 volume over 2 m:
-  // 3.1 cm voxels, the wall 6.25 cm). Room A (x < 0) has a floor panel of radiance 10; room B sees only grey
-  // surfaces lit by nothing. Physically room B is black. Measured: irradiance/pi up to 0.12 (1.2% of the panel):
-  // trilinear filtering at the wall blends the dark B-side texel with the lit A-side texel behind it, which the
-  // anisotropic (front-to-back) mips cannot prevent across texels. The issue asks for no leak: this is a guard at
-  // the current level, not the goal (see the issue notes).
-  test::SceneBuilder b;
-  Material grey, glow;
-  grey.metallic = glow.metallic = 0.0f;
-  grey.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
-  glow.baseColorFactor = glm::vec4(0, 0, 0, 1);
-  glow.emissiveFactor = glm::vec3(1.0f);
-  glow.emissiveStrength = 10.0f;
-  int g = b.addMaterial(grey), e = b.addMaterial(glow);
-  const float wall = 2.0f * 2.0f / 64.0f;
-  b.addBox({-1, 0, -0.5f}, {1, 1, 0.5f}, true, g);                           // the hall
-  b.addBox({-0.5f * wall, 0, -0.5f}, {0.5f * wall, 1, 0.5f}, false, g);      // the dividing wall (a solid slab)
-  b.addQuad({-0.5f, 0.01f, 0}, {0.4f, 0, 0}, {0, 0, -0.4f}, e);              // glowing floor panel in room A, facing up
-  b.addCamera(perspective(1.0f), {0.9f, 0.8f, 0.0f}, {0.2f, 0.2f, 0.0f});    // in room B, facing its floor and the wall
-  b.addCamera(perspective(1.0f), {-0.9f, 0.8f, 0.0f}, {-0.2f, 0.2f, 0.0f});  // the same view of room A
-  Scene scene = b.build();
-  std::vector<std::string> settings = {"render.debugView=indirect-diffuse", "voxel.volumeSize=2.0",
-                                       "voxel.volumeCenter=[0, 0.5, 0]"};
-  Readback dark = renderView(scene, settings, 0);
-  Readback lit = renderView(scene, settings, 1);
-  EXPECT_GT(lit.mean(0), 0.2);  // the lit room is lit: the measurement below means something
-  EXPECT_LT(dark.max(0), 0.2f);
+TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanOnePercentThroughATwoVoxelWall) {
+  // Two rooms side by side in a hall split at x = offset by a wall two voxels thick (64^3 volume over 2 m: 3.1 cm
+  // voxels, the wall 6.25 cm); the hall's own walls are as thick, so the rooms are sealed at the voxel scale (a
+  // one-voxel shell holds both of its faces in the same voxels). Room A (x < offset) has a floor panel of radiance
+  // 10; room B sees only grey surfaces lit by nothing: physically it is black. Measured (the same at the three
+  // offsets): irradiance / pi up to 0.088 (0.9 % of the panel), mean 0.0048, against a mean of 0.47-0.51 in room A.
+  // It comes from coarse footprints beside the wall: a directional texel that holds the wall averages the light of
+  // both its sides, and trilinear filtering reaches across it. The issue asks for no leak: this is a guard at the
+  // current level, not the goal (docs/ACCURACY.md, "The wall guard", for what was tried).
+  const float voxel = 2.0f / 64.0f, wall = 2.0f * voxel;
+  for (float offset : {0.0f, 0.25f * voxel, 0.5f * voxel}) {
+    SCOPED_TRACE(offset / voxel);
+    test::SceneBuilder b;
+    Material grey, glow;
+    grey.metallic = glow.metallic = 0.0f;
+    grey.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    glow.baseColorFactor = glm::vec4(0, 0, 0, 1);
+    glow.emissiveFactor = glm::vec3(1.0f);
+    glow.emissiveStrength = 10.0f;
+    int g = b.addMaterial(grey), e = b.addMaterial(glow);
+    glm::vec3 lo(-0.9f, 0.0f, -0.45f), hi(0.9f, 0.9f, 0.45f);
+    b.addBox(lo, hi, true, g);             // the hall's inner faces
+    b.addBox(lo - wall, hi + wall, false, g);  // and its outer faces
+    b.addBox({offset - 0.5f * wall, 0, lo.z}, {offset + 0.5f * wall, hi.y, hi.z}, false, g);  // the dividing wall
+    b.addQuad({-0.5f, 0.01f, 0}, {0.35f, 0, 0}, {0, 0, -0.35f}, e);  // glowing floor panel in room A, facing up
+    b.addCamera(perspective(1.0f), {0.8f, 0.7f, 0.0f}, {0.2f, 0.2f, 0.0f});    // in room B, facing its floor and wall
+    b.addCamera(perspective(1.0f), {-0.8f, 0.7f, 0.0f}, {-0.2f, 0.2f, 0.0f});  // the same view of room A
+    Scene scene = b.build();
+    std::vector<std::string> settings = {"render.debugView=indirect-diffuse", "voxel.volumeSize=2.0",
+                                         "voxel.volumeCenter=[0, 0.45, 0]"};
+    Readback dark = renderView(scene, settings, 0);
+    Readback lit = renderView(scene, settings, 1);
+    EXPECT_GT(lit.mean(0), 0.3);  // the lit room is lit: the measurement below means something
+    EXPECT_LT(dark.max(0), 0.1f);
+    EXPECT_LT(dark.mean(0), 0.006);
+  }
 }
 
 TEST_F(VoxelTest, MovingADynamicNodeMatchesAFullVoxelizationOfTheMovedScene) {
