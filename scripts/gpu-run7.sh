@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs on the NVIDIA GPU machine (docs/BENCHMARKS.md, run 7): where the compute voxelizer's time goes (shader
-# variants from scripts/voxelize_variants.py in .exp/, each without one part of the work), binned assignment's
-# lights.groupCellLimit at 1,048,576 lights, then the full many-lights table (bench/lights_sweep.json).
+# Runs on the NVIDIA GPU machine (docs/BENCHMARKS.md, run 7):
+# the full many-lights table (bench/lights_sweep.json), binned assignment's lights.groupCellLimit at 1,048,576
+# lights, then where the compute voxelizer's time goes (shader variants from scripts/voxelize_variants.py in .exp/,
+# each without one part of the work).
 # Writes $OUT/run7.txt and $OUT/lights/.
 set -u
 out=${OUT:-out}
@@ -10,19 +11,19 @@ S=.scenes/sponza/Sponza.gltf
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader >> "$log" 2>&1
 git log -1 --format=%h >> "$log" 2>/dev/null
 r() { echo "=== $*" >> "$log"; timeout 60 "$@" -o /tmp/x.png 2>&1 | grep -E "deferred lighting|forward shading|light grid|light assignment|voxelize|inject|mipmaps|cone|sum of medians|pre-pass|g-buffer|tone map|error|warning|voxel stats" >> "$log"; }
-for v in base nocas notex onewrite setup empty; do
-  for res in 64 256; do
-    echo "--- voxelize variant $v $res" >> "$log"
-    LUCENT_GLSL_DIR=.exp/$v r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=$res --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2
-  done
-done
+echo "--- lights sweep" >> "$log"
+mkdir -p "$out/lights"
+timeout 330 .gpu/run lucent bench bench/lights_sweep.json -o "$out/lights" > "$out/lights/bench.log" 2>&1
+echo "sweep rc $?" >> "$log"
 common="$S --set voxel.enabled=false --set shadow.enabled=false --set lights.randomIntensity=2 --width 1920 --height 1080 --frames 4 --set lights.randomCount=1048576 --set lights.listCapacity=67108864"
 for rr in 0.25 1.0; do for limit in 256 64 16 0; do
   echo "--- groupCellLimit $limit range $rr" >> "$log"
   r .gpu/run lucent render $common --set lights.randomRange=$rr --set lights.groupCellLimit=$limit --set render.shading=forward --set lights.culling=tiled
   r .gpu/run lucent render $common --set lights.randomRange=$rr --set lights.groupCellLimit=$limit --set render.shading=deferred --set lights.culling=clustered
 done; done
-echo "--- lights sweep" >> "$log"
-mkdir -p "$out/lights"
-timeout 360 .gpu/run lucent bench bench/lights_sweep.json -o "$out/lights" > "$out/lights/bench.log" 2>&1
-echo "sweep rc $?" >> "$log"
+for v in base nocas notex onewrite setup empty; do
+  for res in 64 256; do
+    echo "--- voxelize variant $v $res" >> "$log"
+    LUCENT_GLSL_DIR=.exp/$v r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=$res --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2
+  done
+done
