@@ -88,7 +88,7 @@ struct ConeSettings {
   float aoStrength = 0.0f;           // scales indirect light by 1 - aoStrength * AO, [0, 1]; cone tracing already
                                      // accounts for occlusion, so 0 is physically consistent
   float indirectScale = 1.0f;        // multiplies indirect light, [0, 16]; 1 is energy-correct
-  int downsample = 1;  // deferred shading: cones traced for every pixel (1) or for one pixel of each 2x2 (2) or 4x4
+  int downsample = 2;  // deferred shading: cones traced for every pixel (1) or for one pixel of each 2x2 (2) or 4x4
                        // (4) block, upsampled with depth and normal weights (cone_upsample_pass.h)
 };
 
