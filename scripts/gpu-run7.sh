@@ -27,3 +27,8 @@ for v in base nocas notex onewrite setup empty; do
     LUCENT_GLSL_DIR=.exp/$v r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=$res --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2
   done
 done
+echo "--- what the deferred lighting pass costs (1080p, 256^3, defaults)" >> "$log"
+r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=256
+r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=256 --set shadow.enabled=false
+r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.enabled=false
+r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.enabled=false --set shadow.enabled=false
