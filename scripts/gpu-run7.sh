@@ -5,6 +5,9 @@
 # each without one part of the work).
 # Writes $OUT/run7.txt and $OUT/lights/.
 set -u
+# Packed to fit the 64 MiB the device takes: the variants and the previous commit's binary.
+[[ -f .exp/exp.tgz ]] && tar xzf .exp/exp.tgz -C .exp
+[[ -f .gpu/bin/lucent-old.gz ]] && gunzip -f .gpu/bin/lucent-old.gz && chmod +x .gpu/bin/lucent-old
 out=${OUT:-out}
 log=$out/run7.txt
 S=.scenes/sponza/Sponza.gltf
@@ -21,6 +24,10 @@ for rr in 0.25 1.0; do for limit in 256 64 16 0; do
   r .gpu/run lucent render $common --set lights.randomRange=$rr --set lights.groupCellLimit=$limit --set render.shading=forward --set lights.culling=tiled
   r .gpu/run lucent render $common --set lights.randomRange=$rr --set lights.groupCellLimit=$limit --set render.shading=deferred --set lights.culling=clustered
 done; done
+for res in 64 256; do
+  echo "--- voxelize: the previous commit (a barrier between draws) $res" >> "$log"
+  r .gpu/run lucent-old render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=$res --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2
+done
 for v in base nocas notex onewrite setup empty; do
   for res in 64 256; do
     echo "--- voxelize variant $v $res" >> "$log"

@@ -41,7 +41,8 @@ struct VoxelVolume {
   gl::Texture dummy;  // 1^3 r32ui bound where an optional volume is absent
   gl::Sampler trilinear;
   gl::Buffer uniforms, stats;
-  gl::Buffer largeTriangles;  // compute voxelizer only: indirect dispatch, count and indices of a draw's large triangles
+  gl::Buffer largeTriangles;  // compute voxelizer only: per draw, the indirect dispatch and count of its large
+                              // triangles, then their indices (a region per draw)
 
   bool geometryValid = false;  // false: voxelize everything before the next injection
   // Dynamic nodes moved: clear these voxels (inclusive min, exclusive max) and voxelize again only what overlaps them.

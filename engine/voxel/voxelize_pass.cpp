@@ -1,6 +1,7 @@
 #include "voxel/voxelize_pass.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "glsl/shared/bindings.h"
 
@@ -89,37 +90,54 @@ void VoxelizePass::rasterize(Frame& frame, bool partial, const Bounds& region) {
 void VoxelizePass::compute(Frame& frame, bool partial, const Bounds& region) {
   VoxelVolume& v = *frame.voxels;
   const GpuScene& scene = frame.scene;
-  uint32_t mostTriangles = 0;
-  for (const DrawItem& draw : scene.draws()) mostTriangles = std::max(mostTriangles, draw.indexCount / 3);
-  size_t largeBytes = (4 + static_cast<size_t>(std::max(mostTriangles, 1u))) * sizeof(uint32_t);
+  // The draws to voxelize, each with a header (uvec4: the indirect dispatch and count of its large triangles) and
+  // a region of the list with room for all its triangles, so no draw's dispatch waits for another's.
+  std::vector<const DrawItem*> draws;
+  std::vector<uint32_t> listStart;
+  uint32_t listed = 0;
+  for (const DrawItem& draw : scene.draws()) {
+    if ((partial && outside(draw, region)) || draw.indexCount < 3) continue;
+    draws.push_back(&draw);
+    listStart.push_back(listed);
+    listed += draw.indexCount / 3;
+  }
+  if (draws.empty()) return;
+  size_t headerWords = 4 * draws.size();
+  size_t largeBytes = (headerWords + listed) * sizeof(uint32_t);
   if (v.largeTriangles.bytes() < largeBytes) v.largeTriangles = gl::Buffer("voxelize large triangles", largeBytes);
+  std::vector<uint32_t> headers(headerWords, 0);
+  for (size_t i = 0; i < draws.size(); ++i) headers[4 * i + 2] = 1;  // no work groups yet, none listed
+  glNamedBufferSubData(v.largeTriangles.get(), 0, static_cast<GLsizeiptr>(headerWords * sizeof(uint32_t)),
+                       headers.data());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_VERTICES, scene.vertexBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_INDICES, scene.indexBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_LARGE_TRIANGLES, v.largeTriangles.get());
-  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, v.largeTriangles.get());
-  for (const DrawItem& draw : scene.draws()) {
-    if (partial && outside(draw, region)) continue;
-    uint32_t triangles = draw.indexCount / 3;
-    if (triangles == 0) continue;
+  auto setDraw = [&](const gl::Program& program, size_t i) {
+    const DrawItem& draw = *draws[i];
     scene.bindMaterial(draw.material);
-    const uint32_t none[4] = {0, 0, 1, 0};  // no large triangles listed yet
-    glNamedBufferSubData(v.largeTriangles.get(), 0, sizeof(none), none);
-    for (GLuint program : {compute_.get(), computeLarge_.get()}) {
-      glProgramUniform1ui(program, LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
-      glProgramUniform3ui(program, LUCENT_LOC_VOXEL_TRIANGLES, draw.firstIndex, triangles, draw.baseVertex);
-    }
-    compute_.use();
-    GLuint groups = (triangles + LUCENT_VOXELIZE_GROUP - 1) / LUCENT_VOXELIZE_GROUP;
+    glProgramUniform1ui(program.get(), LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
+    glProgramUniform3ui(program.get(), LUCENT_LOC_VOXEL_TRIANGLES, draw.firstIndex, draw.indexCount / 3,
+                        draw.baseVertex);
+    glProgramUniform2ui(program.get(), LUCENT_LOC_VOXEL_LARGE_REGION, static_cast<GLuint>(i),
+                        static_cast<GLuint>(headerWords + listStart[i]));
+  };
+  // The draws' image atomics commute: no barrier between them.
+  compute_.use();
+  for (size_t i = 0; i < draws.size(); ++i) {
+    setDraw(compute_, i);
+    GLuint groups = (draws[i]->indexCount / 3 + LUCENT_VOXELIZE_GROUP - 1) / LUCENT_VOXELIZE_GROUP;
     GLuint x = std::min<GLuint>(groups, 65535u);
     glDispatchCompute(x, (groups + x - 1) / x, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
-    computeLarge_.use();
-    glDispatchComputeIndirect(0);
-    // The next draw's dispatch resets the list this one reads.
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    ++v.counters.drawsVoxelized;
+  }
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+  computeLarge_.use();
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, v.largeTriangles.get());
+  for (size_t i = 0; i < draws.size(); ++i) {
+    setDraw(computeLarge_, i);
+    glDispatchComputeIndirect(static_cast<GLintptr>(i * 4 * sizeof(uint32_t)));
   }
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  v.counters.drawsVoxelized += draws.size();
 }
 
 }  // namespace lucent

@@ -1,5 +1,5 @@
 #version 450 core
-// Voxelization in a compute shader (voxel.voxelizer = compute), one dispatch per draw: the rasterizer path's result
+// Voxelization in a compute shader (voxel.voxelizer = compute), two dispatches per draw: the rasterizer path's result
 // with exact coverage, for GPUs whose raster and fragment stages are a small part of the chip (the H100 and H200 run
 // the same per-pixel arithmetic 34x slower in a fragment shader than in compute: ../shared/docs/GPU.md). Each
 // triangle is projected along its dominant axis; every voxel column under its projection's bounding box is a
@@ -9,8 +9,10 @@
 // triangle), its textures from the level whose texel matches a voxel (what the rasterizer's derivatives pick).
 // Work: 64 triangles a work group bound their candidates once each and share them out evenly (a prefix sum in
 // shared memory, as light_grid_assign.comp does for lights); a triangle of more than LARGE_TRIANGLE_COLUMNS columns
-// is listed and gets a work group of its own (LUCENT_VOXELIZE_LARGE, an indirect dispatch). Every loop stays far
-// below llvmpipe's limit of 65,535 iterations per invocation.
+// is listed and gets a work group of its own (LUCENT_VOXELIZE_LARGE, an indirect dispatch). Each draw lists its
+// large triangles in a region of its own, so no draw waits for another: every draw's first pass is dispatched back
+// to back, then (after one barrier) every draw's large-triangle pass. Every loop stays far below llvmpipe's limit
+// of 65,535 iterations per invocation.
 #include "lib/common.glsl"
 #include "lib/voxel_atomics.glsl"
 #include "lib/voxel_coverage.glsl"
@@ -34,15 +36,14 @@ layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 layout(location = LUCENT_LOC_VOXEL_REGION_MIN) uniform ivec3 regionMin;
 layout(location = LUCENT_LOC_VOXEL_REGION_MAX) uniform ivec3 regionMax;
 layout(location = LUCENT_LOC_VOXEL_TRIANGLES) uniform uvec3 triangles;  // first index, triangle count, base vertex
+layout(location = LUCENT_LOC_VOXEL_LARGE_REGION) uniform uvec2 largeRegion;  // the draw's header, its list's start
 
 // The scene's vertices (engine/scene/scene.h Vertex: position, normal, tangent, texcoord; 12 floats) and indices.
 layout(std430, binding = LUCENT_SSBO_SCENE_VERTICES) readonly buffer VertexBlock { float vertexData[]; };
 layout(std430, binding = LUCENT_SSBO_SCENE_INDICES) readonly buffer IndexBlock { uint indexData[]; };
-// Large triangles: the indirect dispatch of their pass (xyz: work groups, w: how many), and their indices.
-layout(std430, binding = LUCENT_SSBO_VOXEL_LARGE_TRIANGLES) buffer LargeTriangleBlock {
-  uvec4 largeDispatch;
-  uint largeTriangles[];
-};
+// Large triangles: per draw, the indirect dispatch of their pass (xyz: work groups, w: how many) in header
+// largeRegion.x, and their indices from largeRegion.y on (room for all the draw's triangles).
+layout(std430, binding = LUCENT_SSBO_VOXEL_LARGE_TRIANGLES) buffer LargeTriangleBlock { uint largeData[]; };
 
 LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, voxelAlbedo)
 LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, voxelNormal)
@@ -150,9 +151,9 @@ void voxelizeColumn(Triangle tri, uint local) {
 #ifdef LUCENT_VOXELIZE_LARGE
 void main() {
   uint index = gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y;
-  if (index >= largeDispatch.w) return;  // the same for the whole group
+  if (index >= largeData[4u * largeRegion.x + 3u]) return;  // the same for the whole group
   Triangle tri;
-  uint count = setupTriangle(largeTriangles[index], tri);  // every thread sets it up: no barrier, few such triangles
+  uint count = setupTriangle(largeData[largeRegion.y + index], tri);  // every thread sets it up: no barrier, few such triangles
   for (uint i = gl_LocalInvocationIndex; i < count; i += uint(LUCENT_VOXELIZE_LARGE_GROUP)) voxelizeColumn(tri, i);
 }
 #else
@@ -166,10 +167,11 @@ void main() {
   uint count = setupTriangle(triangle, tri);
   if (count > LARGE_TRIANGLE_COLUMNS) {
     // The large-triangle pass's groups: x up to 65535, y rows of them (the pass skips indices past the count).
-    uint index = atomicAdd(largeDispatch.w, 1u);
-    largeTriangles[index] = triangle;
-    atomicMax(largeDispatch.x, min(index + 1u, 65535u));
-    atomicMax(largeDispatch.y, index / 65535u + 1u);
+    uint header = 4u * largeRegion.x;
+    uint index = atomicAdd(largeData[header + 3u], 1u);
+    largeData[largeRegion.y + index] = triangle;
+    atomicMax(largeData[header], min(index + 1u, 65535u));
+    atomicMax(largeData[header + 1u], index / 65535u + 1u);
     count = 0u;
   }
   groupTriangles[t] = tri;

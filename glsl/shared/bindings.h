@@ -69,6 +69,7 @@
 #define LUCENT_LOC_TILE_OPTIONS 5       // lighting pass: bit 0 box test, 1 depth range by reduction, 2 2.5D depth mask
 #define LUCENT_LOC_VOXEL_TRIANGLES 6    // compute voxelizer: the draw's first index, triangle count, base vertex
 #define LUCENT_LOC_CONE_DOWNSAMPLE 7    // cone tracing and its upsampling: block side in pixels (cone.downsample)
+#define LUCENT_LOC_VOXEL_LARGE_REGION 8  // compute voxelizer: the draw's large-triangle header and list start
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0
