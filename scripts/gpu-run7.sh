@@ -19,20 +19,29 @@ mkdir -p "$out/lights"
 timeout 330 .gpu/run lucent bench bench/lights_sweep.json -o "$out/lights" > "$out/lights/bench.log" 2>&1
 echo "sweep rc $?" >> "$log"
 common="$S --set voxel.enabled=false --set shadow.enabled=false --set lights.randomIntensity=2 --width 1920 --height 1080 --frames 4 --set lights.randomCount=1048576 --set lights.listCapacity=67108864"
-for rr in 0.25 1.0; do for limit in 256 64 16 0; do
-  echo "--- groupCellLimit $limit range $rr" >> "$log"
-  r .gpu/run lucent render $common --set lights.randomRange=$rr --set lights.groupCellLimit=$limit --set render.shading=forward --set lights.culling=tiled
-  r .gpu/run lucent render $common --set lights.randomRange=$rr --set lights.groupCellLimit=$limit --set render.shading=deferred --set lights.culling=clustered
-done; done
-for res in 64 256; do
-  echo "--- voxelize: the previous commit (a barrier between draws) $res" >> "$log"
-  r .gpu/run lucent-old render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=$res --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2
+for limit in 256 64 16 0; do
+  echo "--- groupCellLimit $limit range 0.25" >> "$log"
+  r .gpu/run lucent render $common --set lights.randomRange=0.25 --set lights.groupCellLimit=$limit --set render.shading=forward --set lights.culling=tiled
+  r .gpu/run lucent render $common --set lights.randomRange=0.25 --set lights.groupCellLimit=$limit --set render.shading=deferred --set lights.culling=clustered
 done
-for v in base nocas notex onewrite setup empty; do
-  for res in 64 256; do
-    echo "--- voxelize variant $v $res" >> "$log"
-    LUCENT_GLSL_DIR=.exp/$v r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=$res --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2
-  done
+vox="$S --width 1920 --height 1080 --frames 8 --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2"
+for res in 256 64; do
+  echo "--- voxelize $res: this commit, then the previous one (a barrier between draws)" >> "$log"
+  r .gpu/run lucent render $vox --set voxel.resolution=$res
+  r .gpu/run lucent-old render $vox --set voxel.resolution=$res
+done
+for v in nocas notex onewrite setup empty; do
+  echo "--- voxelize variant $v 256" >> "$log"
+  LUCENT_GLSL_DIR=.exp/$v r .gpu/run lucent render $vox --set voxel.resolution=256
+done
+for v in nocas empty; do
+  echo "--- voxelize variant $v 64" >> "$log"
+  LUCENT_GLSL_DIR=.exp/$v r .gpu/run lucent render $vox --set voxel.resolution=64
+done
+for limit in 256 16; do
+  echo "--- groupCellLimit $limit range 1.0" >> "$log"
+  r .gpu/run lucent render $common --set lights.randomRange=1.0 --set lights.groupCellLimit=$limit --set render.shading=forward --set lights.culling=tiled
+  r .gpu/run lucent render $common --set lights.randomRange=1.0 --set lights.groupCellLimit=$limit --set render.shading=deferred --set lights.culling=clustered
 done
 echo "--- what the deferred lighting pass costs (1080p, 256^3, defaults)" >> "$log"
 r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.resolution=256
