@@ -12,7 +12,8 @@ import json
 import sys
 
 PATHS = [
-    ("brute force", lambda s: s["lights"]["culling"] == "brute-force"),
+    ("brute force (deferred)", lambda s: s["lights"]["culling"] == "brute-force" and s["render"]["shading"] == "deferred"),
+    ("brute force (forward)", lambda s: s["lights"]["culling"] == "brute-force" and s["render"]["shading"] == "forward"),
     ("tiled deferred", lambda s: s["lights"]["culling"] == "tiled" and s["render"]["shading"] == "deferred"
      and not s["lights"]["depthMask"]),
     ("tiled + 2.5D", lambda s: s["lights"]["culling"] == "tiled" and s["render"]["shading"] == "deferred"
@@ -33,7 +34,7 @@ def cell(point):
         cull = t.get("light grid cells", 0.0) + t["light assignment"]
         shade = t.get("deferred lighting", t.get("forward shading", 0.0))
         return f"{cull:.3f} / {shade:.3f}"
-    return f"{t.get('deferred lighting', float('nan')):.3f}"
+    return f"{t.get('deferred lighting', t.get('forward shading', float('nan'))):.3f}"
 
 
 def memory(point):

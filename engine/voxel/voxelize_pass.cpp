@@ -13,6 +13,7 @@ namespace lucent {
 
 VoxelizePass::VoxelizePass()
     : program_("voxelize", {"passes/voxelize.vert", "passes/voxelize.geom", "passes/voxelize.frag"}),
+      clear_("voxel clear", {"passes/voxel_clear.comp"}),
       framebuffer_("voxelize (no attachments)") {}
 
 namespace {
@@ -25,20 +26,11 @@ bool outside(const DrawItem& draw, const Bounds& region) {
 
 void VoxelizePass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
-  const GLuint zero = 0;
   bool partial = v.geometryValid && v.regionPending;
   glm::ivec3 lo(0), hi(v.resolution);
   if (partial) {
     lo = v.regionMin;
     hi = v.regionMax;
-    glm::ivec3 size = hi - lo;
-    for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
-      if (*t)
-        glClearTexSubImage(t->get(), 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                           &zero);
-  } else {
-    for (const gl::Texture* t : {&v.albedo, &v.normal, &v.emission})
-      if (*t) glClearTexImage(t->get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   }
   bool useCompute = frame.settings.voxel.voxelizer == Voxelizer::compute;
   if (useCompute && !compute_) {
@@ -59,6 +51,15 @@ void VoxelizePass::execute(Frame& frame) {
   glBindImageTexture(LUCENT_IMG_VOXEL_EMISSION, v.emission ? v.emission.get() : v.dummy.get(), 0, GL_TRUE, 0,
                      GL_READ_WRITE, GL_R32UI);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
+  // Clear the region in compute (voxel_clear.comp says why), then voxelize into it.
+  glProgramUniform3i(clear_.get(), LUCENT_LOC_VOXEL_REGION_MIN, lo.x, lo.y, lo.z);
+  glProgramUniform3i(clear_.get(), LUCENT_LOC_VOXEL_REGION_MAX, hi.x, hi.y, hi.z);
+  clear_.use();
+  glm::uvec3 extent = glm::uvec3(hi - lo);
+  glDispatchCompute((extent.x + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP,
+                    (extent.y + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP,
+                    (extent.z + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP);
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   if (useCompute)
     compute(frame, partial, region);
   else

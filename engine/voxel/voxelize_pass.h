@@ -1,6 +1,6 @@
 // Voxelization (glsl/passes/voxelize.*): every draw rasterized once along its triangles' dominant axes into the
 // albedo, normal and emission volumes with atomic moving averages (voxel.voxelizer = rasterizer), or the same done
-// by a compute shader, a dispatch per draw (voxel.voxelizer = compute, voxelize_compute.comp). Runs only when the
+// by a compute shader, two dispatches per draw (voxel.voxelizer = compute, voxelize_compute.comp). Runs only when the
 // geometry changed: everything once, then, when dynamic nodes move, only the box of voxels they left and entered: those
 // voxels are cleared and every draw overlapping the box (static ones too, to restore what they had there) is voxelized
 // into it alone.
@@ -26,6 +26,7 @@ class VoxelizePass final : public Pass {
 
   gl::Program program_;
   gl::Program compute_, computeLarge_;  // compute voxelizer: 64 triangles a group; one large triangle a group
+  gl::Program clear_;                   // clears the region to voxelize (voxel_clear.comp)
   gl::Framebuffer framebuffer_;         // no attachments: the fragment shader writes images only
 };
 
