@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Markdown tables of a many-lights sweep (bench/lights_sweep.json run by `lucent bench`) for docs/BENCHMARKS.md.
 
-  python3 scripts/lights_table.py DIR/results.json
+  python3 scripts/lights_table.py DIR/results.json [MORE/results.json ...]
+
+Several results files (one card) merge into one table, a later file's point replacing an earlier one's.
 
 One table per screen resolution: a row per light count (and range), a column per path, each cell the medians of the
 passes that cull and shade (ms): deferred lighting for the one-pass paths; light grid cells + light assignment /
@@ -45,10 +47,19 @@ def memory(point):
 
 
 def main():
-    data = json.load(open(sys.argv[1]))
-    gpu = data["gpu"]
-    print(f"GPU: {gpu.get('renderer', gpu)} | {gpu.get('version', '')}\n")
-    points = data["points"]
+    points = []
+    for path in sys.argv[1:]:
+        data = json.load(open(path))
+        gpu = data["gpu"]
+        print(f"{path}: {gpu.get('renderer', gpu)} | {gpu.get('version', '')}\n")
+        for p in data["points"]:
+            # Frames the GPU lost (a reset: run 8's brute force at 1,048,576 lights timed 1.8e12 ms, then zeros;
+            # the engine now fails there instead) are not results.
+            if any(x["median_ms"] <= 0.0 or x["median_ms"] > 1e7 for x in p["passes"]):
+                print(f"{path}: point {p['point']} ({p['width']}x{p['height']}) dropped: the GPU lost its frames",
+                      file=sys.stderr)
+                continue
+            points.append(p)
     for size in sorted({(p["width"], p["height"]) for p in points}):
         rows = {}
         mem = {}

@@ -14,9 +14,21 @@ GpuTimers::~GpuTimers() {
 }
 
 void GpuTimers::resolve(Slot& slot) {
+  if (slot.passes.empty()) return;
+  // After a GPU reset the queries hold garbage (run 8 on an H100: 1.8e12 ms, then zeros): fail instead.
+  GLenum reset = glGetGraphicsResetStatus();
+  if (reset != GL_NO_ERROR)
+    fail("the GPU reset the GL context ({}) while running pass '{}' or one after it: a pass ran past the driver's "
+         "limit or the device failed; no timing of this frame is valid",
+         reset == GL_GUILTY_CONTEXT_RESET ? "caused by this context" : "status 0x" + fmt::format("{:x}", reset),
+         slot.passes.front());
   for (size_t i = 0; i < slot.passes.size(); ++i) {
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(slot.queries[i], GL_QUERY_RESULT, &nanoseconds);
+    // Three years: far past any frame (llvmpipe's first queries return the time since boot), far below what a
+    // lost query returned (1.8e18 ns).
+    if (nanoseconds > 100000000000000000ull)
+      fail("GPU timer of pass '{}' returned {} ns: the GPU lost this frame", slot.passes[i], nanoseconds);
     std::vector<double>& history = samples_[slot.passes[i]];
     history.push_back(static_cast<double>(nanoseconds) * 1e-6);
     // Long interactive sessions keep the most recent samples only.

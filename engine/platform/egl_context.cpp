@@ -2,6 +2,7 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 
+#include <iterator>
 #include <vector>
 
 #include "core/error.h"
@@ -50,9 +51,20 @@ EGLContext createContext(EGLDisplay display, const ContextOptions& options, std:
                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                       EGL_CONTEXT_OPENGL_DEBUG,
                                       options.debug ? EGL_TRUE : EGL_FALSE,
+                                      // Lose the context on a GPU reset (e.g. a dispatch that ran past the
+                                      // driver's limit), so glGetGraphicsResetStatus reports it instead of the
+                                      // frame's timer queries returning garbage (EGL 1.5).
+                                      EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY,
+                                      EGL_LOSE_CONTEXT_ON_RESET,
                                       EGL_NONE};
-  EGLContext context =
-      eglCreateContext(display, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttributes);
+  EGLConfig chosen = haveConfig ? config : EGL_NO_CONFIG_KHR;
+  EGLContext context = eglCreateContext(display, chosen, EGL_NO_CONTEXT, contextAttributes);
+  if (context == EGL_NO_CONTEXT) {  // a driver without reset notification: the same context without it
+    const size_t withoutReset = std::size(contextAttributes) - 3;
+    std::vector<EGLint> attributes(contextAttributes, contextAttributes + withoutReset);
+    attributes.push_back(EGL_NONE);
+    context = eglCreateContext(display, chosen, EGL_NO_CONTEXT, attributes.data());
+  }
   if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
     log += fmt::format("{} failed (0x{:x}, {} config); ",
                        context == EGL_NO_CONTEXT ? "eglCreateContext" : "eglMakeCurrent", eglGetError(),
