@@ -25,6 +25,9 @@ add_library(lucent_engine STATIC
   render/settings.cpp
   render/passes/depth_prepass.cpp
   render/passes/gbuffer_pass.cpp
+  render/passes/gbuffer_resolve_pass.cpp
+  render/passes/material_bin_pass.cpp
+  render/passes/visibility_pass.cpp
   render/passes/lighting_pass.cpp
   render/passes/shadow_pass.cpp
   render/passes/tonemap_pass.cpp

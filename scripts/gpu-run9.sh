@@ -14,6 +14,12 @@ r .gpu/run lucent render $vox
 r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.enabled=false --set render.gbuffer=visibility
 r .gpu/run lucent render $S --width 3840 --height 2160 --frames 8 --set voxel.enabled=false --set render.gbuffer=visibility
 r .gpu/run lucent render $S --width 3840 --height 2160 --frames 8 --set voxel.enabled=false
+for g in raster visibility; do
+  timeout 90 .gpu/run lucent render $S --width 1920 --height 1080 --set voxel.enabled=false --set render.gbuffer=$g \
+    -o "$out/sponza_$g.exr" >> "$log" 2>&1
+done
+echo "=== compare visibility against raster" >> "$log"
+timeout 120 .gpu/run lucent compare "$out/sponza_visibility.exr" "$out/sponza_raster.exr" >> "$log" 2>&1
 for pcf in 1 0.5 0; do
   r .gpu/run lucent render $vox --set shadow.pcfRadius=$pcf
 done

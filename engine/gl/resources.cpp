@@ -69,6 +69,7 @@ size_t bytesPerTexel(GLenum format) {
     case GL_RGBA16:
     case GL_RGBA16F:
     case GL_RG32F:
+    case GL_RG32UI:
       return 8;
     case GL_RGBA32F:
       return 16;
@@ -98,6 +99,19 @@ Texture::Texture(std::string_view label, const TextureDesc& desc) : desc_(desc) 
     bytes_ += w * h * d * texelBytes * static_cast<size_t>(std::max(desc.samples, 1));
   }
   liveBytes += static_cast<int64_t>(bytes_);
+}
+
+Texture Texture::view(std::string_view label, const Texture& source, GLenum format) {
+  Texture view;
+  GLuint name = 0;
+  glGenTextures(1, &name);  // glTextureView needs a name that has never been bound
+  glTextureView(name, source.desc_.target, source.get(), format, 0, 1, 0, 1);
+  view.handle_ = Handle<detail::deleteTexture>(name);
+  view.desc_ = source.desc_;
+  view.desc_.format = format;
+  view.desc_.levels = 1;
+  labelObject(GL_TEXTURE, name, label);
+  return view;
 }
 
 Texture::Texture(Texture&& other) noexcept

@@ -60,6 +60,9 @@ class Texture {
  public:
   Texture() = default;
   Texture(std::string_view label, const TextureDesc& desc);
+  // A view of `source`'s storage (level 0, all layers) in another format of its class (e.g. RGBA8 over
+  // SRGB8_ALPHA8, for image stores); owns no memory of its own (bytes() is 0).
+  static Texture view(std::string_view label, const Texture& source, GLenum format);
   Texture(Texture&& other) noexcept;
   Texture& operator=(Texture&& other) noexcept;
   ~Texture();

@@ -26,6 +26,11 @@ struct FrameTargets {
   // pixel's index in its block in alpha (cone_upsample_pass.h)
   gl::Texture coneDiffuse, coneSpecular;
   gl::Framebuffer gbufferFramebuffer;           // deferred shading only
+  // render.gbuffer = visibility: per pixel the draw index + 1 and the primitive (RG32UI, with `depth`), per material
+  // the 8x8 tiles that show it (MaterialBinPass) and an RGBA8 view of `albedo` the resolve stores into.
+  gl::Texture visibility, albedoStorage;
+  gl::Framebuffer visibilityFramebuffer;
+  gl::Buffer materialBins, materialTiles;
   // Forward shading: with MSAA, multisampled RGBA16F radiance and float depth resolved into `hdr`; without, the
   // forward framebuffer draws into `hdr` and `depth` directly.
   gl::Texture msaaColor, msaaDepth;

@@ -29,7 +29,7 @@ void configureSampler(gl::Sampler& sampler, const SamplerDesc& desc) {
   sampler.set(GL_TEXTURE_WRAP_S, toGl(desc.wrapS));
   sampler.set(GL_TEXTURE_WRAP_T, toGl(desc.wrapT));
   if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_gl_version() >= 46)
-    sampler.setFloat(GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);
+    sampler.setFloat(GL_TEXTURE_MAX_ANISOTROPY_EXT, desc.maxAnisotropy);
 }
 
 gl::Texture solidTexture(const char* label, uint8_t r, uint8_t g, uint8_t b) {
@@ -109,7 +109,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       gpu::GpuDraw d{};
       d.model = node.world;
       d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(node.world)));
-      d.indices = glm::uvec4(static_cast<uint32_t>(primitive.material), 0u, 0u, 0u);
+      d.indices = glm::uvec4(static_cast<uint32_t>(primitive.material), primitive.firstIndex, primitive.firstVertex, 0u);
       draws_.push_back(DrawItem{static_cast<uint32_t>(draws.size()), primitive.firstIndex, primitive.indexCount,
                                 primitive.firstVertex, primitive.material,
                                 scene.materials[static_cast<size_t>(primitive.material)].doubleSided, nodeIndex,
@@ -152,7 +152,7 @@ Bounds GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     gpu::GpuDraw d{};
     d.model = world;
     d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(world)));
-    d.indices = glm::uvec4(static_cast<uint32_t>(draw.material), 0u, 0u, 0u);
+    d.indices = glm::uvec4(static_cast<uint32_t>(draw.material), draw.firstIndex, draw.baseVertex, 0u);
     drawBuffer_.update(&d, sizeof(d), draw.drawIndex * sizeof(gpu::GpuDraw));
   }
   return moved;

@@ -39,6 +39,7 @@ class GpuScene {
   }
   const gl::Buffer& drawBuffer() const { return drawBuffer_; }
   const gl::Buffer& materialBuffer() const { return materialBuffer_; }
+  size_t materialCount() const { return materialTextures_.size(); }  // GpuMaterial entries (at least 1)
   const gl::Buffer& vertexBuffer() const { return vertexBuffer_; }  // Vertex array (the compute voxelizer reads it)
   const gl::Buffer& indexBuffer() const { return indexBuffer_; }
 

@@ -18,6 +18,9 @@
 #include "render/gpu_light.h"
 #include "render/passes/depth_prepass.h"
 #include "render/passes/gbuffer_pass.h"
+#include "render/passes/gbuffer_resolve_pass.h"
+#include "render/passes/material_bin_pass.h"
+#include "render/passes/visibility_pass.h"
 #include "render/passes/lighting_pass.h"
 #include "render/passes/shadow_pass.h"
 #include "render/passes/tonemap_pass.h"
@@ -51,6 +54,9 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   passes_.push_back(std::make_unique<VoxelMipPass>());
   passes_.push_back(std::make_unique<DepthPrepass>());
   passes_.push_back(std::make_unique<GBufferPass>());
+  passes_.push_back(std::make_unique<VisibilityPass>());
+  passes_.push_back(std::make_unique<MaterialBinPass>());
+  passes_.push_back(std::make_unique<GBufferResolvePass>());
   passes_.push_back(std::make_unique<LightGridCellsPass>());
   passes_.push_back(std::make_unique<LightAssignPass>());
   passes_.push_back(std::make_unique<ConeTracePass>());
@@ -73,6 +79,7 @@ void Renderer::setSettings(const Settings& settings) {
   bool volumeChanged = voxelVolumeChanged(settings_.voxel, settings.voxel);
   bool bouncesChanged = settings_.voxel.bounces != settings.voxel.bounces;
   bool targetsChanged = settings_.render.shading != settings.render.shading ||
+                        settings_.render.gbuffer != settings.render.gbuffer ||
                         settings_.cone.downsample != settings.cone.downsample ||
                         (settings.render.shading == ShadingPath::forward && settings_.render.msaa != settings.render.msaa);
   const LightSettings& la = settings_.lights;
@@ -315,6 +322,25 @@ void Renderer::resizeTargets(int width, int height) {
   targets_.gbufferFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
   targets_.gbufferFramebuffer.setDrawBuffers(3);
   targets_.gbufferFramebuffer.checkComplete("g-buffer");
+  if (settings_.render.gbuffer == GBufferPath::visibility) {
+    targets_.visibility = gl::Texture("visibility (draw, triangle)", {GL_TEXTURE_2D, GL_RG32UI, width, height, 1, 1});
+    // An integer texture is incomplete (texelFetch returns 0) unless both filters are GL_NEAREST.
+    glTextureParameteri(targets_.visibility.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(targets_.visibility.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    targets_.albedoStorage = gl::Texture::view("g-buffer albedo (RGBA8 view)", targets_.albedo, GL_RGBA8);
+    targets_.visibilityFramebuffer = gl::Framebuffer("visibility buffer");
+    targets_.visibilityFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.visibility);
+    targets_.visibilityFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
+    targets_.visibilityFramebuffer.setDrawBuffers(1);
+    targets_.visibilityFramebuffer.checkComplete("visibility buffer");
+    size_t materials = std::max<size_t>(gpuScene_.materialCount(), 1);
+    targets_.materialBins = gl::Buffer("material bins", materials * sizeof(gpu::MaterialBin));
+    // Each 8x8 tile is listed once per material it shows: at most min(64, materials) times.
+    size_t tiles = static_cast<size_t>((width + LUCENT_BIN_GROUP - 1) / LUCENT_BIN_GROUP) *
+                   static_cast<size_t>((height + LUCENT_BIN_GROUP - 1) / LUCENT_BIN_GROUP);
+    size_t perTile = std::min<size_t>(materials, LUCENT_BIN_GROUP * LUCENT_BIN_GROUP);
+    targets_.materialTiles = gl::Buffer("tiles by material", tiles * perTile * 4);
+  }
 }
 
 // The most samples both forward targets (RGBA16F colour, 32-bit float depth) support on this driver.
@@ -445,6 +471,9 @@ std::vector<MemoryEntry> Renderer::memory() const {
     size_t gbuffer =
         targets_.albedo.bytes() + targets_.normal.bytes() + targets_.emissive.bytes() + targets_.depth.bytes();
     entries.push_back({fmt::format("g-buffer ({} B/pixel)", kGBufferBytesPerPixel), gbuffer});
+    if (targets_.visibility)
+      entries.push_back({"visibility buffer (8 B/pixel), material bins and tile lists",
+                         targets_.visibility.bytes() + targets_.materialBins.bytes() + targets_.materialTiles.bytes()});
   } else {
     entries.push_back({fmt::format("forward radiance + depth ({}x MSAA)", targets_.samples),
                        targets_.msaaColor.bytes() + targets_.msaaDepth.bytes() + targets_.depth.bytes()});

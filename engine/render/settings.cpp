@@ -40,6 +40,13 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        6,
        {},
        &s.render.voxelViewDirection},
+      {"render.gbuffer",
+       "deferred: G-buffer by a second raster pass, or a visibility buffer (draw + triangle per pixel) resolved "
+       "per material in compute",
+       0,
+       1,
+       {"raster", "visibility"},
+       enumPointer(s.render.gbuffer)},
       {"render.depthPrepass",
        "depth-only pass before the G-buffer so each pixel is shaded once",
        0,

@@ -93,6 +93,11 @@ struct ConeSettings {
 };
 
 enum class ShadingPath { deferred, forward };
+// How deferred shading fills its G-buffer. raster: a depth pre-pass, then a second raster pass sampling the
+// materials in the fragment stage. visibility: one raster pass writing each pixel's draw and triangle, then the
+// G-buffer resolved in compute, one dispatch per material over its pixels (the raster front end and the fragment
+// stage are a small part of compute-first GPUs: docs/BENCHMARKS.md).
+enum class GBufferPath { raster, visibility };
 
 struct RenderSettings {
   glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel), [0, 1e6]
@@ -101,6 +106,7 @@ struct RenderSettings {
   int msaa = 1;                // forward shading's samples per pixel: 1, 2, 4 or 8 (deferred ignores it)
   DebugView debugView = DebugView::final;
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
+  GBufferPath gbuffer = GBufferPath::raster;  // deferred: raster G-buffer, or a visibility buffer resolved in compute
   bool depthPrepass = true;    // depth-only pass first, so the G-buffer shades each pixel once (overdraw is costly
                                // on compute-first GPUs)
   int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution), [0, 9]

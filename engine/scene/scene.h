@@ -47,6 +47,7 @@ struct SamplerDesc {
   Filter minFilter = Filter::linear;
   bool mipmaps = true;
   Wrap wrapS = Wrap::repeat, wrapT = Wrap::repeat;
+  float maxAnisotropy = 8.0f;  // Lucent's choice for every texture (glTF samplers carry none); 1 = isotropic
 };
 
 struct TextureRef {

@@ -23,6 +23,8 @@
 #define LUCENT_SSBO_SCENE_VERTICES 13        // compute voxelizer: the scene's vertex buffer (Vertex, 12 floats)
 #define LUCENT_SSBO_SCENE_INDICES 14         // compute voxelizer: the scene's index buffer
 #define LUCENT_SSBO_VOXEL_LARGE_TRIANGLES 15  // compute voxelizer: indirect dispatch, count and indices of large triangles
+#define LUCENT_SSBO_MATERIAL_BINS 16   // visibility G-buffer: per material, its pixels' count, offset and dispatch
+#define LUCENT_SSBO_MATERIAL_TILES 17  // visibility G-buffer: per material, the 8x8 tiles that show it
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -45,6 +47,7 @@
 #define LUCENT_TEX_SCENE_DEPTH 21        // light grid: the depth pre-pass's depth (multisampled with MSAA)
 #define LUCENT_TEX_CONE_DIFFUSE 22       // cone.downsample > 1: the downsampled traces the upsampling reads
 #define LUCENT_TEX_CONE_SPECULAR 23
+#define LUCENT_TEX_VISIBILITY 24         // visibility G-buffer: draw index + 1 and primitive per pixel (RG32UI)
 
 // Image units
 #define LUCENT_IMG_HDR 0
@@ -59,6 +62,9 @@
 #define LUCENT_IMG_VOXEL_DEBUG_OUT 5
 #define LUCENT_IMG_INDIRECT_DIFFUSE 0
 #define LUCENT_IMG_INDIRECT_SPECULAR 1
+#define LUCENT_IMG_GBUFFER_ALBEDO 3    // visibility G-buffer resolve: the G-buffer (albedo through an RGBA8 view)
+#define LUCENT_IMG_GBUFFER_NORMAL 4
+#define LUCENT_IMG_GBUFFER_EMISSIVE 5
 
 // Explicit uniform locations (set with glProgramUniform, never looked up by name)
 #define LUCENT_LOC_DRAW_INDEX 0
@@ -70,6 +76,8 @@
 #define LUCENT_LOC_VOXEL_TRIANGLES 6    // compute voxelizer: the draw's first index, triangle count, base vertex
 #define LUCENT_LOC_CONE_DOWNSAMPLE 7    // cone tracing and its upsampling: block side in pixels (cone.downsample)
 #define LUCENT_LOC_VOXEL_LARGE_REGION 8  // compute voxelizer: the draw's large-triangle header and list start
+#define LUCENT_LOC_MATERIAL_INDEX 9      // visibility G-buffer resolve: the material this dispatch resolves
+#define LUCENT_LOC_MATERIAL_COUNT 10     // visibility G-buffer: materials in the scene (bins)
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0
@@ -84,3 +92,5 @@
 #define LUCENT_GRID_LARGE_GROUP 256  // binned assignment: the work group that visits one large light's cells
 #define LUCENT_VOXELIZE_GROUP 64          // compute voxelizer: triangles a work group shares out
 #define LUCENT_VOXELIZE_LARGE_GROUP 256   // compute voxelizer: the work group of one large triangle
+#define LUCENT_BIN_GROUP 8                // visibility G-buffer: tiles of 8x8 pixels, a work group each
+#define LUCENT_RESOLVE_ROW 32768u         // visibility G-buffer: resolve groups per row of an indirect dispatch

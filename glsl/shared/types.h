@@ -116,8 +116,16 @@ LUCENT_SIZE_CHECK(GpuMaterial, 4 * 16);
 LUCENT_STRUCT(GpuDraw) {
   mat4 model;         // object -> world
   mat4 normalMatrix;  // inverse-transpose of model's upper 3x3, in a mat4
-  uvec4 indices;      // x material index, yzw unused
+  uvec4 indices;      // x material index, y first index, z base vertex (the visibility G-buffer's resolve), w unused
 };
 LUCENT_SIZE_CHECK(GpuDraw, 2 * 64 + 16);
+
+// Visibility G-buffer (render.gbuffer = visibility): one per material, the 8x8 tiles that show it
+// (glsl/passes/material_bins.comp) and the indirect dispatch of its resolve (gbuffer_resolve.comp).
+LUCENT_STRUCT(MaterialBin) {
+  uvec4 counts;    // x tiles, y first entry in the tile list, z scatter cursor, w unused
+  uvec4 dispatch;  // xyz: the resolve's indirect dispatch (a work group per tile, in rows), w unused
+};
+LUCENT_SIZE_CHECK(MaterialBin, 2 * 16);
 
 LUCENT_END_SHARED

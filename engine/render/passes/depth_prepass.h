@@ -12,9 +12,11 @@ class DepthPrepass final : public Pass {
  public:
   DepthPrepass();
   const char* name() const override { return "depth pre-pass"; }
-  // Forward shading always has one: it shades only the visible fragment, and light culling reads its depth.
+  // Forward shading always has one: it shades only the visible fragment, and light culling reads its depth. The
+  // visibility G-buffer needs none (its one raster pass writes depth).
   bool shouldRun(const Frame& frame) const override {
-    return frame.settings.render.depthPrepass || frame.settings.render.shading == ShadingPath::forward;
+    if (frame.settings.render.shading == ShadingPath::forward) return true;
+    return frame.settings.render.depthPrepass && frame.settings.render.gbuffer == GBufferPath::raster;
   }
   void execute(Frame& frame) override;
 

@@ -19,7 +19,8 @@ class GBufferPass final : public Pass {
   GBufferPass();
   const char* name() const override { return "g-buffer"; }
   bool shouldRun(const Frame& frame) const override {
-    return frame.settings.render.shading == ShadingPath::deferred;
+    return frame.settings.render.shading == ShadingPath::deferred &&
+           frame.settings.render.gbuffer == GBufferPath::raster;
   }
   void execute(Frame& frame) override;
 

@@ -1,0 +1,26 @@
+// Visibility G-buffer, step 3: fills the G-buffer (albedo, normal, emissive; depth came from VisibilityPass) in
+// compute, one indirect dispatch per material over its tiles with its textures bound
+// (glsl/passes/gbuffer_resolve.comp). The same material evaluation and encoding as the raster G-buffer pass; only
+// the texture level of detail differs (analytic per-pixel derivatives instead of the rasterizer's 2x2 quads).
+#pragma once
+
+#include "render/frame.h"
+#include "shader/program.h"
+
+namespace lucent {
+
+class GBufferResolvePass final : public Pass {
+ public:
+  GBufferResolvePass();
+  const char* name() const override { return "g-buffer resolve"; }
+  bool shouldRun(const Frame& frame) const override {
+    return frame.settings.render.shading == ShadingPath::deferred &&
+           frame.settings.render.gbuffer == GBufferPath::visibility;
+  }
+  void execute(Frame& frame) override;
+
+ private:
+  gl::Program program_;
+};
+
+}  // namespace lucent

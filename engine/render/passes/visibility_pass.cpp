@@ -1,0 +1,25 @@
+#include "render/passes/visibility_pass.h"
+
+#include "glsl/shared/bindings.h"
+
+namespace lucent {
+
+VisibilityPass::VisibilityPass()
+    : program_("visibility buffer", {"passes/depth_prepass.vert", "passes/visibility.frag"}) {}
+
+void VisibilityPass::execute(Frame& frame) {
+  FrameTargets& targets = frame.targets;
+  GLuint framebuffer = targets.visibilityFramebuffer.get();
+  const float clearDepth = 0.0f;  // reversed depth: 0 is the far plane; the visibility target needs no clear
+  glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, targets.width, targets.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_TRUE);
+  glFrontFace(GL_CCW);
+  frame.scene.drawAll(program_.get(), true);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace lucent

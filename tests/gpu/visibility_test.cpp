@@ -1,0 +1,190 @@
+// The visibility G-buffer (render.gbuffer = visibility: one raster pass of draw + triangle ids, resolved per
+// material in compute) against the raster G-buffer (depth pre-pass + a fragment shader per draw), an independent
+// path through the hardware's attribute interpolation and texture derivatives. Every G-buffer channel is compared
+// through its debug view, pixel by pixel, on a scene with textured, normal-mapped, alpha-masked, emissive and
+// double-sided materials seen in perspective.
+#include <algorithm>
+#include <cmath>
+
+#include "gpu_test.h"
+#include "render/renderer.h"
+
+namespace lucent {
+namespace {
+
+class VisibilityTest : public test::GpuTest {};
+
+constexpr int kSize = 96;
+
+// A 64x64 image whose channels are smooth functions of the texel: what it shows does not depend on the mip level
+// sampled (a 2x2 box filter keeps a linear ramp), so both paths must agree to rounding.
+Image ramp(const std::string& name, glm::vec3 dx, glm::vec3 dy, glm::vec3 base, uint8_t alpha = 255) {
+  Image image{name, 64, 64, {}};
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      glm::vec3 c = glm::clamp(base + dx * (static_cast<float>(x) / 63.0f) + dy * (static_cast<float>(y) / 63.0f), 0.0f, 1.0f);
+      for (int k = 0; k < 3; ++k) image.rgba.push_back(static_cast<uint8_t>(std::lround(c[k] * 255.0f)));
+      image.rgba.push_back(alpha);
+    }
+  return image;
+}
+
+// 1-texel black and white cells: each mip level differs, so this shows the level of detail each path picks.
+Image checker() {
+  Image image{"checker", 64, 64, {}};
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      uint8_t v = (x + y) % 2 ? 255 : 0;
+      image.rgba.insert(image.rgba.end(), {v, v, v, 255});
+    }
+  return image;
+}
+
+// Alpha holes: a 4x4 pattern of opaque and clear cells (nearest filtering keeps the edges sharp at every level).
+Image holes() {
+  Image image{"holes", 16, 16, {}};
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      bool open = ((x / 4) + (y / 4)) % 2 == 0;
+      image.rgba.insert(image.rgba.end(), {230, 120, 40, static_cast<uint8_t>(open ? 0 : 255)});
+    }
+  return image;
+}
+
+Scene testScene(bool checkerFloor) {
+  test::SceneBuilder b;
+  Scene& s = b.scene;
+  // Isotropic filtering: llvmpipe's anisotropic filter in a compute shader mixes the explicit gradients of a SIMD
+  // vector's lanes (with 8x: mean 0.016 and max 0.53 against the raster path here, only in tiles where several
+  // materials meet, whose lanes hold unrelated triangles; 0.001 / 0.07 isotropic). The GPU run compares the two
+  // paths on Sponza with the default 8x (docs/BENCHMARKS.md).
+  s.samplers.push_back(SamplerDesc{Filter::linear, Filter::linear, true, Wrap::clampToEdge, Wrap::clampToEdge, 1.0f});
+  s.samplers.push_back(SamplerDesc{Filter::nearest, Filter::nearest, false, Wrap::repeat, Wrap::repeat, 1.0f});
+  s.samplers.push_back(SamplerDesc{Filter::linear, Filter::linear, true, Wrap::repeat, Wrap::repeat, 1.0f});
+  s.images.push_back(ramp("base ramp", {0.9f, 0, 0}, {0, 0.8f, 0}, {0.05f, 0.1f, 0.4f}));
+  s.images.push_back(ramp("normal ramp", {0.3f, 0, 0}, {0, 0.3f, 0}, {0.35f, 0.35f, 1.0f}));
+  s.images.push_back(ramp("metallic-roughness ramp", {0, 0.7f, 0}, {0, 0, 0.9f}, {0, 0.2f, 0.05f}));
+  s.images.push_back(checker());
+  s.images.push_back(holes());
+  s.images.push_back(ramp("emissive ramp", {0.5f, 0, 0}, {0, 0, 0.5f}, {0.2f, 0.3f, 0.1f}));
+
+  Material floor;
+  floor.baseColor = {checkerFloor ? 3 : 0, checkerFloor ? 2 : 0};
+  floor.normal = {1, 0};
+  floor.metallicRoughness = {2, 0};
+  floor.occlusion = {2, 0};  // red channel of the same ramp
+  int mFloor = b.addMaterial(floor);
+  Material masked;
+  masked.baseColor = {4, 1};
+  masked.alphaMode = AlphaMode::mask;
+  masked.emissiveFactor = {1.0f, 0.5f, 0.25f};
+  masked.emissive = {5, 0};
+  masked.metallic = 0.0f;
+  masked.roughness = 0.6f;
+  int mMasked = b.addMaterial(masked);
+  Material twoSided;
+  twoSided.baseColorFactor = {0.2f, 0.7f, 0.3f, 1.0f};
+  twoSided.doubleSided = true;
+  twoSided.metallic = 0.3f;
+  twoSided.roughness = 0.4f;
+  int mTwoSided = b.addMaterial(twoSided);
+
+  b.addQuad({0, 0, -3}, {4, 0, 0}, {0, 0, -5}, mFloor);         // the floor y = 0 from z = -8 to 2, facing +y
+  b.addQuad({-0.8f, 0.9f, -1}, {0.7f, 0, 0}, {0, 0.7f, 0}, mMasked);  // facing the camera
+  b.addQuad({1.0f, 0.8f, -2}, {0, 0.6f, 0}, {0.5f, 0, -0.5f}, mTwoSided);  // turned so the camera sees its back
+  Light sun;
+  sun.type = LightType::directional;
+  sun.intensity = 3.0f;
+  b.addLight(sun, {0, 5, 0}, glm::normalize(glm::vec3(0.3f, -1.0f, -0.4f)));
+  Light lamp;
+  lamp.intensity = 4.0f;
+  b.addLight(lamp, {0.5f, 1.2f, -1.0f}, {0, -1, 0});
+  Camera camera;
+  camera.yfov = 1.0f;
+  camera.znear = 0.05f;
+  camera.zfar = 100.0f;
+  b.addCamera(camera, {0, 1.4f, 2.5f}, {0, 0.3f, -2});
+  return b.build();
+}
+
+ImageRGBA32F render(const Scene& scene, GBufferPath path, const std::string& view) {
+  Settings settings;
+  settings.voxel.enabled = false;
+  settings.render.gbuffer = path;
+  applySetting(settings, "render.debugView=" + view);
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
+  return renderer.readHdr();
+}
+
+struct Difference {
+  float max = 0.0f, mean = 0.0f;
+  std::vector<float> perPixel;
+};
+
+// Largest channel difference per pixel (rgb).
+Difference compare(const ImageRGBA32F& a, const ImageRGBA32F& b) {
+  Difference d;
+  for (size_t p = 0; p < a.pixels.size() / 4; ++p) {
+    float m = 0.0f;
+    for (size_t c = 0; c < 3; ++c) m = std::max(m, std::abs(a.pixels[4 * p + c] - b.pixels[4 * p + c]));
+    d.perPixel.push_back(m);
+    d.max = std::max(d.max, m);
+    d.mean += m;
+  }
+  d.mean /= static_cast<float>(std::max<size_t>(d.perPixel.size(), 1));
+  return d;
+}
+
+TEST_F(VisibilityTest, CoversExactlyTheRasterPixelsAtTheSameDepth) {
+  Scene scene = testScene(false);
+  ImageRGBA32F raster = render(scene, GBufferPath::raster, "depth");
+  ImageRGBA32F visibility = render(scene, GBufferPath::visibility, "depth");
+  int surface = 0;
+  for (size_t p = 0; p < raster.pixels.size(); p += 4) {
+    surface += raster.pixels[p] > 0.0f;
+    ASSERT_EQ(raster.pixels[p], visibility.pixels[p]) << "pixel " << p / 4;  // one vertex shader, one rasterizer
+  }
+  // The scene fills most of the image, and the masked quad's holes show the floor behind it.
+  EXPECT_GT(surface, kSize * kSize / 2);
+  EXPECT_LT(surface, kSize * kSize);
+}
+
+TEST_F(VisibilityTest, EveryGBufferChannelMatchesTheRasterGBuffer) {
+  Scene scene = testScene(false);
+  // Tolerances: the albedo target is 8-bit sRGB (one step is up to 0.013 in linear near 1) and the resolve's
+  // barycentrics come from a ray/plane hit in float rather than the rasterizer's interpolation, which moves a texel
+  // lookup by a fraction of a texel on a ramp of at most 0.9 per 64 texels; 0.02 holds both. Normals are 16-bit
+  // octahedral (1e-4) after normal mapping with the same ramp.
+  for (const char* view : {"albedo", "normal", "roughness", "metallic", "emissive"}) {
+    ImageRGBA32F a = render(scene, GBufferPath::raster, view), b = render(scene, GBufferPath::visibility, view);
+    Difference d = compare(a, b);
+    EXPECT_LT(d.max, 0.02f) << view << ": mean " << d.mean;
+  }
+}
+
+TEST_F(VisibilityTest, TextureLevelOfDetailFollowsTheRasterizer) {
+  // The checker's levels differ (black and white at level 0, grey above), so this measures which level each path
+  // samples. The rasterizer takes derivatives per 2x2 quad, the resolve per pixel (the rays through the next pixel
+  // right and up): they differ where the level changes between neighbouring pixels. Measured on llvmpipe: mean
+  // 0.0010, max 0.068; the limits hold the mean to 0.003 and no pixel past 0.15 (a level's contrast here is 0.5).
+  Scene scene = testScene(true);
+  Difference d =
+      compare(render(scene, GBufferPath::raster, "albedo"), render(scene, GBufferPath::visibility, "albedo"));
+  EXPECT_LT(d.mean, 0.003f);
+  EXPECT_LT(d.max, 0.15f);
+}
+
+TEST_F(VisibilityTest, LitImageMatchesTheRasterGBuffer) {
+  // A sun with its shadow map and a point light over the same G-buffer: within the tolerances above, relative to
+  // the brightest pixel.
+  Scene scene = testScene(false);
+  ImageRGBA32F raster = render(scene, GBufferPath::raster, "final");
+  Difference d = compare(raster, render(scene, GBufferPath::visibility, "final"));
+  float peak = *std::max_element(raster.pixels.begin(), raster.pixels.end());
+  EXPECT_GT(peak, 0.0f);
+  EXPECT_LT(d.max / peak, 0.03f) << "mean " << d.mean;
+}
+
+}  // namespace
+}  // namespace lucent
