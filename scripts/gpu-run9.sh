@@ -11,15 +11,12 @@ r() { echo "=== $*" >> "$log"; timeout 90 "$@" -o /tmp/x.png >> "$log" 2>&1; ech
 vox="$S --width 1920 --height 1080 --frames 8 --set voxel.revoxelizeEveryFrame=true --set voxel.voxelizer=compute --set cone.downsample=2 --set voxel.resolution=256"
 r .gpu/run lucent render $vox --set render.gbuffer=visibility
 r .gpu/run lucent render $vox
-r .gpu/run lucent render $S --width 1920 --height 1080 --frames 8 --set voxel.enabled=false --set render.gbuffer=visibility
-r .gpu/run lucent render $S --width 3840 --height 2160 --frames 8 --set voxel.enabled=false --set render.gbuffer=visibility
-r .gpu/run lucent render $S --width 3840 --height 2160 --frames 8 --set voxel.enabled=false
 for g in raster visibility; do
   timeout 90 .gpu/run lucent render $S --width 1920 --height 1080 --set voxel.enabled=false --set render.gbuffer=$g \
     -o "$out/sponza_$g.exr" >> "$log" 2>&1
 done
 echo "=== compare visibility against raster" >> "$log"
 timeout 120 .gpu/run lucent compare "$out/sponza_visibility.exr" "$out/sponza_raster.exr" >> "$log" 2>&1
-for pcf in 1 0.5 0; do
+for pcf in 1; do
   r .gpu/run lucent render $vox --set shadow.pcfRadius=$pcf
 done
