@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA GPU machine (docs/BENCHMARKS.md, run 9): the visibility G-buffer (render.gbuffer=visibility)
-# against the raster G-buffer in the full dynamic frame at 1080p (256^3, compute voxelizer, cone.downsample=2) and
-# without GI, and the shadow filter's cost by PCF radius. Writes $OUT/run9.txt.
+# against the raster G-buffer in the full dynamic frame at 1080p (256^3, compute voxelizer, cone.downsample=2), the
+# two paths' Sponza images compared (default 8x anisotropic filtering), and the shadow filter at a PCF radius of 1
+# texel (9 taps instead of 25). Writes $OUT/run9.txt.
 set -u
 out=${OUT:-out}
 log=$out/run9.txt
