@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA GPU machine (docs/BENCHMARKS.md, run 9): the visibility G-buffer (render.gbuffer=visibility)
 # against the raster G-buffer in the full dynamic frame at 1080p (256^3, compute voxelizer, cone.downsample=2), the
-# two paths' Sponza images compared (default 8x anisotropic filtering), and the shadow filter at a PCF radius of 1
-# texel (9 taps instead of 25). Writes $OUT/run9.txt.
+# two paths' Sponza images compared (default 8x anisotropic filtering), and the shadow filter at one tap (PCF radius 0;
+# the default 1.5 texels now takes 9 taps). Writes $OUT/run9.txt.
 set -u
 out=${OUT:-out}
 log=$out/run9.txt
@@ -18,6 +18,6 @@ for g in raster visibility; do
 done
 echo "=== compare visibility against raster" >> "$log"
 timeout 120 .gpu/run lucent compare "$out/sponza_visibility.exr" "$out/sponza_raster.exr" >> "$log" 2>&1
-for pcf in 1; do
+for pcf in 0; do
   r .gpu/run lucent render $vox --set shadow.pcfRadius=$pcf
 done
