@@ -1,6 +1,6 @@
 // The renderer: owns the scene's GPU data, the frame's targets and the ordered pass list
-//   shadow maps -> voxelize -> inject -> voxel mips -> depth pre-pass -> g-buffer (deferred; or, with
-//   render.gbuffer = visibility, visibility buffer -> material bins -> g-buffer resolve) -> light grid cells ->
+//   shadow maps -> voxelize -> inject -> voxel mips -> visibility buffer -> material bins -> g-buffer resolve
+//   (deferred; render.gbuffer = raster: depth pre-pass -> g-buffer; forward: depth pre-pass) -> light grid cells ->
 //   light assignment (light grid) -> cone tracing (deferred) -> deferred lighting | forward shading ->
 //   voxel debug view -> tone map
 // and runs it once per render() call; each pass decides from the settings whether it runs. Needs a current OpenGL

@@ -48,7 +48,7 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        {"raster", "visibility"},
        enumPointer(s.render.gbuffer)},
       {"render.depthPrepass",
-       "depth-only pass before the G-buffer so each pixel is shaded once",
+       "raster G-buffer: depth-only pass before the G-buffer so each pixel is shaded once",
        0,
        1,
        {},

@@ -94,9 +94,10 @@ struct ConeSettings {
 
 enum class ShadingPath { deferred, forward };
 // How deferred shading fills its G-buffer. raster: a depth pre-pass, then a second raster pass sampling the
-// materials in the fragment stage. visibility: one raster pass writing each pixel's draw and triangle, then the
-// G-buffer resolved in compute, one dispatch per material over its pixels (the raster front end and the fragment
-// stage are a small part of compute-first GPUs: docs/BENCHMARKS.md).
+// materials in the fragment stage. visibility (default): one raster pass writing each pixel's draw and triangle, then
+// the G-buffer resolved in compute, one dispatch per material over the 8x8 tiles that show it (the raster front end
+// and the fragment stage are a small part of compute-first GPUs: 1.94 instead of 2.89 ms on an H100 at 1080p,
+// docs/BENCHMARKS.md run 9).
 enum class GBufferPath { raster, visibility };
 
 struct RenderSettings {
@@ -106,9 +107,9 @@ struct RenderSettings {
   int msaa = 1;                // forward shading's samples per pixel: 1, 2, 4 or 8 (deferred ignores it)
   DebugView debugView = DebugView::final;
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
-  GBufferPath gbuffer = GBufferPath::raster;  // deferred: raster G-buffer, or a visibility buffer resolved in compute
-  bool depthPrepass = true;    // depth-only pass first, so the G-buffer shades each pixel once (overdraw is costly
-                               // on compute-first GPUs)
+  GBufferPath gbuffer = GBufferPath::visibility;  // deferred: a visibility buffer resolved in compute, or the raster G-buffer
+  bool depthPrepass = true;    // raster G-buffer: depth-only pass first, so the G-buffer shades each pixel once
+                               // (overdraw is costly on compute-first GPUs); forward shading always has one
   int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution), [0, 9]
   int voxelViewDirection = 0;  // voxel radiance view: 0 isotropic base, 1..6 directional +X -X +Y -Y +Z -Z, [0, 6]
 };

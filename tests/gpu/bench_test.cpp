@@ -78,7 +78,7 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
   std::regex passColumn("pass_[a-z0-9_]+_ms");
   for (size_t i = leading.size(); i < header.size() - trailing.size(); ++i)
     EXPECT_TRUE(std::regex_match(header[i], passColumn)) << header[i];
-  for (const char* pass : {"pass_g_buffer_ms", "pass_tone_map_ms"})
+  for (const char* pass : {"pass_visibility_buffer_ms", "pass_g_buffer_resolve_ms", "pass_tone_map_ms"})
     EXPECT_NE(std::find(header.begin(), header.end(), pass), header.end()) << pass << " missing from " << lines[0];
 
   auto column = [&](const std::string& name) {
@@ -92,7 +92,7 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
     EXPECT_EQ(fields[2], "48");
     EXPECT_EQ(fields[3], std::to_string(row - 1));
     EXPECT_TRUE(std::regex_match(fields[4], std::regex("[0-9a-f]{16}"))) << fields[4];
-    for (const char* name : {"total_ms", "pass_g_buffer_ms", "memory_mib", "flip", "hdrflip", "relmse", "smape", "bias",
+    for (const char* name : {"total_ms", "pass_g_buffer_resolve_ms", "memory_mib", "flip", "hdrflip", "relmse", "smape", "bias",
                              "psnr", "ssim", "flip_1b", "hdrflip_1b", "relmse_1b"})
       EXPECT_TRUE(isNumber(fields[column(name)])) << name << " = '" << fields[column(name)] << "' in " << lines[row];
     EXPECT_GT(std::stod(fields[column("total_ms")]), 0.0);

@@ -622,7 +622,7 @@ TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
   EXPECT_TRUE(ran("voxelize") && ran("inject radiance") && ran("voxel mipmaps") && ran("cone tracing"));
   renderer.render(view, 16, 16);  // nothing changed: only cone tracing and the screen passes
   EXPECT_FALSE(ran("voxelize") || ran("inject radiance") || ran("voxel mipmaps") || ran("shadow maps"));
-  EXPECT_TRUE(ran("cone tracing") && ran("g-buffer") && ran("deferred lighting"));
+  EXPECT_TRUE(ran("cone tracing") && ran("visibility buffer") && ran("g-buffer resolve") && ran("deferred lighting"));
   renderer.invalidateLighting();  // a light changed: shadows, injection and mips again, no voxelization
   renderer.render(view, 16, 16);
   EXPECT_TRUE(ran("shadow maps") && ran("inject radiance") && ran("voxel mipmaps"));
