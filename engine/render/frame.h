@@ -29,6 +29,7 @@ struct FrameTargets {
   // render.gbuffer = visibility: per pixel the draw index + 1 and the primitive (RG32UI, with `depth`), per material
   // the 8x8 tiles that show it (MaterialBinPass) and an RGBA8 view of `albedo` the resolve stores into.
   gl::Texture visibility, albedoStorage;
+  unsigned visibilityPrimitiveBits = 0;  // the triangle's bits in a packed R32UI texel; 0: RG32UI (lib/visibility.glsl)
   gl::Framebuffer visibilityFramebuffer;
   gl::Buffer materialBins, materialTiles;
   // Forward shading: with MSAA, multisampled RGBA16F radiance and float depth resolved into `hdr`; without, the

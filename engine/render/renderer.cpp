@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <random>
 #include <string_view>
@@ -80,6 +81,7 @@ void Renderer::setSettings(const Settings& settings) {
   bool bouncesChanged = settings_.voxel.bounces != settings.voxel.bounces;
   bool targetsChanged = settings_.render.shading != settings.render.shading ||
                         settings_.render.gbuffer != settings.render.gbuffer ||
+                        settings_.render.visibilityPacking != settings.render.visibilityPacking ||
                         settings_.cone.downsample != settings.cone.downsample ||
                         (settings.render.shading == ShadingPath::forward && settings_.render.msaa != settings.render.msaa);
   const LightSettings& la = settings_.lights;
@@ -323,7 +325,16 @@ void Renderer::resizeTargets(int width, int height) {
   targets_.gbufferFramebuffer.setDrawBuffers(3);
   targets_.gbufferFramebuffer.checkComplete("g-buffer");
   if (settings_.render.gbuffer == GBufferPath::visibility) {
-    targets_.visibility = gl::Texture("visibility (draw, triangle)", {GL_TEXTURE_2D, GL_RG32UI, width, height, 1, 1});
+    // One 32-bit word per pixel when the draws and the largest draw's triangles fit (half the bytes the pass writes
+    // for every fragment it keeps), else two.
+    uint32_t triangles = 1;
+    for (const DrawItem& draw : gpuScene_.draws()) triangles = std::max(triangles, draw.indexCount / 3);
+    auto primitiveBits = std::max(static_cast<unsigned>(std::bit_width(triangles - 1)), 1u);
+    auto drawBits = static_cast<unsigned>(std::bit_width(gpuScene_.draws().size()));  // index + 1, up to the count
+    bool fits = primitiveBits + drawBits <= 32;
+    targets_.visibilityPrimitiveBits = settings_.render.visibilityPacking && fits ? primitiveBits : 0;
+    GLenum format = targets_.visibilityPrimitiveBits > 0 ? GL_R32UI : GL_RG32UI;
+    targets_.visibility = gl::Texture("visibility (draw, triangle)", {GL_TEXTURE_2D, format, width, height, 1, 1});
     // An integer texture is incomplete (texelFetch returns 0) unless both filters are GL_NEAREST.
     glTextureParameteri(targets_.visibility.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(targets_.visibility.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -472,7 +483,8 @@ std::vector<MemoryEntry> Renderer::memory() const {
         targets_.albedo.bytes() + targets_.normal.bytes() + targets_.emissive.bytes() + targets_.depth.bytes();
     entries.push_back({fmt::format("g-buffer ({} B/pixel)", kGBufferBytesPerPixel), gbuffer});
     if (targets_.visibility)
-      entries.push_back({"visibility buffer (8 B/pixel), material bins and tile lists",
+      entries.push_back({fmt::format("visibility buffer ({} B/pixel), material bins and tile lists",
+                                     targets_.visibilityPrimitiveBits > 0 ? 4 : 8),
                          targets_.visibility.bytes() + targets_.materialBins.bytes() + targets_.materialTiles.bytes()});
   } else {
     entries.push_back({fmt::format("forward radiance + depth ({}x MSAA)", targets_.samples),

@@ -108,6 +108,7 @@ struct RenderSettings {
   DebugView debugView = DebugView::final;
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
   GBufferPath gbuffer = GBufferPath::visibility;  // deferred: a visibility buffer resolved in compute, or the raster G-buffer
+  bool visibilityPacking = true;  // visibility G-buffer: draw and triangle in one 32-bit word when they fit (else 64)
   bool depthPrepass = true;    // raster G-buffer: depth-only pass first, so the G-buffer shades each pixel once
                                // (overdraw is costly on compute-first GPUs); forward shading always has one
   int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution), [0, 9]

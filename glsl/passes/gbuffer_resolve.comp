@@ -10,6 +10,7 @@
 #include "lib/common.glsl"
 #include "lib/packing.glsl"
 #include "lib/material.glsl"
+#include "lib/visibility.glsl"
 
 layout(local_size_x = LUCENT_BIN_GROUP, local_size_y = LUCENT_BIN_GROUP) in;
 
@@ -59,7 +60,7 @@ void main() {
   ivec2 pixel = ivec2(tile & 0xffffu, tile >> 16u) * LUCENT_BIN_GROUP + ivec2(gl_LocalInvocationID.xy);
   ivec2 size = ivec2(frame.viewport.xy);
   bool surface = pixel.x < size.x && pixel.y < size.y && texelFetch(gbufferDepth, pixel, 0).r > 0.0;
-  uvec2 vis = surface ? texelFetch(visibility, pixel, 0).xy : uvec2(1u, 0u);
+  uvec2 vis = surface ? decodeVisibility(texelFetch(visibility, pixel, 0).xy) : uvec2(1u, 0u);
   GpuDraw draw = draws[vis.x - 1u];
   bool mine = surface && draw.indices.x == materialIndex;  // else another material's dispatch resolves the pixel
   GpuMaterial material = materials[materialIndex];

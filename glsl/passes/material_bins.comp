@@ -11,6 +11,7 @@
 // A tile visits its distinct materials one by one (the smallest pending first, found by a shared atomicMin): one
 // round per material in the tile, at most 64 + 1, so every loop is bounded.
 #include "lib/common.glsl"
+#include "lib/visibility.glsl"
 
 layout(std430, binding = LUCENT_SSBO_MATERIAL_BINS) buffer BinBlock { MaterialBin bins[]; };
 layout(std430, binding = LUCENT_SSBO_MATERIAL_TILES) writeonly buffer TileBlock { uint tileList[]; };  // tile x | y << 16
@@ -55,7 +56,7 @@ void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = ivec2(frame.viewport.xy);
   bool pending = pixel.x < size.x && pixel.y < size.y && texelFetch(gbufferDepth, pixel, 0).r > 0.0;
-  uint material = pending ? draws[texelFetch(visibility, pixel, 0).x - 1u].indices.x : NONE;
+  uint material = pending ? draws[decodeVisibility(texelFetch(visibility, pixel, 0).xy).x - 1u].indices.x : NONE;
   uint t = gl_LocalInvocationIndex;
   for (uint round = 0u; round <= LUCENT_BIN_GROUP * LUCENT_BIN_GROUP; ++round) {
     if (t == 0u) leader = NONE;

@@ -47,7 +47,7 @@
 #define LUCENT_TEX_SCENE_DEPTH 21        // light grid: the depth pre-pass's depth (multisampled with MSAA)
 #define LUCENT_TEX_CONE_DIFFUSE 22       // cone.downsample > 1: the downsampled traces the upsampling reads
 #define LUCENT_TEX_CONE_SPECULAR 23
-#define LUCENT_TEX_VISIBILITY 24         // visibility G-buffer: draw index + 1 and primitive per pixel (RG32UI)
+#define LUCENT_TEX_VISIBILITY 24         // visibility G-buffer: draw index + 1 and triangle (R32UI or RG32UI)
 
 // Image units
 #define LUCENT_IMG_HDR 0
@@ -78,6 +78,7 @@
 #define LUCENT_LOC_VOXEL_LARGE_REGION 8  // compute voxelizer: the draw's large-triangle header and list start
 #define LUCENT_LOC_MATERIAL_INDEX 9      // visibility G-buffer resolve: the material this dispatch resolves
 #define LUCENT_LOC_MATERIAL_COUNT 10     // visibility G-buffer: materials in the scene (bins)
+#define LUCENT_LOC_VISIBILITY_BITS 11    // visibility G-buffer: bits of the triangle in a packed texel (0: RG32UI)
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

@@ -107,10 +107,11 @@ Scene testScene(bool checkerFloor) {
   return b.build();
 }
 
-ImageRGBA32F render(const Scene& scene, GBufferPath path, const std::string& view) {
+ImageRGBA32F render(const Scene& scene, GBufferPath path, const std::string& view, bool packed = true) {
   Settings settings;
   settings.voxel.enabled = false;
   settings.render.gbuffer = path;
+  settings.render.visibilityPacking = packed;
   applySetting(settings, "render.debugView=" + view);
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
@@ -156,10 +157,13 @@ TEST_F(VisibilityTest, EveryGBufferChannelMatchesTheRasterGBuffer) {
   // barycentrics come from a ray/plane hit in float rather than the rasterizer's interpolation, which moves a texel
   // lookup by a fraction of a texel on a ramp of at most 0.9 per 64 texels; 0.02 holds both. Normals are 16-bit
   // octahedral (1e-4) after normal mapping with the same ramp.
-  for (const char* view : {"albedo", "normal", "roughness", "metallic", "emissive"}) {
-    ImageRGBA32F a = render(scene, GBufferPath::raster, view), b = render(scene, GBufferPath::visibility, view);
-    Difference d = compare(a, b);
-    EXPECT_LT(d.max, 0.02f) << view << ": mean " << d.mean;
+  for (bool packed : {true, false}) {  // draw and triangle in one R32UI word (this scene fits) or in RG32UI
+    SCOPED_TRACE(packed ? "R32UI" : "RG32UI");
+    for (const char* view : {"albedo", "normal", "roughness", "metallic", "emissive"}) {
+      ImageRGBA32F a = render(scene, GBufferPath::raster, view), b = render(scene, GBufferPath::visibility, view, packed);
+      Difference d = compare(a, b);
+      EXPECT_LT(d.max, 0.02f) << view << ": mean " << d.mean;
+    }
   }
 }
 

@@ -22,6 +22,7 @@ void GBufferResolvePass::execute(Frame& frame) {
   glBindImageTexture(LUCENT_IMG_GBUFFER_NORMAL, targets.normal.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16);
   glBindImageTexture(LUCENT_IMG_GBUFFER_EMISSIVE, targets.emissive.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                      GL_R11F_G11F_B10F);
+  glProgramUniform1ui(program_.get(), LUCENT_LOC_VISIBILITY_BITS, targets.visibilityPrimitiveBits);
   glUseProgram(program_.get());
   // Every material's dispatch, back to back: they write disjoint pixels. A material no pixel shows dispatches no
   // work groups. (The material units are rebound here, so later passes bind what they sample.)

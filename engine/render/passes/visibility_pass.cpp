@@ -18,6 +18,7 @@ void VisibilityPass::execute(Frame& frame) {
   glDepthFunc(GL_GREATER);
   glDepthMask(GL_TRUE);
   glFrontFace(GL_CCW);
+  glProgramUniform1ui(program_.get(), LUCENT_LOC_VISIBILITY_BITS, targets.visibilityPrimitiveBits);
   frame.scene.drawAll(program_.get(), true);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
