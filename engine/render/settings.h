@@ -96,8 +96,8 @@ enum class ShadingPath { deferred, forward };
 // How deferred shading fills its G-buffer. raster: a depth pre-pass, then a second raster pass sampling the
 // materials in the fragment stage. visibility (default): one raster pass writing each pixel's draw and triangle, then
 // the G-buffer resolved in compute, one dispatch per material over the 8x8 tiles that show it (the raster front end
-// and the fragment stage are a small part of compute-first GPUs: 1.94 instead of 2.89 ms on an H100 at 1080p,
-// docs/BENCHMARKS.md run 9).
+// and the fragment stage are a small part of compute-first GPUs: 1.61 instead of 2.89 ms on an H100 at 1080p,
+// docs/BENCHMARKS.md runs 9 and 10).
 enum class GBufferPath { raster, visibility };
 
 struct RenderSettings {
