@@ -324,7 +324,7 @@ void Renderer::resizeTargets(int width, int height) {
   targets_.gbufferFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
   targets_.gbufferFramebuffer.setDrawBuffers(3);
   targets_.gbufferFramebuffer.checkComplete("g-buffer");
-  if (settings_.render.gbuffer == GBufferPath::visibility) {
+  if (usesVisibilityGBuffer(settings_)) {
     // One 32-bit word per pixel when the draws and the largest draw's triangles fit (half the bytes the pass writes
     // for every fragment it keeps), else two.
     uint32_t triangles = 1;

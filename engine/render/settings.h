@@ -154,6 +154,12 @@ struct Settings {
   LightSettings lights;
 };
 
+// Deferred shading fills its G-buffer from the visibility buffer (VisibilityPass, MaterialBinPass,
+// GBufferResolvePass run).
+inline bool usesVisibilityGBuffer(const Settings& s) {
+  return s.render.shading == ShadingPath::deferred && s.render.gbuffer == GBufferPath::visibility;
+}
+
 // One row of the table: a pointer into a Settings instance plus its metadata.
 struct SettingEntry {
   std::string key;  // "group.name"

@@ -13,10 +13,7 @@ class MaterialBinPass final : public Pass {
  public:
   MaterialBinPass();
   const char* name() const override { return "material bins"; }
-  bool shouldRun(const Frame& frame) const override {
-    return frame.settings.render.shading == ShadingPath::deferred &&
-           frame.settings.render.gbuffer == GBufferPath::visibility;
-  }
+  bool shouldRun(const Frame& frame) const override { return usesVisibilityGBuffer(frame.settings); }
   void execute(Frame& frame) override;
 
  private:

@@ -13,10 +13,7 @@ class VisibilityPass final : public Pass {
  public:
   VisibilityPass();
   const char* name() const override { return "visibility buffer"; }
-  bool shouldRun(const Frame& frame) const override {
-    return frame.settings.render.shading == ShadingPath::deferred &&
-           frame.settings.render.gbuffer == GBufferPath::visibility;
-  }
+  bool shouldRun(const Frame& frame) const override { return usesVisibilityGBuffer(frame.settings); }
   void execute(Frame& frame) override;
 
  private:
