@@ -16,8 +16,9 @@ class VisibilityTest : public test::GpuTest {};
 
 constexpr int kSize = 96;
 
-// A 64x64 image whose channels are smooth functions of the texel: what it shows does not depend on the mip level
-// sampled (a 2x2 box filter keeps a linear ramp), so both paths must agree to rounding.
+// A 64x64 image whose channels are smooth functions of the texel: what it shows barely depends on the mip level
+// sampled (a 2x2 box filter keeps a linear ramp; the sRGB base colour's decoding bends it a little), so both paths
+// must agree to rounding.
 Image ramp(const std::string& name, glm::vec3 dx, glm::vec3 dy, glm::vec3 base, uint8_t alpha = 255) {
   Image image{name, 64, 64, {}};
   for (int y = 0; y < 64; ++y)

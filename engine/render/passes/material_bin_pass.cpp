@@ -20,7 +20,8 @@ void MaterialBinPass::execute(Frame& frame) {
   auto groups = [](int pixels) { return static_cast<GLuint>((pixels + LUCENT_BIN_GROUP - 1) / LUCENT_BIN_GROUP); };
   for (const gl::Program* program : {&count_, &offsets_, &scatter_}) {
     glProgramUniform1ui(program->get(), LUCENT_LOC_MATERIAL_COUNT, materials);
-    if (program != &offsets_) glProgramUniform1ui(program->get(), LUCENT_LOC_VISIBILITY_BITS, targets.visibilityPrimitiveBits);
+    if (program != &offsets_)
+      glProgramUniform1ui(program->get(), LUCENT_LOC_VISIBILITY_BITS, targets.visibilityPrimitiveBits);
     glUseProgram(program->get());
     if (program == &offsets_)
       glDispatchCompute(1, 1, 1);
