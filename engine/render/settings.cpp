@@ -126,6 +126,12 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        3,
        {"auto", "hardware", "geometry-shader", "off"},
        enumPointer(s.voxel.conservative)},
+      {"voxel.groupAverageSlots",
+       "compute voxelizer: shared-memory slots a work group sums its voxel writes in before merging them (0: off)",
+       0,
+       1024,
+       {},
+       &s.voxel.groupAverageSlots},
       {"voxel.exactCoverage",
        "write only the voxels a triangle overlaps (exact test per conservative candidate)",
        0,
@@ -316,6 +322,9 @@ json toJson(const SettingEntry& entry) {
 void validateSettings(const Settings& settings, const std::string& origin) {
   int resolution = settings.voxel.resolution;
   if ((resolution & (resolution - 1)) != 0) fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
+  int slots = settings.voxel.groupAverageSlots;
+  if (slots != 0 && (slots < 64 || (slots & (slots - 1)) != 0))
+    fail("{}: voxel.groupAverageSlots = {} must be 0 or a power of two in [64, 1024]", origin, slots);
   int tile = settings.lights.tileSize;
   if (tile != 8 && tile != 16 && tile != 32) fail("{}: lights.tileSize = {} must be 8, 16 or 32", origin, tile);
   int cluster = settings.lights.clusterTileSize;

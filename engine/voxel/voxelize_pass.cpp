@@ -1,6 +1,9 @@
 #include "voxel/voxelize_pass.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "glsl/shared/bindings.h"
@@ -33,10 +36,13 @@ void VoxelizePass::execute(Frame& frame) {
     hi = v.regionMax;
   }
   bool useCompute = frame.settings.voxel.voxelizer == Voxelizer::compute;
-  if (useCompute && !compute_) {
-    compute_ = gl::Program("voxelize compute", {"passes/voxelize_compute.comp"});
-    computeLarge_ =
-        gl::Program("voxelize compute large triangles", {"passes/voxelize_compute.comp"}, {"LUCENT_VOXELIZE_LARGE"});
+  int slots = frame.settings.voxel.groupAverageSlots;
+  if (useCompute && (!compute_ || slots != computeSlots_)) {
+    std::string slotsDefine = fmt::format("LUCENT_VOXEL_GROUP_SLOTS {}", slots);
+    compute_ = gl::Program("voxelize compute", {"passes/voxelize_compute.comp"}, {slotsDefine});
+    computeLarge_ = gl::Program("voxelize compute large triangles", {"passes/voxelize_compute.comp"},
+                                {"LUCENT_VOXELIZE_LARGE", slotsDefine});
+    computeSlots_ = slots;
   }
   for (GLuint program : {program_.get(), compute_ ? compute_.get() : 0u, computeLarge_ ? computeLarge_.get() : 0u})
     if (program) {

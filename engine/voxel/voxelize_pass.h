@@ -26,6 +26,7 @@ class VoxelizePass final : public Pass {
 
   gl::Program program_;
   gl::Program compute_, computeLarge_;  // compute voxelizer: 64 triangles a group; one large triangle a group
+  int computeSlots_ = 0;                // the voxel.groupAverageSlots compute_ was built with
   gl::Program clear_;                   // clears the region to voxelize (voxel_clear.comp)
   gl::Framebuffer framebuffer_;         // no attachments: the fragment shader writes images only
 };

@@ -6,7 +6,7 @@
 //   runs out of retries is dropped and counted in VoxelStats (a later writer still lands);
 // - the count saturates at 255 (8 bits) instead of wrapping to 0: beyond 255 writers each new value moves the
 //   average by 1/255 of its difference, an exponential moving average over roughly the last 255 values, and the
-//   stored value stays within [min, max] of the values written (tests/gpu/voxel_atomics_test.cpp states the bound);
+//   stored value stays within [min, max] of the values written (tests/gpu/voxel_test.cpp states the bound);
 // - images are declared globally and the function is stamped out per image by a macro: GLSL cannot pass images by
 //   reference, and the seed design deadlocked when it tried to average into several textures at once.
 #pragma once
@@ -14,20 +14,25 @@
 
 layout(std430, binding = LUCENT_SSBO_VOXEL_STATS) buffer VoxelStatsBlock { VoxelStats voxelStats; };
 
-#define LUCENT_DEFINE_VOXEL_AVERAGE(NAME, IMAGE)                                             \
-  void NAME(ivec3 coord, vec3 value) {                                                       \
-    vec3 value255 = clamp(value, 0.0, 1.0) * 255.0;                                          \
-    /* The first swap assumes an empty voxel; its result is the stored value. (Starting from an imageLoad of     \
-       the coherent image instead measured 5.8x slower on an H100: docs/BENCHMARKS.md, run 2.) */              \
-    uint expected = 0u;                                                                      \
-    uint desired = packVoxelValue(value255, 1u);                                             \
-    for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS; ++i) {                              \
-      uint previous = imageAtomicCompSwap(IMAGE, coord, expected, desired);                  \
-      if (previous == expected) return;                                                      \
-      expected = previous;                                                                   \
-      vec4 current = unpackVoxelValue(previous);                                             \
-      float count = min(current.a + 1.0, 255.0);                                             \
-      desired = packVoxelValue(current.rgb + (value255 - current.rgb) / count, uint(count)); \
-    }                                                                                        \
-    atomicAdd(voxelStats.counters.x, 1u);                                                    \
-  }
+// NAME(coord, value) folds one value in [0, 1] into IMAGE's voxel; MERGE(coord, mean255, n) folds n values of
+// mean mean255 (in [0, 255]) at once, as n single writes would (the weight of the stored average is its count): the
+// compute voxelizer's work groups sum their writes to one voxel in shared memory first (lib/voxel_group_average.glsl)
+// and merge each sum with one such loop.
+#define LUCENT_DEFINE_VOXEL_AVERAGE(NAME, MERGE, IMAGE)                                              \
+  void MERGE(ivec3 coord, vec3 mean255, uint n) {                                           \
+    /* The first swap assumes an empty voxel; its result is the stored value. (Starting from an imageLoad of          \
+       the coherent image instead measured 5.8x slower on an H100: docs/BENCHMARKS.md, run 2.) */                   \
+    uint expected = 0u;                                                                           \
+    uint desired = packVoxelValue(mean255, n);                                                    \
+    for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS; ++i) {                                   \
+      uint previous = imageAtomicCompSwap(IMAGE, coord, expected, desired);                       \
+      if (previous == expected) return;                                                           \
+      expected = previous;                                                                        \
+      vec4 current = unpackVoxelValue(previous);                                                  \
+      /* a saturated count weighs as 255 (a single write moves the average by 1/255 of its difference) */          \
+      float count = current.a + float(n), weight = float(n) / min(count, max(255.0, float(n)));   \
+      desired = packVoxelValue(current.rgb + (mean255 - current.rgb) * weight, uint(min(count, 255.0)));           \
+    }                                                                                             \
+    atomicAdd(voxelStats.counters.x, 1u);                                                         \
+  }                                                                                               \
+  void NAME(ivec3 coord, vec3 value) { MERGE(coord, clamp(value, 0.0, 1.0) * 255.0, 1u); }

@@ -26,9 +26,9 @@ in GeometryOut {
   flat vec3 corner2;
 } fin;
 
-LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, voxelAlbedo)
-LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, voxelNormal)
-LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, voxelEmission)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, mergeAlbedo, voxelAlbedo)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, mergeNormal, voxelNormal)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, mergeEmission, voxelEmission)
 
 void main() {
   vec2 pixel = gl_FragCoord.xy;

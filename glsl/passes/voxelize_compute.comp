@@ -45,9 +45,9 @@ layout(std430, binding = LUCENT_SSBO_SCENE_INDICES) readonly buffer IndexBlock {
 // largeRegion.x, and their indices from largeRegion.y on (room for all the draw's triangles).
 layout(std430, binding = LUCENT_SSBO_VOXEL_LARGE_TRIANGLES) buffer LargeTriangleBlock { uint largeData[]; };
 
-LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, voxelAlbedo)
-LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, voxelNormal)
-LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, voxelEmission)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, mergeAlbedo, voxelAlbedo)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, mergeNormal, voxelNormal)
+LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, mergeEmission, voxelEmission)
 
 struct Triangle {
   vec4 s0, s1, s2;  // corners in voxel units, dominant axis last; w: s0 depth gradient x, s1 gradient y, s2 axis
@@ -114,6 +114,77 @@ vec3 nearestBarycentrics(vec3 p, vec3 a, vec3 b, vec3 c) {
   return w / max(w.x + w.y + w.z, 1e-30);
 }
 
+// Writes one voxel's attributes (each in [0, 1]) with one compare-and-swap average per attribute.
+void writeVoxelDirect(ivec3 v, vec3 albedo, vec3 normal, vec3 emission) {
+  averageAlbedo(v, albedo);
+  averageNormal(v, normal);
+  if (voxel.modes.z != 0u) averageEmission(v, emission);
+}
+
+#if !defined(LUCENT_VOXELIZE_LARGE) && LUCENT_VOXEL_GROUP_SLOTS > 0
+// Group averages (voxel.groupAverageSlots): 64 neighbouring triangles of a draw write many of the same voxels, and
+// the compare-and-swap loops of writers to one voxel retry once for every writer that lands before them. So the
+// group first sums its writes per voxel in a shared hash table (open addressing, a few probes), then merges each
+// voxel's sum into the volume with one weighted compare-and-swap loop per attribute (MERGE in
+// lib/voxel_atomics.glsl). A write that finds no free slot takes the direct path; the result is the same average.
+// Sums are fixed point in 1/16 of an 8-bit step: at most 64 x 256 columns x 3 layers writes of 4080 fit 32 bits.
+#if (LUCENT_VOXEL_GROUP_SLOTS & (LUCENT_VOXEL_GROUP_SLOTS - 1)) != 0
+#error "LUCENT_VOXEL_GROUP_SLOTS must be a power of two"
+#endif
+const uint EMPTY_SLOT = 0xffffffffu, SLOT_PROBES = 8u;
+shared uint slotVoxel[LUCENT_VOXEL_GROUP_SLOTS];   // x + r (y + r z), or EMPTY_SLOT
+shared uint slotCount[LUCENT_VOXEL_GROUP_SLOTS];   // writes summed
+shared uint slotSum[LUCENT_VOXEL_GROUP_SLOTS * 9];  // albedo, normal, emission (rgb each), 16ths of 8-bit steps
+
+void clearSlots(uint t) {
+  for (uint s = t; s < uint(LUCENT_VOXEL_GROUP_SLOTS); s += uint(LUCENT_VOXELIZE_GROUP)) {
+    slotVoxel[s] = EMPTY_SLOT;
+    slotCount[s] = 0u;
+    for (uint c = 0u; c < 9u; ++c) slotSum[9u * s + c] = 0u;
+  }
+}
+
+void addToSlot(uint s, uint offset, vec3 value) {
+  uvec3 q = uvec3(clamp(value, 0.0, 1.0) * (255.0 * 16.0) + 0.5);
+  atomicAdd(slotSum[9u * s + offset], q.x);
+  atomicAdd(slotSum[9u * s + offset + 1u], q.y);
+  atomicAdd(slotSum[9u * s + offset + 2u], q.z);
+}
+
+void writeVoxel(ivec3 v, vec3 albedo, vec3 normal, vec3 emission) {
+  uint r = uint(voxelResolution()), key = uint(v.x) + r * (uint(v.y) + r * uint(v.z));
+  uint home = (key * 2654435761u) >> (32u - uint(findMSB(uint(LUCENT_VOXEL_GROUP_SLOTS))));  // Fibonacci hashing
+  for (uint probe = 0u; probe < SLOT_PROBES; ++probe) {
+    uint s = (home + probe) & uint(LUCENT_VOXEL_GROUP_SLOTS - 1);
+    uint previous = atomicCompSwap(slotVoxel[s], EMPTY_SLOT, key);
+    if (previous != EMPTY_SLOT && previous != key) continue;
+    atomicAdd(slotCount[s], 1u);
+    addToSlot(s, 0u, albedo);
+    addToSlot(s, 3u, normal);
+    if (voxel.modes.z != 0u) addToSlot(s, 6u, emission);
+    return;
+  }
+  writeVoxelDirect(v, albedo, normal, emission);
+}
+
+// After a barrier: every filled slot's sums merged into the volumes.
+void flushSlots(uint t) {
+  uint r = uint(voxelResolution());
+  for (uint s = t; s < uint(LUCENT_VOXEL_GROUP_SLOTS); s += uint(LUCENT_VOXELIZE_GROUP)) {
+    uint key = slotVoxel[s], n = slotCount[s];
+    if (key == EMPTY_SLOT || n == 0u) continue;
+    ivec3 v = ivec3(key % r, (key / r) % r, key / (r * r));
+    float scale = 1.0 / (16.0 * float(n));
+    mergeAlbedo(v, vec3(slotSum[9u * s], slotSum[9u * s + 1u], slotSum[9u * s + 2u]) * scale, n);
+    mergeNormal(v, vec3(slotSum[9u * s + 3u], slotSum[9u * s + 4u], slotSum[9u * s + 5u]) * scale, n);
+    if (voxel.modes.z != 0u)
+      mergeEmission(v, vec3(slotSum[9u * s + 6u], slotSum[9u * s + 7u], slotSum[9u * s + 8u]) * scale, n);
+  }
+}
+#else
+void writeVoxel(ivec3 v, vec3 albedo, vec3 normal, vec3 emission) { writeVoxelDirect(v, albedo, normal, emission); }
+#endif
+
 // Writes the triangle into the voxels of candidate column `local` that it overlaps.
 void voxelizeColumn(Triangle tri, uint local) {
   int x = int(tri.columns.x + local % tri.columns.z), y = int(tri.columns.y + local / tri.columns.z);
@@ -139,12 +210,9 @@ void voxelizeColumn(Triangle tri, uint local) {
     vec4 baseColor = material.baseColorFactor * textureLod(baseColorTexture, uv, tri.uv2.z);
     if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) continue;
     vec3 N = normalize(w.x * tri.n0.xyz + w.y * tri.n1.xyz + w.z * tri.n2.xyz);
-    averageAlbedo(v, baseColor.rgb);
-    averageNormal(v, N * 0.5 + 0.5);
-    if (voxel.modes.z != 0u) {
-      vec3 emission = material.emissive.rgb * textureLod(emissiveTexture, uv, tri.uv2.w).rgb;
-      averageEmission(v, emission / voxel.emission.x);
-    }
+    vec3 emission = vec3(0.0);
+    if (voxel.modes.z != 0u) emission = material.emissive.rgb * textureLod(emissiveTexture, uv, tri.uv2.w).rgb;
+    writeVoxel(v, baseColor.rgb, N * 0.5 + 0.5, emission / voxel.emission.x);
   }
 }
 
@@ -162,6 +230,9 @@ shared Triangle groupTriangles[LUCENT_VOXELIZE_GROUP];
 
 void main() {
   uint t = gl_LocalInvocationIndex;
+#if LUCENT_VOXEL_GROUP_SLOTS > 0
+  clearSlots(t);  // the scan's first barrier orders it before any write
+#endif
   uint triangle = (gl_WorkGroupID.x + gl_NumWorkGroups.x * gl_WorkGroupID.y) * uint(LUCENT_VOXELIZE_GROUP) + t;
   Triangle tri;
   uint count = setupTriangle(triangle, tri);
@@ -182,5 +253,9 @@ void main() {
     uint j = groupRunHolding(i);
     voxelizeColumn(groupTriangles[j], i - groupRunStart(j));
   }
+#if LUCENT_VOXEL_GROUP_SLOTS > 0
+  barrier();
+  flushSlots(t);
+#endif
 }
 #endif

@@ -74,6 +74,20 @@ void SceneBuilder::addTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int materi
               {0, 1, 2}, material, "triangle");
 }
 
+void SceneBuilder::addTriangles(const std::vector<std::array<glm::vec3, 3>>& triangles, int material) {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+  for (const auto& t : triangles) {
+    glm::vec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
+    n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+    for (const glm::vec3& p : t) {
+      indices.push_back(static_cast<uint32_t>(vertices.size()));
+      vertices.push_back(Vertex{p, n, glm::vec4(1, 0, 0, 1), {0, 0}});
+    }
+  }
+  addMeshNode(scene, vertices, indices, material, "triangles");
+}
+
 void SceneBuilder::addBox(glm::vec3 lo, glm::vec3 hi, bool inward, int material) {
   glm::vec3 c = 0.5f * (lo + hi), h = 0.5f * (hi - lo);
   float s = inward ? -1.0f : 1.0f;

@@ -3,7 +3,9 @@
 // scenes with analytic answers (closed box, open plane, emissive furnace, two sealed rooms).
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
+#include <map>
 #include <random>
 #include <set>
 
@@ -193,26 +195,31 @@ TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
   // the running mean weights earlier rounding errors by k/n, so the error stays a few steps for N <= 255. Past 255
   // the count saturates and the value becomes an exponential moving average over ~the last 255 writes, whose
   // distance from the mean of all N depends on the order writers land; for these colours it stays within 8 steps.
+  // Merged groups (group > 1: each writer folds the exact mean of `group` colours in with weight `group`, as the
+  // compute voxelizer's group averages do) round once per merge, so the same bounds hold.
   const std::vector<std::pair<uint32_t, double>> cases = {{1, 0.5}, {7, 2.0}, {255, 6.0}, {1000, 8.0}};
-  for (auto [count, bound] : cases) {
-    glm::dvec3 mean(0.0);
-    for (uint32_t i = 0; i < count; ++i) mean += testColor(i);
-    mean /= count;
-    for (int run = 0; run < 5; ++run) {
-      const GLuint empty = 0;
-      glClearTexImage(target.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
-      glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, target.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
-      glProgramUniform1ui(program.get(), 0, count);
-      program.use();
-      glDispatchCompute((count + 63) / 64, 1, 1);
-      glMemoryBarrier(GL_ALL_BARRIER_BITS);
-      uint32_t stored = readVolume(target)[0];
-      glm::dvec3 value(stored & 255u, (stored >> 8) & 255u, (stored >> 16) & 255u);
-      EXPECT_EQ(stored >> 24, std::min(count, 255u)) << "count " << count;
-      for (int c = 0; c < 3; ++c)
-        EXPECT_LE(std::abs(value[c] - mean[c] * 255.0), bound) << "N " << count << " run " << run << " channel " << c;
+  for (uint32_t group : {1u, 16u})
+    for (auto [count, bound] : cases) {
+      SCOPED_TRACE("group " + std::to_string(group));
+      glm::dvec3 mean(0.0);
+      for (uint32_t i = 0; i < count; ++i) mean += testColor(i);
+      mean /= count;
+      for (int run = 0; run < 5; ++run) {
+        const GLuint empty = 0;
+        glClearTexImage(target.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+        glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, target.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+        glProgramUniform1ui(program.get(), 0, count);
+        glProgramUniform1ui(program.get(), 1, group);
+        program.use();
+        glDispatchCompute((count + 63) / 64, 1, 1);
+        glMemoryBarrier(GL_ALL_BARRIER_BITS);
+        uint32_t stored = readVolume(target)[0];
+        glm::dvec3 value(stored & 255u, (stored >> 8) & 255u, (stored >> 16) & 255u);
+        EXPECT_EQ(stored >> 24, std::min(count, 255u)) << "count " << count;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_LE(std::abs(value[c] - mean[c] * 255.0), bound) << "N " << count << " run " << run << " channel " << c;
+      }
     }
-  }
   gpu::VoxelStats result{};
   glGetNamedBufferSubData(stats.get(), 0, sizeof(result), &result);
   EXPECT_EQ(result.counters.x, 0u) << "writers dropped after exhausting their retries";
@@ -605,6 +612,96 @@ TEST_F(VoxelTest, ComputeVoxelizerMatchesTheRasterizer) {
     EXPECT_EQ(differ, 0u) << "voxels occupied by one voxelizer and not the other";
     EXPECT_EQ(far, 0u) << "channels more than two steps apart";
     EXPECT_LT(otherCounts * 50, occupied) << "voxels that took another number of triangles";
+  }
+}
+
+TEST_F(VoxelTest, GroupAveragesGiveEachVoxelTheMeanOfItsTriangles) {
+  // One draw of 2,000 small triangles of random orientation: 1,500 crowded into a 3x3x3 block of a 32^3 volume (so a
+  // work group of 64 triangles writes each of its voxels many times) and 500 spread over the volume (so 64 slots
+  // overflow into the direct path). Each voxel's stored normal against the CPU mean of n * 0.5 + 0.5 over the
+  // triangles the reference overlap test puts in it, with group averages off, on with 64 slots and with 256.
+  const int resolution = 32;
+  const double voxel = 1.0 / resolution;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto point = [&] { return glm::dvec3(unit(random), unit(random), unit(random)); };
+  std::vector<std::array<glm::vec3, 3>> triangles;
+  for (int i = 0; i < 2000; ++i) {
+    glm::dvec3 p = i < 1500 ? (6.0 + 3.0 * point()) * voxel : 0.05 + 0.9 * point();
+    glm::dvec3 d1 = (point() - 0.5) * 0.8 * voxel, d2 = (point() - 0.5) * 0.8 * voxel;
+    triangles.push_back({glm::vec3(p), glm::vec3(p + d1), glm::vec3(p + d2)});
+  }
+  // The reference: per voxel, how many triangles overlap it and the sum of their n * 0.5 + 0.5 in 8-bit steps.
+  std::map<std::array<int, 3>, std::pair<int, glm::dvec3>> reference;
+  for (const auto& t : triangles) {
+    glm::dvec3 a(t[0]), b(t[1]), c(t[2]);
+    glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    for (const auto& v : referenceVoxels({{a, b, c}}, resolution)) {
+      auto& [count, sum] = reference[v];
+      ++count;
+      sum += (n * 0.5 + 0.5) * 255.0;
+    }
+  }
+  size_t crowded = 0;
+  for (const auto& [v, entry] : reference) crowded += entry.first >= 32;
+  EXPECT_GT(crowded, 20u) << "voxels written by at least 32 triangles";
+
+  for (int slots : {0, 64, 256}) {
+    SCOPED_TRACE("slots " + std::to_string(slots));
+    test::SceneBuilder builder;
+    Material white;
+    builder.addTriangles(triangles, builder.addMaterial(white));
+    Scene scene = builder.build();
+    Settings settings;
+    applySetting(settings, "voxel.resolution=32");
+    applySetting(settings, "voxel.volumeSize=1");
+    applySetting(settings, "voxel.volumeCenter=[0.5, 0.5, 0.5]");
+    applySetting(settings, "voxel.voxelizer=compute");
+    applySetting(settings, "voxel.groupAverageSlots=" + std::to_string(slots));
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, -1, 1.0f), 8, 8);
+    std::vector<uint32_t> normals = readVolume(renderer.voxels()->normal);
+    size_t otherCounts = 0, compared = 0, beyondBound = 0, crowdedCompared = 0;
+    double worst = 0.0, sumError = 0.0, crowdedError = 0.0;
+    for (const auto& [v, entry] : reference) {
+      uint32_t stored = normals[(static_cast<size_t>(v[2]) * resolution + v[1]) * resolution + v[0]];
+      if (int(stored >> 24) != std::min(entry.first, 255)) {
+        ++otherCounts;
+        continue;
+      }
+      ++compared;
+      glm::dvec3 mean = entry.second / double(entry.first);
+      // Every single write or merge rounds the stored mean to the nearest step (error <= 0.5), and the writes
+      // after it shrink that error by k / n (k: the count after it, n: the final count), so the stored value is
+      // within 0.5 * sum(k / n) <= (n + 1) / 4 steps of the mean, whatever the order. (+ 1/32: the group sums'
+      // fixed point.)
+      double bound = 0.25 * (entry.first + 1) + 1.0 / 32.0;
+      for (int channel = 0; channel < 3; ++channel) {
+        double error = std::abs(double((stored >> (8 * channel)) & 255u) - mean[channel]);
+        worst = std::max(worst, error);
+        sumError += error;
+        beyondBound += error > bound;
+        if (entry.first >= 32) crowdedError += error;
+      }
+      crowdedCompared += entry.first >= 32;
+    }
+    size_t occupied = 0;
+    for (uint32_t bits : normals) occupied += (bits >> 24) != 0;
+    // Voxels the reference leaves empty stay empty but for the overlap test's hair of extra width (a triangle
+    // touching a voxel's face), and counts differ only there too.
+    EXPECT_LE(occupied, reference.size() + reference.size() / 100);
+    EXPECT_LE(otherCounts * 100, reference.size()) << "voxels with another count than the reference";
+    EXPECT_EQ(beyondBound, 0u) << "channels beyond the rounding bound";
+    // On average the roundings of either sign cancel. Model: n roundings uniform in +-0.5, the k-th shrunk by k / n,
+    // leave an error of standard deviation 0.17 sqrt(n) steps, a mean |error| of ~1.3 steps at n = 100 with one
+    // write per triangle; merges round once per work group. Measured on llvmpipe, mean |error| over all voxels /
+    // over those of 32 triangles or more: 0.29 / 1.22-1.33 steps with one write per triangle, 0.27 / 0.53-0.56 with
+    // group averages. A wrong merge weight moves crowded voxels by tens of steps.
+    double meanError = sumError / double(3 * compared), crowdedMean = crowdedError / double(3 * crowdedCompared);
+    EXPECT_LE(meanError, 0.5) << "mean error in steps";
+    EXPECT_LE(crowdedMean, slots == 0 ? 2.0 : 1.0) << "mean error in steps, voxels of 32 triangles or more";
+    std::printf("slots %d: worst %.3f, mean %.3f, crowded mean %.3f steps over %zu voxels, %zu other counts\n", slots,
+                worst, meanError, crowdedMean, compared, otherCounts);
   }
 }
 
