@@ -20,6 +20,7 @@ add_library(lucent_engine STATIC
   lighting/light_grid.cpp
   lighting/light_grid_cells_pass.cpp
   render/camera.cpp
+  render/draw_chunks.cpp
   render/gpu_scene.cpp
   render/renderer.cpp
   render/settings.cpp

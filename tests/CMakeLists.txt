@@ -8,6 +8,7 @@ set(LUCENT_TEST_DEFINITIONS LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_EXE
 add_executable(lucent_unit_tests
   unit/camera_controller_test.cpp
   unit/camera_test.cpp
+  unit/draw_chunks_test.cpp
   unit/geometry_test.cpp
   unit/gltf_import_test.cpp
   unit/bad_input_test.cpp

@@ -41,7 +41,7 @@ void ForwardPass::execute(Frame& frame) {
   };
   // 1. Opaque and masked: exactly the pre-pass's visible fragments.
   glDepthFunc(GL_EQUAL);
-  frame.scene.drawAll(program, true, blended);
+  frame.scene.drawFromCamera(program, true, cameraDraw(frame), blended);
   // 2. Blended, farthest first (sorted by the view distance of their bounds' centres; intersecting or nested
   //    transparent surfaces can still come out in the wrong order: the usual limit of sorting per draw).
   std::vector<const DrawItem*> transparent;

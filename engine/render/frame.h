@@ -65,6 +65,18 @@ struct Frame {
   class LightGrid* grid;  // null unless shading reads per-tile or per-cluster lists (lighting/light_grid.h)
 };
 
+// How this frame's camera passes draw the scene (GpuScene::drawFromCamera): the camera's view volume and position,
+// render.frustumCulling and render.frontToBack.
+inline CameraDraw cameraDraw(const Frame& frame, GLint triangleOffsetLocation = -1) {
+  CameraDraw view;
+  view.viewProjection = frame.uniforms.viewProjection;
+  view.cameraPosition = frame.uniforms.cameraPosition;
+  view.frustumCulling = frame.settings.render.frustumCulling;
+  view.frontToBack = frame.settings.render.frontToBack;
+  view.triangleOffsetLocation = triangleOffsetLocation;
+  return view;
+}
+
 class Pass {
  public:
   virtual ~Pass() = default;

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "glsl/shared/bindings.h"
+#include "render/draw_chunks.h"
 
 namespace lucent {
 namespace {
@@ -42,13 +43,19 @@ gl::Texture solidTexture(const char* label, uint8_t r, uint8_t g, uint8_t b) {
 }  // namespace
 
 GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
-  // Geometry. An empty scene still gets one-element buffers so every binding is valid.
+  // Geometry. An empty scene still gets one-element buffers so every binding is valid. Large primitives' triangles
+  // are reordered into chunks of neighbours (render/draw_chunks.h); a primitive shared by several nodes once.
+  std::vector<uint32_t> indices = scene.indices;
+  std::vector<std::vector<std::vector<ChunkRange>>> meshChunks(scene.meshes.size());
+  for (size_t m = 0; m < scene.meshes.size(); ++m)
+    for (const Primitive& primitive : scene.meshes[m].primitives)
+      meshChunks[m].push_back(chunkPrimitive(scene.vertices, indices, primitive));
   static const Vertex noVertex{};
   static const uint32_t noIndex = 0;
   vertexBuffer_ = gl::Buffer("scene vertices", std::max<size_t>(scene.vertices.size(), 1) * sizeof(Vertex),
                              scene.vertices.empty() ? &noVertex : scene.vertices.data(), 0);
-  indexBuffer_ = gl::Buffer("scene indices", std::max<size_t>(scene.indices.size(), 1) * sizeof(uint32_t),
-                            scene.indices.empty() ? &noIndex : scene.indices.data(), 0);
+  indexBuffer_ = gl::Buffer("scene indices", std::max<size_t>(indices.size(), 1) * sizeof(uint32_t),
+                            indices.empty() ? &noIndex : indices.data(), 0);
   vertexArray_ = gl::VertexArray("scene vertex array");
   GLuint vao = vertexArray_.get();
   glVertexArrayVertexBuffer(vao, 0, vertexBuffer_.get(), 0, sizeof(Vertex));
@@ -103,9 +110,13 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
 
   // Draws: one per (mesh node, primitive), sorted by material so texture bindings change least.
   std::vector<gpu::GpuDraw> draws;
+  std::vector<const std::vector<ChunkRange>*> drawChunks;  // by drawIndex
   for (int nodeIndex : scene.meshNodes) {
     const Node& node = scene.nodes[static_cast<size_t>(nodeIndex)];
-    for (const Primitive& primitive : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+    const auto& primitives = scene.meshes[static_cast<size_t>(node.mesh)].primitives;
+    for (size_t p = 0; p < primitives.size(); ++p) {
+      const Primitive& primitive = primitives[p];
+      drawChunks.push_back(&meshChunks[static_cast<size_t>(node.mesh)][p]);
       gpu::GpuDraw d{};
       d.model = node.world;
       d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(node.world)));
@@ -119,6 +130,15 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   }
   std::stable_sort(draws_.begin(), draws_.end(),
                    [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
+  for (size_t i = 0; i < draws_.size(); ++i) {
+    DrawItem& item = draws_[i];
+    item.firstChunk = static_cast<uint32_t>(chunks_.size());
+    const glm::mat4& world = scene.nodes[static_cast<size_t>(item.node)].world;
+    for (const ChunkRange& range : *drawChunks[item.drawIndex])
+      chunks_.push_back(DrawChunk{static_cast<uint32_t>(i), range.firstTriangle, range.triangleCount, range.bounds,
+                                  transformBounds(range.bounds, world)});
+    item.chunkCount = static_cast<uint32_t>(chunks_.size()) - item.firstChunk;
+  }
   if (draws.empty()) draws.push_back(gpu::GpuDraw{});
   drawBuffer_ = gl::Buffer("draws", draws.size() * sizeof(gpu::GpuDraw), draws.data(), GL_DYNAMIC_STORAGE_BIT);
 }
@@ -149,6 +169,8 @@ Bounds GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     moved.extend(draw.worldBounds);
     draw.worldBounds = transformBounds(draw.localBounds, world);
     moved.extend(draw.worldBounds);
+    for (uint32_t c = draw.firstChunk; c < draw.firstChunk + draw.chunkCount; ++c)
+      chunks_[c].worldBounds = transformBounds(chunks_[c].localBounds, world);
     gpu::GpuDraw d{};
     d.model = world;
     d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(world)));
@@ -189,6 +211,45 @@ size_t GpuScene::drawItems(GLuint program, bool cullBackFaces, const std::vector
   }
   glDisable(GL_CULL_FACE);
   return items.size();
+}
+
+size_t GpuScene::drawFromCamera(GLuint program, bool cullBackFaces, const CameraDraw& view,
+                                const std::function<bool(const DrawItem&)>& skip) const {
+  Frustum frustum = Frustum::fromViewProjection(view.viewProjection);
+  bool orthographic = view.cameraPosition.w != 0.0f;
+  std::vector<std::pair<float, const DrawChunk*>> visible;
+  for (const DrawItem& item : draws_) {
+    if (skip && skip(item)) continue;
+    for (uint32_t c = item.firstChunk; c < item.firstChunk + item.chunkCount; ++c) {
+      const DrawChunk& chunk = chunks_[c];
+      if (view.frustumCulling && frustum.excludes(chunk.worldBounds)) continue;
+      float key = view.frontToBack ? viewDistance(chunk.worldBounds, glm::vec3(view.cameraPosition), orthographic)
+                                   : 0.0f;
+      visible.emplace_back(key, &chunk);
+    }
+  }
+  if (view.frontToBack)
+    std::stable_sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  glUseProgram(program);
+  glBindVertexArray(vertexArray_.get());
+  int boundMaterial = -1;
+  for (const auto& [key, chunk] : visible) {
+    const DrawItem& draw = draws_[chunk->item];
+    if (draw.material != boundMaterial) bindMaterial(boundMaterial = draw.material);
+    if (cullBackFaces && !draw.doubleSided)
+      glEnable(GL_CULL_FACE);
+    else
+      glDisable(GL_CULL_FACE);
+    glProgramUniform1ui(program, LUCENT_LOC_DRAW_INDEX, draw.drawIndex);
+    if (view.triangleOffsetLocation >= 0)
+      glProgramUniform1ui(program, view.triangleOffsetLocation, chunk->firstTriangle);
+    size_t firstIndex = draw.firstIndex + 3 * static_cast<size_t>(chunk->firstTriangle);
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(3 * chunk->triangleCount), GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(firstIndex * sizeof(uint32_t)),
+                             static_cast<GLint>(draw.baseVertex));
+  }
+  glDisable(GL_CULL_FACE);
+  return visible.size();
 }
 
 void GpuScene::bindMaterial(int material) const {

@@ -20,6 +20,26 @@ struct DrawItem {
   int node;            // the scene node that draws it
   Bounds localBounds;  // object space
   Bounds worldBounds;  // at the node's current transform
+  uint32_t firstChunk = 0, chunkCount = 0;  // its chunks in GpuScene::chunks() (render/draw_chunks.h)
+};
+
+// A run of neighbouring triangles of one draw item: what camera passes cull and sort (render/draw_chunks.h).
+struct DrawChunk {
+  uint32_t item;           // into GpuScene::draws()
+  uint32_t firstTriangle;  // within the draw item
+  uint32_t triangleCount;
+  Bounds localBounds, worldBounds;
+};
+
+// How a camera pass draws the scene's chunks.
+struct CameraDraw {
+  glm::mat4 viewProjection{1.0f};
+  glm::vec4 cameraPosition{0.0f};  // FrameUniforms::cameraPosition: w 0 perspective eye, w 1 orthographic direction
+  bool frustumCulling = true;      // leave out chunks outside the view frustum
+  bool frontToBack = true;         // draw nearer chunks first (else in draw-item order)
+  // The program's uniform location for the chunk's first triangle within its draw (gl_PrimitiveID restarts at each
+  // draw call), or -1 when the program has none.
+  GLint triangleOffsetLocation = -1;
 };
 
 struct MaterialTextures {
@@ -54,6 +74,11 @@ class GpuScene {
   size_t drawAll(GLuint program, bool cullBackFaces, const std::function<bool(const DrawItem&)>& skip = {}) const;
   // The same for the given draws, in the given order (transparent surfaces, sorted).
   size_t drawItems(GLuint program, bool cullBackFaces, const std::vector<const DrawItem*>& items) const;
+  // Draws the chunks of every draw item not skipped, culled and ordered as `view` says (camera passes: visibility
+  // buffer, depth pre-pass, G-buffer, forward). Returns the number of chunks drawn.
+  size_t drawFromCamera(GLuint program, bool cullBackFaces, const CameraDraw& view,
+                        const std::function<bool(const DrawItem&)>& skip = {}) const;
+  const std::vector<DrawChunk>& chunks() const { return chunks_; }
   // Moves a mesh node: updates its draws' transforms on the GPU; returns the world bounds before and after the move.
   Bounds setNodeWorld(int node, const glm::mat4& world);
 
@@ -69,6 +94,7 @@ class GpuScene {
   gl::Sampler defaultSampler_;
   std::vector<MaterialTextures> materialTextures_;
   std::vector<DrawItem> draws_;
+  std::vector<DrawChunk> chunks_;
 };
 
 }  // namespace lucent

@@ -113,6 +113,11 @@ struct RenderSettings {
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
   GBufferPath gbuffer = GBufferPath::visibility;  // deferred: a visibility buffer resolved in compute, or the raster G-buffer
   bool visibilityPacking = true;  // visibility G-buffer: draw and triangle in one 32-bit word when they fit (else 64)
+  // Camera passes (visibility buffer, depth pre-pass, G-buffer, forward) draw large meshes in chunks of neighbouring
+  // triangles (render/draw_chunks.h): leave out chunks outside the view frustum, and draw nearer chunks first (the
+  // depth test then rejects more hidden fragments before they are shaded)
+  bool frustumCulling = true;
+  bool frontToBack = true;
   bool depthPrepass = true;    // raster G-buffer: depth-only pass first, so the G-buffer shades each pixel once
                                // (overdraw is costly on compute-first GPUs); forward shading always has one
   int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution), [0, 9]

@@ -8,6 +8,7 @@
 
 layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
+layout(location = LUCENT_LOC_TRIANGLE_OFFSET) uniform uint triangleOffset;  // the chunk's first (render/draw_chunks.h)
 
 in vec2 texcoord;
 layout(location = 0) out uvec2 outVisibility;
@@ -18,5 +19,5 @@ void main() {
     float alpha = material.baseColorFactor.a * texture(baseColorTexture, texcoord).a;
     if (alpha < material.emissive.w) discard;
   }
-  outVisibility = encodeVisibility(drawIndex, uint(gl_PrimitiveID));  // an R32UI target keeps x only
+  outVisibility = encodeVisibility(drawIndex, triangleOffset + uint(gl_PrimitiveID));  // an R32UI target keeps x only
 }

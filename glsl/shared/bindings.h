@@ -79,6 +79,7 @@
 #define LUCENT_LOC_MATERIAL_INDEX 9      // visibility G-buffer resolve: the material this dispatch resolves
 #define LUCENT_LOC_MATERIAL_COUNT 10     // visibility G-buffer: materials in the scene (bins)
 #define LUCENT_LOC_VISIBILITY_BITS 11    // visibility G-buffer: bits of the triangle in a packed texel (0: RG32UI)
+#define LUCENT_LOC_TRIANGLE_OFFSET 12    // visibility buffer: the drawn chunk's first triangle within its draw
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

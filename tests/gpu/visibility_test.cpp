@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "gpu_test.h"
+#include "render/draw_chunks.h"
+#include "render/gpu_scene.h"
 #include "render/renderer.h"
 
 namespace lucent {
@@ -108,11 +110,14 @@ Scene testScene(bool checkerFloor) {
   return b.build();
 }
 
-ImageRGBA32F render(const Scene& scene, GBufferPath path, const std::string& view, bool packed = true) {
+ImageRGBA32F render(const Scene& scene, GBufferPath path, const std::string& view, bool packed = true,
+                    bool cullAndSort = true) {
   Settings settings;
   settings.voxel.enabled = false;
   settings.render.gbuffer = path;
   settings.render.visibilityPacking = packed;
+  settings.render.frustumCulling = cullAndSort;
+  settings.render.frontToBack = cullAndSort;
   applySetting(settings, "render.debugView=" + view);
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
@@ -189,6 +194,69 @@ TEST_F(VisibilityTest, LitImageMatchesTheRasterGBuffer) {
   float peak = *std::max_element(raster.pixels.begin(), raster.pixels.end());
   EXPECT_GT(peak, 0.0f);
   EXPECT_LT(d.max / peak, 0.03f) << "mean " << d.mean;
+}
+
+// A bumpy 24 x 10 m terrain of 19,200 flat-shaded triangles in one draw, wider than the view: GpuScene splits it
+// into chunks of neighbouring triangles, camera passes cull the chunks outside the view and draw the rest nearest
+// first. The hills hide parts of the terrain behind them, so the order matters for which fragments are shaded.
+Scene terrainScene() {
+  test::SceneBuilder b;
+  Material ground;
+  ground.baseColorFactor = {0.6f, 0.5f, 0.3f, 1.0f};
+  int m = b.addMaterial(ground);
+  std::vector<std::array<glm::vec3, 3>> triangles;
+  const int nx = 120, nz = 80;
+  auto at = [](int i, int k) {
+    float x = -12.0f + 24.0f * float(i) / nx, z = -8.0f + 10.0f * float(k) / nz;
+    return glm::vec3(x, 0.4f * std::sin(1.7f * x) * std::cos(1.3f * z) + 0.1f * std::sin(5.0f * x + 3.0f * z), z);
+  };
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nx; ++i) {
+      triangles.push_back({at(i, k), at(i, k + 1), at(i + 1, k)});
+      triangles.push_back({at(i + 1, k), at(i, k + 1), at(i + 1, k + 1)});
+    }
+  b.addTriangles(triangles, m);
+  Light sun;
+  sun.type = LightType::directional;
+  sun.intensity = 3.0f;
+  b.addLight(sun, {0, 5, 0}, glm::normalize(glm::vec3(0.3f, -1.0f, -0.4f)));
+  Camera camera;
+  camera.yfov = 0.8f;
+  camera.znear = 0.05f;
+  camera.zfar = 100.0f;
+  b.addCamera(camera, {0, 1.0f, 2.5f}, {0, 0.2f, -2});
+  return b.build();
+}
+
+TEST_F(VisibilityTest, CulledAndSortedChunksDrawTheSameImage) {
+  Scene scene = terrainScene();
+  {  // The scene exercises both: many chunks, several of them outside the view.
+    GpuScene gpuScene(scene);
+    CameraView camera = sceneCamera(scene, 0, 1.0f);
+    Frustum frustum = Frustum::fromViewProjection(camera.projection * camera.view);
+    size_t outside = 0;
+    for (const DrawChunk& chunk : gpuScene.chunks()) outside += frustum.excludes(chunk.worldBounds);
+    EXPECT_GE(gpuScene.chunks().size(), 18u);
+    EXPECT_GE(outside, 4u);
+    EXPECT_LT(outside, gpuScene.chunks().size() / 2);
+  }
+  // Culled and nearest first, or every chunk in mesh order: the same depth and the same triangle in every pixel
+  // (flat normals tell triangles apart), bit for bit, through both G-buffer paths.
+  for (GBufferPath path : {GBufferPath::visibility, GBufferPath::raster})
+    for (const char* view : {"depth", "normal"}) {
+      SCOPED_TRACE(std::string(view) + (path == GBufferPath::visibility ? " visibility" : " raster"));
+      ImageRGBA32F all = render(scene, path, view, true, false), culled = render(scene, path, view, true, true);
+      ASSERT_EQ(all.pixels.size(), culled.pixels.size());
+      size_t differ = 0, surface = 0;
+      for (size_t p = 0; p < all.pixels.size(); ++p) differ += all.pixels[p] != culled.pixels[p];
+      for (size_t p = 0; p < all.pixels.size(); p += 4) surface += all.pixels[p] != 0.0f;
+      EXPECT_EQ(differ, 0u);
+      EXPECT_GT(surface, size_t(kSize * kSize / 2));
+    }
+  // And the visibility path's triangles (chunk offsets included) against the raster G-buffer's: normals within the
+  // 16-bit octahedral encoding.
+  Difference d = compare(render(scene, GBufferPath::raster, "normal"), render(scene, GBufferPath::visibility, "normal"));
+  EXPECT_LT(d.max, 0.002f) << "mean " << d.mean;
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ void DepthPrepass::execute(Frame& frame) {
   glDepthMask(GL_TRUE);
   glFrontFace(GL_CCW);
   const Scene& scene = frame.scene.scene();
-  frame.scene.drawAll(program_.get(), true, [&](const DrawItem& d) {
+  frame.scene.drawFromCamera(program_.get(), true, cameraDraw(frame), [&](const DrawItem& d) {
     return forward && scene.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend;
   });
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -21,7 +21,7 @@ void GBufferPass::execute(Frame& frame) {
   glDepthFunc(prepass ? GL_EQUAL : GL_GREATER);
   glDepthMask(prepass ? GL_FALSE : GL_TRUE);
   glFrontFace(GL_CCW);
-  frame.scene.drawAll(program_.get(), true);
+  frame.scene.drawFromCamera(program_.get(), true, cameraDraw(frame));
   glDisable(GL_FRAMEBUFFER_SRGB);
   glDepthMask(GL_TRUE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

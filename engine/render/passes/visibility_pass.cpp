@@ -19,7 +19,7 @@ void VisibilityPass::execute(Frame& frame) {
   glDepthMask(GL_TRUE);
   glFrontFace(GL_CCW);
   glProgramUniform1ui(program_.get(), LUCENT_LOC_VISIBILITY_BITS, targets.visibilityPrimitiveBits);
-  frame.scene.drawAll(program_.get(), true);
+  frame.scene.drawFromCamera(program_.get(), true, cameraDraw(frame, LUCENT_LOC_TRIANGLE_OFFSET));
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
