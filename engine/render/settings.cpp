@@ -136,7 +136,7 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
       {"voxel.groupAverageSlots",
        "compute voxelizer: shared-memory slots a work group sums its voxel writes in before merging them (0: off)",
        0,
-       1024,
+       512,
        {},
        &s.voxel.groupAverageSlots},
       {"voxel.exactCoverage",
@@ -331,7 +331,7 @@ void validateSettings(const Settings& settings, const std::string& origin) {
   if ((resolution & (resolution - 1)) != 0) fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
   int slots = settings.voxel.groupAverageSlots;
   if (slots != 0 && (slots < 64 || (slots & (slots - 1)) != 0))
-    fail("{}: voxel.groupAverageSlots = {} must be 0 or a power of two in [64, 1024]", origin, slots);
+    fail("{}: voxel.groupAverageSlots = {} must be 0 or a power of two in [64, 512]", origin, slots);
   int tile = settings.lights.tileSize;
   if (tile != 8 && tile != 16 && tile != 32) fail("{}: lights.tileSize = {} must be 8, 16 or 32", origin, tile);
   int cluster = settings.lights.clusterTileSize;

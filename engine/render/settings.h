@@ -67,7 +67,8 @@ struct VoxelSettings {
       ConservativeMode::automatic;  // rasterizer: automatic is hardware when present, else geometry shader
   // compute voxelizer: shared-memory slots in which a work group of 64 triangles sums its writes per voxel before
   // merging each sum with one compare-and-swap average (fewer retries where triangles share voxels); 0 writes every
-  // voxel with its own compare-and-swap loops, else a power of two in [64, 1024]
+  // voxel with its own compare-and-swap loops, else a power of two in [64, 512] (512 fill the 32 KiB of shared
+  // memory OpenGL guarantees a work group)
   int groupAverageSlots = 256;
   bool exactCoverage = true;        // with conservative rasterization, write only voxels the triangle overlaps (a
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too

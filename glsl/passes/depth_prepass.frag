@@ -1,6 +1,12 @@
 #version 450 core
-// Depth pre-pass, fragment stage: depth only; alpha-masked materials cut the same holes as in the G-buffer.
+// Depth pre-pass, fragment stage: depth only; alpha-masked materials cut the same holes as in the G-buffer. Two
+// programs: LUCENT_ALPHA_MASKED for alpha-masked draws; the other has no discard and tests depth before the fragment
+// stage, so hidden fragments are never shaded (a shader that may discard gets its depth test late).
 #include "lib/common.glsl"
+
+#ifndef LUCENT_ALPHA_MASKED
+layout(early_fragment_tests) in;
+#endif
 
 layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
@@ -8,9 +14,9 @@ layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 in vec2 texcoord;
 
 void main() {
+#ifdef LUCENT_ALPHA_MASKED
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  if (material.flags.x == LUCENT_ALPHA_MASK) {
-    float alpha = material.baseColorFactor.a * texture(baseColorTexture, texcoord).a;
-    if (alpha < material.emissive.w) discard;
-  }
+  float alpha = material.baseColorFactor.a * texture(baseColorTexture, texcoord).a;
+  if (alpha < material.emissive.w) discard;
+#endif
 }

@@ -4,7 +4,10 @@
 
 namespace lucent {
 
-DepthPrepass::DepthPrepass() : program_("depth pre-pass", {"passes/depth_prepass.vert", "passes/depth_prepass.frag"}) {}
+DepthPrepass::DepthPrepass()
+    : program_("depth pre-pass", {"passes/depth_prepass.vert", "passes/depth_prepass.frag"}),
+      masked_("depth pre-pass, alpha-masked", {"passes/depth_prepass.vert", "passes/depth_prepass.frag"},
+              {"LUCENT_ALPHA_MASKED"}) {}
 
 void DepthPrepass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
@@ -20,9 +23,13 @@ void DepthPrepass::execute(Frame& frame) {
   glDepthMask(GL_TRUE);
   glFrontFace(GL_CCW);
   const Scene& scene = frame.scene.scene();
+  // Opaque draws first (nearest first, depth tested early), then the alpha-masked ones against their depth.
+  auto alphaMode = [&](const DrawItem& d) { return scene.materials[static_cast<size_t>(d.material)].alphaMode; };
   frame.scene.drawFromCamera(program_.get(), true, cameraDraw(frame), [&](const DrawItem& d) {
-    return forward && scene.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend;
+    return alphaMode(d) == AlphaMode::mask || (forward && alphaMode(d) == AlphaMode::blend);
   });
+  frame.scene.drawFromCamera(masked_.get(), true, cameraDraw(frame),
+                             [&](const DrawItem& d) { return alphaMode(d) != AlphaMode::mask; });
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -21,7 +21,7 @@ class DepthPrepass final : public Pass {
   void execute(Frame& frame) override;
 
  private:
-  gl::Program program_;
+  gl::Program program_, masked_;  // opaque draws (depth tested before the fragment stage); alpha-masked draws
 };
 
 }  // namespace lucent

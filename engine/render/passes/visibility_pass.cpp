@@ -5,7 +5,9 @@
 namespace lucent {
 
 VisibilityPass::VisibilityPass()
-    : program_("visibility buffer", {"passes/depth_prepass.vert", "passes/visibility.frag"}) {}
+    : program_("visibility buffer", {"passes/depth_prepass.vert", "passes/visibility.frag"}),
+      masked_("visibility buffer, alpha-masked", {"passes/depth_prepass.vert", "passes/visibility.frag"},
+              {"LUCENT_ALPHA_MASKED"}) {}
 
 void VisibilityPass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
@@ -18,8 +20,16 @@ void VisibilityPass::execute(Frame& frame) {
   glDepthFunc(GL_GREATER);
   glDepthMask(GL_TRUE);
   glFrontFace(GL_CCW);
-  glProgramUniform1ui(program_.get(), LUCENT_LOC_VISIBILITY_BITS, targets.visibilityPrimitiveBits);
-  frame.scene.drawFromCamera(program_.get(), true, cameraDraw(frame, LUCENT_LOC_TRIANGLE_OFFSET));
+  // Opaque draws first (nearest first, depth tested early), then the alpha-masked ones against their depth.
+  const Scene& scene = frame.scene.scene();
+  auto masked = [&](const DrawItem& d) {
+    return scene.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::mask;
+  };
+  for (const gl::Program* program : {&program_, &masked_})
+    glProgramUniform1ui(program->get(), LUCENT_LOC_VISIBILITY_BITS, targets.visibilityPrimitiveBits);
+  frame.scene.drawFromCamera(program_.get(), true, cameraDraw(frame, LUCENT_LOC_TRIANGLE_OFFSET), masked);
+  frame.scene.drawFromCamera(masked_.get(), true, cameraDraw(frame, LUCENT_LOC_TRIANGLE_OFFSET),
+                             [&](const DrawItem& d) { return !masked(d); });
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

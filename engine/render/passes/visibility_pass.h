@@ -17,7 +17,7 @@ class VisibilityPass final : public Pass {
   void execute(Frame& frame) override;
 
  private:
-  gl::Program program_;
+  gl::Program program_, masked_;  // opaque draws (depth tested before the fragment stage); alpha-masked draws
 };
 
 }  // namespace lucent
