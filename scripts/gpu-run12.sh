@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA GPU machine (docs/BENCHMARKS.md, run 12): opaque draws depth-tested before the fragment stage
 # (visibility buffer and depth pre-pass), with and without chunk culling and front-to-back order; the compute
-# voxelizer's group averages at 128^3, 256^3 and 512^3 (repeated at 256^3: its frame-to-frame spread is wide).
+# voxelizer's group averages at 64^3 to 512^3 (repeated at 256^3: its frame-to-frame spread is wide), each with the
+# albedo and normal compare-and-swap loops interleaved (HEAD) and, through LUCENT_GLSL_DIR=.gpu/glsl-base (the
+# shaders of commit 8b189fa, copied into the bundle), one after the other.
 # Sponza at 1080p (full dynamic frame) and 4K (GI off). Writes $OUT/run12.txt.
 set -u
 out=${OUT:-out}
@@ -21,7 +23,9 @@ k4="$S --width 3840 --height 2160 --frames 6 --set voxel.enabled=false -o /tmp/x
 r .gpu/run lucent render $k4
 r .gpu/run lucent render $k4 --set render.frontToBack=false --set render.frustumCulling=false
 r .gpu/run lucent render $k4 --set render.gbuffer=raster
-for spec in "256 0" "256 256" "256 512" "256 0" "256 256" "128 0" "128 256" "512 512"; do
+base="env LUCENT_GLSL_DIR=.gpu/glsl-base"
+for spec in "256 256" "256 0" "128 256" "64 256" "512 0" "256 256" "512 256"; do
   set -- $spec
   r .gpu/run lucent render $vox --set voxel.resolution=$1 --set voxel.groupAverageSlots=$2 -o /tmp/x.png
+  r $base .gpu/run lucent render $vox --set voxel.resolution=$1 --set voxel.groupAverageSlots=$2 -o /tmp/x.png
 done

@@ -14,25 +14,50 @@
 
 layout(std430, binding = LUCENT_SSBO_VOXEL_STATS) buffer VoxelStatsBlock { VoxelStats voxelStats; };
 
-// NAME(coord, value) folds one value in [0, 1] into IMAGE's voxel; MERGE(coord, mean255, n) folds n values of
-// mean mean255 (in [0, 255]) at once, as n single writes would (the weight of the stored average is its count): the
-// compute voxelizer's work groups sum their writes to one voxel in shared memory first (lib/voxel_group_average.glsl)
-// and merge each sum with one such loop.
-#define LUCENT_DEFINE_VOXEL_AVERAGE(NAME, MERGE, IMAGE)                                              \
-  void MERGE(ivec3 coord, vec3 mean255, uint n) {                                           \
-    /* The first swap assumes an empty voxel; its result is the stored value. (Starting from an imageLoad of          \
-       the coherent image instead measured 5.8x slower on an H100: docs/BENCHMARKS.md, run 2.) */                   \
-    uint expected = 0u;                                                                           \
-    uint desired = packVoxelValue(mean255, n);                                                    \
-    for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS; ++i) {                                   \
-      uint previous = imageAtomicCompSwap(IMAGE, coord, expected, desired);                       \
-      if (previous == expected) return;                                                           \
-      expected = previous;                                                                        \
-      vec4 current = unpackVoxelValue(previous);                                                  \
-      /* a saturated count weighs as 255 (a single write moves the average by 1/255 of its difference) */          \
-      float count = current.a + float(n), weight = float(n) / min(count, max(255.0, float(n)));   \
-      desired = packVoxelValue(current.rgb + (mean255 - current.rgb) * weight, uint(min(count, 255.0)));           \
-    }                                                                                             \
-    atomicAdd(voxelStats.counters.x, 1u);                                                         \
-  }                                                                                               \
+// The stored (average, count) `previous` with n values of mean mean255 (in [0, 255]) folded in, as n single writes
+// would fold them (the weight of the stored average is its count; a saturated count weighs as 255, so one write
+// moves the average by 1/255 of its difference).
+uint foldVoxelValue(uint previous, vec3 mean255, uint n) {
+  vec4 current = unpackVoxelValue(previous);
+  float count = current.a + float(n), weight = float(n) / min(count, max(255.0, float(n)));
+  return packVoxelValue(current.rgb + (mean255 - current.rgb) * weight, uint(min(count, 255.0)));
+}
+
+// NAME(coord, value) folds one value in [0, 1] into IMAGE's voxel; MERGE(coord, mean255, n) folds n values of mean
+// mean255 at once: the compute voxelizer's work groups sum their writes to one voxel in shared memory first
+// (passes/voxelize_compute.comp) and merge each sum with one such loop. The first swap assumes an empty voxel; its
+// result is the stored value. (Starting from an imageLoad of the coherent image instead measured 5.8x slower on an
+// H100: docs/BENCHMARKS.md, run 2.)
+#define LUCENT_DEFINE_VOXEL_AVERAGE(NAME, MERGE, IMAGE)                                   \
+  void MERGE(ivec3 coord, vec3 mean255, uint n) {                                        \
+    uint expected = 0u;                                                                  \
+    uint desired = packVoxelValue(mean255, n);                                           \
+    for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS; ++i) {                          \
+      uint previous = imageAtomicCompSwap(IMAGE, coord, expected, desired);              \
+      if (previous == expected) return;                                                  \
+      expected = previous;                                                               \
+      desired = foldVoxelValue(previous, mean255, n);                                    \
+    }                                                                                    \
+    atomicAdd(voxelStats.counters.x, 1u);                                                \
+  }                                                                                      \
   void NAME(ivec3 coord, vec3 value) { MERGE(coord, clamp(value, 0.0, 1.0) * 255.0, 1u); }
+
+// MERGE2(coord, meanA, meanB, n): MERGE into two images at once (a voxel's albedo and normal). Each attribute keeps
+// its own average and its own compare-and-swap; the two loops run interleaved, so both swaps of a round are in
+// flight together and their round trips overlap instead of adding up (a swap's result is needed before the next).
+#define LUCENT_DEFINE_VOXEL_AVERAGE_PAIR(MERGE2, IMAGE_A, IMAGE_B)                              \
+  void MERGE2(ivec3 coord, vec3 meanA, vec3 meanB, uint n) {                                  \
+    uint expectedA = 0u, expectedB = 0u;                                                       \
+    uint desiredA = packVoxelValue(meanA, n), desiredB = packVoxelValue(meanB, n);             \
+    bool pendingA = true, pendingB = true;                                                     \
+    for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS && (pendingA || pendingB); ++i) {      \
+      uint previousA = expectedA, previousB = expectedB;                                       \
+      if (pendingA) previousA = imageAtomicCompSwap(IMAGE_A, coord, expectedA, desiredA);      \
+      if (pendingB) previousB = imageAtomicCompSwap(IMAGE_B, coord, expectedB, desiredB);      \
+      pendingA = previousA != expectedA;                                                       \
+      pendingB = previousB != expectedB;                                                       \
+      if (pendingA) expectedA = previousA, desiredA = foldVoxelValue(previousA, meanA, n);     \
+      if (pendingB) expectedB = previousB, desiredB = foldVoxelValue(previousB, meanB, n);     \
+    }                                                                                          \
+    if (pendingA || pendingB) atomicAdd(voxelStats.counters.x, (pendingA ? 1u : 0u) + (pendingB ? 1u : 0u)); \
+  }

@@ -26,9 +26,8 @@ in GeometryOut {
   flat vec3 corner2;
 } fin;
 
-LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, mergeAlbedo, voxelAlbedo)
-LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, mergeNormal, voxelNormal)
 LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, mergeEmission, voxelEmission)
+LUCENT_DEFINE_VOXEL_AVERAGE_PAIR(mergeAlbedoNormal, voxelAlbedo, voxelNormal)
 
 void main() {
   vec2 pixel = gl_FragCoord.xy;
@@ -59,8 +58,7 @@ void main() {
     if (exact && !triangleOverlapsVoxel(ivec3(column, layer), fin.corner0, fin.corner1, fin.corner2)) continue;
     ivec3 v = voxelUnswizzle(ivec3(column, layer), fin.axis);
     if (any(lessThan(v, regionMin)) || any(greaterThanEqual(v, regionMax))) continue;
-    averageAlbedo(v, baseColor.rgb);
-    averageNormal(v, N * 0.5 + 0.5);
+    mergeAlbedoNormal(v, clamp(baseColor.rgb, 0.0, 1.0) * 255.0, clamp(N * 0.5 + 0.5, 0.0, 1.0) * 255.0, 1u);
     if (voxel.modes.z != 0u) averageEmission(v, emission / voxel.emission.x);
   }
 }

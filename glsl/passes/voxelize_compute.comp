@@ -45,9 +45,8 @@ layout(std430, binding = LUCENT_SSBO_SCENE_INDICES) readonly buffer IndexBlock {
 // largeRegion.x, and their indices from largeRegion.y on (room for all the draw's triangles).
 layout(std430, binding = LUCENT_SSBO_VOXEL_LARGE_TRIANGLES) buffer LargeTriangleBlock { uint largeData[]; };
 
-LUCENT_DEFINE_VOXEL_AVERAGE(averageAlbedo, mergeAlbedo, voxelAlbedo)
-LUCENT_DEFINE_VOXEL_AVERAGE(averageNormal, mergeNormal, voxelNormal)
 LUCENT_DEFINE_VOXEL_AVERAGE(averageEmission, mergeEmission, voxelEmission)
+LUCENT_DEFINE_VOXEL_AVERAGE_PAIR(mergeAlbedoNormal, voxelAlbedo, voxelNormal)
 
 struct Triangle {
   vec4 s0, s1, s2;  // corners in voxel units, dominant axis last; w: s0 depth gradient x, s1 gradient y, s2 axis
@@ -116,8 +115,7 @@ vec3 nearestBarycentrics(vec3 p, vec3 a, vec3 b, vec3 c) {
 
 // Writes one voxel's attributes (each in [0, 1]) with one compare-and-swap average per attribute.
 void writeVoxelDirect(ivec3 v, vec3 albedo, vec3 normal, vec3 emission) {
-  averageAlbedo(v, albedo);
-  averageNormal(v, normal);
+  mergeAlbedoNormal(v, clamp(albedo, 0.0, 1.0) * 255.0, clamp(normal, 0.0, 1.0) * 255.0, 1u);
   if (voxel.modes.z != 0u) averageEmission(v, emission);
 }
 
@@ -175,8 +173,8 @@ void flushSlots(uint t) {
     if (key == EMPTY_SLOT || n == 0u) continue;
     ivec3 v = ivec3(key % r, (key / r) % r, key / (r * r));
     float scale = 1.0 / (16.0 * float(n));
-    mergeAlbedo(v, vec3(slotSum[9u * s], slotSum[9u * s + 1u], slotSum[9u * s + 2u]) * scale, n);
-    mergeNormal(v, vec3(slotSum[9u * s + 3u], slotSum[9u * s + 4u], slotSum[9u * s + 5u]) * scale, n);
+    mergeAlbedoNormal(v, vec3(slotSum[9u * s], slotSum[9u * s + 1u], slotSum[9u * s + 2u]) * scale,
+                      vec3(slotSum[9u * s + 3u], slotSum[9u * s + 4u], slotSum[9u * s + 5u]) * scale, n);
     if (voxel.modes.z != 0u)
       mergeEmission(v, vec3(slotSum[9u * s + 6u], slotSum[9u * s + 7u], slotSum[9u * s + 8u]) * scale, n);
   }

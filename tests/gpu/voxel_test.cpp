@@ -188,6 +188,7 @@ glm::dvec3 testColor(uint32_t i) {
 TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
   gl::Program program("voxel average test", {"tests/voxel_average.comp"});
   gl::Texture target("average target", {GL_TEXTURE_3D, GL_R32UI, 1, 1, 1, 1});
+  gl::Texture second("second average target", {GL_TEXTURE_3D, GL_R32UI, 1, 1, 1, 1});
   gpu::VoxelStats zero{};
   gl::Buffer stats("stats", sizeof(zero), &zero);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, stats.get());
@@ -196,28 +197,37 @@ TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
   // the count saturates and the value becomes an exponential moving average over ~the last 255 writes, whose
   // distance from the mean of all N depends on the order writers land; for these colours it stays within 8 steps.
   // Merged groups (group > 1: each writer folds the exact mean of `group` colours in with weight `group`, as the
-  // compute voxelizer's group averages do) round once per merge, so the same bounds hold.
+  // compute voxelizer's group averages do) round once per merge, so the same bounds hold. pair: the same colours
+  // into `target` and, as .zxy, into `second` at once through the interleaved two-image loop (MERGE2).
   const std::vector<std::pair<uint32_t, double>> cases = {{1, 0.5}, {7, 2.0}, {255, 6.0}, {1000, 8.0}};
+  for (uint32_t pair : {0u, 1u})
   for (uint32_t group : {1u, 16u})
     for (auto [count, bound] : cases) {
-      SCOPED_TRACE("group " + std::to_string(group));
+      SCOPED_TRACE("group " + std::to_string(group) + " pair " + std::to_string(pair));
       glm::dvec3 mean(0.0);
       for (uint32_t i = 0; i < count; ++i) mean += testColor(i);
       mean /= count;
       for (int run = 0; run < 5; ++run) {
         const GLuint empty = 0;
         glClearTexImage(target.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+        glClearTexImage(second.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
         glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, target.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+        glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, second.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
         glProgramUniform1ui(program.get(), 0, count);
         glProgramUniform1ui(program.get(), 1, group);
+        glProgramUniform1ui(program.get(), 2, pair);
         program.use();
         glDispatchCompute((count + 63) / 64, 1, 1);
         glMemoryBarrier(GL_ALL_BARRIER_BITS);
-        uint32_t stored = readVolume(target)[0];
-        glm::dvec3 value(stored & 255u, (stored >> 8) & 255u, (stored >> 16) & 255u);
-        EXPECT_EQ(stored >> 24, std::min(count, 255u)) << "count " << count;
-        for (int c = 0; c < 3; ++c)
-          EXPECT_LE(std::abs(value[c] - mean[c] * 255.0), bound) << "N " << count << " run " << run << " channel " << c;
+        for (int image = 0; image < (pair ? 2 : 1); ++image) {
+          uint32_t stored = readVolume(image == 0 ? target : second)[0];
+          glm::dvec3 value(stored & 255u, (stored >> 8) & 255u, (stored >> 16) & 255u);
+          glm::dvec3 expected = image == 0 ? mean : glm::dvec3(mean.z, mean.x, mean.y);
+          EXPECT_EQ(stored >> 24, std::min(count, 255u)) << "count " << count << " image " << image;
+          for (int c = 0; c < 3; ++c)
+            EXPECT_LE(std::abs(value[c] - expected[c] * 255.0), bound)
+                << "N " << count << " run " << run << " channel " << c << " image " << image;
+        }
       }
     }
   gpu::VoxelStats result{};
