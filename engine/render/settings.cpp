@@ -134,8 +134,9 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        {"auto", "hardware", "geometry-shader", "off"},
        enumPointer(s.voxel.conservative)},
       {"voxel.groupAverageSlots",
-       "compute voxelizer: shared-memory slots a work group sums its voxel writes in before merging them (0: off)",
-       0,
+       "compute voxelizer: shared-memory slots a work group sums its voxel writes in before merging them (0: off, "
+       "-1: automatic)",
+       -1,
        512,
        {},
        &s.voxel.groupAverageSlots},
@@ -330,8 +331,8 @@ void validateSettings(const Settings& settings, const std::string& origin) {
   int resolution = settings.voxel.resolution;
   if ((resolution & (resolution - 1)) != 0) fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
   int slots = settings.voxel.groupAverageSlots;
-  if (slots != 0 && (slots < 64 || (slots & (slots - 1)) != 0))
-    fail("{}: voxel.groupAverageSlots = {} must be 0 or a power of two in [64, 512]", origin, slots);
+  if (slots != 0 && slots != -1 && (slots < 64 || (slots & (slots - 1)) != 0))
+    fail("{}: voxel.groupAverageSlots = {} must be -1, 0 or a power of two in [64, 512]", origin, slots);
   int tile = settings.lights.tileSize;
   if (tile != 8 && tile != 16 && tile != 32) fail("{}: lights.tileSize = {} must be 8, 16 or 32", origin, tile);
   int cluster = settings.lights.clusterTileSize;

@@ -165,54 +165,19 @@ void writeVoxel(ivec3 v, vec3 albedo, vec3 normal, vec3 emission) {
   writeVoxelDirect(v, albedo, normal, emission);
 }
 
-// After a barrier: every filled slot's sums merged into the volumes. Each invocation holds SLOTS_PER_INVOCATION
-// slots and runs their albedo and normal compare-and-swap loops interleaved, all swaps of a round in flight at once
-// (the loops are bound by the swaps' round trips, not by their count: docs/BENCHMARKS.md, runs 12 and 13).
-const uint SLOTS_PER_INVOCATION = (uint(LUCENT_VOXEL_GROUP_SLOTS) + uint(LUCENT_VOXELIZE_GROUP) - 1u) / uint(LUCENT_VOXELIZE_GROUP);
+// After a barrier: every filled slot's sums merged into the volumes.
 void flushSlots(uint t) {
   uint r = uint(voxelResolution());
-  ivec3 coord[SLOTS_PER_INVOCATION];
-  vec3 albedo[SLOTS_PER_INVOCATION], normal[SLOTS_PER_INVOCATION];
-  uint count[SLOTS_PER_INVOCATION], expectedA[SLOTS_PER_INVOCATION], expectedN[SLOTS_PER_INVOCATION];
-  uint desiredA[SLOTS_PER_INVOCATION], desiredN[SLOTS_PER_INVOCATION];
-  bool pendingA[SLOTS_PER_INVOCATION], pendingN[SLOTS_PER_INVOCATION];
-  for (uint k = 0u; k < SLOTS_PER_INVOCATION; ++k) {
-    uint s = t + k * uint(LUCENT_VOXELIZE_GROUP);
-    uint key = s < uint(LUCENT_VOXEL_GROUP_SLOTS) ? slotVoxel[s] : EMPTY_SLOT;
-    uint n = key != EMPTY_SLOT ? slotCount[s] : 0u;
-    pendingA[k] = pendingN[k] = n > 0u;
-    coord[k] = ivec3(key % r, (key / r) % r, key / (r * r));
-    count[k] = n;
-    expectedA[k] = expectedN[k] = 0u;  // the first swap assumes an empty voxel, as in lib/voxel_atomics.glsl
-    if (n == 0u) continue;
+  for (uint s = t; s < uint(LUCENT_VOXEL_GROUP_SLOTS); s += uint(LUCENT_VOXELIZE_GROUP)) {
+    uint key = slotVoxel[s], n = slotCount[s];
+    if (key == EMPTY_SLOT || n == 0u) continue;
+    ivec3 v = ivec3(key % r, (key / r) % r, key / (r * r));
     float scale = 1.0 / (16.0 * float(n));
-    albedo[k] = vec3(slotSum[9u * s], slotSum[9u * s + 1u], slotSum[9u * s + 2u]) * scale;
-    normal[k] = vec3(slotSum[9u * s + 3u], slotSum[9u * s + 4u], slotSum[9u * s + 5u]) * scale;
-    desiredA[k] = packVoxelValue(albedo[k], n);
-    desiredN[k] = packVoxelValue(normal[k], n);
+    mergeAlbedoNormal(v, vec3(slotSum[9u * s], slotSum[9u * s + 1u], slotSum[9u * s + 2u]) * scale,
+                      vec3(slotSum[9u * s + 3u], slotSum[9u * s + 4u], slotSum[9u * s + 5u]) * scale, n);
     if (voxel.modes.z != 0u)
-      mergeEmission(coord[k], vec3(slotSum[9u * s + 6u], slotSum[9u * s + 7u], slotSum[9u * s + 8u]) * scale, n);
+      mergeEmission(v, vec3(slotSum[9u * s + 6u], slotSum[9u * s + 7u], slotSum[9u * s + 8u]) * scale, n);
   }
-  for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS; ++i) {
-    uint previousA[SLOTS_PER_INVOCATION], previousN[SLOTS_PER_INVOCATION];
-    bool any = false;
-    for (uint k = 0u; k < SLOTS_PER_INVOCATION; ++k) {
-      previousA[k] = expectedA[k];
-      previousN[k] = expectedN[k];
-      if (pendingA[k]) previousA[k] = imageAtomicCompSwap(voxelAlbedo, coord[k], expectedA[k], desiredA[k]);
-      if (pendingN[k]) previousN[k] = imageAtomicCompSwap(voxelNormal, coord[k], expectedN[k], desiredN[k]);
-    }
-    for (uint k = 0u; k < SLOTS_PER_INVOCATION; ++k) {
-      pendingA[k] = previousA[k] != expectedA[k];
-      pendingN[k] = previousN[k] != expectedN[k];
-      if (pendingA[k]) expectedA[k] = previousA[k], desiredA[k] = foldVoxelValue(previousA[k], albedo[k], count[k]);
-      if (pendingN[k]) expectedN[k] = previousN[k], desiredN[k] = foldVoxelValue(previousN[k], normal[k], count[k]);
-      any = any || pendingA[k] || pendingN[k];
-    }
-    if (!any) return;
-  }
-  for (uint k = 0u; k < SLOTS_PER_INVOCATION; ++k)
-    if (pendingA[k] || pendingN[k]) atomicAdd(voxelStats.counters.x, (pendingA[k] ? 1u : 0u) + (pendingN[k] ? 1u : 0u));
 }
 #else
 void writeVoxel(ivec3 v, vec3 albedo, vec3 normal, vec3 emission) { writeVoxelDirect(v, albedo, normal, emission); }

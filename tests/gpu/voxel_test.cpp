@@ -705,7 +705,7 @@ TEST_F(VoxelTest, GroupAveragesGiveEachVoxelTheMeanOfItsTriangles) {
     // On average the roundings of either sign cancel. Model: n roundings uniform in +-0.5, the k-th shrunk by k / n,
     // leave an error of standard deviation 0.17 sqrt(n) steps, a mean |error| of ~1.3 steps at n = 100 with one
     // write per triangle; merges round once per work group. Measured on llvmpipe, mean |error| over all voxels /
-    // over those of 32 triangles or more: 0.29 / 1.22-1.33 steps with one write per triangle, 0.26 / 0.40-0.56 with
+    // over those of 32 triangles or more: 0.29 / 1.22-1.38 steps with one write per triangle, 0.26 / 0.41-0.56 with
     // group averages. A wrong merge weight moves crowded voxels by tens of steps.
     double meanError = sumError / double(3 * compared), crowdedMean = crowdedError / double(3 * crowdedCompared);
     EXPECT_LE(meanError, 0.5) << "mean error in steps";

@@ -75,6 +75,7 @@ TEST(Settings, BadValuesNameTheKeyAndTheProblem) {
   expectError([&] { applySetting(s, "shadow.nope=1"); }, "unknown setting 'shadow.nope'");
   expectError([&] { applySetting(s, "tonemap.operator=filmic"); }, "is not one of: none, khronos-pbr-neutral, aces");
   expectError([&] { applySetting(s, "novalue"); }, "is not key=value");
+  expectError([&] { applySetting(s, "voxel.groupAverageSlots=100"); }, "must be -1, 0 or a power of two in [64, 512]");
   expectError([&] { applySettingsJson(s, "{\"shadow\": {\"enabled\": 3}}", "x.json"); }, "x.json: shadow.enabled");
   expectError([&] { applySettingsJson(s, "{\"shadow\": ", "x.json"); }, "x.json: not valid JSON");
   expectError([&] { applySettingsJson(s, "{\"tonemap\": {\"exposure\": 1e9}}", "x.json"); }, "outside");
