@@ -68,8 +68,8 @@ struct VoxelSettings {
   // compute voxelizer: shared-memory slots in which a work group of 64 triangles sums its writes per voxel before
   // merging each sum with one compare-and-swap average (fewer retries where triangles share voxels); 0 writes every
   // voxel with its own compare-and-swap loops, else a power of two in [64, 512] (512 fill the 32 KiB of shared
-  // memory OpenGL guarantees a work group); -1 (automatic): 256 below 512^3, 0 at 512^3, the fastest on an H100
-  // (docs/BENCHMARKS.md, runs 11-13: 64^3 1.65 -> 0.53 ms, 256^3 1.61 -> 1.49; at 512^3 the table costs 0.3 ms)
+  // memory OpenGL guarantees a work group); -1 (automatic): 64 below 512^3, 0 at 512^3, the fastest on an H100
+  // (docs/BENCHMARKS.md, runs 11-14: 64^3 1.65 -> 0.49 ms, 256^3 1.61 -> 1.40; at 512^3 a table costs 0.2 ms)
   int groupAverageSlots = -1;
   bool exactCoverage = true;        // with conservative rasterization, write only voxels the triangle overlaps (a
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too

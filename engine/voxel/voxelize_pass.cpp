@@ -37,7 +37,7 @@ void VoxelizePass::execute(Frame& frame) {
   }
   bool useCompute = frame.settings.voxel.voxelizer == Voxelizer::compute;
   int slots = frame.settings.voxel.groupAverageSlots;
-  if (slots < 0) slots = v.resolution >= 512 ? 0 : 256;  // automatic: see VoxelSettings::groupAverageSlots
+  if (slots < 0) slots = v.resolution >= 512 ? 0 : 64;  // automatic: see VoxelSettings::groupAverageSlots
   if (useCompute && (!compute_ || slots != computeSlots_)) {
     std::string slotsDefine = fmt::format("LUCENT_VOXEL_GROUP_SLOTS {}", slots);
     compute_ = gl::Program("voxelize compute", {"passes/voxelize_compute.comp"}, {slotsDefine});
