@@ -1,6 +1,7 @@
 #include "render/draw_chunks.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace lucent {
@@ -33,7 +34,10 @@ std::vector<ChunkRange> chunkPrimitive(const std::vector<Vertex>& vertices, std:
     std::vector<uint32_t> codes(triangles), order(triangles);
     for (uint32_t t = 0; t < triangles; ++t) {
       glm::vec3 c = (corner(t, 0) + corner(t, 1) + corner(t, 2)) / 3.0f;
-      glm::uvec3 cell(glm::clamp((c - lo) / size * 1024.0f, glm::vec3(0.0f), glm::vec3(1023.0f)));
+      glm::vec3 f = (c - lo) / size * 1024.0f;
+      glm::uvec3 cell(0u);
+      for (int a = 0; a < 3; ++a)  // a non-finite position sorts as 0 (the conversion of NaN would be undefined)
+        if (std::isfinite(f[a])) cell[a] = static_cast<uint32_t>(std::clamp(f[a], 0.0f, 1023.0f));
       codes[t] = spreadBits(cell.x) | (spreadBits(cell.y) << 1) | (spreadBits(cell.z) << 2);
     }
     std::iota(order.begin(), order.end(), 0u);

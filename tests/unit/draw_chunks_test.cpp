@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <glm/gtc/matrix_transform.hpp>
 #include <random>
 
@@ -81,6 +82,19 @@ TEST(DrawChunks, SmallPrimitivesStayAsTheyAreInOneChunk) {
   EXPECT_EQ(before, g.indices);
   Primitive empty;
   EXPECT_TRUE(chunkPrimitive(g.vertices, g.indices, empty, 1024).empty());
+}
+
+TEST(DrawChunks, NonFinitePositionsKeepEveryTriangle) {
+  Grid g = makeGrid(40);  // 3,200 triangles
+  g.vertices[7].position.x = std::numeric_limits<float>::quiet_NaN();
+  g.vertices[90].position.y = std::numeric_limits<float>::infinity();
+  std::vector<uint32_t> before = g.indices;
+  std::vector<ChunkRange> chunks = chunkPrimitive(g.vertices, g.indices, g.primitive, 1024);
+  ASSERT_EQ(chunks.size(), 4u);
+  auto a = triangleList(before), b = triangleList(g.indices);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(a, b);
 }
 
 // Brute force: is any point of a dense grid over the box inside the clip volume (|x|, |y| <= w, 0 <= z <= w)?
