@@ -67,11 +67,7 @@ void SceneBuilder::addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int mater
 }
 
 void SceneBuilder::addTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int material) {
-  glm::vec3 n = glm::cross(b - a, c - a);
-  n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
-  glm::vec4 tangent(1, 0, 0, 1);
-  addMeshNode(scene, {Vertex{a, n, tangent, {0, 0}}, Vertex{b, n, tangent, {0, 0}}, Vertex{c, n, tangent, {0, 0}}},
-              {0, 1, 2}, material, "triangle");
+  addTriangles({{a, b, c}}, material);
 }
 
 void SceneBuilder::addTriangles(const std::vector<std::array<glm::vec3, 3>>& triangles, int material) {
