@@ -116,6 +116,12 @@ int runRender(int argc, char** argv) {
                   l.assignment == LightAssignment::binned ? "binned" : "brute-force", stats.counters.w,
                   stats.counters.z, stats.counters.y, stats.counters.x);
     }
+    if (glm::uvec4 raster = renderer.rasterCounts(); raster != glm::uvec4(0)) {
+      // Summed over the two passes (each lists the same triangles).
+      std::printf("compute rasterizer: %u large triangles listed with %u tiles, %u did not fit the lists and drew "
+                  "themselves\n\n",
+                  raster.x / 2, raster.y / 2, raster.z / 2);
+    }
     if (VoxelVolume* voxels = renderer.voxels()) {
       gpu::VoxelStats v{};
       glGetNamedBufferSubData(voxels->stats.get(), 0, sizeof(v), &v);

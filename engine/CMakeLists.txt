@@ -29,6 +29,7 @@ add_library(lucent_engine STATIC
   render/passes/gbuffer_resolve_pass.cpp
   render/passes/material_bin_pass.cpp
   render/passes/visibility_pass.cpp
+  render/passes/visibility_raster_pass.cpp
   render/passes/lighting_pass.cpp
   render/passes/shadow_pass.cpp
   render/passes/tonemap_pass.cpp

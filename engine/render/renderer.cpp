@@ -16,12 +16,14 @@
 #include "lighting/light_assign_pass.h"
 #include "lighting/light_grid.h"
 #include "lighting/light_grid_cells_pass.h"
+#include "platform/gl_info.h"
 #include "render/gpu_light.h"
 #include "render/passes/depth_prepass.h"
 #include "render/passes/gbuffer_pass.h"
 #include "render/passes/gbuffer_resolve_pass.h"
 #include "render/passes/material_bin_pass.h"
 #include "render/passes/visibility_pass.h"
+#include "render/passes/visibility_raster_pass.h"
 #include "render/passes/lighting_pass.h"
 #include "render/passes/shadow_pass.h"
 #include "render/passes/tonemap_pass.h"
@@ -56,6 +58,7 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   passes_.push_back(std::make_unique<DepthPrepass>());
   passes_.push_back(std::make_unique<GBufferPass>());
   passes_.push_back(std::make_unique<VisibilityPass>());
+  passes_.push_back(std::make_unique<VisibilityRasterPass>());
   passes_.push_back(std::make_unique<MaterialBinPass>());
   passes_.push_back(std::make_unique<GBufferResolvePass>());
   passes_.push_back(std::make_unique<LightGridCellsPass>());
@@ -82,6 +85,8 @@ void Renderer::setSettings(const Settings& settings) {
   bool targetsChanged = settings_.render.shading != settings.render.shading ||
                         settings_.render.gbuffer != settings.render.gbuffer ||
                         settings_.render.visibilityPacking != settings.render.visibilityPacking ||
+                        settings_.render.rasterizer != settings.render.rasterizer ||
+                        settings_.render.rasterInt64 != settings.render.rasterInt64 ||
                         settings_.cone.downsample != settings.cone.downsample ||
                         (settings.render.shading == ShadingPath::forward && settings_.render.msaa != settings.render.msaa);
   const LightSettings& la = settings_.lights;
@@ -307,7 +312,25 @@ void Renderer::resizeTargets(int width, int height) {
   targets_.albedo = gl::Texture("g-buffer albedo", {GL_TEXTURE_2D, GL_SRGB8_ALPHA8, width, height, 1, 1});
   targets_.normal = gl::Texture("g-buffer normal", {GL_TEXTURE_2D, GL_RGBA16, width, height, 1, 1});
   targets_.emissive = gl::Texture("g-buffer emissive", {GL_TEXTURE_2D, GL_R11F_G11F_B10F, width, height, 1, 1});
-  targets_.depth = gl::Texture("g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
+  // The visibility buffer packs draw and triangle into one 32-bit word when the draws and the largest draw's
+  // triangles fit (half the bytes the hardware path writes per fragment, and what the compute rasterizer's 32-bit
+  // atomics need), else two.
+  bool visibility = usesVisibilityGBuffer(settings_);
+  unsigned primitiveBits = 0;
+  if (visibility) {
+    uint32_t triangles = 1;
+    for (const DrawItem& draw : gpuScene_.draws()) triangles = std::max(triangles, draw.indexCount / 3);
+    auto bits = std::max(static_cast<unsigned>(std::bit_width(triangles - 1)), 1u);
+    auto drawBits = static_cast<unsigned>(std::bit_width(gpuScene_.draws().size()));  // index + 1, up to the count
+    bool fits = bits + drawBits <= 32;
+    primitiveBits = settings_.render.visibilityPacking && fits ? bits : 0;
+  }
+  targets_.computeRaster =
+      visibility && primitiveBits > 0 && settings_.render.rasterizer == VisibilityRasterizer::compute;
+  // The compute rasterizer writes depth with image atomics, which depth formats do not take.
+  targets_.depth = targets_.computeRaster
+                       ? gl::Texture("g-buffer depth (R32F)", {GL_TEXTURE_2D, GL_R32F, width, height, 1, 1})
+                       : gl::Texture("g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
   if (voxels_) {
     targets_.indirectDiffuse = gl::Texture("indirect diffuse", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
     targets_.indirectSpecular = gl::Texture("indirect specular", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
@@ -317,33 +340,49 @@ void Renderer::resizeTargets(int width, int height) {
       targets_.coneSpecular = gl::Texture("cone-traced specular (downsampled)", {GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1});
     }
   }
-  targets_.gbufferFramebuffer = gl::Framebuffer("g-buffer");
-  targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.albedo);
-  targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT1, targets_.normal);
-  targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT2, targets_.emissive);
-  targets_.gbufferFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
-  targets_.gbufferFramebuffer.setDrawBuffers(3);
-  targets_.gbufferFramebuffer.checkComplete("g-buffer");
-  if (usesVisibilityGBuffer(settings_)) {
-    // One 32-bit word per pixel when the draws and the largest draw's triangles fit (half the bytes the pass writes
-    // for every fragment it keeps), else two.
-    uint32_t triangles = 1;
-    for (const DrawItem& draw : gpuScene_.draws()) triangles = std::max(triangles, draw.indexCount / 3);
-    auto primitiveBits = std::max(static_cast<unsigned>(std::bit_width(triangles - 1)), 1u);
-    auto drawBits = static_cast<unsigned>(std::bit_width(gpuScene_.draws().size()));  // index + 1, up to the count
-    bool fits = primitiveBits + drawBits <= 32;
-    targets_.visibilityPrimitiveBits = settings_.render.visibilityPacking && fits ? primitiveBits : 0;
+  if (!targets_.computeRaster) {
+    targets_.gbufferFramebuffer = gl::Framebuffer("g-buffer");
+    targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.albedo);
+    targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT1, targets_.normal);
+    targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT2, targets_.emissive);
+    targets_.gbufferFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
+    targets_.gbufferFramebuffer.setDrawBuffers(3);
+    targets_.gbufferFramebuffer.checkComplete("g-buffer");
+  }
+  if (visibility) {
+    targets_.visibilityPrimitiveBits = primitiveBits;
     GLenum format = targets_.visibilityPrimitiveBits > 0 ? GL_R32UI : GL_RG32UI;
     targets_.visibility = gl::Texture("visibility (draw, triangle)", {GL_TEXTURE_2D, format, width, height, 1, 1});
     // An integer texture is incomplete (texelFetch returns 0) unless both filters are GL_NEAREST.
     glTextureParameteri(targets_.visibility.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(targets_.visibility.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     targets_.albedoStorage = gl::Texture::view("g-buffer albedo (RGBA8 view)", targets_.albedo, GL_RGBA8);
-    targets_.visibilityFramebuffer = gl::Framebuffer("visibility buffer");
-    targets_.visibilityFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.visibility);
-    targets_.visibilityFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
-    targets_.visibilityFramebuffer.setDrawBuffers(1);
-    targets_.visibilityFramebuffer.checkComplete("visibility buffer");
+    if (targets_.computeRaster) {
+      // Two passes of (opaque draws + one batch per alpha-masked draw). The lists hold the triangles whose
+      // pixel-centre box is larger than LUCENT_RASTER_SMALL; a triangle that does not fit draws itself (slower,
+      // counted). Room for 64 listed tiles per screen tile and a listed triangle per two of those.
+      size_t batches = 1;
+      for (const DrawItem& draw : gpuScene_.draws())
+        batches += gpuScene_.scene().materials[static_cast<size_t>(draw.material)].alphaMode == AlphaMode::mask;
+      auto screenTiles = static_cast<size_t>((width + LUCENT_RASTER_TILE - 1) / LUCENT_RASTER_TILE) *
+                         static_cast<size_t>((height + LUCENT_RASTER_TILE - 1) / LUCENT_RASTER_TILE);
+      targets_.rasterTileCapacity = static_cast<uint32_t>(std::max<size_t>(64 * screenTiles, 4096));
+      targets_.rasterTriangleCapacity = targets_.rasterTileCapacity / 2;
+      targets_.rasterCounters = gl::Buffer("compute rasterizer counters", 2 * batches * sizeof(gpu::RasterCounters));
+      targets_.rasterTriangles = gl::Buffer("compute rasterizer triangles",
+                                            targets_.rasterTriangleCapacity * sizeof(gpu::RasterTriangle));
+      targets_.rasterTiles = gl::Buffer("compute rasterizer tiles", targets_.rasterTileCapacity * 2 * sizeof(uint32_t));
+      targets_.rasterInt64 = settings_.render.rasterInt64 && hasExtension("GL_NV_shader_atomic_int64") &&
+                             hasExtension("GL_ARB_gpu_shader_int64");
+      targets_.rasterPixels = gl::Buffer("compute rasterizer pixels",
+                                         static_cast<size_t>(width) * static_cast<size_t>(height) * 8);
+    } else {
+      targets_.visibilityFramebuffer = gl::Framebuffer("visibility buffer");
+      targets_.visibilityFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.visibility);
+      targets_.visibilityFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.depth);
+      targets_.visibilityFramebuffer.setDrawBuffers(1);
+      targets_.visibilityFramebuffer.checkComplete("visibility buffer");
+    }
     size_t materials = std::max<size_t>(gpuScene_.materialCount(), 1);
     targets_.materialBins = gl::Buffer("material bins", materials * sizeof(gpu::MaterialBin));
     // Each 8x8 tile is listed once per material it shows: at most min(64, materials) times.
@@ -471,9 +510,32 @@ ImageRGBA8 Renderer::readLdr() const {
 std::vector<float> Renderer::readDepth() const {
   if (!targets_.depth) return {};  // forward shading with MSAA keeps only multisampled depth
   std::vector<float> depth(static_cast<size_t>(targets_.width) * static_cast<size_t>(targets_.height));
-  glGetTextureImage(targets_.depth.get(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * 4),
-                    depth.data());
+  glGetTextureImage(targets_.depth.get(), 0, targets_.computeRaster ? GL_RED : GL_DEPTH_COMPONENT, GL_FLOAT,
+                    static_cast<GLsizei>(depth.size() * 4), depth.data());
   return depth;
+}
+
+std::vector<uint32_t> Renderer::readVisibility() const {
+  if (!targets_.visibility) return {};
+  size_t pixels = static_cast<size_t>(targets_.width) * static_cast<size_t>(targets_.height);
+  bool packed = targets_.visibilityPrimitiveBits > 0;
+  std::vector<uint32_t> words(pixels * (packed ? 1 : 2));
+  glGetTextureImage(targets_.visibility.get(), 0, packed ? GL_RED_INTEGER : GL_RG_INTEGER, GL_UNSIGNED_INT,
+                    static_cast<GLsizei>(words.size() * 4), words.data());
+  if (packed) return words;
+  std::vector<uint32_t> first(pixels);
+  for (size_t p = 0; p < pixels; ++p) first[p] = words[2 * p];
+  return first;
+}
+
+glm::uvec4 Renderer::rasterCounts() const {
+  glm::uvec4 sum(0);
+  if (!targets_.computeRaster) return sum;
+  std::vector<gpu::RasterCounters> counters(targets_.rasterCounters.bytes() / sizeof(gpu::RasterCounters));
+  glGetNamedBufferSubData(targets_.rasterCounters.get(), 0, static_cast<GLsizeiptr>(targets_.rasterCounters.bytes()),
+                          counters.data());
+  for (const gpu::RasterCounters& c : counters) sum += c.counts;
+  return sum;
 }
 
 std::vector<MemoryEntry> Renderer::memory() const {
@@ -486,6 +548,10 @@ std::vector<MemoryEntry> Renderer::memory() const {
       entries.push_back({fmt::format("visibility buffer ({} B/pixel), material bins and tile lists",
                                      targets_.visibilityPrimitiveBits > 0 ? 4 : 8),
                          targets_.visibility.bytes() + targets_.materialBins.bytes() + targets_.materialTiles.bytes()});
+    if (targets_.computeRaster)
+      entries.push_back({"compute rasterizer lists and pixels",
+                         targets_.rasterCounters.bytes() + targets_.rasterTriangles.bytes() +
+                             targets_.rasterTiles.bytes() + targets_.rasterPixels.bytes()});
   } else {
     entries.push_back({fmt::format("forward radiance + depth ({}x MSAA)", targets_.samples),
                        targets_.msaaColor.bytes() + targets_.msaaDepth.bytes() + targets_.depth.bytes()});

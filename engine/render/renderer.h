@@ -35,6 +35,12 @@ class Renderer {
   ImageRGBA32F readHdr() const;  // linear radiance, row 0 at the top
   ImageRGBA8 readLdr() const;    // tone-mapped sRGB, row 0 at the top
   std::vector<float> readDepth() const;  // reversed depth, GL's order (row 0 at the bottom)
+  // The visibility buffer's first word per pixel (lib/visibility.glsl; packed: (draw + 1) << bits | triangle), GL's
+  // order; empty unless render.gbuffer = visibility.
+  std::vector<uint32_t> readVisibility() const;
+  // The compute rasterizer's counters of the last frame (waits for the GPU): x triangles listed, y tile entries,
+  // z triangles that did not fit the lists and drew themselves, summed over batches and passes; zeros otherwise.
+  glm::uvec4 rasterCounts() const;
   GLuint ldrTexture() const { return targets_.ldr.get(); }
 
   gl::GpuTimers& timers() { return timers_; }

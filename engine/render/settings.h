@@ -105,6 +105,11 @@ enum class ShadingPath { deferred, forward };
 // and the fragment stage are a small part of compute-first GPUs: 1.61 instead of 2.89 ms on an H100 at 1080p,
 // docs/BENCHMARKS.md runs 9 and 10).
 enum class GBufferPath { raster, visibility };
+// What draws the visibility buffer. hardware: the raster pipeline (visibility.frag). compute (default): a compute
+// rasterizer (visibility_raster_pass.h), two passes over the triangles with 32-bit image atomics, for GPUs whose
+// raster front end is a small part of the chip. It needs the draw and triangle packed in 32 bits: scenes whose
+// counts do not fit (or render.visibilityPacking = false) use the hardware path.
+enum class VisibilityRasterizer { hardware, compute };
 
 struct RenderSettings {
   glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel), [0, 1e6]
@@ -115,6 +120,9 @@ struct RenderSettings {
   int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
   GBufferPath gbuffer = GBufferPath::visibility;  // deferred: a visibility buffer resolved in compute, or the raster G-buffer
   bool visibilityPacking = true;  // visibility G-buffer: draw and triangle in one 32-bit word when they fit (else 64)
+  VisibilityRasterizer rasterizer = VisibilityRasterizer::compute;  // visibility G-buffer: what draws it
+  bool rasterInt64 = true;  // compute rasterizer: one pass with 64-bit atomics where the GL has them
+                            // (GL_NV_shader_atomic_int64), else two passes with 32-bit ones (what llvmpipe runs)
   // Camera passes (visibility buffer, depth pre-pass, G-buffer, forward) draw large meshes in chunks of neighbouring
   // triangles (render/draw_chunks.h): leave out chunks outside the view frustum, and draw nearer chunks first (the
   // depth test then rejects more hidden fragments before they are shaded)

@@ -21,7 +21,10 @@ void main() {
   ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = ivec2(frame.viewport.xy);
   if (texel.x * downsample >= size.x || texel.y * downsample >= size.y) return;
-  // Downsampled: trace the block's nearest surface (largest reversed depth), and say which pixel that was.
+  // Downsampled: trace the block's nearest surface (largest reversed depth), and say which pixel that was. A pixel
+  // must be nearer by more than a relative 1e-5 to displace an earlier one: on a surface facing the camera the
+  // block's depths differ only by rounding, and the choice (so the image) must not flip with a depth's last bits
+  // (the hardware and compute rasterizers interpolate depth within a few ulps of each other, not bit for bit).
   ivec2 pixel = texel * downsample;
   float depth = texelFetch(gbufferDepth, pixel, 0).r;
   int chosen = 0;
@@ -29,7 +32,7 @@ void main() {
     ivec2 p = texel * downsample + ivec2(i % downsample, i / downsample);
     if (p.x >= size.x || p.y >= size.y) continue;
     float d = texelFetch(gbufferDepth, p, 0).r;
-    if (d > depth) depth = d, pixel = p, chosen = i;
+    if (d > depth * (1.0 + 1e-5)) depth = d, pixel = p, chosen = i;
   }
   if (depth <= 0.0) {
     imageStore(indirectDiffuse, texel, vec4(0.0));

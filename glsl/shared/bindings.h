@@ -25,6 +25,10 @@
 #define LUCENT_SSBO_VOXEL_LARGE_TRIANGLES 15  // compute voxelizer: indirect dispatch, count and indices of large triangles
 #define LUCENT_SSBO_MATERIAL_BINS 16   // visibility G-buffer: per material, its pixels' count, offset and dispatch
 #define LUCENT_SSBO_MATERIAL_TILES 17  // visibility G-buffer: per material, the 8x8 tiles that show it
+#define LUCENT_SSBO_RASTER_COUNTERS 18   // compute rasterizer: RasterCounters per batch and pass
+#define LUCENT_SSBO_RASTER_TRIANGLES 19  // compute rasterizer: RasterTriangle of each listed (large) triangle
+#define LUCENT_SSBO_RASTER_TILES 20      // compute rasterizer: (listed triangle, tile) pairs
+#define LUCENT_SSBO_RASTER_PIXELS 21     // compute rasterizer: each pixel's nearest depth and id, won by atomics
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -65,6 +69,8 @@
 #define LUCENT_IMG_GBUFFER_ALBEDO 3    // visibility G-buffer resolve: the G-buffer (albedo through an RGBA8 view)
 #define LUCENT_IMG_GBUFFER_NORMAL 4
 #define LUCENT_IMG_GBUFFER_EMISSIVE 5
+#define LUCENT_IMG_RASTER_DEPTH 0       // compute rasterizer's resolve: the R32F depth
+#define LUCENT_IMG_RASTER_VISIBILITY 1  // compute rasterizer's resolve: the packed R32UI visibility texture
 
 // Explicit uniform locations (set with glProgramUniform, never looked up by name)
 #define LUCENT_LOC_DRAW_INDEX 0
@@ -80,6 +86,8 @@
 #define LUCENT_LOC_MATERIAL_COUNT 10     // visibility G-buffer: materials in the scene (bins)
 #define LUCENT_LOC_VISIBILITY_BITS 11    // visibility G-buffer: bits of the triangle in a packed texel (0: RG32UI)
 #define LUCENT_LOC_TRIANGLE_OFFSET 12    // visibility buffer: the drawn chunk's first triangle within its draw
+#define LUCENT_LOC_RASTER_TRIANGLES 13   // compute rasterizer: the draw's first index, triangles, base vertex, cull
+#define LUCENT_LOC_RASTER_PASS 14        // compute rasterizer: pass, counter slot, list capacities
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0
@@ -96,3 +104,8 @@
 #define LUCENT_VOXELIZE_LARGE_GROUP 256   // compute voxelizer: the work group of one large triangle
 #define LUCENT_BIN_GROUP 8                // visibility G-buffer: tiles of 8x8 pixels, a work group each
 #define LUCENT_RESOLVE_ROW 32768u         // visibility G-buffer: resolve groups per row of an indirect dispatch
+#define LUCENT_RASTER_GROUP 64            // compute rasterizer: triangles a setup work group takes
+#define LUCENT_RASTER_SMALL 64            // compute rasterizer: a triangle whose box holds at most this many pixel
+                                          // centres is rasterized by its own invocation, a larger one by tiles
+#define LUCENT_RASTER_TILE 32             // compute rasterizer: tile side in pixels (a 16x16 work group per tile)
+#define LUCENT_RASTER_GUARD 8192          // compute rasterizer: guard band in pixels around the viewport

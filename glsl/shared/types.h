@@ -128,4 +128,20 @@ LUCENT_STRUCT(MaterialBin) {
 };
 LUCENT_SIZE_CHECK(MaterialBin, 2 * 16);
 
+// Compute rasterizer (render.rasterizer = compute, glsl/passes/visibility_raster.comp): a triangle too large for
+// one invocation, in window space, and the counters of one batch (the opaque draws, or one alpha-masked draw) in one
+// of the two passes.
+LUCENT_STRUCT(RasterTriangle) {
+  vec4 v0, v1, v2;  // window x, y, reversed depth, 1/w; counter-clockwise
+  vec4 uv01;        // texcoords of corners 0 and 1 (alpha-masked draws)
+  uvec4 extra;      // xy corner 2's texcoord (float bits), z the packed visibility id, w unused
+};
+LUCENT_SIZE_CHECK(RasterTriangle, 5 * 16);
+
+LUCENT_STRUCT(RasterCounters) {
+  uvec4 counts;  // x triangles listed (wanted), y tile entries (wanted), z triangles that did not fit and drew
+                 // themselves, w unused
+};
+LUCENT_SIZE_CHECK(RasterCounters, 16);
+
 LUCENT_END_SHARED

@@ -2,7 +2,8 @@
 // material in compute) against the raster G-buffer (depth pre-pass + a fragment shader per draw), an independent
 // path through the hardware's attribute interpolation and texture derivatives. Every G-buffer channel is compared
 // through its debug view, pixel by pixel, on a scene with textured, normal-mapped, alpha-masked, emissive and
-// double-sided materials seen in perspective.
+// double-sided materials seen in perspective. These comparisons draw the visibility buffer with the hardware
+// rasterizer; the compute rasterizer (render.rasterizer = compute) is compared with it, id by id, at the end.
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +11,7 @@
 #include "render/draw_chunks.h"
 #include "render/gpu_scene.h"
 #include "render/renderer.h"
+#include "scene/gltf_loader.h"
 
 namespace lucent {
 namespace {
@@ -111,10 +113,11 @@ Scene testScene(bool checkerFloor) {
 }
 
 ImageRGBA32F render(const Scene& scene, GBufferPath path, const std::string& view, bool packed = true,
-                    bool cullAndSort = true) {
+                    bool cullAndSort = true, VisibilityRasterizer rasterizer = VisibilityRasterizer::hardware) {
   Settings settings;
   settings.voxel.enabled = false;
   settings.render.gbuffer = path;
+  settings.render.rasterizer = rasterizer;
   settings.render.visibilityPacking = packed;
   settings.render.frustumCulling = cullAndSort;
   settings.render.frontToBack = cullAndSort;
@@ -257,6 +260,151 @@ TEST_F(VisibilityTest, CulledAndSortedChunksDrawTheSameImage) {
   // 16-bit octahedral encoding.
   Difference d = compare(render(scene, GBufferPath::raster, "normal"), render(scene, GBufferPath::visibility, "normal"));
   EXPECT_LT(d.max, 0.002f) << "mean " << d.mean;
+}
+
+// The compute rasterizer (visibility_raster.comp) against the hardware rasterizer, an independent implementation of
+// the same coverage rules: the two visibility buffers and depths, pixel by pixel.
+struct Visibility {
+  std::vector<float> depth;
+  std::vector<uint32_t> ids;
+  glm::uvec4 counts{0};
+  int size = 0;
+};
+
+Visibility drawVisibility(const Scene& scene, VisibilityRasterizer rasterizer, int size) {
+  Settings settings;
+  settings.voxel.enabled = false;
+  settings.render.rasterizer = rasterizer;
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, 0, 1.0f), size, size);
+  return {renderer.readDepth(), renderer.readVisibility(), renderer.rasterCounts(), size};
+}
+
+struct RasterAgreement {
+  size_t surface = 0;     // pixels the hardware covers
+  size_t sameId = 0;      // pixels where both name the same triangle (or both nothing)
+  size_t edgeShifts = 0;  // pixels that differ, where the compute answer is the hardware's at a neighbouring pixel
+  size_t otherwise = 0;   // pixels that differ any other way
+  double maxDepthError = 0.0;  // relative, over pixels of the same triangle
+};
+
+RasterAgreement agreement(const Visibility& hardware, const Visibility& compute) {
+  RasterAgreement a;
+  int n = hardware.size;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      size_t p = static_cast<size_t>(y * n + x);
+      a.surface += hardware.depth[p] > 0.0f;
+      if (hardware.ids[p] == compute.ids[p] && (hardware.depth[p] > 0.0f) == (compute.depth[p] > 0.0f)) {
+        ++a.sameId;
+        if (hardware.depth[p] > 0.0f)
+          a.maxDepthError = std::max(a.maxDepthError, std::abs(double(compute.depth[p]) - double(hardware.depth[p])) /
+                                                          double(hardware.depth[p]));
+        continue;
+      }
+      bool neighbour = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int qx = x + dx, qy = y + dy;
+          if (qx < 0 || qy < 0 || qx >= n || qy >= n) continue;
+          size_t q = static_cast<size_t>(qy * n + qx);
+          neighbour |= hardware.ids[q] == compute.ids[p] && (hardware.depth[q] > 0.0f) == (compute.depth[p] > 0.0f);
+        }
+      ++(neighbour ? a.edgeShifts : a.otherwise);
+    }
+  return a;
+}
+
+// Measured on llvmpipe: every pixel names the same triangle on both paths in all three scenes (no edge shifts),
+// depths within 4.6e-7 relative (1.8e-6 in the extreme scene, where clipping makes new corners). The bounds: no
+// difference but a boundary moved by one pixel, at most 2 of those (a centre exactly on an edge may go the other way
+// under another rasterizer's tie rule), and depth within 4e-6 (llvmpipe's depth interpolation and this one round
+// differently; a different triangle's depth would differ by far more).
+void expectAgreement(const RasterAgreement& a) {
+  EXPECT_EQ(a.otherwise, 0u);
+  EXPECT_LE(a.edgeShifts, 2u) << "pixels that agree: " << a.sameId;
+  EXPECT_LT(a.maxDepthError, 4e-6);
+}
+
+TEST_F(VisibilityTest, ComputeRasterizerMatchesTheHardwareRasterizer) {
+  Scene scene = testScene(false);
+  Visibility hardware = drawVisibility(scene, VisibilityRasterizer::hardware, kSize);
+  Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, kSize);
+  RasterAgreement a = agreement(hardware, compute);
+  EXPECT_GT(a.surface, size_t(kSize * kSize / 2));
+  EXPECT_GT(compute.counts.y, 0u) << "the floor's triangles are large enough for the tile path";
+  EXPECT_EQ(compute.counts.z, 0u);
+  expectAgreement(a);
+}
+
+TEST_F(VisibilityTest, ComputeRasterizerMatchesOnTheDefaultScene) {
+  Scene scene = loadDefaultScene();
+  for (int size : {64, 128}) {
+    Visibility hardware = drawVisibility(scene, VisibilityRasterizer::hardware, size);
+    Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, size);
+    Visibility again = drawVisibility(scene, VisibilityRasterizer::compute, size);
+    EXPECT_EQ(again.ids, compute.ids);
+    EXPECT_EQ(again.depth, compute.depth);
+    RasterAgreement a = agreement(hardware, compute);
+    SCOPED_TRACE(size);
+    expectAgreement(a);
+  }
+}
+
+// The extremes: a 20 km ground under the eye (corners far past the guard band, some behind the eye: clipped against
+// the near plane and the guard band), a wall from behind the eye to 25 m ahead (clipped against the near plane),
+// 1,500 squares stacked in front of the eye, each with the same 35-pixel size on screen (3,000 large triangles: far
+// more than the lists of a 64x64 image hold, so most draw themselves), 1,500 more wound away (culled), and a large
+// alpha-masked square (its holes drawn by the masked tile path).
+Scene extremeScene() {
+  test::SceneBuilder b;
+  Scene& s = b.scene;
+  s.samplers.push_back(SamplerDesc{Filter::nearest, Filter::nearest, false, Wrap::repeat, Wrap::repeat, 1.0f});
+  s.images.push_back(holes());
+  Material plain;
+  plain.baseColorFactor = {0.5f, 0.5f, 0.5f, 1.0f};
+  int m = b.addMaterial(plain);
+  Material masked;
+  masked.baseColor = {0, 0};
+  masked.alphaMode = AlphaMode::mask;
+  int mMasked = b.addMaterial(masked);
+  b.addQuad({0, -1, 0}, {0, 0, 1e4f}, {1e4f, 0, 0}, m);     // facing up
+  b.addQuad({1.5f, 0, -10}, {0, 2, 0}, {0, 0, -15}, m);     // facing the eye (-x)
+  b.addQuad({-0.6f, -0.2f, -1.5f}, {0.4f, 0, 0}, {0, 0.4f, 0}, mMasked);
+  std::vector<std::array<glm::vec3, 3>> squares;
+  for (int i = 0; i < 3000; ++i) {
+    float z = -2.0f - 0.01f * float(i), h = 0.25f * -z;
+    float cx = 0.2f * -z * std::sin(0.7f * float(i)), cy = 0.2f * -z * std::cos(1.3f * float(i));
+    glm::vec3 p0(cx - h, cy - h, z), p1(cx + h, cy - h, z), p2(cx + h, cy + h, z), p3(cx - h, cy + h, z);
+    if (i % 2 == 0) {
+      squares.push_back({p0, p1, p2});
+      squares.push_back({p0, p2, p3});
+    } else {
+      squares.push_back({p0, p2, p1});
+      squares.push_back({p0, p3, p2});
+    }
+  }
+  b.addTriangles(squares, m);
+  Light sun;
+  sun.type = LightType::directional;
+  b.addLight(sun, {0, 5, 0}, {0, -1, 0});
+  Camera camera;
+  camera.yfov = 1.0f;
+  camera.znear = 0.05f;
+  camera.zfar = 1000.0f;
+  b.addCamera(camera, {0, 0, 0}, {0, 0, -1});
+  return b.build();
+}
+
+TEST_F(VisibilityTest, ComputeRasterizerClipsCullsAndOverflowsLikeTheHardware) {
+  Scene scene = extremeScene();
+  const int size = 64;
+  Visibility hardware = drawVisibility(scene, VisibilityRasterizer::hardware, size);
+  Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, size);
+  RasterAgreement a = agreement(hardware, compute);
+  EXPECT_GT(compute.counts.z, 0u) << "the lists overflowed";
+  EXPECT_GT(a.surface, size_t(size * size / 2));
+  expectAgreement(a);
 }
 
 }  // namespace

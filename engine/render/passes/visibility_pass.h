@@ -13,7 +13,9 @@ class VisibilityPass final : public Pass {
  public:
   VisibilityPass();
   const char* name() const override { return "visibility buffer"; }
-  bool shouldRun(const Frame& frame) const override { return usesVisibilityGBuffer(frame.settings); }
+  bool shouldRun(const Frame& frame) const override {
+    return usesVisibilityGBuffer(frame.settings) && !frame.targets.computeRaster;
+  }
   void execute(Frame& frame) override;
 
  private:

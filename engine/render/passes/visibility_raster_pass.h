@@ -1,0 +1,29 @@
+// Visibility buffer drawn by a compute rasterizer (render.rasterizer = compute, glsl/passes/visibility_raster.comp):
+// the same per-pixel draw, triangle and reversed depth as VisibilityPass, for GPUs whose raster front end and
+// fragment stage are a small part of the chip. One pass over the scene's triangles with 64-bit atomics (where the GL
+// has GL_NV_shader_atomic_int64 and render.rasterInt64 is on), else two (depth, then ids at the winning depth),
+// each: one setup dispatch per opaque draw (small triangles drawn there, large ones listed with the 32x32 tiles they
+// touch), then the tiles; then each alpha-masked draw the same way with its base colour bound. Last, a resolve
+// copies the per-pixel words into the depth and visibility textures.
+#pragma once
+
+#include "render/frame.h"
+#include "shader/program.h"
+
+namespace lucent {
+
+class VisibilityRasterPass final : public Pass {
+ public:
+  VisibilityRasterPass();
+  // The same stage as VisibilityPass (one of the two runs), so timings and bench columns line up.
+  const char* name() const override { return "visibility buffer"; }
+  bool shouldRun(const Frame& frame) const override { return frame.targets.computeRaster; }
+  void execute(Frame& frame) override;
+
+ private:
+  void build(bool int64);
+  bool int64_ = false;
+  gl::Program setup_, tiles_, maskedSetup_, maskedTiles_, resolve_;
+};
+
+}  // namespace lucent
