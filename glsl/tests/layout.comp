@@ -7,6 +7,8 @@
 
 layout(local_size_x = 1) in;
 layout(std430, binding = LUCENT_SSBO_LAYOUT_TEST) writeonly buffer Sink { vec4 sink[]; };
+layout(std430, binding = LUCENT_SSBO_RASTER_TRIANGLES) readonly buffer TriangleBlock { RasterTriangle listed[]; };
+layout(std430, binding = LUCENT_SSBO_RASTER_COUNTERS) readonly buffer CounterBlock { RasterCounters counters[]; };
 
 void main() {
   vec4 s = frame.view[0] + frame.projection[0] + frame.viewProjection[0] + frame.inverseViewProjection[0] +
@@ -26,5 +28,7 @@ void main() {
   LightGridCell c = cells[gl_GlobalInvocationID.x];
   s += c.planes[0] + c.boxMin + c.boxMax + vec4(c.state);
   s += vec4(cullStats.counters);
+  RasterTriangle r = listed[gl_GlobalInvocationID.x];
+  s += r.v0 + r.v1 + r.v2 + r.uv01 + vec4(r.extra) + vec4(counters[gl_GlobalInvocationID.x].counts);
   sink[gl_GlobalInvocationID.x] = s;
 }

@@ -103,6 +103,15 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
                 {"normalMatrix", offsetof(GpuDraw, normalMatrix)},
                 {"indices", offsetof(GpuDraw, indices)}},
                sizeof(GpuDraw), true);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "listed[0].",
+               {{"v0", offsetof(RasterTriangle, v0)},
+                {"v1", offsetof(RasterTriangle, v1)},
+                {"v2", offsetof(RasterTriangle, v2)},
+                {"uv01", offsetof(RasterTriangle, uv01)},
+                {"extra", offsetof(RasterTriangle, extra)}},
+               sizeof(RasterTriangle), true);
+  expectLayout(program.get(), GL_BUFFER_VARIABLE, "counters[0].", {{"counts", offsetof(RasterCounters, counts)}},
+               sizeof(RasterCounters), true);
 }
 
 }  // namespace
