@@ -40,7 +40,8 @@ struct FrameTargets {
   // of every pixel followed by their ids.
   bool computeRaster = false, rasterInt64 = false;
   gl::Buffer rasterCounters, rasterTriangles, rasterTiles, rasterPixels;
-  uint32_t rasterTriangleCapacity = 0, rasterTileCapacity = 0;
+  gl::Buffer rasterClipped;  // triangles to clip: room for every triangle of the scene (rasterClipCapacity)
+  uint32_t rasterTriangleCapacity = 0, rasterTileCapacity = 0, rasterClipCapacity = 0;
   // Forward shading: with MSAA, multisampled RGBA16F radiance and float depth resolved into `hdr`; without, the
   // forward framebuffer draws into `hdr` and `depth` directly.
   gl::Texture msaaColor, msaaDepth;

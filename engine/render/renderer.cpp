@@ -361,9 +361,11 @@ void Renderer::resizeTargets(int width, int height) {
       // Two passes of (opaque draws + one batch per alpha-masked draw). The lists hold the triangles whose
       // pixel-centre box is larger than LUCENT_RASTER_SMALL; a triangle that does not fit draws itself (slower,
       // counted). Room for 64 listed tiles per screen tile and a listed triangle per two of those.
-      size_t batches = 1;
-      for (const DrawItem& draw : gpuScene_.draws())
+      size_t batches = 1, sceneTriangles = 0;
+      for (const DrawItem& draw : gpuScene_.draws()) {
         batches += gpuScene_.scene().materials[static_cast<size_t>(draw.material)].alphaMode == AlphaMode::mask;
+        sceneTriangles += draw.indexCount / 3;
+      }
       auto screenTiles = static_cast<size_t>((width + LUCENT_RASTER_TILE - 1) / LUCENT_RASTER_TILE) *
                          static_cast<size_t>((height + LUCENT_RASTER_TILE - 1) / LUCENT_RASTER_TILE);
       targets_.rasterTileCapacity = static_cast<uint32_t>(std::max<size_t>(64 * screenTiles, 4096));
@@ -372,6 +374,8 @@ void Renderer::resizeTargets(int width, int height) {
       targets_.rasterTriangles = gl::Buffer("compute rasterizer triangles",
                                             targets_.rasterTriangleCapacity * sizeof(gpu::RasterTriangle));
       targets_.rasterTiles = gl::Buffer("compute rasterizer tiles", targets_.rasterTileCapacity * 2 * sizeof(uint32_t));
+      targets_.rasterClipCapacity = static_cast<uint32_t>(std::max<size_t>(sceneTriangles, 1));
+      targets_.rasterClipped = gl::Buffer("compute rasterizer clip list", targets_.rasterClipCapacity * 16);
       targets_.rasterInt64 = settings_.render.rasterInt64 && hasExtension("GL_NV_shader_atomic_int64") &&
                              hasExtension("GL_ARB_gpu_shader_int64");
       targets_.rasterPixels = gl::Buffer("compute rasterizer pixels",
@@ -551,7 +555,8 @@ std::vector<MemoryEntry> Renderer::memory() const {
     if (targets_.computeRaster)
       entries.push_back({"compute rasterizer lists and pixels",
                          targets_.rasterCounters.bytes() + targets_.rasterTriangles.bytes() +
-                             targets_.rasterTiles.bytes() + targets_.rasterPixels.bytes()});
+                             targets_.rasterTiles.bytes() + targets_.rasterPixels.bytes() +
+                             targets_.rasterClipped.bytes()});
   } else {
     entries.push_back({fmt::format("forward radiance + depth ({}x MSAA)", targets_.samples),
                        targets_.msaaColor.bytes() + targets_.msaaDepth.bytes() + targets_.depth.bytes()});

@@ -18,29 +18,32 @@
 // - LUCENT_RASTER_RESOLVE: a thread per pixel copies the words into the R32F depth and R32UI visibility textures the
 //   later passes sample.
 //
-// Two variants:
+// Per batch of draws (the opaque ones, or one alpha-masked draw), four dispatches:
 // - triangle setup (default): an invocation per triangle of one draw transforms its corners (the expression of
 //   depth_prepass.vert), rejects it outside the frustum, culls back faces of single-sided materials (the hardware
-//   path's glCullFace), clips it against the near plane and a guard band when needed (Sutherland-Hodgman, at most
-//   6 triangles), and rasterizes a triangle whose pixel-centre bounding box
-//   holds at most LUCENT_RASTER_SMALL pixels itself. A larger one is listed (its window corners, RasterTriangle)
-//   together with every 32x32-pixel tile its box and edges may touch (LUCENT_RASTER_TILE);
-// - LUCENT_RASTER_TILES: a fixed number of work groups walk the list, one 16x16 group per tile entry, each
-//   invocation testing up to 2x2 pixels of the tile inside the triangle's box.
+//   path's glCullFace), and rasterizes a triangle whose pixel-centre bounding box holds at most LUCENT_RASTER_SMALL
+//   pixels itself; a larger one is listed (its window corners, RasterTriangle). A triangle with a corner beyond the
+//   near plane or a guard band is listed for clipping instead;
+// - LUCENT_RASTER_CLIP: those clipped (Sutherland-Hodgman, at most 6 triangles) and rasterized or listed the same way;
+// - LUCENT_RASTER_EXPAND: a work group per listed triangle lists the 32x32-pixel tiles (LUCENT_RASTER_TILE) its box
+//   and edges may touch, testing them in parallel;
+// - LUCENT_RASTER_TILES: a fixed number of work groups walk the tile list, a 16x16 group per tile, each invocation
+//   testing up to 2x2 pixels of the tile inside the triangle's box.
 // Coverage: pixel centres, edge functions evaluated from each pixel, exactly antisymmetric in the edge's two corners
 // (the same roundings in the same order, negated), so neighbouring triangles agree on their shared edge, with a
 // top-left rule for centres exactly on an edge: watertight, no pixel drawn twice by a mesh's two triangles. Corners
 // are not snapped to a subpixel grid: the antisymmetry does not need it, and llvmpipe, which snaps for coverage,
 // interpolates depth from the unsnapped corners (snapping here moved depths by up to 1.5e-4 against it).
-// A triangle that does not fit the lists (counted in RasterCounters.counts.z) is rasterized by its own invocation:
-// slower, never dropped. Loops are bounded by the viewport (llvmpipe allows 65,535 iterations per loop).
+// A triangle or tile that does not fit the lists (counted in RasterCounters.counts.z) is rasterized by its own
+// invocation: slower, never dropped. Loops are bounded by the viewport and the lists (llvmpipe allows 65,535
+// iterations per loop).
 // LUCENT_ALPHA_MASKED: alpha-masked draws (one batch each, their base colour texture bound) test the texture's
 // alpha against the cutoff per fragment, with the texcoord's screen derivatives of the pixel's neighbours right and
 // up (what gbuffer_resolve.comp uses for the G-buffer).
 #include "lib/common.glsl"
 #include "lib/visibility.glsl"
 
-#if defined(LUCENT_RASTER_TILES) || defined(LUCENT_RASTER_RESOLVE)
+#if defined(LUCENT_RASTER_TILES) || defined(LUCENT_RASTER_RESOLVE) || defined(LUCENT_RASTER_EXPAND)
 layout(local_size_x = 16, local_size_y = 16) in;
 #else
 layout(local_size_x = LUCENT_RASTER_GROUP) in;
@@ -65,6 +68,8 @@ layout(std430, binding = LUCENT_SSBO_SCENE_INDICES) readonly buffer IndexBlock {
 layout(std430, binding = LUCENT_SSBO_RASTER_COUNTERS) buffer CounterBlock { RasterCounters counters[]; };
 layout(std430, binding = LUCENT_SSBO_RASTER_TRIANGLES) buffer TriangleBlock { RasterTriangle listed[]; };
 layout(std430, binding = LUCENT_SSBO_RASTER_TILES) buffer TileBlock { uvec2 tiles[]; };  // triangle, tile x | y << 16
+layout(std430, binding = LUCENT_SSBO_RASTER_CLIPPED) buffer ClipBlock { uvec4 clipped[]; };
+layout(location = LUCENT_LOC_RASTER_CLIP_CAPACITY) uniform uint clipCapacity;
 
 const uint NONE = 0xffffffffu;
 
@@ -142,11 +147,6 @@ void fragment(Window w, float area, ivec2 pixel) {
 #endif
 }
 
-void rasterizeBox(Window w, float area, ivec4 box) {
-  for (int y = box.y; y <= box.w; ++y)
-    for (int x = box.x; x <= box.z; ++x) fragment(w, area, ivec2(x, y));
-}
-
 // Whether any pixel centre of a tile may lie inside the triangle: no edge is negative over the whole tile (each
 // edge tested at the tile corner furthest inside, the tile grown by a pixel against rounding).
 bool tileTouches(Window w, ivec2 tile) {
@@ -157,6 +157,24 @@ bool tileTouches(Window w, ivec2 tile) {
     if (edge(a, b, corner) < 0.0) return false;
   }
   return true;
+}
+
+Window loadListed(uint record) {
+  RasterTriangle t = listed[record];
+  Window w;
+  w.v = vec4[3](t.v0, t.v1, t.v2);
+  w.uv = vec2[3](t.uv01.xy, t.uv01.zw, uintBitsToFloat(t.extra.xy));
+  w.id = t.extra.z;
+  return w;
+}
+
+// The pixels of one tile inside the triangle's box, `threads` invocations sharing them out.
+void rasterizeTile(Window w, ivec2 tile, uint thread, int threads) {
+  float area = edge(w.v[0].xy, w.v[1].xy, w.v[2].xy);
+  ivec4 box = pixelBox(w);
+  ivec2 first = max(box.xy, tile * LUCENT_RASTER_TILE), last = min(box.zw, (tile + 1) * LUCENT_RASTER_TILE - 1);
+  ivec2 size = last - first + 1;
+  for (int k = int(thread); k < size.x * size.y; k += threads) fragment(w, area, first + ivec2(k % size.x, k / size.x));
 }
 
 #if defined(LUCENT_RASTER_RESOLVE)
@@ -174,30 +192,66 @@ void main() {
   imageStore(visibilityImage, pixel, uvec4(word.x));
 }
 
+#elif defined(LUCENT_RASTER_EXPAND)
+
+shared uint groupTouched, groupStart, groupCursor;
+
+// A work group per listed triangle: its invocations test the tiles of its box in parallel, reserve room for all the
+// tiles it may touch at once, and list them. When the list is full the whole group draws the triangle's box
+// instead (and marks the room it reserved below the end as empty). Control flow between the barriers depends only
+// on values the whole group shares.
+void main() {
+  uint slot = rasterPass.y, thread = gl_LocalInvocationIndex;
+  uint count = min(counters[slot].counts.x, rasterPass.z);
+  for (uint record = gl_WorkGroupID.x; record < count; record += gl_NumWorkGroups.x) {
+    Window w = loadListed(record);
+    ivec4 box = pixelBox(w), tileBox = box / LUCENT_RASTER_TILE;
+    int across = tileBox.z - tileBox.x + 1, inBox = across * (tileBox.w - tileBox.y + 1);
+    if (thread == 0u) {
+      groupTouched = 0u;
+      groupCursor = 0u;
+    }
+    barrier();
+    uint mine = 0u;
+    for (int k = int(thread); k < inBox; k += 256)
+      mine += tileTouches(w, tileBox.xy + ivec2(k % across, k / across)) ? 1u : 0u;
+    atomicAdd(groupTouched, mine);
+    barrier();
+    if (thread == 0u) groupStart = atomicAdd(counters[slot].counts.y, groupTouched);
+    barrier();
+    uint start = groupStart, end = start + groupTouched;
+    if (end <= rasterPass.w && end >= start) {
+      uint next = start + atomicAdd(groupCursor, mine);
+      for (int k = int(thread); k < inBox; k += 256) {
+        ivec2 tile = tileBox.xy + ivec2(k % across, k / across);
+        if (tileTouches(w, tile)) tiles[next++] = uvec2(record, uint(tile.x) | (uint(tile.y) << 16u));
+      }
+    } else {
+      if (thread == 0u) atomicAdd(counters[slot].counts.z, 1u);
+      for (uint e = start + thread; e < min(end, rasterPass.w) && e >= start; e += 256u) tiles[e] = uvec2(NONE, 0u);
+      float area = edge(w.v[0].xy, w.v[1].xy, w.v[2].xy);
+      ivec2 size = box.zw - box.xy + 1;
+      for (int k = int(thread); k < size.x * size.y; k += 256) fragment(w, area, box.xy + ivec2(k % size.x, k / size.x));
+    }
+    barrier();  // the shared counters are reset for the next triangle
+  }
+}
+
 #elif defined(LUCENT_RASTER_TILES)
 
 void main() {
   uint count = min(counters[rasterPass.y].counts.y, rasterPass.w);
   for (uint entry = gl_WorkGroupID.x; entry < count; entry += gl_NumWorkGroups.x) {
     uvec2 item = tiles[entry];
-    if (item.x == NONE) continue;  // reserved by a triangle that did not fit: it drew itself
-    RasterTriangle t = listed[item.x];
-    Window w;
-    w.v = vec4[3](t.v0, t.v1, t.v2);
-    w.uv = vec2[3](t.uv01.xy, t.uv01.zw, uintBitsToFloat(t.extra.xy));
-    w.id = t.extra.z;
-    float area = edge(w.v[0].xy, w.v[1].xy, w.v[2].xy);
-    ivec4 box = pixelBox(w);
-    ivec2 tile = ivec2(item.y & 0xffffu, item.y >> 16u) * LUCENT_RASTER_TILE;
-    ivec2 first = max(box.xy, tile), last = min(box.zw, tile + LUCENT_RASTER_TILE - 1);
-    for (int y = first.y + int(gl_LocalInvocationID.y); y <= last.y; y += 16)
-      for (int x = first.x + int(gl_LocalInvocationID.x); x <= last.x; x += 16) fragment(w, area, ivec2(x, y));
+    if (item.x == NONE) continue;  // reserved by a triangle that did not fit: its group drew it
+    rasterizeTile(loadListed(item.x), ivec2(item.y & 0xffffu, item.y >> 16u), gl_LocalInvocationIndex, 256);
   }
 }
 
 #else
 
-// Rasterizes one window triangle: itself when small, else through the lists.
+// Rasterizes one window triangle: itself when small, else listed for the tile passes (or itself when the list is
+// full).
 void rasterize(Window w, bool cullBack) {
   float area = edge(w.v[0].xy, w.v[1].xy, w.v[2].xy);
   if (area == 0.0 || isnan(area)) return;
@@ -214,33 +268,19 @@ void rasterize(Window w, bool cullBack) {
   ivec4 box = pixelBox(w);
   if (box.x > box.z || box.y > box.w) return;  // no pixel centre inside the box
   uint pixels = uint(box.z - box.x + 1) * uint(box.w - box.y + 1);
-  if (pixels <= uint(LUCENT_RASTER_SMALL)) {
-    rasterizeBox(w, area, box);
+  uint record = pixels <= uint(LUCENT_RASTER_SMALL) ? NONE : atomicAdd(counters[rasterPass.y].counts.x, 1u);
+  if (record < rasterPass.z) {
+    listed[record] = RasterTriangle(w.v[0], w.v[1], w.v[2], vec4(w.uv[0], w.uv[1]),
+                                    uvec4(floatBitsToUint(w.uv[2]), w.id, 0u));
     return;
   }
-  ivec4 tileBox = box / LUCENT_RASTER_TILE;
-  uint touched = 0u;
-  for (int ty = tileBox.y; ty <= tileBox.w; ++ty)
-    for (int tx = tileBox.x; tx <= tileBox.z; ++tx) touched += tileTouches(w, ivec2(tx, ty)) ? 1u : 0u;
-  if (touched == 0u) return;
-  uint slot = rasterPass.y;
-  uint record = atomicAdd(counters[slot].counts.x, 1u);
-  uint start = atomicAdd(counters[slot].counts.y, touched);
-  if (record >= rasterPass.z || start + touched > rasterPass.w || start + touched < start) {
-    for (uint i = start; i < min(start + touched, rasterPass.w); ++i) tiles[i] = uvec2(NONE, 0u);
-    atomicAdd(counters[slot].counts.z, 1u);
-    rasterizeBox(w, area, box);
-    return;
-  }
-  listed[record] = RasterTriangle(w.v[0], w.v[1], w.v[2], vec4(w.uv[0], w.uv[1]),
-                                  uvec4(floatBitsToUint(w.uv[2]), w.id, 0u));
-  uint next = start;
-  for (int ty = tileBox.y; ty <= tileBox.w; ++ty)
-    for (int tx = tileBox.x; tx <= tileBox.z; ++tx)
-      if (tileTouches(w, ivec2(tx, ty))) tiles[next++] = uvec2(record, uint(tx) | (uint(ty) << 16u));
+  if (record != NONE) atomicAdd(counters[rasterPass.y].counts.z, 1u);
+  for (int y = box.y; y <= box.w; ++y)
+    for (int x = box.x; x <= box.z; ++x) fragment(w, area, ivec2(x, y));
 }
 
-Window toWindow(vec4 c[3], vec2 uv[3], uint id) {
+Window toWindow(vec4 c0, vec4 c1, vec4 c2, vec2 uv[3], uint id) {
+  vec4 c[3] = vec4[3](c0, c1, c2);
   Window w;
   for (int k = 0; k < 3; ++k) {
     precise vec3 ndc = c[k].xyz / c[k].w;
@@ -264,19 +304,85 @@ vec4 clipPlane(int i) {
   return vec4(0.0, 1.0, 0.0, guard.y);
 }
 
+// A triangle's corners in clip space (depth_prepass.vert's expression) and texcoords; false for a corner that is
+// not finite (such a triangle draws nothing, as on the rasterizer).
+bool fetchTriangle(uint drawIndex, uint firstIndex, uint baseVertex, out vec4 c[3], out vec2 uv[3]) {
+  mat4 model = draws[drawIndex].model;
+  bool finite = true;
+  for (int k = 0; k < 3; ++k) {
+    uint base = (indexData[firstIndex + uint(k)] + baseVertex) * 12u;
+    vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
+    c[k] = frame.viewProjection * (model * vec4(position, 1.0));
+    uv[k] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
+    finite = finite && !any(isnan(c[k])) && !any(isinf(c[k]));
+  }
+  return finite;
+}
+
+uint outsidePlanes(vec4 c[3]) {
+  uint outside = 0u;
+  for (int i = 0; i < 5; ++i)
+    for (int k = 0; k < 3; ++k) outside |= dot(clipPlane(i), c[k]) < 0.0 ? 1u << i : 0u;
+  return outside;
+}
+
+#ifdef LUCENT_RASTER_CLIP
+
+// The listed triangles that cross the near plane or the guard band, clipped (Sutherland-Hodgman against the planes
+// some corner lies beyond: at most 3 + 5 corners) and drawn as a fan. Kept out of the setup pass: its arrays and
+// loops cost the setup's every invocation registers and time (a third of the pass on an H200, run 15b).
+void main() {
+  uint count = min(counters[rasterPass.y].counts.w, clipCapacity);
+  for (uint e = gl_GlobalInvocationID.x; e < count; e += gl_NumWorkGroups.x * LUCENT_RASTER_GROUP) {
+    uvec4 item = clipped[e];  // x draw (bit 31: cull back faces), y first index, z base vertex, w id
+    vec4 c[3];
+    vec2 uv[3];
+    fetchTriangle(item.x & 0x7fffffffu, item.y, item.z, c, uv);
+    uint outside = outsidePlanes(c);
+    vec4 poly[8], next[8];
+    vec2 polyUv[8], nextUv[8];
+    for (int k = 0; k < 3; ++k) {
+      poly[k] = c[k];
+      polyUv[k] = uv[k];
+    }
+    int n = 3;
+    for (int i = 0; i < 5 && n >= 3; ++i) {
+      if ((outside & (1u << i)) == 0u) continue;
+      vec4 plane = clipPlane(i);
+      int m = 0;
+      for (int k = 0; k < n; ++k) {
+        int j = (k + 1) % n;
+        float dk = dot(plane, poly[k]), dj = dot(plane, poly[j]);
+        if (dk >= 0.0 && m < 8) {
+          next[m] = poly[k];
+          nextUv[m++] = polyUv[k];
+        }
+        if ((dk >= 0.0) != (dj >= 0.0) && m < 8) {
+          float s = dk / (dk - dj);
+          next[m] = mix(poly[k], poly[j], s);
+          nextUv[m++] = mix(polyUv[k], polyUv[j], s);
+        }
+      }
+      n = m;
+      for (int k = 0; k < n; ++k) {
+        poly[k] = next[k];
+        polyUv[k] = nextUv[k];
+      }
+    }
+    for (int k = 1; k + 1 < n; ++k)
+      rasterize(toWindow(poly[0], poly[k], poly[k + 1], vec2[3](polyUv[0], polyUv[k], polyUv[k + 1]), item.w),
+                (item.x >> 31u) != 0u);
+  }
+}
+
+#else
+
 void main() {
   uint t = gl_GlobalInvocationID.y * (gl_NumWorkGroups.x * LUCENT_RASTER_GROUP) + gl_GlobalInvocationID.x;
   if (t >= triangles.y) return;
-  GpuDraw draw = draws[drawIndex];
   vec4 c[3];
   vec2 uv[3];
-  for (int k = 0; k < 3; ++k) {
-    uint base = (indexData[triangles.x + 3u * t + uint(k)] + triangles.z) * 12u;
-    vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
-    c[k] = frame.viewProjection * (draw.model * vec4(position, 1.0));
-    uv[k] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
-    if (any(isnan(c[k])) || any(isinf(c[k]))) return;  // a broken vertex draws nothing, as on the rasterizer
-  }
+  if (!fetchTriangle(drawIndex, triangles.x + 3u * t, triangles.z, c, uv)) return;
   // Outside the frustum: all three corners beyond one of its planes (the far plane only where finite, z < 0).
   for (int axis = 0; axis < 2; ++axis) {
     if (c[0][axis] > c[0].w && c[1][axis] > c[1].w && c[2][axis] > c[2].w) return;
@@ -286,48 +392,15 @@ void main() {
   if (c[0].z < 0.0 && c[1].z < 0.0 && c[2].z < 0.0) return;
   uint id = encodeVisibility(drawIndex, t).x;  // packed: the compute path runs only when the ids fit 32 bits
   bool cullBack = (triangles.w & 1u) != 0u;
-
-  uint outside = 0u;
-  for (int i = 0; i < 5; ++i)
-    for (int k = 0; k < 3; ++k) outside |= dot(clipPlane(i), c[k]) < 0.0 ? 1u << i : 0u;
-  if (outside == 0u) {
-    rasterize(toWindow(c, uv, id), cullBack);
+  if (outsidePlanes(c) == 0u) {
+    rasterize(toWindow(c[0], c[1], c[2], uv, id), cullBack);
     return;
   }
-  // Sutherland-Hodgman against the planes some corner lies beyond: at most 3 + 5 corners.
-  vec4 poly[8], next[8];
-  vec2 polyUv[8], nextUv[8];
-  for (int k = 0; k < 3; ++k) {
-    poly[k] = c[k];
-    polyUv[k] = uv[k];
-  }
-  int n = 3;
-  for (int i = 0; i < 5 && n >= 3; ++i) {
-    if ((outside & (1u << i)) == 0u) continue;
-    vec4 plane = clipPlane(i);
-    int m = 0;
-    for (int k = 0; k < n; ++k) {
-      int j = (k + 1) % n;
-      float dk = dot(plane, poly[k]), dj = dot(plane, poly[j]);
-      if (dk >= 0.0 && m < 8) {
-        next[m] = poly[k];
-        nextUv[m++] = polyUv[k];
-      }
-      if ((dk >= 0.0) != (dj >= 0.0) && m < 8) {
-        float s = dk / (dk - dj);
-        next[m] = mix(poly[k], poly[j], s);
-        nextUv[m++] = mix(polyUv[k], polyUv[j], s);
-      }
-    }
-    n = m;
-    for (int k = 0; k < n; ++k) {
-      poly[k] = next[k];
-      polyUv[k] = nextUv[k];
-    }
-  }
-  for (int k = 1; k + 1 < n; ++k)
-    rasterize(toWindow(vec4[3](poly[0], poly[k], poly[k + 1]), vec2[3](polyUv[0], polyUv[k], polyUv[k + 1]), id),
-              cullBack);
+  // The clip list has room for every triangle of the scene: it cannot overflow.
+  uint e = atomicAdd(counters[rasterPass.y].counts.w, 1u);
+  if (e < clipCapacity)
+    clipped[e] = uvec4(drawIndex | (cullBack ? 0x80000000u : 0u), triangles.x + 3u * t, triangles.z, id);
 }
 
+#endif
 #endif

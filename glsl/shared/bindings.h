@@ -29,6 +29,7 @@
 #define LUCENT_SSBO_RASTER_TRIANGLES 19  // compute rasterizer: RasterTriangle of each listed (large) triangle
 #define LUCENT_SSBO_RASTER_TILES 20      // compute rasterizer: (listed triangle, tile) pairs
 #define LUCENT_SSBO_RASTER_PIXELS 21     // compute rasterizer: each pixel's nearest depth and id, won by atomics
+#define LUCENT_SSBO_RASTER_CLIPPED 22    // compute rasterizer: triangles to clip (draw, first index, base vertex, id)
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -88,6 +89,7 @@
 #define LUCENT_LOC_TRIANGLE_OFFSET 12    // visibility buffer: the drawn chunk's first triangle within its draw
 #define LUCENT_LOC_RASTER_TRIANGLES 13   // compute rasterizer: the draw's first index, triangles, base vertex, cull
 #define LUCENT_LOC_RASTER_PASS 14        // compute rasterizer: pass, counter slot, list capacities
+#define LUCENT_LOC_RASTER_CLIP_CAPACITY 15  // compute rasterizer: entries the clip list holds
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

@@ -139,8 +139,8 @@ LUCENT_STRUCT(RasterTriangle) {
 LUCENT_SIZE_CHECK(RasterTriangle, 5 * 16);
 
 LUCENT_STRUCT(RasterCounters) {
-  uvec4 counts;  // x triangles listed (wanted), y tile entries (wanted), z triangles that did not fit and drew
-                 // themselves, w unused
+  uvec4 counts;  // x triangles listed (wanted), y tile entries (wanted), z triangles and tiles that did not fit and
+                 // drew themselves, w triangles listed for clipping
 };
 LUCENT_SIZE_CHECK(RasterCounters, 16);
 

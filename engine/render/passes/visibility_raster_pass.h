@@ -2,9 +2,10 @@
 // the same per-pixel draw, triangle and reversed depth as VisibilityPass, for GPUs whose raster front end and
 // fragment stage are a small part of the chip. One pass over the scene's triangles with 64-bit atomics (where the GL
 // has GL_NV_shader_atomic_int64 and render.rasterInt64 is on), else two (depth, then ids at the winning depth),
-// each: one setup dispatch per opaque draw (small triangles drawn there, large ones listed with the 32x32 tiles they
-// touch), then the tiles; then each alpha-masked draw the same way with its base colour bound. Last, a resolve
-// copies the per-pixel words into the depth and visibility textures.
+// each: one setup dispatch per opaque draw (small triangles drawn there, large ones listed, those crossing the near
+// plane or the guard band listed for clipping), the clipping, the listing of the large triangles' 32x32 tiles, then
+// the tiles; then each alpha-masked draw the same way with its base colour bound. Last, a resolve copies the
+// per-pixel words into the depth and visibility textures.
 #pragma once
 
 #include "render/frame.h"
@@ -23,7 +24,12 @@ class VisibilityRasterPass final : public Pass {
  private:
   void build(bool int64);
   bool int64_ = false;
-  gl::Program setup_, tiles_, maskedSetup_, maskedTiles_, resolve_;
+  // Per batch kind (opaque, alpha-masked): triangle setup, clipping, tile listing, tiles.
+  struct Stages {
+    gl::Program setup, clip, expand, tiles;
+  };
+  Stages opaque_, masked_;
+  gl::Program resolve_;
 };
 
 }  // namespace lucent
