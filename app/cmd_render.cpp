@@ -103,7 +103,9 @@ int runRender(int argc, char** argv) {
     gpu::LightCullStats stats = renderer.lightCullStats();
     const LightSettings& l = settings.lights;
     bool forward = settings.render.shading == ShadingPath::forward;
-    if (l.culling == LightCulling::tiled && !forward) {
+    if (l.culling == LightCulling::tiled && !forward && !renderer.lightingPass().tiledLastFrame()) {
+      std::printf("tiled culling skipped: no light has a finite range, every pixel shades every light\n\n");
+    } else if (l.culling == LightCulling::tiled && !forward) {
       std::printf("tiled culling (%dpx tiles, %d lights per round): %u tiles with surfaces, %u needed more than one "
                   "round, largest list %u, %u list entries\n\n",
                   l.tileSize, l.tileCapacity, stats.counters.w, stats.counters.x, stats.counters.z, stats.counters.y);

@@ -73,6 +73,8 @@ struct Frame {
   const gpu::FrameUniforms& uniforms;
   VoxelVolume* voxels;  // null when voxel GI is off
   class LightGrid* grid;  // null unless shading reads per-tile or per-cluster lists (lighting/light_grid.h)
+  // Lights with a finite range (point and spot lights with range > 0): the only ones culling can reject.
+  uint32_t boundedLights = 0;
 };
 
 // How this frame's camera passes draw the scene (GpuScene::drawFromCamera): the camera's view volume and position,

@@ -417,7 +417,7 @@ bool Renderer::hasTransparentDraws() const {
 
 gpu::LightCullStats Renderer::lightCullStats() const {
   if (LightGrid::used(settings_)) return grid_->stats();
-  if (settings_.lights.culling == LightCulling::tiled) return lightingPass_->stats();
+  if (settings_.lights.culling == LightCulling::tiled && lightingPass_->tiledLastFrame()) return lightingPass_->stats();
   return gpu::LightCullStats{};
 }
 
@@ -476,8 +476,11 @@ void Renderer::render(const CameraView& camera, int width, int height) {
     grid_->prepare(settings_, width, height, static_cast<uint32_t>(lights_.size()), nearDistance, farDistance,
                    transparent, targets_.samples);
   }
+  uint32_t bounded = 0;
+  for (const gpu::GpuLight& light : lights_)
+    bounded += static_cast<int>(light.directionType.w) != LUCENT_LIGHT_DIRECTIONAL && light.positionRange.w > 0.0f;
   Frame frame{settings_, gpuScene_, timers_, targets_, shadows_, u, voxels_ ? &*voxels_ : nullptr,
-              grid ? grid_.get() : nullptr};
+              grid ? grid_.get() : nullptr, bounded};
   timers_.beginFrame();
   for (const auto& pass : passes_) {
     if (!pass->shouldRun(frame)) continue;

@@ -313,7 +313,11 @@ bool fetchTriangle(uint drawIndex, uint firstIndex, uint baseVertex, out vec4 c[
     uint base = (indexData[firstIndex + uint(k)] + baseVertex) * 12u;
     vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
     c[k] = frame.viewProjection * (model * vec4(position, 1.0));
+#ifdef LUCENT_ALPHA_MASKED
     uv[k] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
+#else
+    uv[k] = vec2(0.0);  // only the alpha test reads texcoords
+#endif
     finite = finite && !any(isnan(c[k])) && !any(isinf(c[k]));
   }
   return finite;

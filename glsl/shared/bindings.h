@@ -107,7 +107,7 @@
 #define LUCENT_BIN_GROUP 8                // visibility G-buffer: tiles of 8x8 pixels, a work group each
 #define LUCENT_RESOLVE_ROW 32768u         // visibility G-buffer: resolve groups per row of an indirect dispatch
 #define LUCENT_RASTER_GROUP 64            // compute rasterizer: triangles a setup work group takes
-#define LUCENT_RASTER_SMALL 64            // compute rasterizer: a triangle whose box holds at most this many pixel
+#define LUCENT_RASTER_SMALL 32            // compute rasterizer: a triangle whose box holds at most this many pixel
                                           // centres is rasterized by its own invocation, a larger one by tiles
 #define LUCENT_RASTER_TILE 32             // compute rasterizer: tile side in pixels (a 16x16 work group per tile)
 #define LUCENT_RASTER_GUARD 8192          // compute rasterizer: guard band in pixels around the viewport

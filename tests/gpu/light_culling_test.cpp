@@ -200,8 +200,14 @@ TEST_F(LightCullingTest, RangesZeroAndHugeAndAnOddViewport) {
   // Range 0 is glTF's "infinite": no sphere to cull with, every tile keeps the light.
   for (float range : {0.0f, 1e4f}) {
     SCOPED_TRACE(range);
-    expectSameImage(render(scene, manyLights(40, range, "tiled"), 96, 64),
-                    render(scene, manyLights(40, range, "brute-force"), 96, 64));
+    ImageRGBA32F bruteForce = render(scene, manyLights(40, range, "brute-force"), 96, 64);
+    for (bool forced : {false, true}) {
+      Renderer renderer(scene, manyLights(40, range, "tiled"));
+      renderer.lightingPass().tileEveryFrame(forced);
+      renderer.render(sceneCamera(scene, 0, 96.0f / 64.0f), 96, 64);
+      EXPECT_TRUE(renderer.lightingPass().tiledLastFrame());  // the Cornell box's own light has a range
+      expectSameImage(renderer.readHdr(), bruteForce);
+    }
   }
   expectSameImage(render(scene, manyLights(300, 0.2f, "tiled"), 1366, 768),
                   render(scene, manyLights(300, 0.2f, "brute-force"), 1366, 768));
@@ -297,6 +303,39 @@ TEST_F(LightCullingTest, HeatMapShowsTheTileCounts) {
   EXPECT_GT(surfaces, 1000);
   EXPECT_EQ(black, 0);
   EXPECT_EQ(white > 0, renderer.lightingPass().stats().counters.x > 0);
+}
+
+// A frame whose lights all reach every pixel (suns, range 0) skips tiled culling, which could reject none: the
+// same image as brute force (and as tiling anyway, through the test hook); one bounded light brings culling back.
+TEST_F(LightCullingTest, FramesWithoutBoundedLightsSkipTiledCulling) {
+  test::SceneBuilder b;
+  Material grey;
+  grey.metallic = 0.0f;
+  b.addQuad({0, 0, 0}, {2, 0, 0}, {0, 0, -2}, b.addMaterial(grey));
+  Light sun;
+  sun.type = LightType::directional;
+  sun.intensity = 2.0f;
+  b.addLight(sun, {0, 3, 0}, glm::normalize(glm::vec3(0.2f, -1.0f, -0.3f)));
+  Light lamp;
+  lamp.type = LightType::point;
+  lamp.intensity = 3.0f;
+  lamp.range = 0.0f;  // infinite
+  b.addLight(lamp, {0.5f, 1.0f, 0.0f}, {0, -1, 0});
+  Camera camera;
+  camera.yfov = 1.0f;
+  b.addCamera(camera, {0, 2, 3}, {0, 0, 0});
+  Scene scene = b.build();
+  ImageRGBA32F bruteForce = render(scene, manyLights(0, 1.0f, "brute-force"), 64, 48);
+  for (bool forced : {false, true}) {
+    Renderer renderer(scene, manyLights(0, 1.0f, "tiled"));
+    renderer.lightingPass().tileEveryFrame(forced);
+    renderer.render(sceneCamera(scene, 0, 64.0f / 48.0f), 64, 48);
+    EXPECT_EQ(renderer.lightingPass().tiledLastFrame(), forced);
+    expectSameImage(renderer.readHdr(), bruteForce);
+  }
+  Renderer bounded(scene, manyLights(5, 0.5f, "tiled"));
+  bounded.render(sceneCamera(scene, 0, 64.0f / 48.0f), 64, 48);
+  EXPECT_TRUE(bounded.lightingPass().tiledLastFrame());
 }
 
 TEST_F(LightCullingTest, NoLights) {

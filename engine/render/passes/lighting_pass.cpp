@@ -25,7 +25,11 @@ void LightingPass::execute(Frame& frame) {
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   const LightSettings& s = frame.settings.lights;
   GLuint width = static_cast<GLuint>(targets.width), height = static_cast<GLuint>(targets.height);
-  if (s.culling != LightCulling::tiled) {
+  // Tiled culling only where it can reject a light: with only directional and unbounded lights every tile's list is
+  // every light, and building it is pure cost (Sponza's sun at 1080p on an H100: 0.41 ms tiled, 0.13 brute force,
+  // docs/BENCHMARKS.md run 17). The image is the same.
+  tiledLastFrame_ = s.culling == LightCulling::tiled && (frame.boundedLights > 0 || tileAlways_);
+  if (!tiledLastFrame_) {
     (s.culling == LightCulling::clustered ? clustered_ : bruteForce_).use();
     glDispatchCompute((width + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP,
                       (height + LUCENT_LIGHTING_GROUP - 1) / LUCENT_LIGHTING_GROUP, 1);
