@@ -88,18 +88,26 @@ int runRender(int argc, char** argv) {
                 context.platform().c_str());
     std::printf("image     %dx%d, %d frame(s)\n\n", width, height, settings.render.frames);
     std::printf("GPU time per pass (ms; median, min, max over the frames it ran in, after the first)\n");
-    double total = 0;
+    // A steady frame is the passes that ran in every frame; passes that ran in fewer (shadow maps or voxelization
+    // of a static scene: the first frame only, with the driver's first-use costs) are summed apart.
+    size_t most = 0;
+    for (const std::string& pass : renderer.timers().passOrder())
+      most = std::max(most, renderer.timers().samples(pass).size());
+    double total = 0, fewer = 0;
     for (const std::string& pass : renderer.timers().passOrder()) {
       std::vector<double> samples = renderer.timers().samples(pass);
+      bool everyFrame = samples.size() == most;
       // The first frame pays for first-use costs (driver shader compilation, uploads): drop it when there are more.
       if (samples.size() > 1) samples.erase(samples.begin());
       double median = gl::median(samples);
-      total += median;
+      (everyFrame ? total : fewer) += median;
       std::printf("  %-20s %9.3f %9.3f %9.3f   (%zu frame(s))\n", pass.c_str(), median,
                   *std::min_element(samples.begin(), samples.end()), *std::max_element(samples.begin(), samples.end()),
                   samples.size());
     }
-    std::printf("  %-20s %9.3f\n\n", "sum of medians", total);
+    std::printf("  %-20s %9.3f   (passes that ran in every frame)\n", "sum of medians", total);
+    if (fewer > 0) std::printf("  %-20s %9.3f   (passes that ran in fewer frames)\n", "and the others", fewer);
+    std::printf("\n");
     gpu::LightCullStats stats = renderer.lightCullStats();
     const LightSettings& l = settings.lights;
     bool forward = settings.render.shading == ShadingPath::forward;

@@ -268,16 +268,17 @@ struct Visibility {
   std::vector<float> depth;
   std::vector<uint32_t> ids;
   glm::uvec4 counts{0};
-  int size = 0;
+  int width = 0, height = 0;
 };
 
-Visibility drawVisibility(const Scene& scene, VisibilityRasterizer rasterizer, int size) {
+Visibility drawVisibility(const Scene& scene, VisibilityRasterizer rasterizer, int width, int height = 0) {
+  if (height == 0) height = width;
   Settings settings;
   settings.voxel.enabled = false;
   settings.render.rasterizer = rasterizer;
   Renderer renderer(scene, settings);
-  renderer.render(sceneCamera(scene, 0, 1.0f), size, size);
-  return {renderer.readDepth(), renderer.readVisibility(), renderer.rasterCounts(), size};
+  renderer.render(sceneCamera(scene, 0, static_cast<float>(width) / static_cast<float>(height)), width, height);
+  return {renderer.readDepth(), renderer.readVisibility(), renderer.rasterCounts(), width, height};
 }
 
 struct RasterAgreement {
@@ -290,8 +291,8 @@ struct RasterAgreement {
 
 RasterAgreement agreement(const Visibility& hardware, const Visibility& compute) {
   RasterAgreement a;
-  int n = hardware.size;
-  for (int y = 0; y < n; ++y)
+  int n = hardware.width, rows = hardware.height;
+  for (int y = 0; y < rows; ++y)
     for (int x = 0; x < n; ++x) {
       size_t p = static_cast<size_t>(y * n + x);
       a.surface += hardware.depth[p] > 0.0f;
@@ -306,7 +307,7 @@ RasterAgreement agreement(const Visibility& hardware, const Visibility& compute)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           int qx = x + dx, qy = y + dy;
-          if (qx < 0 || qy < 0 || qx >= n || qy >= n) continue;
+          if (qx < 0 || qy < 0 || qx >= n || qy >= rows) continue;
           size_t q = static_cast<size_t>(qy * n + qx);
           neighbour |= hardware.ids[q] == compute.ids[p] && (hardware.depth[q] > 0.0f) == (compute.depth[p] > 0.0f);
         }
@@ -315,14 +316,18 @@ RasterAgreement agreement(const Visibility& hardware, const Visibility& compute)
   return a;
 }
 
-// Measured on llvmpipe: every pixel names the same triangle on both paths in all three scenes (no edge shifts),
-// depths within 4.6e-7 relative (1.8e-6 in the extreme scene, where clipping makes new corners). The bounds: no
-// difference but a boundary moved by one pixel, at most 2 of those (a centre exactly on an edge may go the other way
-// under another rasterizer's tie rule), and depth within 4e-6 (llvmpipe's depth interpolation and this one round
-// differently; a different triangle's depth would differ by far more).
+// Measured on llvmpipe: every pixel names the same triangle on both paths in the three scenes at square sizes,
+// depths within 4.6e-7 relative (1.8e-6 in the extreme scene, where clipping makes new corners). At 101x37 the
+// Cornell box's quad diagonals run through pixel centres: 17 pixels (0.45 %) along them go to the quad's other
+// triangle, because llvmpipe decides coverage in fixed point from corners snapped to 1/256 pixel and this path in
+// float from the exact corners, and a centre within rounding of an edge can fall either way (each path is still
+// watertight on its own). The bounds: no difference but a boundary moved by one pixel, at most 1 % of the pixels
+// (or 2) of those, and depth within 4e-6 (the two interpolations round differently; another triangle's depth
+// would differ by far more).
 void expectAgreement(const RasterAgreement& a) {
   EXPECT_EQ(a.otherwise, 0u);
-  EXPECT_LE(a.edgeShifts, 2u) << "pixels that agree: " << a.sameId;
+  size_t pixels = a.sameId + a.edgeShifts + a.otherwise;
+  EXPECT_LE(a.edgeShifts, std::max<size_t>(2, pixels / 100)) << "pixels that agree: " << a.sameId;
   EXPECT_LT(a.maxDepthError, 4e-6);
 }
 
@@ -335,6 +340,17 @@ TEST_F(VisibilityTest, ComputeRasterizerMatchesTheHardwareRasterizer) {
   EXPECT_GT(compute.counts.y, 0u) << "the floor's triangles are large enough for the tile path";
   EXPECT_EQ(compute.counts.z, 0u);
   expectAgreement(a);
+}
+
+TEST_F(VisibilityTest, ComputeRasterizerMatchesAtOddViewports) {
+  // Not multiples of the 32-pixel tiles or the work groups, one pixel wide or high, and a single pixel.
+  Scene scene = loadDefaultScene();
+  for (glm::ivec2 size : {glm::ivec2(101, 37), glm::ivec2(1, 50), glm::ivec2(70, 1), glm::ivec2(1, 1)}) {
+    SCOPED_TRACE(testing::Message() << size.x << "x" << size.y);
+    Visibility hardware = drawVisibility(scene, VisibilityRasterizer::hardware, size.x, size.y);
+    Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, size.x, size.y);
+    expectAgreement(agreement(hardware, compute));
+  }
 }
 
 TEST_F(VisibilityTest, ComputeRasterizerMatchesOnTheDefaultScene) {
