@@ -33,9 +33,10 @@
 // (the same roundings in the same order, negated), so neighbouring triangles agree on their shared edge, with a
 // top-left rule for centres exactly on an edge: watertight, no pixel drawn twice by a mesh's two triangles. Corners
 // are not snapped to a subpixel grid: the antisymmetry does not need it, and llvmpipe, which snaps for coverage,
-// interpolates depth from the unsnapped corners (snapping here moved depths by up to 1.5e-4 against it).
-// A triangle or tile that does not fit the lists (counted in RasterCounters.counts.z) is rasterized by its own
-// invocation: slower, never dropped. Loops are bounded by the viewport and the lists (llvmpipe allows 65,535
+// interpolates depth from the unsnapped corners (snapping here moved depths by up to 1.5e-4 against it). A pixel
+// centre within rounding of an edge may go to the other triangle than a fixed-point rasterizer gives it.
+// A triangle that does not fit the lists is rasterized by its own invocation, a listed triangle whose tiles do not
+// fit by its work group (both counted in RasterCounters.counts.z): slower, never dropped. Loops are bounded by the viewport and the lists (llvmpipe allows 65,535
 // iterations per loop).
 // LUCENT_ALPHA_MASKED: alpha-masked draws (one batch each, their base colour texture bound) test the texture's
 // alpha against the cutoff per fragment, with the texcoord's screen derivatives of the pixel's neighbours right and
@@ -61,7 +62,8 @@ layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 layout(location = LUCENT_LOC_RASTER_TRIANGLES) uniform uvec4 triangles;  // first index, count, base vertex,
                                                                         // w bit 0: cull back faces
 layout(location = LUCENT_LOC_RASTER_PASS) uniform uvec4 rasterPass;  // x pass (0 depth, 1 ids), y the batch's
-                                                                     // counters, z triangle, w tile capacity
+                                                                     // counters, capacities: z listed triangles,
+                                                                     // w tiles
 
 layout(std430, binding = LUCENT_SSBO_SCENE_VERTICES) readonly buffer VertexBlock { float vertexData[]; };
 layout(std430, binding = LUCENT_SSBO_SCENE_INDICES) readonly buffer IndexBlock { uint indexData[]; };
@@ -142,7 +144,8 @@ void fragment(Window w, float area, ivec2 pixel) {
   if (rasterPass.x == 0u) {
     if (bits > stored && alphaPasses(w, p)) atomicMax(nearest[i], bits);
   } else if (bits == stored && alphaPasses(w, p)) {
-    atomicMax(nearest[uint(frame.viewport.x * frame.viewport.y) + i], w.id);
+    uint pixels = uint(frame.viewport.x) * uint(frame.viewport.y);  // in integers: a float product rounds past 2^24
+    atomicMax(nearest[pixels + i], w.id);
   }
 #endif
 }
@@ -186,7 +189,7 @@ void main() {
 #ifdef LUCENT_RASTER_INT64
   uvec2 word = unpackUint2x32(nearest[i]);  // x id, y depth bits
 #else
-  uvec2 word = uvec2(nearest[uint(size.x * size.y) + i], nearest[i]);
+  uvec2 word = uvec2(nearest[uint(size.x) * uint(size.y) + i], nearest[i]);
 #endif
   imageStore(depthImage, pixel, vec4(uintBitsToFloat(word.y)));
   imageStore(visibilityImage, pixel, uvec4(word.x));
