@@ -125,7 +125,8 @@ struct RenderSettings {
                             // (GL_NV_shader_atomic_int64), else two passes with 32-bit ones (what llvmpipe runs)
   // Camera passes (visibility buffer, depth pre-pass, G-buffer, forward) draw large meshes in chunks of neighbouring
   // triangles (render/draw_chunks.h): leave out chunks outside the view frustum, and draw nearer chunks first (the
-  // depth test then rejects more hidden fragments before they are shaded)
+  // depth test then rejects more hidden fragments before they are shaded). The compute rasterizer tests every
+  // triangle against the frustum itself and has no draw order: these two apply to the raster passes.
   bool frustumCulling = true;
   bool frontToBack = true;
   bool depthPrepass = true;    // raster G-buffer: depth-only pass first, so the G-buffer shades each pixel once

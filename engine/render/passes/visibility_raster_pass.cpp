@@ -56,7 +56,7 @@ void VisibilityRasterPass::execute(Frame& frame) {
   GLuint passes = targets.rasterInt64 ? 1 : 2;
 
   // Batches: all opaque draws (their setups' atomics commute, so no barrier between them), then one per
-  // alpha-masked draw (its texture bound for both of its dispatches).
+  // alpha-masked draw (its base colour texture bound for all four of its dispatches).
   const Scene& cpuScene = scene.scene();
   std::vector<std::vector<const DrawItem*>> batches(1);
   for (const DrawItem& draw : scene.draws()) {
