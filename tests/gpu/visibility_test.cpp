@@ -323,7 +323,9 @@ RasterAgreement agreement(const Visibility& hardware, const Visibility& compute)
 // float from the exact corners, and a centre within rounding of an edge can fall either way (each path is still
 // watertight on its own). The bounds: no difference but a boundary moved by one pixel, at most 1 % of the pixels
 // (or 2) of those, and depth within 4e-6 (the two interpolations round differently; another triangle's depth
-// would differ by far more).
+// would differ by far more). On an H100 (docs/bench/2026-12-12-h100-gputests/) the ids agree within these bounds too,
+// but NVIDIA's depths differ from this path's by up to 3.1e-4 relative: it interpolates depth from corners snapped to
+// its subpixel grid (as this path did at first, 1.5e-4 against llvmpipe), so there the depth bound does not hold.
 void expectAgreement(const RasterAgreement& a) {
   EXPECT_EQ(a.otherwise, 0u);
   size_t pixels = a.sameId + a.edgeShifts + a.otherwise;
