@@ -32,8 +32,8 @@ struct FrameTargets {
   unsigned visibilityPrimitiveBits = 0;  // the triangle's bits in a packed R32UI texel; 0: RG32UI (lib/visibility.glsl)
   gl::Framebuffer visibilityFramebuffer;
   gl::Buffer materialBins, materialTiles;
-  // render.rasterizer = compute (and packed ids): `depth` is R32F (written through R32UI image atomics), there is no
-  // visibility or G-buffer framebuffer, and the compute rasterizer's lists (RasterCounters per batch and pass,
+  // render.rasterizer = compute (and packed ids): `depth` is R32F (the compute rasterizer's resolve stores it), there
+  // is no visibility or G-buffer framebuffer, and the compute rasterizer's lists (RasterCounters per batch and pass,
   // RasterTriangle per listed triangle, (triangle, tile) pairs) have room for rasterTriangleCapacity and
   // rasterTileCapacity entries.
   // rasterPixels: per pixel, depth bits << 32 | id (rasterInt64: one pass with 64-bit atomics), else the depth words

@@ -327,7 +327,7 @@ void Renderer::resizeTargets(int width, int height) {
   }
   targets_.computeRaster =
       visibility && primitiveBits > 0 && settings_.render.rasterizer == VisibilityRasterizer::compute;
-  // The compute rasterizer writes depth with image atomics, which depth formats do not take.
+  // The compute rasterizer's resolve writes depth with image stores, which depth formats do not take.
   targets_.depth = targets_.computeRaster
                        ? gl::Texture("g-buffer depth (R32F)", {GL_TEXTURE_2D, GL_R32F, width, height, 1, 1})
                        : gl::Texture("g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
@@ -358,9 +358,10 @@ void Renderer::resizeTargets(int width, int height) {
     glTextureParameteri(targets_.visibility.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     targets_.albedoStorage = gl::Texture::view("g-buffer albedo (RGBA8 view)", targets_.albedo, GL_RGBA8);
     if (targets_.computeRaster) {
-      // Two passes of (opaque draws + one batch per alpha-masked draw). The lists hold the triangles whose
-      // pixel-centre box is larger than LUCENT_RASTER_SMALL; a triangle that does not fit draws itself (slower,
-      // counted). Room for 64 listed tiles per screen tile and a listed triangle per two of those.
+      // One or two passes (64- or 32-bit atomics) of (opaque draws + one batch per alpha-masked draw), counters for
+      // each. The lists hold the triangles whose pixel-centre box is larger than LUCENT_RASTER_SMALL; what does not
+      // fit draws itself (slower, counted). Room for 64 listed tiles per screen tile and a listed triangle per two
+      // of those; the clip list has room for every triangle; 8 bytes per pixel either way.
       size_t batches = 1, sceneTriangles = 0;
       for (const DrawItem& draw : gpuScene_.draws()) {
         batches += gpuScene_.scene().materials[static_cast<size_t>(draw.material)].alphaMode == AlphaMode::mask;

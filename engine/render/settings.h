@@ -106,8 +106,9 @@ enum class ShadingPath { deferred, forward };
 // docs/BENCHMARKS.md runs 9 and 10).
 enum class GBufferPath { raster, visibility };
 // What draws the visibility buffer. hardware: the raster pipeline (visibility.frag). compute (default): a compute
-// rasterizer (visibility_raster_pass.h), two passes over the triangles with 32-bit image atomics, for GPUs whose
-// raster front end is a small part of the chip. It needs the draw and triangle packed in 32 bits: scenes whose
+// rasterizer (visibility_raster_pass.h), one pass with 64-bit atomics (two with 32-bit ones where the GL has no
+// 64-bit atomics), for GPUs whose raster front end is a small part of the chip: 1.05 instead of 1.34 ms for Sponza
+// at 1080p on an H100 (docs/BENCHMARKS.md run 18). It needs the draw and triangle packed in 32 bits: scenes whose
 // counts do not fit (or render.visibilityPacking = false) use the hardware path.
 enum class VisibilityRasterizer { hardware, compute };
 
