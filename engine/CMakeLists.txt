@@ -45,6 +45,7 @@ add_library(lucent_engine STATIC
   voxel/voxel_debug_pass.cpp
   voxel/voxel_volume.cpp
   voxel/voxelize_pass.cpp
+  voxel/wall_pass.cpp
   ${LUCENT_EMBEDDED_CPP})
 add_library(lucent::engine ALIAS lucent_engine)
 

@@ -77,6 +77,12 @@ struct VoxelSettings {
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
   int bounces = 1;  // light bounces in the volume, [1, 2]; 2 cone-traces every voxel once more (voxel_bounce.comp)
   bool revoxelizeEveryFrame = false;  // voxelize, inject and mipmap every frame (the fully dynamic frame; timing)
+  // Cones keep to their side of walls thinner than their footprints (slabs up to four voxels thick): a walls pass
+  // after each voxelization marks where directional texels meet or hold a slab's two faces, and each cone sample
+  // reads one flag word per mip level (glsl/lib/voxel_walls.glsl). Off (default): light leaks through such walls
+  // into the room behind (up to 9 % of the lit side's irradiance in the two-room test); on: none, at the price of
+  // accuracy elsewhere (docs/ACCURACY.md, "Thin walls") and time (docs/BENCHMARKS.md, run 19).
+  bool thinWalls = false;
 };
 
 struct ConeSettings {

@@ -72,6 +72,12 @@ VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings)
     v.directional[static_cast<size_t>(d)] =
         gl::Texture(fmt::format("voxel directional {} {}^3", names[d], r / 2),
                     {GL_TEXTURE_3D, GL_RGBA16F, r / 2, r / 2, r / 2, v.directionalLevels});
+  if (settings.thinWalls) {
+    v.walls = gl::Texture(fmt::format("voxel walls {}^3", r / 2),
+                          {GL_TEXTURE_3D, GL_RG32UI, r / 2, r / 2, r / 2, v.directionalLevels});
+    v.wallFlags = gl::Texture(fmt::format("voxel wall flags {}^3", r / 2),
+                              {GL_TEXTURE_3D, GL_RG32UI, r / 2, r / 2, r / 2, v.directionalLevels});
+  }
   v.dummy = volume("absent", GL_R32UI, 1, 1);
 
   v.trilinear = gl::Sampler("voxel trilinear");
@@ -80,6 +86,10 @@ VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings)
   // Clamp to edge, not to a transparent border: a wall on the volume's boundary must stay opaque to samples that
   // straddle the boundary, or coarse cones tunnel out of closed rooms.
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) v.trilinear.set(wrap, GL_CLAMP_TO_EDGE);
+
+  v.nearest = gl::Sampler("voxel nearest");
+  v.nearest.set(GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+  v.nearest.set(GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 
   v.uniforms = gl::Buffer("voxel uniforms", sizeof(gpu::VoxelUniforms));
   gpu::VoxelStats zero{};
@@ -97,12 +107,15 @@ void bindVoxelTextures(const VoxelVolume& v) {
   }
   glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, textures);
   glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, samplers);
+  glBindTextureUnit(LUCENT_TEX_VOXEL_WALLS, v.wallFlags ? v.wallFlags.get() : v.dummy.get());
+  glBindSampler(LUCENT_TEX_VOXEL_WALLS, v.nearest.get());
 }
 
 bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b) {
   return a.enabled != b.enabled || a.resolution != b.resolution || a.volumeSize != b.volumeSize ||
          a.exactCoverage != b.exactCoverage || a.volumeCenter != b.volumeCenter || a.conservative != b.conservative ||
-         a.injection != b.injection || a.mipFilter != b.mipFilter || a.voxelizer != b.voxelizer;
+         a.injection != b.injection || a.mipFilter != b.mipFilter || a.voxelizer != b.voxelizer ||
+         a.thinWalls != b.thinWalls;
 }
 
 std::vector<std::pair<std::string, size_t>> VoxelVolume::memory() const {
@@ -116,6 +129,9 @@ std::vector<std::pair<std::string, size_t>> VoxelVolume::memory() const {
   size_t directionalBytes = 0;
   for (const gl::Texture& t : directional) directionalBytes += t.bytes();
   out.emplace_back(fmt::format("voxel directional 6 x {}^3 + mips", resolution / 2), directionalBytes);
+  if (walls) out.emplace_back(fmt::format("voxel walls {}^3 + mips (RG32UI)", resolution / 2), walls.bytes());
+  if (wallFlags)
+    out.emplace_back(fmt::format("voxel wall flags {}^3 + mips (RG32UI)", resolution / 2), wallFlags.bytes());
   if (largeTriangles) out.emplace_back("compute voxelizer: large-triangle list", largeTriangles.bytes());
   return out;
 }

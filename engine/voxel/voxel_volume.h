@@ -5,6 +5,7 @@
 //   visibility                r32ui (a bit per light) 4 B/voxel, full resolution
 //   radiance (+ filtered)     RGBA16F                 8 B/voxel, full resolution
 //   directional x 6           RGBA16F                 8 B/voxel at half resolution, full mip chains
+//   walls, wall flags         RG32UI x 2              8 + 8 B/voxel at half resolution, full mip chains (thinWalls)
 #pragma once
 
 #include <array>
@@ -38,8 +39,9 @@ struct VoxelVolume {
   gl::Texture albedo, normal, emission, visibility, radiance, filtered;
   std::array<gl::Texture, 6> directional;  // +X -X +Y -Y +Z -Z
   int directionalLevels = 0;
+  gl::Texture walls, wallFlags;  // voxel.thinWalls: glsl/lib/voxel_walls.glsl, sizes and levels as directional
   gl::Texture dummy;  // 1^3 r32ui bound where an optional volume is absent
-  gl::Sampler trilinear;
+  gl::Sampler trilinear, nearest;  // nearest: integer volumes (a linear filter leaves them incomplete)
   gl::Buffer uniforms, stats;
   gl::Buffer largeTriangles;  // compute voxelizer only: per draw, the indirect dispatch and count of its large
                               // triangles, then their indices (a region per draw)
@@ -49,6 +51,7 @@ struct VoxelVolume {
   bool regionPending = false;
   glm::ivec3 regionMin{0}, regionMax{0};
   bool lightingValid = false;  // false: inject and rebuild mips this frame
+  bool wallsValid = false;     // false: rebuild the walls and wall flags (thinWalls) before the next cone tracing
   VoxelCounters counters;
 
   const gl::Texture& traceRadiance() const { return filtered ? filtered : radiance; }

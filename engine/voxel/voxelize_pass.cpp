@@ -75,6 +75,7 @@ void VoxelizePass::execute(Frame& frame) {
   v.geometryValid = true;
   v.regionPending = false;
   v.lightingValid = false;
+  v.wallsValid = false;
   ++(partial ? v.counters.partialVoxelizations : v.counters.voxelizations);
 }
 

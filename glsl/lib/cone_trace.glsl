@@ -5,12 +5,15 @@
 // volumes the cone faces are blended by the squared components of its direction. Samples are composited front to
 // back; opacity is corrected for the step length (a sample is a slab one diameter thick, the step is stepFactor
 // diameters), and the march stops at the occlusion threshold, the maximum distance, or the volume's edge, where the
-// unoccluded remainder sees the sky radiance.
+// unoccluded remainder sees the sky radiance. With voxel.thinWalls, directional samples keep to their side of walls
+// thinner than their footprint (glsl/lib/voxel_walls.glsl).
 #pragma once
 #include "lib/voxel.glsl"
+#include "lib/voxel_walls.glsl"
 
 layout(binding = LUCENT_TEX_VOXEL_RADIANCE) uniform sampler3D voxelRadianceTexture;
 layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D voxelDirectional[6];
+layout(binding = LUCENT_TEX_VOXEL_WALLS) uniform usampler3D voxelWallFlags;
 
 vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
   vec3 w = direction * direction;
@@ -20,16 +23,206 @@ vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
   return w.x * x + w.y * y + w.z * z;
 }
 
-// Radiance and opacity of the volume over a footprint `diameterVoxels` wide at `uvw`, seen along `direction`.
-vec4 sampleVoxels(vec3 uvw, vec3 direction, float diameterVoxels) {
+// One directional volume by index (a sampler array takes only dynamically uniform indices).
+vec4 sampleDirectionalVolume(int index, vec3 uvw, float level) {
+  if (index == 0) return textureLod(voxelDirectional[0], uvw, level);
+  if (index == 1) return textureLod(voxelDirectional[1], uvw, level);
+  if (index == 2) return textureLod(voxelDirectional[2], uvw, level);
+  if (index == 3) return textureLod(voxelDirectional[3], uvw, level);
+  if (index == 4) return textureLod(voxelDirectional[4], uvw, level);
+  return textureLod(voxelDirectional[5], uvw, level);
+}
+
+// sampleDirectional, kept to the sample's side of thin walls: per mip level the filter blends, one wall-flag word
+// for the sample's texel (and one for the previous sample's, where it lay in another).
+// - Where the filter would reach a texel on the far side of a wall, the sample moves to its texel's centre along
+//   that axis (the footprint keeps its size). Each level moves by its own flags: where the two levels' positions
+//   differ, they are read apart and blended (a coarse texel's centre lies a whole finer texel away).
+// - Where its texel (or the one it reaches) holds both faces of a wall, its colour per unit opacity comes from the
+//   volume that looks across the wall from the sample's side, and it does not reach past that wall.
+// - Where the axis crossed a wall since `previous` (the previous sample's position), the cone has hit the wall's
+//   near face: the sample is that face, opaque (wallFace). The directional blend alone lets an oblique cone through a wall thinner than its footprint (a wall across x is
+//   opaque to the x volume only, which weighs d.x^2).
+
+// The axis of a wall that the cone's axis crossed between `tp` and `t` (texel coordinates of one level; k and kp
+// their texels, flags and previousFlags their wall flags), or -1; fromHigh: the side it came from.
+int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ivec3 kp, out bool fromHigh, out float at) {
+  fromHigh = false;
+  at = 0.0;
+  bool moved = any(notEqual(k, kp));
+  for (int axis = 0; axis < 3; ++axis) {
+    // A step across the boundary in this texel's row or in the previous one's (a diagonal step leaves the row
+    // where the wall stands, e.g. past a wall's end into a floor slab): previous's bits mirrored.
+    uint previousHits = (previousFlags.y >> (2 * axis)) & 3u;
+    uint hits = ((flags.y >> (2 * axis)) & 3u) | ((previousHits & 1u) << 1) | ((previousHits & 2u) >> 1);
+    at = float(max(k[axis], kp[axis]));  // the boundary between them
+    if (kp[axis] < k[axis] && (hits & 1u) != 0u) return axis;
+    if (kp[axis] > k[axis] && (hits & 2u) != 0u) {
+      fromHigh = true;
+      return axis;
+    }
+    // A straddled texel's wall plane passed, this texel's or the previous one's.
+    for (int which = 0; which < (moved ? 2 : 1); ++which) {
+      uvec2 g = which == 0 ? flags : previousFlags;
+      if ((wallAxisFlags(g.x, axis) & LUCENT_WALL_OWN_STRADDLED) == 0u) continue;
+      float plane = float(which == 0 ? k[axis] : kp[axis]) + wallPlane(g, axis);
+      if ((tp[axis] > plane) != (t[axis] > plane)) {
+        fromHigh = tp[axis] > plane;
+        at = plane;
+        return axis;
+      }
+    }
+  }
+  return -1;
+}
+
+// Whether the cone's axis crossed a wall between `previous` and `uvw`, on directional level 0 (for the samples
+// finer than it, which read the isotropic base volume).
+int baseWallCrossing(vec3 uvw, vec3 previous, out bool fromHigh) {
+  fromHigh = false;
+  if (voxel.voxelization.y == 0u) return -1;
+  int n = max(voxelResolution() / 2, 1);
+  vec3 t = uvw * float(n), tp = previous * float(n);
+  ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
+  float at;
+  return wallCrossing(texelFetch(voxelWallFlags, k, 0).xy, texelFetch(voxelWallFlags, kp, 0).xy, t, tp, k, kp,
+                      fromHigh, at);
+}
+
+// One mip level's share of a thin-walls sample: where it reads (moved off walls) and the wall it looks across, if
+// any. (Giving the part of the footprint the move drops the wall's near face instead, opaque, was tried: it makes
+// every slab occlude the cones that start on it, against the surface lift.)
+struct WallSide {
+  vec3 uvw;
+  int across;  // axis, or -1
+  bool fromHigh;
+};
+
+WallSide keepToWallSide(vec3 uvw, int l) {
+  int n = max((voxelResolution() / 2) >> l, 1);
+  WallSide w = WallSide(uvw, -1, false);
+  vec3 t = uvw * float(n);
+  ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1));
+  uvec2 flags = texelFetch(voxelWallFlags, k, l).xy;
+  if (flags.x == 0u) return w;
+  for (int axis = 0; axis < 3; ++axis) {
+    uint f = wallAxisFlags(flags.x, axis);
+    if (f == 0u) continue;
+    float local = t[axis] - float(k[axis]);  // [0, 1] across the texel
+    bool high = local > 0.5;                 // the side of the neighbour the filter reaches
+    bool beyond = (f & (high ? LUCENT_WALL_SEPARATED_HIGH : LUCENT_WALL_SEPARATED_LOW)) != 0u;
+    if (!beyond && (f & LUCENT_WALL_STRADDLED) != 0u) {
+      bool side = local > wallPlane(flags, axis);
+      beyond = high != side;  // the neighbour the filter reaches lies beyond this texel's wall
+      if (w.across < 0) {
+        w.across = axis;
+        w.fromHigh = side;
+      }
+    } else if (!beyond && w.across < 0 &&
+               (f & (high ? LUCENT_WALL_NEIGHBOUR_STRADDLED_HIGH : LUCENT_WALL_NEIGHBOUR_STRADDLED_LOW)) != 0u) {
+      w.across = axis;
+      w.fromHigh = !high;
+    }
+    if (beyond) w.uvw[axis] = (float(k[axis]) + 0.5) / float(n);  // read this texel only along the axis
+  }
+  return w;
+}
+
+vec4 sampleAcross(WallSide w, vec3 direction, float level) {
+  vec4 s = sampleDirectional(w.uvw, direction, level);
+  if (w.across >= 0) {
+    // Seen from the high side is the -axis volume (it integrates from the high side first), index 2 axis + 1.
+    vec4 side = sampleDirectionalVolume(2 * w.across + (w.fromHigh ? 1 : 0), w.uvw, level);
+    s.rgb = side.a > 1e-4 ? side.rgb * (s.a / side.a) : vec3(0.0);
+  }
+  return s;
+}
+
+// What a cone whose axis crossed a wall along `axis` (from the high side if fromHigh) since `previous` sees: the
+// wall's near face, opaque. At each level the filter blends, the volume that looks along the axis from the
+// previous side, read at the previous sample's texel along the axis (the near face lies in it or just beyond, and
+// nothing of the far side does) and elsewhere where that level keeps the sample off other walls (fineUvw,
+// coarseUvw; across: each level's wall looked across, x/z the axis or -1, y/w 1 from the high side).
+vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, vec3 previous, float level, int axis, bool fromHigh) {
+  int levels = int(voxel.volume.w);
+  int fine = min(int(level), levels - 1);
+  vec3 face = vec3(0.0);
+  for (int pass = 0; pass < 2; ++pass) {
+    float weight = pass == 0 ? 1.0 - fract(level) : fract(level);
+    if (weight <= 0.0) continue;
+    int l = min(fine + pass, levels - 1);
+    int n = max((voxelResolution() / 2) >> l, 1);
+    vec3 p = pass == 0 ? fineUvw : coarseUvw;
+    // The previous sample's texel along the axis: a wall the axis hits has its near face there.
+    float previousTexel = floor(clamp(previous[axis] * float(n), 0.0, float(n) - 0.5));
+    // Where that level's texels there hold a wall's two faces across another axis, look across that wall (from the
+    // sample's side) instead: a view along the crossed axis would average both of its faces.
+    int acrossAxis = pass == 0 ? across.x : across.z;
+    bool acrossFromHigh = (pass == 0 ? across.y : across.w) != 0;
+    int volume = acrossAxis >= 0 && acrossAxis != axis ? 2 * acrossAxis + (acrossFromHigh ? 1 : 0)
+                                                        : 2 * axis + (fromHigh ? 1 : 0);
+    p[axis] = (previousTexel + 0.5) / float(n);
+    vec4 seen = sampleDirectionalVolume(volume, p, float(l));
+    if (seen.a > 1e-4) face += weight * seen.rgb / seen.a;
+  }
+  return vec4(face, 1.0);
+}
+
+// hitWall: the cone's axis crossed a wall (the sample is its face, opaque).
+vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float level, out bool hitWall) {
+  hitWall = false;
+  if (voxel.voxelization.y == 0u) return sampleDirectional(uvw, direction, level);
+  int levels = int(voxel.volume.w);
+  int fine = min(int(level), levels - 1);
+  int coarse = min(fine + 1, levels - 1);
+  bool blends = level > float(fine) && coarse != fine;
+  int crossed = -1;
+  bool crossedFromHigh = false;
+  for (int pass = 0; pass < (blends ? 2 : 1) && crossed < 0; ++pass) {
+    int l = pass == 0 ? fine : coarse;
+    int n = max((voxelResolution() / 2) >> l, 1);
+    vec3 t = uvw * float(n), tp = previous * float(n);
+    ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
+    uvec2 flags = texelFetch(voxelWallFlags, k, l).xy;
+    uvec2 previousFlags = any(notEqual(k, kp)) ? texelFetch(voxelWallFlags, kp, l).xy : uvec2(0u);
+    float at;
+    if (any(notEqual(flags | previousFlags, uvec2(0u)))) {
+      crossed = wallCrossing(flags, previousFlags, t, tp, k, kp, crossedFromHigh, at);
+    }
+  }
+  WallSide fineSide = keepToWallSide(uvw, fine);
+  WallSide coarseSide = blends ? keepToWallSide(uvw, coarse) : fineSide;
+  hitWall = crossed >= 0;
+  if (hitWall)
+    return wallFace(fineSide.uvw, coarseSide.uvw,
+                    ivec4(fineSide.across, fineSide.fromHigh ? 1 : 0, coarseSide.across, coarseSide.fromHigh ? 1 : 0),
+                    previous, level, crossed, crossedFromHigh);
+  if (!blends || fineSide == coarseSide) return sampleAcross(fineSide, direction, level);
+  return mix(sampleAcross(fineSide, direction, float(fine)), sampleAcross(coarseSide, direction, float(coarse)),
+             level - float(fine));
+}
+
+// Radiance and opacity of the volume over a footprint `diameterVoxels` wide at `uvw`, seen along `direction`;
+// `previous`: the previous sample's position (thin walls).
+vec4 sampleVoxels(vec3 uvw, vec3 previous, vec3 direction, float diameterVoxels) {
 #ifdef LUCENT_CONE_SKIP_BASE
   // The second-bounce pass writes the base radiance volume while tracing: read only the directional mips.
-  return sampleDirectional(uvw, direction, max(log2(diameterVoxels * 0.5), 0.0));
+  bool hitWall;
+  return sampleDirectionalThinWalls(uvw, previous, direction, max(log2(diameterVoxels * 0.5), 0.0), hitWall);
+#else
+  if (diameterVoxels <= 1.0) {
+    bool fromHigh;
+    int crossed = baseWallCrossing(uvw, previous, fromHigh);
+    if (crossed >= 0) return wallFace(uvw, uvw, ivec4(-1, 0, -1, 0), previous, 0.0, crossed, fromHigh);
+    return textureLod(voxelRadianceTexture, uvw, 0.0);
+  }
+  bool hitWall;
+  if (diameterVoxels < 2.0) {
+    vec4 directional = sampleDirectionalThinWalls(uvw, previous, direction, 0.0, hitWall);
+    return hitWall ? directional : mix(textureLod(voxelRadianceTexture, uvw, 0.0), directional, diameterVoxels - 1.0);
+  }
+  return sampleDirectionalThinWalls(uvw, previous, direction, log2(diameterVoxels * 0.5), hitWall);
 #endif
-  if (diameterVoxels <= 1.0) return textureLod(voxelRadianceTexture, uvw, 0.0);
-  if (diameterVoxels < 2.0)
-    return mix(textureLod(voxelRadianceTexture, uvw, 0.0), sampleDirectional(uvw, direction, 0.0), diameterVoxels - 1.0);
-  return sampleDirectional(uvw, direction, log2(diameterVoxels * 0.5));
 }
 
 // rgb: radiance arriving along the cone's axis at its apex, a: occlusion (0 = open, 1 = blocked).
@@ -45,6 +238,7 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
   float alpha = 0.0;
   float distance = size;  // the first sample is centred one voxel out, covering the apex's own voxel
   bool leftVolume = false;
+  vec3 previous = clamp(worldToVolumeUvw(apex), vec3(0.0), vec3(1.0));  // a wall between apex and first sample counts
   for (int i = 0; i < 512 && alpha < threshold; ++i) {
     if (distance > maxDistance) break;
     float diameter = max(2.0 * tanHalfAngle * distance, size);
@@ -55,7 +249,8 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
     // not jump over a wall that lies on the boundary (a closed room fitted by its own bounds).
     bool leaving = any(lessThan(uvw, vec3(0.0))) || any(greaterThan(uvw, vec3(1.0)));
     if (leaving) uvw = clamp(uvw, vec3(0.0), vec3(1.0));
-    vec4 s = sampleVoxels(uvw, direction, diameter / size);
+    vec4 s = sampleVoxels(uvw, previous, direction, diameter / size);
+    previous = uvw;
     if (s.a > 0.0) {
       // A sample stands for a slab one diameter thick; the step covers stepFactor of that.
       float corrected = 1.0 - pow(max(1.0 - s.a, 0.0), stepFactor);

@@ -53,6 +53,7 @@
 #define LUCENT_TEX_CONE_DIFFUSE 22       // cone.downsample > 1: the downsampled traces the upsampling reads
 #define LUCENT_TEX_CONE_SPECULAR 23
 #define LUCENT_TEX_VISIBILITY 24         // visibility G-buffer: draw index + 1 and triangle (R32UI or RG32UI)
+#define LUCENT_TEX_VOXEL_WALLS 25        // cone tracing: the wall flags volume (RG32UI, glsl/lib/voxel_walls.glsl)
 
 // Image units
 #define LUCENT_IMG_HDR 0
@@ -65,6 +66,7 @@
 #define LUCENT_IMG_VOXEL_VISIBILITY 4
 #define LUCENT_IMG_VOXEL_MIP_OUT 0   // 6 units: directional outputs 0..5
 #define LUCENT_IMG_VOXEL_DEBUG_OUT 5
+#define LUCENT_IMG_VOXEL_WALLS_OUT 5  // walls pass: the walls or wall flags level it writes
 #define LUCENT_IMG_INDIRECT_DIFFUSE 0
 #define LUCENT_IMG_INDIRECT_SPECULAR 1
 #define LUCENT_IMG_GBUFFER_ALBEDO 3    // visibility G-buffer resolve: the G-buffer (albedo through an RGBA8 view)

@@ -18,6 +18,11 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_INJECT_SCATTER 0
 #define LUCENT_INJECT_GATHER 1
 
+// Thin walls (voxel.thinWalls; glsl/lib/voxel_walls.glsl says what the flags mean). A voxel is a wall along an axis
+// when its surface blocks at least this fraction of the voxel's rays along it (from its averaged normal).
+#define LUCENT_WALL_THRESHOLD 0.5
+#define LUCENT_WALL_PLANE_STEPS 256  // a straddled texel's wall plane: (q + 0.5) / 256 of the texel, q in 8 bits
+
 #define LUCENT_VOXEL_GROUP 4           // 4x4x4 threads per group in voxel compute passes
 #define LUCENT_SCATTER_GROUP 16        // 16x16 shadow-map texels per group
 #define LUCENT_CONE_GROUP 8            // 8x8 pixels per group in cone tracing
@@ -31,7 +36,8 @@ LUCENT_STRUCT(VoxelUniforms) {
   vec4 coneShape;        // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
   uvec4 toggles;         // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
   vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
-  uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage), yzw unused
+  uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage), y 1: cones keep
+                         // to their side of thin walls (voxel.thinWalls: the wall flags volume is bound), zw unused
   vec4 coneDirections[LUCENT_MAX_DIFFUSE_CONES];  // xyz tangent-space axis (z = normal), w weight; weights sum to pi
 };
 LUCENT_SIZE_CHECK(VoxelUniforms, 9 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);

@@ -481,41 +481,89 @@ TEST_F(VoxelTest, SecondBounceAddsAlbedoTimesTheFirst) {
   EXPECT_NEAR(two.mean(1), (1 + a) * L, 0.05 * (1 + a) * L);
 }
 
-TEST_F(VoxelTest, SealedTwoRoomsLeakLessThanOnePercentThroughATwoVoxelWall) {
-  // Two rooms side by side in a hall split at x = offset by a wall two voxels thick (64^3 volume over 2 m: 3.1 cm
-  // voxels, the wall 6.25 cm); the hall's own walls are as thick, so the rooms are sealed at the voxel scale (a
-  // one-voxel shell holds both of its faces in the same voxels). Room A (x < offset) has a floor panel of radiance
-  // 10; room B sees only grey surfaces lit by nothing: physically it is black. Measured (the same at the three
-  // offsets): irradiance / pi up to 0.088 (0.9 % of the panel), mean 0.0048, against a mean of 0.47-0.51 in room A.
-  // It comes from coarse footprints beside the wall: a directional texel that holds the wall averages the light of
-  // both its sides, and trilinear filtering reaches across it. The issue asks for no leak: this is a guard at the
-  // current level, not the goal (docs/ACCURACY.md, "The wall guard", for what was tried).
+// The sealed two-room scene: a hall split at x = offset by a wall two voxels thick (64^3 volume over 2 m: 3.1 cm
+// voxels, the wall 6.25 cm); the hall's own walls are as thick, so the rooms are sealed at the voxel scale (a
+// one-voxel shell holds both of its faces in the same voxels). Room A (x < offset) has a floor panel of radiance 10;
+// room B sees only grey surfaces lit by nothing: physically it is black. Returns the dark room's and the lit room's
+// indirect-diffuse views.
+std::pair<Readback, Readback> twoRooms(float offset, const std::vector<std::string>& extra) {
   const float voxel = 2.0f / 64.0f, wall = 2.0f * voxel;
-  for (float offset : {0.0f, 0.25f * voxel, 0.5f * voxel}) {
+  test::SceneBuilder b;
+  Material grey, glow;
+  grey.metallic = glow.metallic = 0.0f;
+  grey.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+  glow.baseColorFactor = glm::vec4(0, 0, 0, 1);
+  glow.emissiveFactor = glm::vec3(1.0f);
+  glow.emissiveStrength = 10.0f;
+  int g = b.addMaterial(grey), e = b.addMaterial(glow);
+  glm::vec3 lo(-0.9f, 0.0f, -0.45f), hi(0.9f, 0.9f, 0.45f);
+  b.addBox(lo, hi, true, g);                 // the hall's inner faces
+  b.addBox(lo - wall, hi + wall, false, g);  // and its outer faces
+  b.addBox({offset - 0.5f * wall, 0, lo.z}, {offset + 0.5f * wall, hi.y, hi.z}, false, g);  // the dividing wall
+  b.addQuad({-0.5f, 0.01f, 0}, {0.35f, 0, 0}, {0, 0, -0.35f}, e);  // glowing floor panel in room A, facing up
+  b.addCamera(perspective(1.0f), {0.8f, 0.7f, 0.0f}, {0.2f, 0.2f, 0.0f});    // in room B, facing its floor and wall
+  b.addCamera(perspective(1.0f), {-0.8f, 0.7f, 0.0f}, {-0.2f, 0.2f, 0.0f});  // the same view of room A
+  Scene scene = b.build();
+  std::vector<std::string> settings = {"render.debugView=indirect-diffuse", "voxel.volumeSize=2.0",
+                                       "voxel.volumeCenter=[0, 0.45, 0]"};
+  settings.insert(settings.end(), extra.begin(), extra.end());
+  return {renderView(scene, settings, 0), renderView(scene, settings, 1)};
+}
+
+TEST_F(VoxelTest, SealedTwoRoomsLeakNoLightThroughATwoVoxelWallWithThinWalls) {
+  // With voxel.thinWalls (glsl/lib/voxel_walls.glsl) no light reaches room B, at 32 positions of the wall a quarter
+  // voxel apart (8 voxels: every phase of the wall against directional levels 0 to 2, and four of level 3). Without
+  // it the same scene leaks irradiance / pi up to 0.085 into room B (mean 0.0048; the lit room's mean is 0.47-0.51):
+  // coarse footprints beside and across the wall read the lit room's side of it (docs/ACCURACY.md, "Thin walls").
+  const float voxel = 2.0f / 64.0f;
+  for (int step = 0; step < 32; ++step) {
+    float offset = 0.25f * voxel * static_cast<float>(step);
     SCOPED_TRACE(offset / voxel);
-    test::SceneBuilder b;
-    Material grey, glow;
-    grey.metallic = glow.metallic = 0.0f;
-    grey.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
-    glow.baseColorFactor = glm::vec4(0, 0, 0, 1);
-    glow.emissiveFactor = glm::vec3(1.0f);
-    glow.emissiveStrength = 10.0f;
-    int g = b.addMaterial(grey), e = b.addMaterial(glow);
-    glm::vec3 lo(-0.9f, 0.0f, -0.45f), hi(0.9f, 0.9f, 0.45f);
-    b.addBox(lo, hi, true, g);             // the hall's inner faces
-    b.addBox(lo - wall, hi + wall, false, g);  // and its outer faces
-    b.addBox({offset - 0.5f * wall, 0, lo.z}, {offset + 0.5f * wall, hi.y, hi.z}, false, g);  // the dividing wall
-    b.addQuad({-0.5f, 0.01f, 0}, {0.35f, 0, 0}, {0, 0, -0.35f}, e);  // glowing floor panel in room A, facing up
-    b.addCamera(perspective(1.0f), {0.8f, 0.7f, 0.0f}, {0.2f, 0.2f, 0.0f});    // in room B, facing its floor and wall
-    b.addCamera(perspective(1.0f), {-0.8f, 0.7f, 0.0f}, {-0.2f, 0.2f, 0.0f});  // the same view of room A
-    Scene scene = b.build();
-    std::vector<std::string> settings = {"render.debugView=indirect-diffuse", "voxel.volumeSize=2.0",
-                                         "voxel.volumeCenter=[0, 0.45, 0]"};
-    Readback dark = renderView(scene, settings, 0);
-    Readback lit = renderView(scene, settings, 1);
+    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true"});
     EXPECT_GT(lit.mean(0), 0.3);  // the lit room is lit: the measurement below means something
-    EXPECT_LT(dark.max(0), 0.1f);
-    EXPECT_LT(dark.mean(0), 0.006);
+    EXPECT_EQ(dark.max(0), 0.0f);
+  }
+  // Tracing every pixel (cone.downsample = 1) instead of one per 2x2 block gives cones from more surface points:
+  // at 2 of these 8 positions (6 voxels; also at 6.25, measured) a few pixels see up to 4.4e-4, 0.09 % of the lit
+  // room's mean, where cones that start within a voxel of the wall's face enter its hollow core at the base level.
+  for (int step = 0; step < 8; ++step) {
+    float offset = voxel * static_cast<float>(step);
+    SCOPED_TRACE(offset / voxel);
+    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "cone.downsample=1"});
+    EXPECT_LT(dark.max(0), 5e-4f);
+    EXPECT_LT(dark.mean(0), 1e-5);
+  }
+}
+
+TEST_F(VoxelTest, ThinWallsKeepTheClosedBoxAndTheEmissiveFurnace) {
+  // voxel.thinWalls changes where coarse samples read and ends cones at walls they cross: a closed box stays closed
+  // (AO as PointInsideClosedBoxIsFullyOccluded) and a box of walls emitting L still gives irradiance L on average
+  // (as EmissiveFurnaceGivesIrradianceOfTheWalls, 5 %). Its worst pixel is 0.876 L (0.895 L without: samples beside
+  // the thick walls no longer read past them).
+  test::SceneBuilder b;
+  Material grey;
+  grey.metallic = 0.0f;
+  grey.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+  b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(grey));
+  b.addCamera(perspective(1.2f), {0, 0, 0.5f}, {0, -0.3f, -1});
+  Readback ao = renderView(b.build(), {"render.debugView=ambient-occlusion", "voxel.thinWalls=true"});
+  EXPECT_GT(ao.mean(0), 0.97);
+  EXPECT_GT(ao.min(0), 0.85f);
+
+  const float L = 2.0f;
+  test::SceneBuilder f;
+  Material emitter;
+  emitter.metallic = 0.0f;
+  emitter.baseColorFactor = glm::vec4(0, 0, 0, 1);
+  emitter.emissiveFactor = glm::vec3(1.0f);
+  emitter.emissiveStrength = L;
+  f.addBox(glm::vec3(-1), glm::vec3(1), true, f.addMaterial(emitter));
+  f.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
+  Readback irradiance =
+      renderView(f.build(), {"render.debugView=indirect-diffuse", "cone.downsample=1", "voxel.thinWalls=true"});
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(irradiance.mean(c), L, 0.05 * L) << c;
+    EXPECT_LT(irradiance.max(c), 1.02f * L) << c;
   }
 }
 
