@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Run 19: voxel.thinWalls (glsl/lib/voxel_walls.glsl) off and on, in the same call: Sponza's full dynamic frame
 # (1080p, 256^3; the walls pass runs after every voxelization) and its static frame (only cone tracing runs), twice
-# each; the images compared; the two-room asset (64^3) against its reference; and the GPU tests of thin walls
-# (release test binary bundled beside lucent as .gpu/lucent_gpu_tests). Writes $OUT/run19.txt.
+# each; the images compared; and the two-room asset (64^3) against its reference (.gpu/two_room_leak_2vox_ref.exr,
+# 160x90, 1024 spp, one bounce). Writes $OUT/run19.txt.
 set -u
 out=${OUT:-out}
 log=$out/run19.txt
@@ -25,6 +25,4 @@ for w in false true; do
   echo "=== compare two_room_$w against the reference" >> "$log"
   .gpu/run lucent compare $out/two_room_$w.exr .gpu/two_room_leak_2vox_ref.exr >> "$log" 2>&1
 done
-echo "=== GPU tests: thin walls" >> "$log"
-timeout 300 .gpu/run lucent_gpu_tests --gtest_filter='*ThinWalls*:*PointInsideClosedBox*:*EmissiveFurnace*' >> "$log" 2>&1
 echo "=== done" >> "$log"

@@ -20,8 +20,12 @@ void ConeTracePass::execute(Frame& frame) {
   const gl::Texture& specular = d > 1 ? targets.coneSpecular : targets.indirectSpecular;
   glBindImageTexture(LUCENT_IMG_INDIRECT_DIFFUSE, diffuse.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   glBindImageTexture(LUCENT_IMG_INDIRECT_SPECULAR, specular.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glProgramUniform1i(program_.get(), LUCENT_LOC_CONE_DOWNSAMPLE, d);
-  program_.use();
+  if (frame.voxels->wallFlags && !thinWalls_)
+    thinWalls_.emplace("cone tracing, thin walls", std::vector<std::string>{"passes/cone_trace.comp"},
+                       std::vector<std::string>{"LUCENT_THIN_WALLS"});
+  const gl::Program& program = frame.voxels->wallFlags ? *thinWalls_ : program_;
+  glProgramUniform1i(program.get(), LUCENT_LOC_CONE_DOWNSAMPLE, d);
+  program.use();
   GLuint w = static_cast<GLuint>((targets.width + d - 1) / d), h = static_cast<GLuint>((targets.height + d - 1) / d);
   glDispatchCompute((w + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, (h + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

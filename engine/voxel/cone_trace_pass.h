@@ -2,6 +2,8 @@
 // indirect specular into two half-float targets that the deferred lighting pass composes. Runs every frame.
 #pragma once
 
+#include <optional>
+
 #include "render/frame.h"
 #include "shader/program.h"
 
@@ -20,6 +22,9 @@ class ConeTracePass final : public Pass {
 
  private:
   gl::Program program_;
+  // voxel.thinWalls: the variant that reads the wall flags (LUCENT_THIN_WALLS), built the first time it is needed.
+  // Its code in the plain program, even skipped, cost 45 % of the pass on an H100 (docs/BENCHMARKS.md, run 19).
+  std::optional<gl::Program> thinWalls_;
 };
 
 }  // namespace lucent

@@ -5,7 +5,8 @@
 // volumes the cone faces are blended by the squared components of its direction. Samples are composited front to
 // back; opacity is corrected for the step length (a sample is a slab one diameter thick, the step is stepFactor
 // diameters), and the march stops at the occlusion threshold, the maximum distance, or the volume's edge, where the
-// unoccluded remainder sees the sky radiance. With voxel.thinWalls, directional samples keep to their side of walls
+// unoccluded remainder sees the sky radiance. With LUCENT_THIN_WALLS (voxel.thinWalls: the deferred cone-tracing
+// pass's variant; forward shading and the second bounce trace without it) samples keep to their side of walls
 // thinner than their footprint (glsl/lib/voxel_walls.glsl).
 #pragma once
 #include "lib/voxel.glsl"
@@ -13,7 +14,9 @@
 
 layout(binding = LUCENT_TEX_VOXEL_RADIANCE) uniform sampler3D voxelRadianceTexture;
 layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D voxelDirectional[6];
+#ifdef LUCENT_THIN_WALLS
 layout(binding = LUCENT_TEX_VOXEL_WALLS) uniform usampler3D voxelWallFlags;
+#endif
 
 vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
   vec3 w = direction * direction;
@@ -44,6 +47,7 @@ vec4 sampleDirectionalVolume(int index, vec3 uvw, float level) {
 //   near face: the sample is that face, opaque (wallFace). The directional blend alone lets an oblique cone through a wall thinner than its footprint (a wall across x is
 //   opaque to the x volume only, which weighs d.x^2).
 
+#ifdef LUCENT_THIN_WALLS
 // The axis of a wall that the cone's axis crossed between `tp` and `t` (texel coordinates of one level; k and kp
 // their texels, flags and previousFlags their wall flags), or -1; fromHigh: the side it came from.
 int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ivec3 kp, out bool fromHigh, out float at) {
@@ -80,7 +84,6 @@ int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ive
 // finer than it, which read the isotropic base volume).
 int baseWallCrossing(vec3 uvw, vec3 previous, out bool fromHigh) {
   fromHigh = false;
-  if (voxel.voxelization.y == 0u) return -1;
   int n = max(voxelResolution() / 2, 1);
   vec3 t = uvw * float(n), tp = previous * float(n);
   ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
@@ -171,7 +174,6 @@ vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, vec3 previous, float l
 // hitWall: the cone's axis crossed a wall (the sample is its face, opaque).
 vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float level, out bool hitWall) {
   hitWall = false;
-  if (voxel.voxelization.y == 0u) return sampleDirectional(uvw, direction, level);
   int levels = int(voxel.volume.w);
   int fine = min(int(level), levels - 1);
   int coarse = min(fine + 1, levels - 1);
@@ -202,26 +204,36 @@ vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float l
              level - float(fine));
 }
 
+#endif  // LUCENT_THIN_WALLS
+
 // Radiance and opacity of the volume over a footprint `diameterVoxels` wide at `uvw`, seen along `direction`;
 // `previous`: the previous sample's position (thin walls).
 vec4 sampleVoxels(vec3 uvw, vec3 previous, vec3 direction, float diameterVoxels) {
-#ifdef LUCENT_CONE_SKIP_BASE
-  // The second-bounce pass writes the base radiance volume while tracing: read only the directional mips.
+#ifdef LUCENT_THIN_WALLS
   bool hitWall;
+#ifdef LUCENT_CONE_SKIP_BASE
   return sampleDirectionalThinWalls(uvw, previous, direction, max(log2(diameterVoxels * 0.5), 0.0), hitWall);
-#else
+#endif
   if (diameterVoxels <= 1.0) {
     bool fromHigh;
     int crossed = baseWallCrossing(uvw, previous, fromHigh);
     if (crossed >= 0) return wallFace(uvw, uvw, ivec4(-1, 0, -1, 0), previous, 0.0, crossed, fromHigh);
     return textureLod(voxelRadianceTexture, uvw, 0.0);
   }
-  bool hitWall;
   if (diameterVoxels < 2.0) {
     vec4 directional = sampleDirectionalThinWalls(uvw, previous, direction, 0.0, hitWall);
     return hitWall ? directional : mix(textureLod(voxelRadianceTexture, uvw, 0.0), directional, diameterVoxels - 1.0);
   }
   return sampleDirectionalThinWalls(uvw, previous, direction, log2(diameterVoxels * 0.5), hitWall);
+#else
+#ifdef LUCENT_CONE_SKIP_BASE
+  // The second-bounce pass writes the base radiance volume while tracing: read only the directional mips.
+  return sampleDirectional(uvw, direction, max(log2(diameterVoxels * 0.5), 0.0));
+#endif
+  if (diameterVoxels <= 1.0) return textureLod(voxelRadianceTexture, uvw, 0.0);
+  if (diameterVoxels < 2.0)
+    return mix(textureLod(voxelRadianceTexture, uvw, 0.0), sampleDirectional(uvw, direction, 0.0), diameterVoxels - 1.0);
+  return sampleDirectional(uvw, direction, log2(diameterVoxels * 0.5));
 #endif
 }
 
