@@ -12,10 +12,6 @@ VoxelMipPass::VoxelMipPass()
       level_("voxel mip level", {"passes/voxel_mip.comp"}),
       bounce_("voxel second bounce", {"passes/voxel_bounce.comp"}, {"LUCENT_CONE_SKIP_BASE"}) {}
 
-static GLuint groupsFor(int size) {
-  return (static_cast<GLuint>(std::max(size, 1)) + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP;
-}
-
 void VoxelMipPass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
   buildMips(v);
@@ -25,7 +21,7 @@ void VoxelMipPass::execute(Frame& frame) {
     glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, v.normal.get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
     glBindImageTexture(LUCENT_IMG_VOXEL_RADIANCE, v.radiance.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA16F);
     bounce_.use();
-    glDispatchCompute(groupsFor(v.resolution), groupsFor(v.resolution), groupsFor(v.resolution));
+    glDispatchCompute(voxelGroups(v.resolution), voxelGroups(v.resolution), voxelGroups(v.resolution));
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     buildMips(v);
   }
@@ -40,7 +36,7 @@ void VoxelMipPass::buildMips(VoxelVolume& v) {
     glBindImageTexture(0, v.filtered.get(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glProgramUniform1i(filter_.get(), 0, v.mipFilter == MipFilter::gaussian ? 1 : 0);
     filter_.use();
-    glDispatchCompute(groupsFor(v.resolution), groupsFor(v.resolution), groupsFor(v.resolution));
+    glDispatchCompute(voxelGroups(v.resolution), voxelGroups(v.resolution), voxelGroups(v.resolution));
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   }
   glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, v.traceRadiance().get());
@@ -49,7 +45,7 @@ void VoxelMipPass::buildMips(VoxelVolume& v) {
                        0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   base_.use();
   int half = v.resolution / 2;
-  glDispatchCompute(groupsFor(half), groupsFor(half), groupsFor(half));
+  glDispatchCompute(voxelGroups(half), voxelGroups(half), voxelGroups(half));
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
 
   GLuint sources[6];
@@ -64,7 +60,7 @@ void VoxelMipPass::buildMips(VoxelVolume& v) {
                          GL_WRITE_ONLY, GL_RGBA16F);
     glProgramUniform1i(level_.get(), 0, level - 1);
     int size = std::max(half >> level, 1);
-    glDispatchCompute(groupsFor(size), groupsFor(size), groupsFor(size));
+    glDispatchCompute(voxelGroups(size), voxelGroups(size), voxelGroups(size));
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   }
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

@@ -62,6 +62,11 @@ struct VoxelVolume {
 // settings ask for what this GL cannot do (hardware conservative rasterization without GL_NV_conservative_raster).
 VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings);
 
+// Work groups along one side for a voxel compute pass over `size` texels (LUCENT_VOXEL_GROUP per group and side).
+inline GLuint voxelGroups(int size) {
+  return (static_cast<GLuint>(size > 1 ? size : 1) + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP;
+}
+
 // Binds the radiance volume used for tracing and the six directional volumes, with the trilinear sampler.
 void bindVoxelTextures(const VoxelVolume& volume);
 

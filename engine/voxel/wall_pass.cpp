@@ -11,10 +11,6 @@ VoxelWallPass::VoxelWallPass()
       level_("voxel walls level", {"passes/voxel_walls.comp"}),
       flags_("voxel wall flags", {"passes/voxel_walls.comp"}, {"LUCENT_WALLS_FLAGS"}) {}
 
-static GLuint groupsFor(int size) {
-  return (static_cast<GLuint>(std::max(size, 1)) + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP;
-}
-
 void VoxelWallPass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
   glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, v.albedo.get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
@@ -23,7 +19,7 @@ void VoxelWallPass::execute(Frame& frame) {
   glBindSampler(LUCENT_TEX_VOXEL_SOURCE, v.nearest.get());
   for (int level = 0; level < v.directionalLevels; ++level) {
     int size = std::max((v.resolution / 2) >> level, 1);
-    GLuint groups = groupsFor(size);
+    GLuint groups = voxelGroups(size);
     glBindImageTexture(LUCENT_IMG_VOXEL_WALLS_OUT, v.walls.get(), level, GL_TRUE, 0, GL_WRITE_ONLY, GL_RG32UI);
     if (level == 0) {
       base_.use();

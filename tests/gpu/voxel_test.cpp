@@ -355,14 +355,32 @@ Camera perspective(float yfov) {
   return c;
 }
 
-TEST_F(VoxelTest, PointInsideClosedBoxIsFullyOccluded) {
+// A closed 2 m box of grey walls, seen from inside.
+Scene closedGreyBox() {
   test::SceneBuilder b;
   Material grey;
   grey.metallic = 0.0f;
   grey.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
   b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(grey));
   b.addCamera(perspective(1.2f), {0, 0, 0.5f}, {0, -0.3f, -1});
-  Readback ao = renderView(b.build(), {"render.debugView=ambient-occlusion"});
+  return b.build();
+}
+
+// A closed 2 m box whose black walls emit radiance L, seen from inside.
+Scene emissiveFurnace(float L) {
+  test::SceneBuilder b;
+  Material emitter;
+  emitter.metallic = 0.0f;
+  emitter.baseColorFactor = glm::vec4(0, 0, 0, 1);
+  emitter.emissiveFactor = glm::vec3(1.0f);
+  emitter.emissiveStrength = L;
+  b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(emitter));
+  b.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
+  return b.build();
+}
+
+TEST_F(VoxelTest, PointInsideClosedBoxIsFullyOccluded) {
+  Readback ao = renderView(closedGreyBox(), {"render.debugView=ambient-occlusion"});
   // Every cone ends on a wall: AO is the occlusion threshold (0.99) wherever the cones' footprints stay on one wall.
   // Near the box's edges and corners a coarse footprint straddles two walls and the trilinear blend with the
   // (transparent) room interior lets a cone stop short; measured worst pixel 0.894.
@@ -397,23 +415,16 @@ TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
   // Worst pixel within 12%: at the box's edges coarse footprints straddle two walls (as in
   // PointInsideClosedBoxIsFullyOccluded; measured 0.895 L).
   const float L = 2.0f;
-  test::SceneBuilder b;
-  Material emitter;
-  emitter.metallic = 0.0f;
-  emitter.baseColorFactor = glm::vec4(0, 0, 0, 1);
-  emitter.emissiveFactor = glm::vec3(1.0f);
-  emitter.emissiveStrength = L;
-  b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(emitter));
-  b.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
+  Scene scene = emissiveFurnace(L);
   // Downsampled tracing (one trace per 2x2 or 4x4 block, upsampled by depth and normal) must keep the answer: its
   // weights are normalized, so pixels between traces of the same value get that value.
   for (const char* cones : {"4", "6", "9", "16", "6 downsample=2", "6 downsample=4"}) {
     SCOPED_TRACE(cones);
     std::string set(cones);
     std::string downsample = set.size() > 2 ? set.substr(set.find('=') + 1) : "1";
-    Readback irradiance = renderView(b.build(), {"render.debugView=indirect-diffuse",
-                                                 "cone.diffuseCones=" + set.substr(0, set.find(' ')),
-                                                 "cone.downsample=" + downsample});
+    Readback irradiance = renderView(scene, {"render.debugView=indirect-diffuse",
+                                             "cone.diffuseCones=" + set.substr(0, set.find(' ')),
+                                             "cone.downsample=" + downsample});
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(irradiance.mean(c), L, 0.05 * L) << c;
       EXPECT_GT(irradiance.min(c), 0.88f * L) << c;
@@ -540,27 +551,13 @@ TEST_F(VoxelTest, ThinWallsKeepTheClosedBoxAndTheEmissiveFurnace) {
   // (AO as PointInsideClosedBoxIsFullyOccluded) and a box of walls emitting L still gives irradiance L on average
   // (as EmissiveFurnaceGivesIrradianceOfTheWalls, 5 %). Its worst pixel is 0.876 L (0.895 L without: samples beside
   // the thick walls no longer read past them).
-  test::SceneBuilder b;
-  Material grey;
-  grey.metallic = 0.0f;
-  grey.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
-  b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(grey));
-  b.addCamera(perspective(1.2f), {0, 0, 0.5f}, {0, -0.3f, -1});
-  Readback ao = renderView(b.build(), {"render.debugView=ambient-occlusion", "voxel.thinWalls=true"});
+  Readback ao = renderView(closedGreyBox(), {"render.debugView=ambient-occlusion", "voxel.thinWalls=true"});
   EXPECT_GT(ao.mean(0), 0.97);
   EXPECT_GT(ao.min(0), 0.85f);
 
   const float L = 2.0f;
-  test::SceneBuilder f;
-  Material emitter;
-  emitter.metallic = 0.0f;
-  emitter.baseColorFactor = glm::vec4(0, 0, 0, 1);
-  emitter.emissiveFactor = glm::vec3(1.0f);
-  emitter.emissiveStrength = L;
-  f.addBox(glm::vec3(-1), glm::vec3(1), true, f.addMaterial(emitter));
-  f.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
-  Readback irradiance =
-      renderView(f.build(), {"render.debugView=indirect-diffuse", "cone.downsample=1", "voxel.thinWalls=true"});
+  Readback irradiance = renderView(emissiveFurnace(L), {"render.debugView=indirect-diffuse", "cone.downsample=1",
+                                                        "voxel.thinWalls=true"});
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(irradiance.mean(c), L, 0.05 * L) << c;
     EXPECT_LT(irradiance.max(c), 1.02f * L) << c;
