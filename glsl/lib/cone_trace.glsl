@@ -26,6 +26,7 @@ vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
   return w.x * x + w.y * y + w.z * z;
 }
 
+#ifdef LUCENT_THIN_WALLS
 // One directional volume by index (a sampler array takes only dynamically uniform indices).
 vec4 sampleDirectionalVolume(int index, vec3 uvw, float level) {
   if (index == 0) return textureLod(voxelDirectional[0], uvw, level);
@@ -36,30 +37,16 @@ vec4 sampleDirectionalVolume(int index, vec3 uvw, float level) {
   return textureLod(voxelDirectional[5], uvw, level);
 }
 
-// sampleDirectional, kept to the sample's side of thin walls: per mip level the filter blends, one wall-flag word
-// for the sample's texel (and one for the previous sample's, where it lay in another).
-// - Where the filter would reach a texel on the far side of a wall, the sample moves to its texel's centre along
-//   that axis (the footprint keeps its size). Each level moves by its own flags: where the two levels' positions
-//   differ, they are read apart and blended (a coarse texel's centre lies a whole finer texel away).
-// - Where its texel (or the one it reaches) holds both faces of a wall, its colour per unit opacity comes from the
-//   volume that looks across the wall from the sample's side, and it does not reach past that wall.
-// - Where the axis crossed a wall since `previous` (the previous sample's position), the cone has hit the wall's
-//   near face: the sample is that face, opaque (wallFace). The directional blend alone lets an oblique cone through a wall thinner than its footprint (a wall across x is
-//   opaque to the x volume only, which weighs d.x^2).
-
-#ifdef LUCENT_THIN_WALLS
 // The axis of a wall that the cone's axis crossed between `tp` and `t` (texel coordinates of one level; k and kp
 // their texels, flags and previousFlags their wall flags), or -1; fromHigh: the side it came from.
-int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ivec3 kp, out bool fromHigh, out float at) {
+int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ivec3 kp, out bool fromHigh) {
   fromHigh = false;
-  at = 0.0;
   bool moved = any(notEqual(k, kp));
   for (int axis = 0; axis < 3; ++axis) {
     // A step across the boundary in this texel's row or in the previous one's (a diagonal step leaves the row
     // where the wall stands, e.g. past a wall's end into a floor slab): previous's bits mirrored.
     uint previousHits = (previousFlags.y >> (2 * axis)) & 3u;
     uint hits = ((flags.y >> (2 * axis)) & 3u) | ((previousHits & 1u) << 1) | ((previousHits & 2u) >> 1);
-    at = float(max(k[axis], kp[axis]));  // the boundary between them
     if (kp[axis] < k[axis] && (hits & 1u) != 0u) return axis;
     if (kp[axis] > k[axis] && (hits & 2u) != 0u) {
       fromHigh = true;
@@ -72,7 +59,6 @@ int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ive
       float plane = float(which == 0 ? k[axis] : kp[axis]) + wallPlane(g, axis);
       if ((tp[axis] > plane) != (t[axis] > plane)) {
         fromHigh = tp[axis] > plane;
-        at = plane;
         return axis;
       }
     }
@@ -87,9 +73,8 @@ int baseWallCrossing(vec3 uvw, vec3 previous, out bool fromHigh) {
   int n = max(voxelResolution() / 2, 1);
   vec3 t = uvw * float(n), tp = previous * float(n);
   ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
-  float at;
   return wallCrossing(texelFetch(voxelWallFlags, k, 0).xy, texelFetch(voxelWallFlags, kp, 0).xy, t, tp, k, kp,
-                      fromHigh, at);
+                      fromHigh);
 }
 
 // One mip level's share of a thin-walls sample: where it reads (moved off walls) and the wall it looks across, if
@@ -143,8 +128,8 @@ vec4 sampleAcross(WallSide w, vec3 direction, float level) {
 
 // What a cone whose axis crossed a wall along `axis` (from the high side if fromHigh) since `previous` sees: the
 // wall's near face, opaque. At each level the filter blends, the volume that looks along the axis from the
-// previous side, read at the previous sample's texel along the axis (the near face lies in it or just beyond, and
-// nothing of the far side does) and elsewhere where that level keeps the sample off other walls (fineUvw,
+// previous side, read at the previous sample's texel along the axis (a slab at a boundary has its near face there,
+// and nothing of its far side is) and elsewhere where that level keeps the sample off other walls (fineUvw,
 // coarseUvw; across: each level's wall looked across, x/z the axis or -1, y/w 1 from the high side).
 vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, vec3 previous, float level, int axis, bool fromHigh) {
   int levels = int(voxel.volume.w);
@@ -171,6 +156,16 @@ vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, vec3 previous, float l
   return vec4(face, 1.0);
 }
 
+// sampleDirectional, kept to the sample's side of thin walls: per mip level the filter blends, one wall-flag word
+// for the sample's texel (and one for the previous sample's, where it lay in another).
+// - Where the filter would reach a texel on the far side of a wall, the sample moves to its texel's centre along
+//   that axis (the footprint keeps its size). Each level moves by its own flags: where the two levels' positions
+//   differ, they are read apart and blended (a coarse texel's centre lies a whole finer texel away).
+// - Where its texel (or the one it reaches) holds both faces of a wall, its colour per unit opacity comes from the
+//   volume that looks across the wall from the sample's side, and it does not reach past that wall.
+// - Where the axis crossed a wall since `previous` (the previous sample's position), the cone has hit the wall's
+//   near face: the sample is that face, opaque (wallFace). The directional blend alone lets an oblique cone through
+//   a wall thinner than its footprint (a wall across x is opaque to the x volume only, which weighs d.x^2).
 // hitWall: the cone's axis crossed a wall (the sample is its face, opaque).
 vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float level, out bool hitWall) {
   hitWall = false;
@@ -187,10 +182,8 @@ vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float l
     ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
     uvec2 flags = texelFetch(voxelWallFlags, k, l).xy;
     uvec2 previousFlags = any(notEqual(k, kp)) ? texelFetch(voxelWallFlags, kp, l).xy : uvec2(0u);
-    float at;
-    if (any(notEqual(flags | previousFlags, uvec2(0u)))) {
-      crossed = wallCrossing(flags, previousFlags, t, tp, k, kp, crossedFromHigh, at);
-    }
+    if (any(notEqual(flags | previousFlags, uvec2(0u))))
+      crossed = wallCrossing(flags, previousFlags, t, tp, k, kp, crossedFromHigh);
   }
   WallSide fineSide = keepToWallSide(uvw, fine);
   WallSide coarseSide = blends ? keepToWallSide(uvw, coarse) : fineSide;
