@@ -86,12 +86,9 @@ struct WallSide {
   bool fromHigh;
 };
 
-WallSide keepToWallSide(vec3 uvw, int l) {
-  int n = max((voxelResolution() / 2) >> l, 1);
+// `flags`: the wall flags of the sample's texel k at level l (n texels per side), t its texel coordinates.
+WallSide keepToWallSide(vec3 uvw, vec3 t, ivec3 k, int n, uvec2 flags) {
   WallSide w = WallSide(uvw, -1, false);
-  vec3 t = uvw * float(n);
-  ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1));
-  uvec2 flags = texelFetch(voxelWallFlags, k, l).xy;
   if (flags.x == 0u) return w;
   for (int axis = 0; axis < 3; ++axis) {
     uint f = wallAxisFlags(flags.x, axis);
@@ -175,18 +172,22 @@ vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float l
   bool blends = level > float(fine) && coarse != fine;
   int crossed = -1;
   bool crossedFromHigh = false;
-  for (int pass = 0; pass < (blends ? 2 : 1) && crossed < 0; ++pass) {
+  WallSide fineSide, coarseSide;
+  for (int pass = 0; pass < (blends ? 2 : 1); ++pass) {
     int l = pass == 0 ? fine : coarse;
     int n = max((voxelResolution() / 2) >> l, 1);
     vec3 t = uvw * float(n), tp = previous * float(n);
     ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
     uvec2 flags = texelFetch(voxelWallFlags, k, l).xy;
-    uvec2 previousFlags = any(notEqual(k, kp)) ? texelFetch(voxelWallFlags, kp, l).xy : uvec2(0u);
-    if (any(notEqual(flags | previousFlags, uvec2(0u))))
-      crossed = wallCrossing(flags, previousFlags, t, tp, k, kp, crossedFromHigh);
+    if (crossed < 0) {
+      uvec2 previousFlags = any(notEqual(k, kp)) ? texelFetch(voxelWallFlags, kp, l).xy : uvec2(0u);
+      if (any(notEqual(flags | previousFlags, uvec2(0u))))
+        crossed = wallCrossing(flags, previousFlags, t, tp, k, kp, crossedFromHigh);
+    }
+    WallSide side = keepToWallSide(uvw, t, k, n, flags);
+    if (pass == 0) fineSide = side;
+    coarseSide = side;
   }
-  WallSide fineSide = keepToWallSide(uvw, fine);
-  WallSide coarseSide = blends ? keepToWallSide(uvw, coarse) : fineSide;
   hitWall = crossed >= 0;
   if (hitWall)
     return wallFace(fineSide.uvw, coarseSide.uvw,
