@@ -148,7 +148,7 @@ void Renderer::uploadVoxelUniforms() {
       glm::uvec4(c.diffuse ? 1u : 0u, c.specular ? 1u : 0u, static_cast<uint32_t>(settings_.render.voxelViewLevel),
                  static_cast<uint32_t>(settings_.render.voxelViewDirection));
   u.sky = glm::vec4(settings_.render.background, c.surfaceLift);
-  u.voxelization = glm::uvec4(settings_.voxel.exactCoverage ? 1u : 0u, v.wallFlags ? 1u : 0u, 0u, 0u);
+  u.voxelization = glm::uvec4(settings_.voxel.exactCoverage ? 1u : 0u, 0u, 0u, 0u);
   for (size_t i = 0; i < cones.axes.size(); ++i) u.coneDirections[i] = glm::vec4(cones.axes[i], cones.weights[i]);
   v.uniforms.update(&u, sizeof(u));
   glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_VOXEL, v.uniforms.get());

@@ -36,8 +36,7 @@ LUCENT_STRUCT(VoxelUniforms) {
   vec4 coneShape;        // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
   uvec4 toggles;         // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
   vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
-  uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage), y 1: the wall
-                         // flags volume exists (voxel.thinWalls; cone tracing's variant reads it), zw unused
+  uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage), yzw unused
   vec4 coneDirections[LUCENT_MAX_DIFFUSE_CONES];  // xyz tangent-space axis (z = normal), w weight; weights sum to pi
 };
 LUCENT_SIZE_CHECK(VoxelUniforms, 9 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);
