@@ -149,6 +149,19 @@ void Renderer::uploadVoxelUniforms() {
                  static_cast<uint32_t>(settings_.render.voxelViewDirection));
   u.sky = glm::vec4(settings_.render.background, c.surfaceLift);
   u.voxelization = glm::uvec4(settings_.voxel.exactCoverage ? 1u : 0u, 0u, 0u, 0u);
+  // Where cones end (cone.sceneBounds): the draws' current bounds grown by a voxel (conservative voxelization
+  // reaches one past a triangle) and the start offset (a surface on the bounds starts its cones inside), in volume
+  // coordinates; the whole volume without cone.sceneBounds or geometry.
+  glm::vec3 traceMin(0.0f), traceMax(1.0f);
+  Bounds drawn;
+  for (const DrawItem& d : gpuScene_.draws()) drawn.extend(d.worldBounds);
+  if (c.sceneBounds && !drawn.empty()) {
+    float margin = (1.0f + c.startOffset) * v.voxelSize;
+    traceMin = glm::clamp((drawn.min - margin - v.min) / v.size, 0.0f, 1.0f);
+    traceMax = glm::clamp((drawn.max + margin - v.min) / v.size, 0.0f, 1.0f);
+  }
+  u.traceMin = glm::vec4(traceMin, 0.0f);
+  u.traceMax = glm::vec4(traceMax, 0.0f);
   for (size_t i = 0; i < cones.axes.size(); ++i) u.coneDirections[i] = glm::vec4(cones.axes[i], cones.weights[i]);
   v.uniforms.update(&u, sizeof(u));
   glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_VOXEL, v.uniforms.get());

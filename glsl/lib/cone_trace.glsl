@@ -77,6 +77,30 @@ int baseWallCrossing(vec3 uvw, vec3 previous, out bool fromHigh) {
                       fromHigh);
 }
 
+// Where a sample finer than directional level 0 reads the isotropic base volume: trilinear filtering reaches the
+// voxel beside the sample, which can lie beyond the slab that level 0 keeps the sample from (a cone that starts
+// within a voxel of a two-voxel wall steps into its hollow core and read 20 % of the far face's voxel). Clamped to
+// the voxels on the sample's side of a separated boundary or of its own straddled texel's plane.
+vec3 keepBaseToWallSide(vec3 uvw) {
+  int n = max(voxelResolution() / 2, 1);
+  ivec3 k = clamp(ivec3(uvw * float(n)), ivec3(0), ivec3(n - 1));
+  uvec2 flags = texelFetch(voxelWallFlags, k, 0).xy;
+  if (flags.x == 0u) return uvw;
+  float resolution = float(voxelResolution());
+  vec3 v = uvw * resolution;  // voxel coordinates; texel k spans voxels 2k and 2k + 1
+  for (int axis = 0; axis < 3; ++axis) {
+    uint f = wallAxisFlags(flags.x, axis);
+    float low = 2.0 * float(k[axis]);
+    if ((f & LUCENT_WALL_SEPARATED_LOW) != 0u) v[axis] = max(v[axis], low + 0.5);
+    if ((f & LUCENT_WALL_SEPARATED_HIGH) != 0u) v[axis] = min(v[axis], low + 1.5);
+    if ((f & LUCENT_WALL_OWN_STRADDLED) != 0u) {
+      float plane = low + 2.0 * wallPlane(flags, axis);
+      v[axis] = v[axis] > plane ? max(v[axis], floor(plane) + 0.5) : min(v[axis], ceil(plane) - 0.5);
+    }
+  }
+  return v / resolution;
+}
+
 // One mip level's share of a thin-walls sample: where it reads (moved off walls) and the wall it looks across, if
 // any. (Giving the part of the footprint the move drops the wall's near face instead, opaque, was tried: it makes
 // every slab occlude the cones that start on it, against the surface lift.)
@@ -212,11 +236,12 @@ vec4 sampleVoxels(vec3 uvw, vec3 previous, vec3 direction, float diameterVoxels)
     bool fromHigh;
     int crossed = baseWallCrossing(uvw, previous, fromHigh);
     if (crossed >= 0) return wallFace(uvw, uvw, ivec4(-1, 0, -1, 0), previous, 0.0, crossed, fromHigh);
-    return textureLod(voxelRadianceTexture, uvw, 0.0);
+    return textureLod(voxelRadianceTexture, keepBaseToWallSide(uvw), 0.0);
   }
   if (diameterVoxels < 2.0) {
     vec4 directional = sampleDirectionalThinWalls(uvw, previous, direction, 0.0, hitWall);
-    return hitWall ? directional : mix(textureLod(voxelRadianceTexture, uvw, 0.0), directional, diameterVoxels - 1.0);
+    if (hitWall) return directional;
+    return mix(textureLod(voxelRadianceTexture, keepBaseToWallSide(uvw), 0.0), directional, diameterVoxels - 1.0);
   }
   return sampleDirectionalThinWalls(uvw, previous, direction, log2(diameterVoxels * 0.5), hitWall);
 #else
@@ -257,6 +282,9 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
     if (leaving) uvw = clamp(uvw, vec3(0.0), vec3(1.0));
     vec4 s = sampleVoxels(uvw, previous, direction, diameter / size);
     previous = uvw;
+    // Beyond the scene's bounds (cone.sceneBounds) nothing reflects or emits: a sample there sees the scene's light
+    // only blurred into coarse texels (both sides of a wall in one), so it keeps its opacity but brings no light.
+    if (any(lessThan(uvw, voxel.traceMin.xyz)) || any(greaterThan(uvw, voxel.traceMax.xyz))) s.rgb = vec3(0.0);
     if (s.a > 0.0) {
       // A sample stands for a slab one diameter thick; the step covers stepFactor of that.
       float corrected = 1.0 - pow(max(1.0 - s.a, 0.0), stepFactor);

@@ -546,6 +546,33 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakNoLightThroughATwoVoxelWallWithThinWalls) {
   }
 }
 
+TEST_F(VoxelTest, TwoRoomAssetIsBlackWithThinWallsAndSceneBounds) {
+  // assets/two_room_leak_2vox.gltf: the camera in room B sees only room B, which no light reaches (its path-traced
+  // reference is black). Its 0.4 m (4-voxel) shell is hollow: cones leave room B through it into the cubic
+  // volume's empty margin, whose coarse texels hold room A's light blurred (the volume is 6.4 m, the scene
+  // 6.4 x 3.2 x 3.2). Without cone.sceneBounds (samples beyond the scene's bounds keep their opacity, bring no light)
+  // the image's mean is 0.0107 even with thin walls (0.0244 with neither, 0.0132 with scene bounds only).
+  Scene scene = loadGltf(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets/two_room_leak_2vox.gltf");
+  auto render = [&](const std::vector<std::string>& extra) {
+    Settings settings;
+    for (const char* a : {"voxel.resolution=64", "voxel.thinWalls=true"}) applySetting(settings, a);
+    for (const std::string& a : extra) applySetting(settings, a);
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 128.0f / 72.0f), 128, 72);
+    return Readback{renderer.readHdr()};
+  };
+  Readback image = render({});
+  EXPECT_EQ(image.max(0), 0.0f);
+  // Every pixel traced (cone.downsample = 1): one pixel in the corner where the dividing wall meets the floor and
+  // a side wall sees light, 0.0126 at 160x90 (2.5 % of the lit room's irradiance): its cone passes into the floor's
+  // hollow shell below the wall's end and reads room A's floor (a 4-voxel floor is no slab; docs/ACCURACY.md).
+  Readback perPixel = render({"cone.downsample=1"});
+  EXPECT_LT(perPixel.mean(0), 1e-5);
+  EXPECT_LT(perPixel.max(0), 0.02f);
+  Readback withoutBounds = render({"cone.sceneBounds=false"});
+  EXPECT_GT(withoutBounds.mean(0), 0.005);  // the leak this guards against is there without it
+}
+
 TEST_F(VoxelTest, ThinWallsKeepTheClosedBoxAndTheEmissiveFurnace) {
   // voxel.thinWalls changes where coarse samples read and ends cones at walls they cross: a closed box stays closed
   // (AO as PointInsideClosedBoxIsFullyOccluded) and a box of walls emitting L still gives irradiance L on average
