@@ -84,6 +84,15 @@ void Renderer::setSettings(const Settings& settings) {
                         a.constantBias != b.constantBias || a.maxShadowedLights != b.maxShadowedLights;
   bool volumeChanged = voxelVolumeChanged(settings_.voxel, settings.voxel);
   bool bouncesChanged = settings_.voxel.bounces != settings.voxel.bounces;
+  // The second bounce traces the diffuse cones per voxel (mip_pass.h): what shapes them re-runs it.
+  const ConeSettings& ca = settings_.cone;
+  const ConeSettings& cb = settings.cone;
+  bool bounceConesChanged =
+      settings.voxel.bounces == 2 &&
+      (ca.diffuseCones != cb.diffuseCones || ca.apertureScale != cb.apertureScale || ca.stepFactor != cb.stepFactor ||
+       ca.startOffset != cb.startOffset || ca.maxDistance != cb.maxDistance || ca.surfaceLift != cb.surfaceLift ||
+       ca.sceneBounds != cb.sceneBounds || ca.occlusionThreshold != cb.occlusionThreshold ||
+       settings_.render.background != settings.render.background);
   bool targetsChanged = settings_.render.shading != settings.render.shading ||
                         settings_.render.gbuffer != settings.render.gbuffer ||
                         settings_.render.visibilityPacking != settings.render.visibilityPacking ||
@@ -98,7 +107,7 @@ void Renderer::setSettings(const Settings& settings) {
   settings_ = settings;
   if (shadowsChanged || randomLightsChanged) prepareLights();
   if (randomLightsChanged && voxels_) voxels_->lightingValid = false;
-  if (bouncesChanged && voxels_) voxels_->lightingValid = false;
+  if ((bouncesChanged || bounceConesChanged) && voxels_) voxels_->lightingValid = false;
   if (volumeChanged) {
     voxels_.reset();
     if (settings_.voxel.enabled) voxels_.emplace(createVoxelVolume(scene_, settings_.voxel));
@@ -149,19 +158,19 @@ void Renderer::uploadVoxelUniforms() {
                  static_cast<uint32_t>(settings_.render.voxelViewDirection));
   u.sky = glm::vec4(settings_.render.background, c.surfaceLift);
   u.voxelization = glm::uvec4(settings_.voxel.exactCoverage ? 1u : 0u, 0u, 0u, 0u);
-  // Where cones end (cone.sceneBounds): the draws' current bounds grown by a voxel (conservative voxelization
-  // reaches one past a triangle) and the start offset (a surface on the bounds starts its cones inside), in volume
-  // coordinates; the whole volume without cone.sceneBounds or geometry.
-  glm::vec3 traceMin(0.0f), traceMax(1.0f);
+  // Beyond this box cone samples bring no light (cone.sceneBounds): the draws' current bounds grown by a voxel
+  // (conservative voxelization reaches one past a triangle) and the start offset (a surface on the bounds starts its
+  // cones inside), in volume coordinates; the whole volume without cone.sceneBounds or geometry.
+  glm::vec3 sceneMin(0.0f), sceneMax(1.0f);
   Bounds drawn;
   for (const DrawItem& d : gpuScene_.draws()) drawn.extend(d.worldBounds);
   if (c.sceneBounds && !drawn.empty()) {
     float margin = (1.0f + c.startOffset) * v.voxelSize;
-    traceMin = glm::clamp((drawn.min - margin - v.min) / v.size, 0.0f, 1.0f);
-    traceMax = glm::clamp((drawn.max + margin - v.min) / v.size, 0.0f, 1.0f);
+    sceneMin = glm::clamp((drawn.min - margin - v.min) / v.size, 0.0f, 1.0f);
+    sceneMax = glm::clamp((drawn.max + margin - v.min) / v.size, 0.0f, 1.0f);
   }
-  u.traceMin = glm::vec4(traceMin, 0.0f);
-  u.traceMax = glm::vec4(traceMax, 0.0f);
+  u.sceneMin = glm::vec4(sceneMin, 0.0f);
+  u.sceneMax = glm::vec4(sceneMax, 0.0f);
   for (size_t i = 0; i < cones.axes.size(); ++i) u.coneDirections[i] = glm::vec4(cones.axes[i], cones.weights[i]);
   v.uniforms.update(&u, sizeof(u));
   glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_VOXEL, v.uniforms.get());

@@ -219,7 +219,7 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
        {},
        &s.cone.surfaceLift},
       {"cone.sceneBounds",
-       "end cones where they leave the scene's bounds (grown by the start offset and a voxel), not only the volume's",
+       "cone samples beyond the scene's bounds (grown by the start offset and a voxel) bring no light, only opacity",
        0,
        1,
        {},

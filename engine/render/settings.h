@@ -97,10 +97,12 @@ struct ConeSettings {
                                      // reaches anywhere in the volume
   float surfaceLift = 1.0f;          // lifts diffuse-cone samples off the surface's tangent plane by this many
                                      // footprints (see glsl/lib/cone_trace.glsl), [0, 2]; 0 = the plain cone axis
-  bool sceneBounds = true;  // cones end where they leave the scene's bounds (grown by the start offset and a
-                            // voxel), not only the volume's: the cubic volume's empty margin holds only coarse
-                            // texels that blur what lies inside, e.g. both sides of a wall (docs/ACCURACY.md,
-                            // "Scene bounds")
+  bool sceneBounds = false;  // samples beyond the scene's bounds (grown by the start offset and a voxel) keep
+                             // their opacity but bring no light: the cubic volume's empty margin holds only coarse
+                             // texels that blur what lies inside (both sides of a wall in one). Closes the hollow
+                             // shell of assets/two_room_leak_2vox.gltf with thinWalls; off by default, as it also
+                             // drops light that surfaces on the bounds give coarse samples beyond them (the dome:
+                             // bias -22 -> -38 %; docs/ACCURACY.md, "Scene bounds")
   float occlusionThreshold = 0.99f;  // stop marching at this opacity, [0.5, 1]; the seed's 0.999 lets colour leak
   float aoStrength = 0.0f;           // scales indirect light by 1 - aoStrength * AO, [0, 1]; cone tracing already
                                      // accounts for occlusion, so 0 is physically consistent

@@ -284,7 +284,7 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
     previous = uvw;
     // Beyond the scene's bounds (cone.sceneBounds) nothing reflects or emits: a sample there sees the scene's light
     // only blurred into coarse texels (both sides of a wall in one), so it keeps its opacity but brings no light.
-    if (any(lessThan(uvw, voxel.traceMin.xyz)) || any(greaterThan(uvw, voxel.traceMax.xyz))) s.rgb = vec3(0.0);
+    if (any(lessThan(uvw, voxel.sceneMin.xyz)) || any(greaterThan(uvw, voxel.sceneMax.xyz))) s.rgb = vec3(0.0);
     if (s.a > 0.0) {
       // A sample stands for a slab one diameter thick; the step covers stepFactor of that.
       float corrected = 1.0 - pow(max(1.0 - s.a, 0.0), stepFactor);

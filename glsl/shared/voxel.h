@@ -37,8 +37,9 @@ LUCENT_STRUCT(VoxelUniforms) {
   uvec4 toggles;         // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
   vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
   uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage), yzw unused
-  vec4 traceMin;         // xyz volume coordinates ([0, 1]) of the box cones march in (cone.sceneBounds), w unused
-  vec4 traceMax;         // xyz its max corner, w unused
+  vec4 sceneMin;         // xyz volume coordinates ([0, 1]) of the box beyond which cone samples bring no light
+                         // (cone.sceneBounds: the scene's bounds; else the volume), w unused
+  vec4 sceneMax;         // xyz its max corner, w unused
   vec4 coneDirections[LUCENT_MAX_DIFFUSE_CONES];  // xyz tangent-space axis (z = normal), w weight; weights sum to pi
 };
 LUCENT_SIZE_CHECK(VoxelUniforms, 11 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);

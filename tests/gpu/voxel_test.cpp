@@ -551,11 +551,12 @@ TEST_F(VoxelTest, TwoRoomAssetIsBlackWithThinWallsAndSceneBounds) {
   // reference is black). Its 0.4 m (4-voxel) shell is hollow: cones leave room B through it into the cubic
   // volume's empty margin, whose coarse texels hold room A's light blurred (the volume is 6.4 m, the scene
   // 6.4 x 3.2 x 3.2). Without cone.sceneBounds (samples beyond the scene's bounds keep their opacity, bring no light)
-  // the image's mean is 0.0107 even with thin walls (0.0244 with neither, 0.0132 with scene bounds only).
+  // the image's mean is 0.0107 even with thin walls (0.0244 with neither, 0.0132 with scene bounds only; 160x90).
   Scene scene = loadGltf(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets/two_room_leak_2vox.gltf");
   auto render = [&](const std::vector<std::string>& extra) {
     Settings settings;
-    for (const char* a : {"voxel.resolution=64", "voxel.thinWalls=true"}) applySetting(settings, a);
+    for (const char* a : {"voxel.resolution=64", "voxel.thinWalls=true", "cone.sceneBounds=true"})
+      applySetting(settings, a);
     for (const std::string& a : extra) applySetting(settings, a);
     Renderer renderer(scene, settings);
     renderer.render(sceneCamera(scene, 0, 128.0f / 72.0f), 128, 72);
@@ -811,6 +812,26 @@ TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
   EXPECT_EQ(c.injections, 2u);
   EXPECT_EQ(c.mipBuilds, 2u);
   EXPECT_EQ(c.coneTraces, 3u);
+  // A cone setting: with one bounce only the cone tracing reads it; with two the per-voxel bounce (in the mipmap
+  // stage, after a fresh injection) traces the same cones, so changing it re-runs both.
+  settings.cone.stepFactor = 0.6f;
+  renderer.setSettings(settings);
+  renderer.render(view, 16, 16);
+  EXPECT_FALSE(ran("inject radiance") || ran("voxel mipmaps"));
+  settings.voxel.bounces = 2;
+  renderer.setSettings(settings);
+  renderer.render(view, 16, 16);
+  EXPECT_TRUE(ran("inject radiance") && ran("voxel mipmaps"));
+  for (const char* change : {"cone.stepFactor=0.7", "cone.sceneBounds=true", "render.background=[0.1,0.2,0.3]"}) {
+    SCOPED_TRACE(change);
+    applySetting(settings, change);
+    renderer.setSettings(settings);
+    renderer.render(view, 16, 16);
+    EXPECT_TRUE(ran("inject radiance") && ran("voxel mipmaps"));
+    renderer.render(view, 16, 16);
+    EXPECT_FALSE(ran("inject radiance") || ran("voxel mipmaps"));
+  }
+  EXPECT_EQ(c.voxelizations, 1u);
 }
 
 }  // namespace
