@@ -18,6 +18,14 @@ layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D voxelDirectiona
 layout(binding = LUCENT_TEX_VOXEL_WALLS) uniform usampler3D voxelWallFlags;
 #endif
 
+// Where a cone's axis has been, for the thin-walls crossing tests: the previous sample's position, the apex's, and
+// the coarsest directional level the previous sample tested (-1 before the first sample).
+struct ConePath {
+  vec3 previous;
+  vec3 apex;
+  int testedLevel;
+};
+
 vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
   vec3 w = direction * direction;
   vec4 x = direction.x >= 0.0 ? textureLod(voxelDirectional[0], uvw, level) : textureLod(voxelDirectional[1], uvw, level);
@@ -27,6 +35,15 @@ vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
 }
 
 #ifdef LUCENT_THIN_WALLS
+// Where a crossing test on level l starts: the previous sample, or, on levels 0 and 1, the apex where no earlier
+// sample tested level l. A wall's plane is not at the same place on every level (a two-voxel wall with faces in
+// voxels 37 and 39 separates level 0's texels at 38 and straddles level 1's at 38.5), so a cone can pass level 1's
+// plane while its samples test only level 0, and level 0's while they test only levels 1 and 2: per pixel, 4.4e-4
+// of leak in the two-room test and 0.0126 in a corner of the two-room asset, both 0 from the apex. From level 2
+// on the apex is a texel away and that first test ends cones at walls they pass beside: the sunlit courtyard came
+// out 4 % brighter (relMSE 0.68 -> 2.08 against its reference), so coarser levels start at the previous sample.
+vec3 crossingStart(ConePath path, int l) { return l > path.testedLevel && l <= 1 ? path.apex : path.previous; }
+
 // One directional volume by index (a sampler array takes only dynamically uniform indices).
 vec4 sampleDirectionalVolume(int index, vec3 uvw, float level) {
   if (index == 0) return textureLod(voxelDirectional[0], uvw, level);
@@ -66,12 +83,12 @@ int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ive
   return -1;
 }
 
-// Whether the cone's axis crossed a wall between `previous` and `uvw`, on directional level 0 (for the samples
+// Whether the cone's axis crossed a wall since the previous sample (crossingStart) to `uvw`, on directional level 0 (for the samples
 // finer than it, which read the isotropic base volume).
-int baseWallCrossing(vec3 uvw, vec3 previous, out bool fromHigh) {
+int baseWallCrossing(vec3 uvw, ConePath path, out bool fromHigh) {
   fromHigh = false;
   int n = max(voxelResolution() / 2, 1);
-  vec3 t = uvw * float(n), tp = previous * float(n);
+  vec3 t = uvw * float(n), tp = crossingStart(path, 0) * float(n);
   ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
   return wallCrossing(texelFetch(voxelWallFlags, k, 0).xy, texelFetch(voxelWallFlags, kp, 0).xy, t, tp, k, kp,
                       fromHigh);
@@ -147,12 +164,12 @@ vec4 sampleAcross(WallSide w, vec3 direction, float level) {
   return s;
 }
 
-// What a cone whose axis crossed a wall along `axis` (from the high side if fromHigh) since `previous` sees: the
+// What a cone whose axis crossed a wall along `axis` (from the high side if fromHigh) since `path` sees: the
 // wall's near face, opaque. At each level the filter blends, the volume that looks along the axis from the
 // previous side, read at the previous sample's texel along the axis (a slab at a boundary has its near face there,
 // and nothing of its far side is) and elsewhere where that level keeps the sample off other walls (fineUvw,
 // coarseUvw; across: each level's wall looked across, x/z the axis or -1, y/w 1 from the high side).
-vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, vec3 previous, float level, int axis, bool fromHigh) {
+vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, ConePath path, float level, int axis, bool fromHigh) {
   int levels = int(voxel.volume.w);
   int fine = min(int(level), levels - 1);
   vec3 face = vec3(0.0);
@@ -163,7 +180,7 @@ vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, vec3 previous, float l
     int n = max((voxelResolution() / 2) >> l, 1);
     vec3 p = pass == 0 ? fineUvw : coarseUvw;
     // The previous sample's texel along the axis: a wall the axis hits has its near face there.
-    float previousTexel = floor(clamp(previous[axis] * float(n), 0.0, float(n) - 0.5));
+    float previousTexel = floor(clamp(crossingStart(path, l)[axis] * float(n), 0.0, float(n) - 0.5));
     // Where that level's texels there hold a wall's two faces across another axis, look across that wall (from the
     // sample's side) instead: a view along the crossed axis would average both of its faces.
     int acrossAxis = pass == 0 ? across.x : across.z;
@@ -188,7 +205,7 @@ vec4 wallFace(vec3 fineUvw, vec3 coarseUvw, ivec4 across, vec3 previous, float l
 //   near face: the sample is that face, opaque (wallFace). The directional blend alone lets an oblique cone through
 //   a wall thinner than its footprint (a wall across x is opaque to the x volume only, which weighs d.x^2).
 // hitWall: the cone's axis crossed a wall (the sample is its face, opaque).
-vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float level, out bool hitWall) {
+vec4 sampleDirectionalThinWalls(vec3 uvw, ConePath path, vec3 direction, float level, out bool hitWall) {
   hitWall = false;
   int levels = int(voxel.volume.w);
   int fine = min(int(level), levels - 1);
@@ -200,7 +217,7 @@ vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float l
   for (int pass = 0; pass < (blends ? 2 : 1); ++pass) {
     int l = pass == 0 ? fine : coarse;
     int n = max((voxelResolution() / 2) >> l, 1);
-    vec3 t = uvw * float(n), tp = previous * float(n);
+    vec3 t = uvw * float(n), tp = crossingStart(path, l) * float(n);
     ivec3 k = clamp(ivec3(t), ivec3(0), ivec3(n - 1)), kp = clamp(ivec3(tp), ivec3(0), ivec3(n - 1));
     uvec2 flags = texelFetch(voxelWallFlags, k, l).xy;
     if (crossed < 0) {
@@ -216,7 +233,7 @@ vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float l
   if (hitWall)
     return wallFace(fineSide.uvw, coarseSide.uvw,
                     ivec4(fineSide.across, fineSide.fromHigh ? 1 : 0, coarseSide.across, coarseSide.fromHigh ? 1 : 0),
-                    previous, level, crossed, crossedFromHigh);
+                    path, level, crossed, crossedFromHigh);
   if (!blends || fineSide == coarseSide) return sampleAcross(fineSide, direction, level);
   return mix(sampleAcross(fineSide, direction, float(fine)), sampleAcross(coarseSide, direction, float(coarse)),
              level - float(fine));
@@ -225,25 +242,25 @@ vec4 sampleDirectionalThinWalls(vec3 uvw, vec3 previous, vec3 direction, float l
 #endif  // LUCENT_THIN_WALLS
 
 // Radiance and opacity of the volume over a footprint `diameterVoxels` wide at `uvw`, seen along `direction`;
-// `previous`: the previous sample's position (thin walls).
-vec4 sampleVoxels(vec3 uvw, vec3 previous, vec3 direction, float diameterVoxels) {
+// `path`: where the cone's axis has been (thin walls).
+vec4 sampleVoxels(vec3 uvw, ConePath path, vec3 direction, float diameterVoxels) {
 #ifdef LUCENT_THIN_WALLS
   bool hitWall;
 #ifdef LUCENT_CONE_SKIP_BASE
-  return sampleDirectionalThinWalls(uvw, previous, direction, max(log2(diameterVoxels * 0.5), 0.0), hitWall);
+  return sampleDirectionalThinWalls(uvw, path, direction, max(log2(diameterVoxels * 0.5), 0.0), hitWall);
 #endif
   if (diameterVoxels <= 1.0) {
     bool fromHigh;
-    int crossed = baseWallCrossing(uvw, previous, fromHigh);
-    if (crossed >= 0) return wallFace(uvw, uvw, ivec4(-1, 0, -1, 0), previous, 0.0, crossed, fromHigh);
+    int crossed = baseWallCrossing(uvw, path, fromHigh);
+    if (crossed >= 0) return wallFace(uvw, uvw, ivec4(-1, 0, -1, 0), path, 0.0, crossed, fromHigh);
     return textureLod(voxelRadianceTexture, keepBaseToWallSide(uvw), 0.0);
   }
   if (diameterVoxels < 2.0) {
-    vec4 directional = sampleDirectionalThinWalls(uvw, previous, direction, 0.0, hitWall);
+    vec4 directional = sampleDirectionalThinWalls(uvw, path, direction, 0.0, hitWall);
     if (hitWall) return directional;
     return mix(textureLod(voxelRadianceTexture, keepBaseToWallSide(uvw), 0.0), directional, diameterVoxels - 1.0);
   }
-  return sampleDirectionalThinWalls(uvw, previous, direction, log2(diameterVoxels * 0.5), hitWall);
+  return sampleDirectionalThinWalls(uvw, path, direction, log2(diameterVoxels * 0.5), hitWall);
 #else
 #ifdef LUCENT_CONE_SKIP_BASE
   // The second-bounce pass writes the base radiance volume while tracing: read only the directional mips.
@@ -269,7 +286,8 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
   float alpha = 0.0;
   float distance = size;  // the first sample is centred one voxel out, covering the apex's own voxel
   bool leftVolume = false;
-  vec3 previous = clamp(worldToVolumeUvw(apex), vec3(0.0), vec3(1.0));  // a wall between apex and first sample counts
+  vec3 apexUvw = clamp(worldToVolumeUvw(apex), vec3(0.0), vec3(1.0));
+  ConePath path = ConePath(apexUvw, apexUvw, -1);  // a wall between apex and first sample counts
   for (int i = 0; i < 512 && alpha < threshold; ++i) {
     if (distance > maxDistance) break;
     float diameter = max(2.0 * tanHalfAngle * distance, size);
@@ -280,8 +298,12 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
     // not jump over a wall that lies on the boundary (a closed room fitted by its own bounds).
     bool leaving = any(lessThan(uvw, vec3(0.0))) || any(greaterThan(uvw, vec3(1.0)));
     if (leaving) uvw = clamp(uvw, vec3(0.0), vec3(1.0));
-    vec4 s = sampleVoxels(uvw, previous, direction, diameter / size);
-    previous = uvw;
+    vec4 s = sampleVoxels(uvw, path, direction, diameter / size);
+    path.previous = uvw;
+    // The coarsest level this sample tested: directional level 0 below two voxels, else the coarser of the two
+    // levels it blends.
+    float level = log2(max(diameter / size, 2.0) * 0.5);
+    path.testedLevel = min(int(ceil(level)), int(voxel.volume.w) - 1);
     // Beyond the scene's bounds (cone.sceneBounds) nothing reflects or emits: a sample there sees the scene's light
     // only blurred into coarse texels (both sides of a wall in one), so it keeps its opacity but brings no light.
     if (any(lessThan(uvw, voxel.sceneMin.xyz)) || any(greaterThan(uvw, voxel.sceneMax.xyz))) s.rgb = vec3(0.0);

@@ -534,15 +534,16 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakNoLightThroughATwoVoxelWallWithThinWalls) {
     EXPECT_GT(lit.mean(0), 0.3);  // the lit room is lit: the measurement below means something
     EXPECT_EQ(dark.max(0), 0.0f);
   }
-  // Tracing every pixel (cone.downsample = 1) instead of one per 2x2 block gives cones from more surface points:
-  // at 2 of these 8 positions (6 voxels; also at 6.25, measured) a few pixels see up to 4.4e-4, 0.09 % of the lit
-  // room's mean, where cones that start within a voxel of the wall's face enter its hollow core at the base level.
-  for (int step = 0; step < 8; ++step) {
-    float offset = voxel * static_cast<float>(step);
+  // Tracing every pixel (cone.downsample = 1) instead of one per 2x2 block gives cones from more surface points,
+  // some within a voxel of the wall's face. Two ways through that only they found, each fixed and measured here
+  // (glsl/lib/cone_trace.glsl): the base level's trilinear read reaching the far face's voxel from the wall's hollow
+  // core (keepBaseToWallSide), and a cone passing level 1's plane of the wall while it tested only level 0, and
+  // level 0's while it tested only levels 1 and 2 (crossingStart): up to 4.4e-4 at 6 and 6.25 voxels before.
+  for (int step = 0; step < 32; ++step) {
+    float offset = 0.25f * voxel * static_cast<float>(step);
     SCOPED_TRACE(offset / voxel);
     auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "cone.downsample=1"});
-    EXPECT_LT(dark.max(0), 5e-4f);
-    EXPECT_LT(dark.mean(0), 1e-5);
+    EXPECT_EQ(dark.max(0), 0.0f);
   }
 }
 
@@ -564,12 +565,10 @@ TEST_F(VoxelTest, TwoRoomAssetIsBlackWithThinWallsAndSceneBounds) {
   };
   Readback image = render({});
   EXPECT_EQ(image.max(0), 0.0f);
-  // Every pixel traced (cone.downsample = 1): one pixel in the corner where the dividing wall meets the floor and
-  // a side wall sees light, 0.0126 at 160x90 (2.5 % of the lit room's irradiance): its cone passes into the floor's
-  // hollow shell below the wall's end and reads room A's floor (a 4-voxel floor is no slab; docs/ACCURACY.md).
+  // Every pixel traced (cone.downsample = 1): before crossingStart one pixel where the dividing wall meets the
+  // floor and a side wall saw 0.0126 (160x90), from a cone that passed the wall's planes between the levels it tested.
   Readback perPixel = render({"cone.downsample=1"});
-  EXPECT_LT(perPixel.mean(0), 1e-5);
-  EXPECT_LT(perPixel.max(0), 0.02f);
+  EXPECT_EQ(perPixel.max(0), 0.0f);
   Readback withoutBounds = render({"cone.sceneBounds=false"});
   EXPECT_GT(withoutBounds.mean(0), 0.005);  // the leak this guards against is there without it
 }
