@@ -10,15 +10,17 @@ void ForwardPass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
   bool grid = frame.grid != nullptr;
   bool gi = frame.voxels && frame.uniforms.indirect.x > 0.0f;
-  auto key = std::make_pair(grid, gi);
+  bool thinWalls = gi && frame.voxels->wallFlags;  // voxel.thinWalls: cones keep to their side of thin walls
+  auto key = std::make_tuple(grid, gi, thinWalls);
   auto it = programs_.find(key);
   if (it == programs_.end()) {
     std::vector<std::string> defines = {"LUCENT_FORWARD"};
     if (grid) defines.push_back("LUCENT_LIGHT_GRID");
     if (gi) defines.push_back("LUCENT_FORWARD_GI");
+    if (thinWalls) defines.push_back("LUCENT_THIN_WALLS");
     it = programs_
              .emplace(key, gl::Program(std::string("forward shading") + (grid ? " light grid" : " every light") +
-                                           (gi ? " gi" : ""),
+                                           (gi ? " gi" : "") + (thinWalls ? " thin walls" : ""),
                                        {"passes/gbuffer.vert", "passes/forward.frag"}, defines))
              .first;
   }

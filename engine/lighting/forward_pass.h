@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <tuple>
 
 #include "render/frame.h"
 #include "shader/program.h"
@@ -21,7 +22,7 @@ class ForwardPass final : public Pass {
   void execute(Frame& frame) override;
 
  private:
-  std::map<std::pair<bool, bool>, gl::Program> programs_;  // (light grid, cone-traced GI)
+  std::map<std::tuple<bool, bool, bool>, gl::Program> programs_;  // (light grid, cone-traced GI, thin walls)
 };
 
 }  // namespace lucent

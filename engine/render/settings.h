@@ -81,8 +81,8 @@ struct VoxelSettings {
   // after each voxelization marks where directional texels meet or hold a slab's two faces, and each cone sample
   // reads one flag word per mip level (glsl/lib/voxel_walls.glsl). Off (default): light leaks through such walls
   // into the room behind (up to 9 % of the lit side's irradiance in the two-room test); on: none, at the price of
-  // accuracy elsewhere (docs/ACCURACY.md, "Thin walls") and time (docs/BENCHMARKS.md, run 19). Deferred shading's
-  // cone tracing only: forward shading and the second bounce (voxel.bounces = 2) trace without it.
+  // accuracy elsewhere (docs/ACCURACY.md, "Thin walls") and time (cone tracing 5x: docs/BENCHMARKS.md, runs 19-23).
+  // Every cone tracer uses it: deferred cone tracing, forward shading and the second bounce (program variants).
   bool thinWalls = false;
 };
 

@@ -20,7 +20,12 @@ void VoxelMipPass::execute(Frame& frame) {
     glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, v.albedo.get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
     glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, v.normal.get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
     glBindImageTexture(LUCENT_IMG_VOXEL_RADIANCE, v.radiance.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA16F);
-    bounce_.use();
+    // With voxel.thinWalls the bounce's cones keep to their side of thin walls too (else a lit room's second bounce
+    // reaches the dark one).
+    if (v.wallFlags && !thinWallsBounce_)
+      thinWallsBounce_.emplace("voxel second bounce, thin walls", std::vector<std::string>{"passes/voxel_bounce.comp"},
+                               std::vector<std::string>{"LUCENT_CONE_SKIP_BASE", "LUCENT_THIN_WALLS"});
+    (v.wallFlags ? *thinWallsBounce_ : bounce_).use();
     glDispatchCompute(voxelGroups(v.resolution), voxelGroups(v.resolution), voxelGroups(v.resolution));
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     buildMips(v);

@@ -3,6 +3,8 @@
 // With voxel.bounces = 2 it then adds a second bounce to every voxel (voxel_bounce.comp) and builds the mips again.
 #pragma once
 
+#include <optional>
+
 #include "render/frame.h"
 #include "shader/program.h"
 
@@ -18,6 +20,7 @@ class VoxelMipPass final : public Pass {
  private:
   void buildMips(VoxelVolume& volume);
   gl::Program filter_, base_, level_, bounce_;
+  std::optional<gl::Program> thinWallsBounce_;  // voxel.thinWalls' variant of the bounce, built on first use
 };
 
 }  // namespace lucent

@@ -5,9 +5,8 @@
 // volumes the cone faces are blended by the squared components of its direction. Samples are composited front to
 // back; opacity is corrected for the step length (a sample is a slab one diameter thick, the step is stepFactor
 // diameters), and the march stops at the occlusion threshold, the maximum distance, or the volume's edge, where the
-// unoccluded remainder sees the sky radiance. With LUCENT_THIN_WALLS (voxel.thinWalls: the deferred cone-tracing
-// pass's variant; forward shading and the second bounce trace without it) samples keep to their side of walls
-// thinner than their footprint (glsl/lib/voxel_walls.glsl).
+// unoccluded remainder sees the sky radiance. With LUCENT_THIN_WALLS (voxel.thinWalls: a variant of every program
+// that traces cones) samples keep to their side of walls thinner than their footprint (glsl/lib/voxel_walls.glsl).
 #pragma once
 #include "lib/voxel.glsl"
 #include "lib/voxel_walls.glsl"

@@ -569,6 +569,10 @@ TEST_F(VoxelTest, TwoRoomAssetIsBlackWithThinWallsAndSceneBounds) {
   // floor and a side wall saw 0.0126 (160x90), from a cone that passed the wall's planes between the levels it tested.
   Readback perPixel = render({"cone.downsample=1"});
   EXPECT_EQ(perPixel.max(0), 0.0f);
+  // Every cone tracer has the thin-walls variant: the per-voxel second bounce (else room A's bounce light reaches
+  // room B's voxels: mean 0.0085 at 160x90) and forward shading (mean 0.013 without it).
+  EXPECT_EQ(render({"voxel.bounces=2"}).max(0), 0.0f);
+  EXPECT_EQ(render({"render.shading=forward"}).max(0), 0.0f);
   Readback withoutBounds = render({"cone.sceneBounds=false"});
   EXPECT_GT(withoutBounds.mean(0), 0.005);  // the leak this guards against is there without it
 }
