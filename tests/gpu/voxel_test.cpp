@@ -389,21 +389,27 @@ TEST_F(VoxelTest, PointInsideClosedBoxIsFullyOccluded) {
 }
 
 TEST_F(VoxelTest, PlaneUnderOpenSkyHasLittleOcclusion) {
-  // Physically AO is 0 here. Measured (64^3, 6 cones): 0.15 with the plane in a volume twice its size, 0.37 when the
-  // volume is fitted to the plane (clamp-to-edge extends the plane at the volume's boundary), 0.72 without the
-  // surface lift. This guards the lift and the current level; reaching "near 0" is an open problem (issue notes).
+  // Physically AO is 0 here. With the default surface lift (cone.surfaceLift = 1: samples raised until their
+  // footprint clears the tangent plane by 1.5 diameters) it is 0.15 (64^3, 6 cones, the plane in a volume twice its
+  // size; 0.37 when the volume is fitted to the plane: clamp-to-edge extends the plane at the volume's boundary;
+  // 0.72 without the lift): a sample blends two mip levels, and the coarser one's texels, up to twice the
+  // footprint, still hold the plane. With cone.surfaceLift = 2 (three diameters) it is near 0: measured 0.0155 at
+  // most (0.048 in the fitted volume); that lift costs accuracy in the enclosed scenes (docs/ACCURACY.md, "Surface
+  // lift"), so it is a setting, not the default.
   test::SceneBuilder b;
   Material grey;
   grey.metallic = 0.0f;
   b.addQuad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, b.addMaterial(grey));
   b.addCamera(perspective(0.6f), {0, 0, 2}, {0, 0, 0});
   Scene scene = b.build();
-  Readback ao =
-      renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]"});
-  Readback noLift = renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4",
-                                       "voxel.volumeCenter=[0,0,0]", "cone.surfaceLift=0"});
-  EXPECT_LT(ao.max(0), 0.2f);
-  EXPECT_LT(ao.max(0), 0.5f * noLift.mean(0));  // the lift removes most of the self-occlusion
+  auto ao = [&](const char* lift) {
+    return renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]",
+                              lift});
+  };
+  Readback lifted = ao("cone.surfaceLift=1"), noLift = ao("cone.surfaceLift=0"), high = ao("cone.surfaceLift=2");
+  EXPECT_LT(lifted.max(0), 0.2f);
+  EXPECT_LT(lifted.max(0), 0.5f * noLift.mean(0));  // the lift removes most of the self-occlusion
+  EXPECT_LT(high.max(0), 0.02f);                    // near 0
 }
 
 TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
