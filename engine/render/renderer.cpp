@@ -162,12 +162,14 @@ void Renderer::uploadVoxelUniforms() {
   // (conservative voxelization reaches one past a triangle) and the start offset (a surface on the bounds starts its
   // cones inside), in volume coordinates; the whole volume without cone.sceneBounds or geometry.
   glm::vec3 sceneMin(0.0f), sceneMax(1.0f);
-  Bounds drawn;
-  for (const DrawItem& d : gpuScene_.draws()) drawn.extend(d.worldBounds);
-  if (c.sceneBounds && !drawn.empty()) {
-    float margin = (1.0f + c.startOffset) * v.voxelSize;
-    sceneMin = glm::clamp((drawn.min - margin - v.min) / v.size, 0.0f, 1.0f);
-    sceneMax = glm::clamp((drawn.max + margin - v.min) / v.size, 0.0f, 1.0f);
+  if (c.sceneBounds) {
+    Bounds drawn;
+    for (const DrawItem& d : gpuScene_.draws()) drawn.extend(d.worldBounds);
+    if (!drawn.empty()) {
+      float margin = (1.0f + c.startOffset) * v.voxelSize;
+      sceneMin = glm::clamp((drawn.min - margin - v.min) / v.size, 0.0f, 1.0f);
+      sceneMax = glm::clamp((drawn.max + margin - v.min) / v.size, 0.0f, 1.0f);
+    }
   }
   u.sceneMin = glm::vec4(sceneMin, 0.0f);
   u.sceneMax = glm::vec4(sceneMax, 0.0f);

@@ -82,8 +82,8 @@ int wallCrossing(uvec2 flags, uvec2 previousFlags, vec3 t, vec3 tp, ivec3 k, ive
   return -1;
 }
 
-// Whether the cone's axis crossed a wall since the previous sample (crossingStart) to `uvw`, on directional level 0 (for the samples
-// finer than it, which read the isotropic base volume).
+// Whether the cone's axis crossed a wall since the previous sample (crossingStart) to `uvw`, on directional level 0
+// (for the samples finer than it, which read the isotropic base volume).
 int baseWallCrossing(vec3 uvw, ConePath path, out bool fromHigh) {
   fromHigh = false;
   int n = max(voxelResolution() / 2, 1);
@@ -95,8 +95,8 @@ int baseWallCrossing(vec3 uvw, ConePath path, out bool fromHigh) {
 
 // Where a sample finer than directional level 0 reads the isotropic base volume: trilinear filtering reaches the
 // voxel beside the sample, which can lie beyond the slab that level 0 keeps the sample from (a cone that starts
-// within a voxel of a two-voxel wall steps into its hollow core and read 20 % of the far face's voxel). Clamped to
-// the voxels on the sample's side of a separated boundary or of its own straddled texel's plane.
+// within a voxel of a two-voxel wall steps into its hollow core, where it read 20 % of the far face's voxel).
+// Clamped to the voxels on the sample's side of a separated boundary or of its own straddled texel's plane.
 vec3 keepBaseToWallSide(vec3 uvw) {
   int n = max(voxelResolution() / 2, 1);
   ivec3 k = clamp(ivec3(uvw * float(n)), ivec3(0), ivec3(n - 1));
