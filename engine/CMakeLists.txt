@@ -38,6 +38,7 @@ add_library(lucent_engine STATIC
   ui/performance_panel.cpp
   ui/settings_panel.cpp
   voxel/cone_sets.cpp
+  voxel/cone_gbuffer_pass.cpp
   voxel/cone_trace_pass.cpp
   voxel/cone_upsample_pass.cpp
   voxel/inject_pass.cpp

@@ -25,7 +25,11 @@ void ForwardPass::execute(Frame& frame) {
              .first;
   }
   GLuint program = it->second.get();
-  if (gi) bindVoxelTextures(*frame.voxels);
+  if (gi) {
+    bindVoxelTextures(*frame.voxels);
+    glBindTextureUnit(LUCENT_TEX_GBUFFER_DEPTH, targets.coneDepth.get());  // which surface the cones were traced for
+    glBindSampler(LUCENT_TEX_GBUFFER_DEPTH, 0);
+  }
 
   GLuint framebuffer = targets.forwardFramebuffer.get();
   bool final = frame.settings.render.debugView == DebugView::final;
@@ -41,9 +45,12 @@ void ForwardPass::execute(Frame& frame) {
   auto blended = [&](const DrawItem& d) {
     return scene.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend;
   };
-  // 1. Opaque and masked: exactly the pre-pass's visible fragments.
+  // 1. Opaque and masked: exactly the pre-pass's visible fragments. With GI they read the indirect light the cone
+  //    passes traced over the same surfaces (cone_gbuffer_pass.h).
+  if (gi) glProgramUniform1i(program, LUCENT_LOC_FORWARD_TRACED, 1);
   glDepthFunc(GL_EQUAL);
   frame.scene.drawFromCamera(program, true, cameraDraw(frame), blended);
+  if (gi) glProgramUniform1i(program, LUCENT_LOC_FORWARD_TRACED, 0);  // blended: per fragment
   // 2. Blended, farthest first (sorted by the view distance of their bounds' centres; intersecting or nested
   //    transparent surfaces can still come out in the wrong order: the usual limit of sorting per draw).
   std::vector<const DrawItem*> transparent;

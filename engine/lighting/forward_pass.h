@@ -1,7 +1,8 @@
 // Forward shading (glsl/passes/gbuffer.vert + forward.frag), render.shading = forward: after the depth pre-pass,
 // opaque and alpha-masked draws are shaded where their depth equals the pre-pass's, then alpha-blended draws back
 // to front (by their bounds' centres) without depth writes. Lights come from the light grid (Forward+ tiles or
-// clusters) or, with brute-force culling, every light; cone-traced GI is traced per fragment when voxel GI is on.
+// clusters) or, with brute-force culling, every light. With voxel GI, opaque surfaces read the indirect light the
+// compute cone passes traced over them (cone_gbuffer_pass.h); blended ones trace their cones per fragment.
 // With MSAA the targets are multisampled and resolved into the HDR target (a box filter of linear radiance).
 #pragma once
 

@@ -47,6 +47,12 @@ struct FrameTargets {
   gl::Texture msaaColor, msaaDepth;
   int samples = 1;  // samples per pixel the forward targets really have (render.msaa, within the driver's limits)
   gl::Framebuffer forwardFramebuffer, resolveFramebuffer;
+  // Forward shading with GI: the opaque surfaces' normal (as `normal`) and depth at one sample per pixel
+  // (ConeGBufferPass), which the cone-tracing passes read as deferred shading's G-buffer.
+  gl::Texture coneNormal, coneDepth;
+  gl::Framebuffer coneFramebuffer;
+  const gl::Texture& coneInputNormal() const { return coneNormal ? coneNormal : normal; }
+  const gl::Texture& coneInputDepth() const { return coneDepth ? coneDepth : depth; }
   // The depth the depth pre-pass wrote (multisampled with MSAA): what light culling reads.
   const gl::Texture& sceneDepth() const { return msaaDepth ? msaaDepth : depth; }
 };

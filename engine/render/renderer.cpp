@@ -29,6 +29,7 @@
 #include "render/passes/tonemap_pass.h"
 #include "voxel/cone_sets.h"
 #include "voxel/cone_upsample_pass.h"
+#include "voxel/cone_gbuffer_pass.h"
 #include "voxel/cone_trace_pass.h"
 #include "voxel/inject_pass.h"
 #include "voxel/wall_pass.h"
@@ -65,6 +66,7 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
   passes_.push_back(std::make_unique<GBufferResolvePass>());
   passes_.push_back(std::make_unique<LightGridCellsPass>());
   passes_.push_back(std::make_unique<LightAssignPass>());
+  passes_.push_back(std::make_unique<ConeGBufferPass>());
   passes_.push_back(std::make_unique<ConeTracePass>());
   passes_.push_back(std::make_unique<ConeUpsamplePass>());
   auto lighting = std::make_unique<LightingPass>();
@@ -295,6 +297,18 @@ void Renderer::appendRandomLights() {
   }
 }
 
+// The cone-traced indirect light at full resolution and, with cone.downsample > 1, what the cones traced per block.
+void Renderer::allocateConeTargets() {
+  int width = targets_.width, height = targets_.height;
+  targets_.indirectDiffuse = gl::Texture("indirect diffuse", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
+  targets_.indirectSpecular = gl::Texture("indirect specular", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
+  if (int d = settings_.cone.downsample; d > 1) {
+    int w = (width + d - 1) / d, h = (height + d - 1) / d;
+    targets_.coneDiffuse = gl::Texture("cone-traced diffuse (downsampled)", {GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1});
+    targets_.coneSpecular = gl::Texture("cone-traced specular (downsampled)", {GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1});
+  }
+}
+
 // Allocates only what the shading path uses: the G-buffer and the cone-tracing targets for deferred shading; the
 // forward framebuffer (multisampled with MSAA) for forward shading.
 void Renderer::resizeTargets(int width, int height) {
@@ -333,6 +347,19 @@ void Renderer::resizeTargets(int width, int height) {
     }
     targets_.forwardFramebuffer.setDrawBuffers(1);
     targets_.forwardFramebuffer.checkComplete("forward");
+    if (voxels_) {
+      // Cone tracing in compute over the opaque surfaces, as deferred shading does (ConeGBufferPass): the fragment
+      // stage traced them 35x slower on compute-first GPUs (docs/BENCHMARKS.md, run 24).
+      targets_.coneNormal = gl::Texture("cone g-buffer normal", {GL_TEXTURE_2D, GL_RGBA16, width, height, 1, 1});
+      targets_.coneDepth = gl::Texture("cone g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
+      targets_.coneFramebuffer = gl::Framebuffer("cone g-buffer");
+      targets_.coneFramebuffer.attach(GL_COLOR_ATTACHMENT1, targets_.coneNormal);  // gbuffer.frag's normal output
+      targets_.coneFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.coneDepth);
+      const GLenum buffers[2] = {GL_NONE, GL_COLOR_ATTACHMENT1};
+      glNamedFramebufferDrawBuffers(targets_.coneFramebuffer.get(), 2, buffers);
+      targets_.coneFramebuffer.checkComplete("cone g-buffer");
+      allocateConeTargets();
+    }
     return;
   }
   targets_.albedo = gl::Texture("g-buffer albedo", {GL_TEXTURE_2D, GL_SRGB8_ALPHA8, width, height, 1, 1});
@@ -357,15 +384,7 @@ void Renderer::resizeTargets(int width, int height) {
   targets_.depth = targets_.computeRaster
                        ? gl::Texture("g-buffer depth (R32F)", {GL_TEXTURE_2D, GL_R32F, width, height, 1, 1})
                        : gl::Texture("g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
-  if (voxels_) {
-    targets_.indirectDiffuse = gl::Texture("indirect diffuse", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
-    targets_.indirectSpecular = gl::Texture("indirect specular", {GL_TEXTURE_2D, GL_RGBA16F, width, height, 1, 1});
-    if (int d = settings_.cone.downsample; d > 1) {
-      int w = (width + d - 1) / d, h = (height + d - 1) / d;
-      targets_.coneDiffuse = gl::Texture("cone-traced diffuse (downsampled)", {GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1});
-      targets_.coneSpecular = gl::Texture("cone-traced specular (downsampled)", {GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1});
-    }
-  }
+  if (voxels_) allocateConeTargets();
   if (!targets_.computeRaster) {
     targets_.gbufferFramebuffer = gl::Framebuffer("g-buffer");
     targets_.gbufferFramebuffer.attach(GL_COLOR_ATTACHMENT0, targets_.albedo);
@@ -590,6 +609,8 @@ std::vector<MemoryEntry> Renderer::memory() const {
   } else {
     entries.push_back({fmt::format("forward radiance + depth ({}x MSAA)", targets_.samples),
                        targets_.msaaColor.bytes() + targets_.msaaDepth.bytes() + targets_.depth.bytes()});
+    if (targets_.coneNormal)
+      entries.push_back({"cone g-buffer (normal RGBA16 + depth)", targets_.coneNormal.bytes() + targets_.coneDepth.bytes()});
   }
   if (LightGrid::used(settings_)) {
     entries.push_back({"light grid cells, headers, scan, large lights", grid_->bytes() - grid_->listBytes()});

@@ -62,6 +62,7 @@ class Renderer {
  private:
   void prepareLights();
   void resizeTargets(int width, int height);
+  void allocateConeTargets();
   void uploadVoxelUniforms();
   void appendRandomLights();
   bool hasTransparentDraws() const;

@@ -9,7 +9,7 @@ ConeTracePass::ConeTracePass() : program_("cone tracing", {"passes/cone_trace.co
 void ConeTracePass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
   bindVoxelTextures(*frame.voxels);
-  const GLuint gbuffer[2] = {targets.normal.get(), targets.depth.get()};
+  const GLuint gbuffer[2] = {targets.coneInputNormal().get(), targets.coneInputDepth().get()};
   glBindTextureUnit(LUCENT_TEX_GBUFFER_NORMAL, gbuffer[0]);
   glBindTextureUnit(LUCENT_TEX_GBUFFER_DEPTH, gbuffer[1]);
   glBindSampler(LUCENT_TEX_GBUFFER_NORMAL, 0);

@@ -1,5 +1,6 @@
 // Cone tracing over the G-buffer (glsl/passes/cone_trace.comp): indirect diffuse (with ambient occlusion) and
-// indirect specular into two half-float targets that the deferred lighting pass composes. Runs every frame.
+// indirect specular into two half-float targets that the deferred lighting pass composes, or forward shading reads
+// (over the cone g-buffer of its opaque surfaces, cone_gbuffer_pass.h). Runs every frame.
 #pragma once
 
 #include <optional>
@@ -14,9 +15,7 @@ class ConeTracePass final : public Pass {
   ConeTracePass();
   const char* name() const override { return "cone tracing"; }
   bool shouldRun(const Frame& frame) const override {
-    // Forward shading traces its cones per fragment (forward.frag).
-    return frame.voxels && (frame.settings.cone.diffuse || frame.settings.cone.specular) &&
-           frame.settings.render.shading == ShadingPath::deferred;
+    return frame.voxels && (frame.settings.cone.diffuse || frame.settings.cone.specular);
   }
   void execute(Frame& frame) override;
 

@@ -10,8 +10,8 @@ ConeUpsamplePass::ConeUpsamplePass() : program_("cone upsampling", {"passes/cone
 
 void ConeUpsamplePass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
-  const std::pair<GLuint, const gl::Texture*> inputs[] = {{LUCENT_TEX_GBUFFER_NORMAL, &targets.normal},
-                                                          {LUCENT_TEX_GBUFFER_DEPTH, &targets.depth},
+  const std::pair<GLuint, const gl::Texture*> inputs[] = {{LUCENT_TEX_GBUFFER_NORMAL, &targets.coneInputNormal()},
+                                                          {LUCENT_TEX_GBUFFER_DEPTH, &targets.coneInputDepth()},
                                                           {LUCENT_TEX_CONE_DIFFUSE, &targets.coneDiffuse},
                                                           {LUCENT_TEX_CONE_SPECULAR, &targets.coneSpecular}};
   for (const auto& [unit, texture] : inputs) {

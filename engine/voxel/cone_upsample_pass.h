@@ -1,7 +1,7 @@
 // Upsampling of downsampled cone tracing (glsl/passes/cone_upsample.comp): with cone.downsample = d > 1 the cone
 // tracing pass traces one pixel of each d x d block (its nearest surface) into quarter- or sixteenth-size targets;
 // this pass fills the full-size indirect targets from them, weighting the four nearest blocks' traces by how alike
-// their surfaces are to each pixel's (view distance, normal). Deferred shading only, like the cone tracing pass.
+// their surfaces are to each pixel's (view distance, normal). Over the same inputs as the cone tracing pass.
 #pragma once
 
 #include "render/frame.h"
@@ -15,7 +15,7 @@ class ConeUpsamplePass final : public Pass {
   const char* name() const override { return "cone upsampling"; }
   bool shouldRun(const Frame& frame) const override {
     return frame.voxels && (frame.settings.cone.diffuse || frame.settings.cone.specular) &&
-           frame.settings.render.shading == ShadingPath::deferred && frame.settings.cone.downsample > 1;
+           frame.settings.cone.downsample > 1;
   }
   void execute(Frame& frame) override;
 

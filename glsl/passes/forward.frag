@@ -2,9 +2,10 @@
 // Forward shading (Forward+ with LUCENT_LIGHT_GRID over tiles, clustered forward over clusters, or every light):
 // after the depth pre-pass, each visible fragment evaluates its material and sums its cell's lights through the
 // same BRDF, shadows and light format as deferred shading, plus emission and (LUCENT_FORWARD_GI) cone-traced
-// indirect light traced per fragment. What deferred shading cannot do: MSAA (the targets are multisampled; this
-// runs once per pixel per triangle) and alpha-blended materials, drawn after the opaque ones, back to front, with
-// premultiplied output (ONE, ONE_MINUS_SRC_ALPHA).
+// indirect light: from the compute cone passes for opaque draws, traced per fragment for blended ones. What
+// deferred shading cannot do: MSAA (the targets are multisampled; this runs once per pixel per triangle) and
+// alpha-blended materials, drawn after the opaque ones, back to front, with premultiplied output
+// (ONE, ONE_MINUS_SRC_ALPHA).
 #include "lib/common.glsl"
 #include "lib/brdf.glsl"
 #include "lib/lights.glsl"
@@ -16,6 +17,13 @@
 #endif
 #ifdef LUCENT_FORWARD_GI
 #include "lib/cone_trace.glsl"
+// Opaque and masked draws read the indirect light the compute cone passes traced over their pixel, where the
+// cone g-buffer holds their surface (its depth at the pixel centre is theirs). Fragments of another surface (with
+// MSAA, the far side of an edge pixel) and blended draws, behind which that surface lies, trace their own.
+layout(location = LUCENT_LOC_FORWARD_TRACED) uniform int tracedPerPixel;
+layout(binding = LUCENT_TEX_INDIRECT_DIFFUSE) uniform sampler2D indirectDiffuseTexture;
+layout(binding = LUCENT_TEX_INDIRECT_SPECULAR) uniform sampler2D indirectSpecularTexture;
+layout(binding = LUCENT_TEX_GBUFFER_DEPTH) uniform sampler2D coneDepthTexture;
 #endif
 
 // The pass writes no depth (the pre-pass did), so testing depth before shading is exact even for alpha-masked
@@ -54,8 +62,15 @@ void main() {
   terms.indirectS = vec3(0.0);
   terms.indirect = vec3(0.0);
 #ifdef LUCENT_FORWARD_GI
-  terms.indirectD = traceDiffuseCones(position, m.N);
-  terms.indirectS = traceSpecularCone(position, m.N, V, m.roughness);
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  // Reversed depth in [0, 1]: the same triangle rasterized twice gives the same depth at the centre up to rounding.
+  if (tracedPerPixel != 0 && abs(texelFetch(coneDepthTexture, pixel, 0).r - gl_FragCoord.z) <= 1e-5 * gl_FragCoord.z) {
+    terms.indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);
+    terms.indirectS = texelFetch(indirectSpecularTexture, pixel, 0).rgb;
+  } else {
+    terms.indirectD = traceDiffuseCones(position, m.N);
+    terms.indirectS = traceSpecularCone(position, m.N, V, m.roughness);
+  }
   terms.indirect = composeIndirect(terms.indirectD, terms.indirectS, m.N, V, m.baseColor.rgb, m.metallic, m.occlusion);
   radiance += terms.indirect;
 #endif

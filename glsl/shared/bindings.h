@@ -92,6 +92,8 @@
 #define LUCENT_LOC_RASTER_TRIANGLES 13   // compute rasterizer: the draw's first index, triangles, base vertex, cull
 #define LUCENT_LOC_RASTER_PASS 14        // compute rasterizer: pass, counter slot, list capacities
 #define LUCENT_LOC_RASTER_CLIP_CAPACITY 15  // compute rasterizer: entries the clip list holds
+#define LUCENT_LOC_FORWARD_TRACED 16        // forward shading with GI: 1 reads the indirect light the cone passes
+                                            // traced for this pixel (opaque draws), 0 traces per fragment (blended)
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

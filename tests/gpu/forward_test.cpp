@@ -1,6 +1,7 @@
 // Forward shading against independent answers: it equals deferred shading up to the G-buffer's quantization, MSAA
 // resolves each pixel to its covered fraction of samples, and alpha-blended surfaces composite back to front by
 // the "over" operator. (Light lists: light_culling_test.cpp; the look of MSAA and blending: golden_test.cpp.)
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -42,6 +43,39 @@ TEST_F(ForwardTest, ForwardEqualsDeferredUpToTheGBufferQuantization) {
   // octahedral normal and a position reconstructed from 32-bit depth; forward shading has them unquantized. The
   // mean relative difference stays under 1%; a pixel may differ by more along a silhouette or a shadow edge, where
   // the reconstructed position crosses it, so 2% of pixels may exceed 5%.
+  double sum = 0, reference = 0;
+  int over = 0, pixels = 0;
+  for (size_t i = 0; i < a.pixels.size(); i += 4) {
+    double la = a.pixels[i] + a.pixels[i + 1] + a.pixels[i + 2], lb = b.pixels[i] + b.pixels[i + 1] + b.pixels[i + 2];
+    sum += std::abs(la - lb);
+    reference += la;
+    over += std::abs(la - lb) > 0.05 * std::max(la, 1e-3);
+    ++pixels;
+  }
+  EXPECT_LT(sum / reference, 0.01);
+  EXPECT_LT(over, pixels / 50);
+}
+
+// With voxel GI: forward shading's opaque surfaces read the indirect light the compute cone passes traced over
+// its cone g-buffer (cone_gbuffer_pass.h), deferred shading's over its G-buffer: the same cones from the same
+// surfaces, so the images agree as closely as without GI. (Before, forward traced per fragment: 35x slower on
+// compute-first GPUs, docs/BENCHMARKS.md run 24.) The cone passes must have run in the forward frame.
+TEST_F(ForwardTest, ForwardGiEqualsDeferredGi) {
+  Scene scene = loadDefaultScene();
+  Settings deferred;
+  applySetting(deferred, "voxel.resolution=32");
+  applySetting(deferred, "lights.culling=brute-force");
+  Settings forward = deferred;
+  applySetting(forward, "render.shading=forward");
+  ImageRGBA32F a = render(scene, deferred, 128, 128);
+  Renderer renderer(scene, forward);
+  renderer.render(sceneCamera(scene, 0, 1.0f), 128, 128);
+  const auto& passes = renderer.timers().passesThisFrame();
+  for (const char* pass : {"cone g-buffer", "cone tracing", "cone upsampling", "forward shading"})
+    EXPECT_NE(std::find(passes.begin(), passes.end(), pass), passes.end()) << pass;
+  ImageRGBA32F b = renderer.readHdr();
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  // The same bounds as ForwardEqualsDeferredUpToTheGBufferQuantization: GI adds no difference of its own.
   double sum = 0, reference = 0;
   int over = 0, pixels = 0;
   for (size_t i = 0; i < a.pixels.size(); i += 4) {
