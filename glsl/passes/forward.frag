@@ -63,8 +63,10 @@ void main() {
   terms.indirect = vec3(0.0);
 #ifdef LUCENT_FORWARD_GI
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  // Reversed depth in [0, 1]: the same triangle rasterized twice gives the same depth at the centre up to rounding.
-  if (tracedPerPixel != 0 && abs(texelFetch(coneDepthTexture, pixel, 0).r - gl_FragCoord.z) <= 1e-5 * gl_FragCoord.z) {
+  // Reversed depth (near / distance): within 0.1 % of the distance is the same surface. The same triangle
+  // rasterized twice gives the same depth only up to the interpolation's rounding (on an H100 a tolerance of 1e-5
+  // sent a third of Sponza's fragments to trace their own cones); the surfaces on two sides of an edge are apart.
+  if (tracedPerPixel != 0 && abs(texelFetch(coneDepthTexture, pixel, 0).r - gl_FragCoord.z) <= 1e-3 * gl_FragCoord.z) {
     terms.indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);
     terms.indirectS = texelFetch(indirectSpecularTexture, pixel, 0).rgb;
   } else {
