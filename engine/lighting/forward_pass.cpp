@@ -27,7 +27,7 @@ void ForwardPass::execute(Frame& frame) {
   GLuint program = it->second.get();
   if (gi) {
     bindVoxelTextures(*frame.voxels);
-    glBindTextureUnit(LUCENT_TEX_GBUFFER_DEPTH, targets.coneDepth.get());  // which surface the cones were traced for
+    glBindTextureUnit(LUCENT_TEX_GBUFFER_DEPTH, targets.coneFragmentDepth.get());  // which surface had its cones traced
     glBindSampler(LUCENT_TEX_GBUFFER_DEPTH, 0);
   }
 

@@ -47,9 +47,9 @@ struct FrameTargets {
   gl::Texture msaaColor, msaaDepth;
   int samples = 1;  // samples per pixel the forward targets really have (render.msaa, within the driver's limits)
   gl::Framebuffer forwardFramebuffer, resolveFramebuffer;
-  // Forward shading with GI: the opaque surfaces' normal (as `normal`) and depth at one sample per pixel
-  // (ConeGBufferPass), which the cone-tracing passes read as deferred shading's G-buffer.
-  gl::Texture coneNormal, coneDepth;
+  // Forward shading with GI: the opaque surfaces' normal (as `normal`), depth and fragment depth (R32F) at one
+  // sample per pixel (ConeGBufferPass); the cone-tracing passes read the first two as deferred shading's G-buffer.
+  gl::Texture coneNormal, coneDepth, coneFragmentDepth;
   gl::Framebuffer coneFramebuffer;
   const gl::Texture& coneInputNormal() const { return coneNormal ? coneNormal : normal; }
   const gl::Texture& coneInputDepth() const { return coneDepth ? coneDepth : depth; }

@@ -353,10 +353,13 @@ void Renderer::resizeTargets(int width, int height) {
       targets_.coneNormal = gl::Texture("cone g-buffer normal", {GL_TEXTURE_2D, GL_RGBA16, width, height, 1, 1});
       targets_.coneDepth = gl::Texture("cone g-buffer depth", {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, width, height, 1, 1});
       targets_.coneFramebuffer = gl::Framebuffer("cone g-buffer");
+      targets_.coneFragmentDepth =
+          gl::Texture("cone g-buffer fragment depth", {GL_TEXTURE_2D, GL_R32F, width, height, 1, 1});
       targets_.coneFramebuffer.attach(GL_COLOR_ATTACHMENT1, targets_.coneNormal);  // gbuffer.frag's normal output
+      targets_.coneFramebuffer.attach(GL_COLOR_ATTACHMENT3, targets_.coneFragmentDepth);
       targets_.coneFramebuffer.attach(GL_DEPTH_ATTACHMENT, targets_.coneDepth);
-      const GLenum buffers[2] = {GL_NONE, GL_COLOR_ATTACHMENT1};
-      glNamedFramebufferDrawBuffers(targets_.coneFramebuffer.get(), 2, buffers);
+      const GLenum buffers[4] = {GL_NONE, GL_COLOR_ATTACHMENT1, GL_NONE, GL_COLOR_ATTACHMENT3};
+      glNamedFramebufferDrawBuffers(targets_.coneFramebuffer.get(), 4, buffers);
       targets_.coneFramebuffer.checkComplete("cone g-buffer");
       allocateConeTargets();
     }
@@ -610,7 +613,8 @@ std::vector<MemoryEntry> Renderer::memory() const {
     entries.push_back({fmt::format("forward radiance + depth ({}x MSAA)", targets_.samples),
                        targets_.msaaColor.bytes() + targets_.msaaDepth.bytes() + targets_.depth.bytes()});
     if (targets_.coneNormal)
-      entries.push_back({"cone g-buffer (normal RGBA16 + depth)", targets_.coneNormal.bytes() + targets_.coneDepth.bytes()});
+      entries.push_back({"cone g-buffer (normal RGBA16, depth, fragment depth R32F)",
+                         targets_.coneNormal.bytes() + targets_.coneDepth.bytes() + targets_.coneFragmentDepth.bytes()});
   }
   if (LightGrid::used(settings_)) {
     entries.push_back({"light grid cells, headers, scan, large lights", grid_->bytes() - grid_->listBytes()});

@@ -2,7 +2,8 @@
 
 namespace lucent {
 
-ConeGBufferPass::ConeGBufferPass() : program_("cone g-buffer", {"passes/gbuffer.vert", "passes/gbuffer.frag"}) {}
+ConeGBufferPass::ConeGBufferPass()
+    : program_("cone g-buffer", {"passes/gbuffer.vert", "passes/gbuffer.frag"}, {"LUCENT_CONE_GBUFFER"}) {}
 
 void ConeGBufferPass::execute(Frame& frame) {
   FrameTargets& targets = frame.targets;
@@ -11,6 +12,7 @@ void ConeGBufferPass::execute(Frame& frame) {
   const float clearNormal[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
   glClearNamedFramebufferfv(framebuffer, GL_COLOR, 1, clearNormal);
+  glClearNamedFramebufferfv(framebuffer, GL_COLOR, 3, clearNormal);  // fragment depth: 0, the far plane
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(0, 0, targets.width, targets.height);
   glEnable(GL_DEPTH_TEST);

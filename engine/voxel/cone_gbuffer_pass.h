@@ -1,5 +1,6 @@
 // Forward shading with GI: the opaque and alpha-masked surfaces' normal, roughness and metallic (gbuffer.frag's
-// normal output, GL_RGBA16) and depth at one sample per pixel, so the cone-tracing passes run in compute over them
+// normal output, GL_RGBA16), depth, and the fragment's own gl_FragCoord.z (R32F: what forward.frag compares to
+// tell its surface) at one sample per pixel, so the cone-tracing passes run in compute over them
 // as they do over deferred shading's G-buffer. Forward shading then reads the indirect light per pixel; blended
 // surfaces, which this pass leaves out, still trace their own cones per fragment. Tracing every opaque fragment's
 // cones in forward.frag cost 79 ms at 1080p on an H200 (docs/BENCHMARKS.md, run 24): 35x the compute pass.

@@ -23,7 +23,7 @@
 layout(location = LUCENT_LOC_FORWARD_TRACED) uniform int tracedPerPixel;
 layout(binding = LUCENT_TEX_INDIRECT_DIFFUSE) uniform sampler2D indirectDiffuseTexture;
 layout(binding = LUCENT_TEX_INDIRECT_SPECULAR) uniform sampler2D indirectSpecularTexture;
-layout(binding = LUCENT_TEX_GBUFFER_DEPTH) uniform sampler2D coneDepthTexture;
+layout(binding = LUCENT_TEX_GBUFFER_DEPTH) uniform sampler2D coneFragmentDepth;  // gbuffer.frag's gl_FragCoord.z
 #endif
 
 // The pass writes no depth (the pre-pass did), so testing depth before shading is exact even for alpha-masked
@@ -63,10 +63,10 @@ void main() {
   terms.indirect = vec3(0.0);
 #ifdef LUCENT_FORWARD_GI
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  // Reversed depth (near / distance): within 0.1 % of the distance is the same surface. The same triangle
-  // rasterized twice gives the same depth only up to the interpolation's rounding (on an H100 a tolerance of 1e-5
-  // sent a third of Sponza's fragments to trace their own cones); the surfaces on two sides of an edge are apart.
-  if (tracedPerPixel != 0 && abs(texelFetch(coneDepthTexture, pixel, 0).r - gl_FragCoord.z) <= 1e-3 * gl_FragCoord.z) {
+  // The same surface: the cone g-buffer's fragment at this pixel had this depth (reversed, near / distance), up to
+  // rounding; the surfaces on two sides of an edge are far apart in comparison.
+  float coneZ = texelFetch(coneFragmentDepth, pixel, 0).r;
+  if (tracedPerPixel != 0 && abs(coneZ - gl_FragCoord.z) <= 1e-5 * gl_FragCoord.z) {
     terms.indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);
     terms.indirectS = texelFetch(indirectSpecularTexture, pixel, 0).rgb;
   } else {
