@@ -30,19 +30,13 @@ ImageRGBA32F render(const Scene& scene, const Settings& settings, int width, int
   return renderer.readHdr();
 }
 
-TEST_F(ForwardTest, ForwardEqualsDeferredUpToTheGBufferQuantization) {
-  Scene scene = loadDefaultScene();
-  Settings deferred;
-  applySetting(deferred, "voxel.enabled=false");
-  applySetting(deferred, "lights.culling=brute-force");
-  Settings forward = deferred;
-  applySetting(forward, "render.shading=forward");
-  ImageRGBA32F a = render(scene, deferred, 128, 128), b = render(scene, forward, 128, 128);
+// Deferred (a) against forward (b) shading of the same frame: deferred shading reads albedo from an sRGB8 target (a
+// relative step of up to ~1.5% in dark values), a 16-bit octahedral normal and a position reconstructed from 32-bit
+// depth; forward shading has them unquantized. The mean relative difference stays under 1%; a pixel may differ by
+// more along a silhouette or a shadow edge, where the reconstructed position crosses it, so 2% of pixels may exceed
+// 5%.
+void expectEqualUpToTheGBufferQuantization(const ImageRGBA32F& a, const ImageRGBA32F& b) {
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  // Deferred shading reads albedo from an sRGB8 target (a relative step of up to ~1.5% in dark values), a 16-bit
-  // octahedral normal and a position reconstructed from 32-bit depth; forward shading has them unquantized. The
-  // mean relative difference stays under 1%; a pixel may differ by more along a silhouette or a shadow edge, where
-  // the reconstructed position crosses it, so 2% of pixels may exceed 5%.
   double sum = 0, reference = 0;
   int over = 0, pixels = 0;
   for (size_t i = 0; i < a.pixels.size(); i += 4) {
@@ -54,6 +48,17 @@ TEST_F(ForwardTest, ForwardEqualsDeferredUpToTheGBufferQuantization) {
   }
   EXPECT_LT(sum / reference, 0.01);
   EXPECT_LT(over, pixels / 50);
+}
+
+TEST_F(ForwardTest, ForwardEqualsDeferredUpToTheGBufferQuantization) {
+  Scene scene = loadDefaultScene();
+  Settings deferred;
+  applySetting(deferred, "voxel.enabled=false");
+  applySetting(deferred, "lights.culling=brute-force");
+  Settings forward = deferred;
+  applySetting(forward, "render.shading=forward");
+  ImageRGBA32F a = render(scene, deferred, 128, 128), b = render(scene, forward, 128, 128);
+  expectEqualUpToTheGBufferQuantization(a, b);
 }
 
 // With voxel GI: forward shading's opaque surfaces read the indirect light the compute cone passes traced over
@@ -73,20 +78,8 @@ TEST_F(ForwardTest, ForwardGiEqualsDeferredGi) {
   const auto& passes = renderer.timers().passesThisFrame();
   for (const char* pass : {"cone g-buffer", "cone tracing", "cone upsampling", "forward shading"})
     EXPECT_NE(std::find(passes.begin(), passes.end(), pass), passes.end()) << pass;
-  ImageRGBA32F b = renderer.readHdr();
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  // The same bounds as ForwardEqualsDeferredUpToTheGBufferQuantization: GI adds no difference of its own.
-  double sum = 0, reference = 0;
-  int over = 0, pixels = 0;
-  for (size_t i = 0; i < a.pixels.size(); i += 4) {
-    double la = a.pixels[i] + a.pixels[i + 1] + a.pixels[i + 2], lb = b.pixels[i] + b.pixels[i + 1] + b.pixels[i + 2];
-    sum += std::abs(la - lb);
-    reference += la;
-    over += std::abs(la - lb) > 0.05 * std::max(la, 1e-3);
-    ++pixels;
-  }
-  EXPECT_LT(sum / reference, 0.01);
-  EXPECT_LT(over, pixels / 50);
+  // The same bounds as without GI: GI adds no difference of its own.
+  expectEqualUpToTheGBufferQuantization(a, renderer.readHdr());
 }
 
 // An emissive triangle (radiance 1 in red, black base colour, no lights) over a black background: with N samples a
