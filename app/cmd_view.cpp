@@ -307,7 +307,7 @@ class Viewer {
       if (ImGui::Checkbox("vsync", &vsync_)) glfwSwapInterval(vsync_ ? 1 : 0);
     }
     if (settings_.render.debugView == DebugView::lightCount) drawLightCountLegend();
-    if (ImGui::CollapsingHeader("Settings", ImGuiTreeNodeFlags_DefaultOpen)) drawSettingsPanel(settings_);
+    if (ImGui::CollapsingHeader("Settings", ImGuiTreeNodeFlags_DefaultOpen)) drawSettingsPanel(settings_, error_);
     if (ImGui::CollapsingHeader("Files")) {
       ImGui::InputText("settings file", &settingsPath_);
       if (ImGui::Button("save settings")) saveSettings(settingsPath_);

@@ -41,6 +41,7 @@ namespace lucent {
 
 Renderer::Renderer(const Scene& scene, const Settings& settings)
     : scene_(scene), settings_(settings), gpuScene_(scene), grid_(std::make_unique<LightGrid>()) {
+  validateSettings(settings_, "renderer");
   // Depth is reversed everywhere (render/camera.h): clip z in [0, 1], near = 1.
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   frameBuffer_ = gl::Buffer("frame uniforms", sizeof(gpu::FrameUniforms));
@@ -80,6 +81,7 @@ Renderer::Renderer(const Scene& scene, const Settings& settings)
 Renderer::~Renderer() = default;
 
 void Renderer::setSettings(const Settings& settings) {
+  validateSettings(settings, "renderer");
   const ShadowSettings& a = settings_.shadow;
   const ShadowSettings& b = settings.shadow;
   bool shadowsChanged = a.enabled != b.enabled || a.resolution != b.resolution || a.slopeBias != b.slopeBias ||

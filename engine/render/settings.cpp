@@ -1,5 +1,6 @@
 #include "render/settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -8,273 +9,157 @@
 
 namespace lucent {
 
+namespace {
+
+// Row builders: a number in a closed range, an integer from a set, a flag, an enum by name.
+template <class T>
+SettingEntry range(std::string key, T* field, double min, double max, std::string doc) {
+  return {std::move(key), std::move(doc), min, max, {}, {}, field};
+}
+SettingEntry oneOf(std::string key, int* field, std::vector<int> allowed, std::string doc) {
+  double min = allowed.front(), max = allowed.back();
+  return {std::move(key), std::move(doc), min, max, {}, std::move(allowed), field};
+}
+SettingEntry flag(std::string key, bool* field, std::string doc) {
+  return {std::move(key), std::move(doc), 0, 1, {}, {}, field};
+}
 template <class Enum>
-static int* enumPointer(Enum& value) {
+SettingEntry choice(std::string key, Enum* field, std::vector<std::string> names, std::string doc) {
   static_assert(sizeof(Enum) == sizeof(int));
-  return reinterpret_cast<int*>(&value);
+  double max = static_cast<double>(names.size()) - 1;
+  return {std::move(key), std::move(doc), 0, max, std::move(names), {}, reinterpret_cast<int*>(field)};
 }
 
+}  // namespace
+
 std::vector<SettingEntry> settingsTable(Settings& s) {
+  static_assert(static_cast<int>(DebugView::lightCount) == 16, "render.debugView's names follow LUCENT_VIEW_*");
+  RenderSettings& r = s.render;
+  ShadowSettings& sh = s.shadow;
+  VoxelSettings& v = s.voxel;
+  ConeSettings& c = s.cone;
+  LightSettings& l = s.lights;
   return {
-      {"render.background", "radiance seen where no surface is (linear RGB)", 0, 1e6, {}, &s.render.background},
-      {"render.shading", "deferred, or forward (Forward+ / clustered forward; MSAA and alpha blending)", 0, 1,
-       {"deferred", "forward"}, enumPointer(s.render.shading)},
-      {"render.msaa", "forward shading: samples per pixel (1, 2, 4 or 8; deferred ignores it)", 1, 8, {}, &s.render.msaa},
-      {"render.debugView",
-       "what the image shows: the lit result, a G-buffer channel, a GI term, a voxel volume or the lights per tile",
-       0,
-       16,
-       {"final", "albedo", "normal", "roughness", "metallic", "emissive", "depth", "shadow", "indirect",
-        "indirect-diffuse", "indirect-specular", "ambient-occlusion", "voxel-albedo", "voxel-normal", "voxel-emission",
-        "voxel-radiance", "light-count"},
-       enumPointer(s.render.debugView)},
-      {"render.voxelViewLevel",
-       "voxel debug views: mip level shown (0 = full resolution)",
-       0,
-       9,
-       {},
-       &s.render.voxelViewLevel},
-      {"render.voxelViewDirection",
-       "voxel radiance view: 0 isotropic base, 1..6 directional volume +X -X +Y -Y +Z -Z",
-       0,
-       6,
-       {},
-       &s.render.voxelViewDirection},
-      {"render.gbuffer",
-       "deferred: G-buffer by a second raster pass, or a visibility buffer (draw + triangle per pixel) resolved "
-       "per material in compute",
-       0,
-       1,
-       {"raster", "visibility"},
-       enumPointer(s.render.gbuffer)},
-      {"render.frustumCulling",
-       "camera passes leave out chunks of triangles outside the view frustum",
-       0,
-       1,
-       {},
-       &s.render.frustumCulling},
-      {"render.frontToBack", "camera passes draw nearer chunks of triangles first", 0, 1, {}, &s.render.frontToBack},
-      {"render.visibilityPacking",
-       "visibility G-buffer: draw and triangle packed in 32 bits when the scene's counts fit (else 64 bits a pixel)",
-       0,
-       1,
-       {},
-       &s.render.visibilityPacking},
-      {"render.rasterizer",
-       "visibility G-buffer: drawn by the hardware rasterizer, or by a compute rasterizer (needs packed ids)",
-       0,
-       1,
-       {"hardware", "compute"},
-       enumPointer(s.render.rasterizer)},
-      {"render.rasterInt64",
-       "compute rasterizer: one pass with 64-bit atomics where the GL has GL_NV_shader_atomic_int64 (else two passes)",
-       0,
-       1,
-       {},
-       &s.render.rasterInt64},
-      {"render.depthPrepass",
-       "raster G-buffer: depth-only pass before the G-buffer so each pixel is shaded once",
-       0,
-       1,
-       {},
-       &s.render.depthPrepass},
-      {"render.frames",
-       "frames `lucent render` draws; GPU times are medians over them",
-       1,
-       10000,
-       {},
-       &s.render.frames},
-      {"shadow.enabled", "shadow maps for directional and spot lights", 0, 1, {}, &s.shadow.enabled},
-      {"shadow.updateEveryFrame",
-       "re-render shadow maps every frame, not only when lights or settings change",
-       0,
-       1,
-       {},
-       &s.shadow.updateEveryFrame},
-      {"shadow.maxShadowedLights",
-       "lights (in scene order) that get shadow maps; later lights are unshadowed",
-       0,
-       64,
-       {},
-       &s.shadow.maxShadowedLights},
-      {"shadow.resolution", "shadow map size in texels per side", 256, 8192, {}, &s.shadow.resolution},
-      {"shadow.pcfRadius",
-       "PCF kernel radius in texels (0: one bilinear comparison tap)",
-       0,
-       4,
-       {},
-       &s.shadow.pcfRadius},
-      {"shadow.normalOffset",
-       "receiver offset along its normal, in shadow-map texels",
-       0,
-       8,
-       {},
-       &s.shadow.normalOffset},
-      {"shadow.slopeBias",
-       "depth bias scaled by slope while rendering the map (glPolygonOffset factor)",
-       0,
-       16,
-       {},
-       &s.shadow.slopeBias},
-      {"shadow.constantBias",
-       "constant depth bias while rendering the map (glPolygonOffset units)",
-       0,
-       64,
-       {},
-       &s.shadow.constantBias},
-      {"voxel.enabled", "voxel cone traced global illumination", 0, 1, {}, &s.voxel.enabled},
-      {"voxel.resolution", "voxels per side of the volume (a power of two)", 32, 512, {}, &s.voxel.resolution},
-      {"voxel.volumeSize", "volume side in metres; 0 fits the scene's bounds", 0, 1e6, {}, &s.voxel.volumeSize},
-      {"voxel.volumeCenter",
-       "volume centre in world metres (used when volumeSize > 0)",
-       -1e6,
-       1e6,
-       {},
-       &s.voxel.volumeCenter},
-      {"voxel.voxelizer",
-       "voxelization by the hardware rasterizer (conservative; see voxel.conservative) or by a compute shader "
-       "(always exact coverage)",
-       0,
-       1,
-       {"rasterizer", "compute"},
-       enumPointer(s.voxel.voxelizer)},
-      {"voxel.conservative",
-       "conservative voxelization: hardware (GL_NV_conservative_raster), geometry-shader "
-       "expansion, off, or automatic (hardware when present)",
-       0,
-       3,
-       {"auto", "hardware", "geometry-shader", "off"},
-       enumPointer(s.voxel.conservative)},
-      {"voxel.groupAverageSlots",
-       "compute voxelizer: shared-memory slots a work group sums its voxel writes in before merging them (0: off, "
-       "-1: automatic)",
-       -1,
-       512,
-       {},
-       &s.voxel.groupAverageSlots},
-      {"voxel.exactCoverage",
-       "write only the voxels a triangle overlaps (exact test per conservative candidate)",
-       0,
-       1,
-       {},
-       &s.voxel.exactCoverage},
-      {"voxel.injection",
-       "radiance injection: scatter shadow-map texels into voxels, or gather shadow lookups per voxel",
-       0,
-       1,
-       {"shadow-map-scatter", "voxel-gather"},
-       enumPointer(s.voxel.injection)},
-      {"voxel.mipFilter",
-       "pre-filter of the full-resolution radiance before mipmapping (against banding)",
-       0,
-       2,
-       {"none", "box", "gaussian"},
-       enumPointer(s.voxel.mipFilter)},
-      {"voxel.bounces",
-       "light bounces in the volume (2: every voxel gathers once more by cone tracing)",
-       1,
-       2,
-       {},
-       &s.voxel.bounces},
-      {"voxel.revoxelizeEveryFrame",
-       "voxelize, inject and mipmap every frame (fully dynamic scenes; timing)",
-       0,
-       1,
-       {},
-       &s.voxel.revoxelizeEveryFrame},
-      {"voxel.thinWalls",
-       "keep cone samples on their side of walls up to four voxels thick (a walls pass, flag fetches per sample)",
-       0,
-       1,
-       {},
-       &s.voxel.thinWalls},
-      {"cone.diffuse", "indirect diffuse light and ambient occlusion from diffuse cones", 0, 1, {}, &s.cone.diffuse},
-      {"cone.specular", "indirect specular light from one cone along the mirror direction", 0, 1, {}, &s.cone.specular},
-      {"cone.diffuseCones",
-       "diffuse cone set (count; weights integrate the cosine lobe)",
-       0,
-       3,
-       {"4", "6", "9", "16"},
-       enumPointer(s.cone.diffuseCones)},
-      {"cone.downsample",
-       "deferred shading: cones traced per pixel (1) or per 2x2 (2) or 4x4 (4) block, upsampled by depth and normal",
-       1,
-       4,
-       {},
-       &s.cone.downsample},
-      {"cone.apertureScale", "multiplies every cone's half-angle", 0.25, 2, {}, &s.cone.apertureScale},
-      {"cone.stepFactor",
-       "march step in cone diameters (smaller: slower, more accurate)",
-       0.1,
-       2,
-       {},
-       &s.cone.stepFactor},
-      {"cone.startOffset", "cone apex offset along the surface normal, in voxels", 0, 8, {}, &s.cone.startOffset},
-      {"cone.maxDistance", "longest cone as a fraction of the volume's side", 0.01, 2, {}, &s.cone.maxDistance},
-      {"cone.surfaceLift",
-       "lift diffuse-cone samples off the tangent plane by this many footprints (less self-"
-       "occlusion on flat surfaces, less contact occlusion)",
-       0,
-       2,
-       {},
-       &s.cone.surfaceLift},
-      {"cone.sceneBounds",
-       "cone samples beyond the scene's bounds (grown by the start offset and a voxel) bring no light, only opacity",
-       0,
-       1,
-       {},
-       &s.cone.sceneBounds},
-      {"cone.occlusionThreshold",
-       "stop marching a cone at this opacity (0.999 in the seed design leaks colour)",
-       0.5,
-       1,
-       {},
-       &s.cone.occlusionThreshold},
-      {"cone.aoStrength",
-       "scale indirect light by 1 - strength * AO (0: cones already account for occlusion)",
-       0,
-       1,
-       {},
-       &s.cone.aoStrength},
-      {"cone.indirectScale", "multiplies indirect light (1 is energy-correct)", 0, 16, {}, &s.cone.indirectScale},
-      {"lights.culling", "how shading finds the lights of a pixel: all lights, per-tile or per-cluster lists", 0, 2,
-       {"brute-force", "tiled", "clustered"}, enumPointer(s.lights.culling)},
-      {"lights.tileSize", "tile side in pixels for tiled culling (8, 16 or 32)", 8, 32, {}, &s.lights.tileSize},
-      {"lights.tileCapacity", "lights culled per round into a tile's shared list (more lights: more rounds)", 16, 4096,
-       {}, &s.lights.tileCapacity},
-      {"lights.boxTest", "also test light spheres against the box around each tile's frustum (fewer false positives)",
-       0, 1, {}, &s.lights.boxTest},
-      {"lights.depthMask", "2.5D culling: reject lights between a tile's surfaces (32-cell depth mask per tile; Forward+ without MSAA)", 0, 1,
-       {}, &s.lights.depthMask},
-      {"lights.depthReduction", "tile depth range by parallel reduction in shared memory instead of atomics", 0, 1, {},
-       &s.lights.depthReduction},
-      {"lights.clusterTileSize", "cluster side in pixels (16, 32, 64 or 128)", 16, 128, {}, &s.lights.clusterTileSize},
-      {"lights.clusterSlices", "exponential depth slices of the clusters", 1, 128, {}, &s.lights.clusterSlices},
-      {"lights.clusterOccupancy", "only clusters that hold a visible surface take lights (not with MSAA or blending)",
-       0, 1, {}, &s.lights.clusterOccupancy},
-      {"lights.assignment", "light grid: a work group per cell tests every light, or each light visits its cells", 0,
-       1, {"brute-force", "binned"}, enumPointer(s.lights.assignment)},
-      {"lights.groupCellLimit",
-       "binned assignment: lights of at most this many candidate cells share a work group; more, a group each", 0,
-       1024, {}, &s.lights.groupCellLimit},
-      {"lights.listCapacity", "light grid: list entries in the pool (cells past it shade with every light)", 1024,
-       268435456, {}, &s.lights.listCapacity},
-      {"lights.randomCount", "random point lights added to the scene (seeded)", 0, 1048576, {}, &s.lights.randomCount},
-      {"lights.randomSeed", "seed of the random lights", 0, 2147483647, {}, &s.lights.randomSeed},
-      {"lights.randomRange", "range of each random light in metres", 0, 1e4, {}, &s.lights.randomRange},
-      {"lights.randomIntensity", "intensity of each random light in candela", 0, 1e6, {}, &s.lights.randomIntensity},
-      {"tonemap.operator",
-       "HDR to display mapping",
-       0,
-       2,
-       {"none", "khronos-pbr-neutral", "aces"},
-       enumPointer(s.tonemap.op)},
-      {"tonemap.exposure",
-       "exposure compensation in EV; the HDR image is scaled by 2^EV",
-       -20,
-       20,
-       {},
-       &s.tonemap.exposure},
+      range("render.background", &r.background, 0, 1e6, "radiance seen where no surface is (linear RGB)"),
+      choice("render.shading", &r.shading, {"deferred", "forward"},
+             "deferred, or forward (Forward+ / clustered forward; MSAA and alpha blending)"),
+      oneOf("render.msaa", &r.msaa, {1, 2, 4, 8}, "forward shading: samples per pixel (deferred ignores it)"),
+      choice("render.debugView", &r.debugView,
+             {"final", "albedo", "normal", "roughness", "metallic", "emissive", "depth", "shadow", "indirect",
+              "indirect-diffuse", "indirect-specular", "ambient-occlusion", "voxel-albedo", "voxel-normal",
+              "voxel-emission", "voxel-radiance", "light-count"},
+             "what the image shows: the lit result, a G-buffer channel, a GI term, a voxel volume or the lights per "
+             "tile"),
+      range("render.voxelViewLevel", &r.voxelViewLevel, 0, 9, "voxel debug views: mip level shown (0 = full resolution)"),
+      range("render.voxelViewDirection", &r.voxelViewDirection, 0, 6,
+            "voxel radiance view: 0 isotropic base, 1..6 directional volume +X -X +Y -Y +Z -Z"),
+      choice("render.gbuffer", &r.gbuffer, {"raster", "visibility"},
+             "deferred: G-buffer by a second raster pass, or a visibility buffer (draw + triangle per pixel) resolved "
+             "per material in compute"),
+      flag("render.frustumCulling", &r.frustumCulling,
+           "camera passes leave out chunks of triangles outside the view frustum"),
+      flag("render.frontToBack", &r.frontToBack, "camera passes draw nearer chunks of triangles first"),
+      flag("render.visibilityPacking", &r.visibilityPacking,
+           "visibility G-buffer: draw and triangle packed in 32 bits when the scene's counts fit (else 64 bits a "
+           "pixel)"),
+      choice("render.rasterizer", &r.rasterizer, {"hardware", "compute"},
+             "visibility G-buffer: drawn by the hardware rasterizer, or by a compute rasterizer (needs packed ids)"),
+      flag("render.rasterInt64", &r.rasterInt64,
+           "compute rasterizer: one pass with 64-bit atomics where the GL has GL_NV_shader_atomic_int64 (else two "
+           "passes)"),
+      flag("render.depthPrepass", &r.depthPrepass,
+           "raster G-buffer: depth-only pass before the G-buffer so each pixel is shaded once"),
+      range("render.frames", &r.frames, 1, 10000, "frames `lucent render` draws; GPU times are medians over them"),
+      flag("shadow.enabled", &sh.enabled, "shadow maps for directional and spot lights"),
+      flag("shadow.updateEveryFrame", &sh.updateEveryFrame,
+           "re-render shadow maps every frame, not only when lights or settings change"),
+      range("shadow.maxShadowedLights", &sh.maxShadowedLights, 0, 64,
+            "lights (in scene order) that get shadow maps; later lights are unshadowed"),
+      range("shadow.resolution", &sh.resolution, 256, 8192, "shadow map size in texels per side"),
+      range("shadow.pcfRadius", &sh.pcfRadius, 0, 4, "PCF kernel radius in texels (0: one bilinear comparison tap)"),
+      range("shadow.normalOffset", &sh.normalOffset, 0, 8, "receiver offset along its normal, in shadow-map texels"),
+      range("shadow.slopeBias", &sh.slopeBias, 0, 16,
+            "depth bias scaled by slope while rendering the map (glPolygonOffset factor)"),
+      range("shadow.constantBias", &sh.constantBias, 0, 64,
+            "constant depth bias while rendering the map (glPolygonOffset units)"),
+      flag("voxel.enabled", &v.enabled, "voxel cone traced global illumination"),
+      oneOf("voxel.resolution", &v.resolution, {32, 64, 128, 256, 512}, "voxels per side of the volume"),
+      range("voxel.volumeSize", &v.volumeSize, 0, 1e6, "volume side in metres; 0 fits the scene's bounds"),
+      range("voxel.volumeCenter", &v.volumeCenter, -1e6, 1e6,
+            "volume centre in world metres (used when volumeSize > 0)"),
+      choice("voxel.voxelizer", &v.voxelizer, {"rasterizer", "compute"},
+             "voxelization by the hardware rasterizer (conservative; see voxel.conservative) or by a compute shader "
+             "(always exact coverage)"),
+      choice("voxel.conservative", &v.conservative, {"auto", "hardware", "geometry-shader", "off"},
+             "conservative voxelization: hardware (GL_NV_conservative_raster), geometry-shader expansion, off, or "
+             "automatic (hardware when present)"),
+      oneOf("voxel.groupAverageSlots", &v.groupAverageSlots, {-1, 0, 64, 128, 256, 512},
+            "compute voxelizer: shared-memory slots a work group sums its voxel writes in before merging them (0: "
+            "off, -1: automatic)"),
+      flag("voxel.exactCoverage", &v.exactCoverage,
+           "write only the voxels a triangle overlaps (exact test per conservative candidate)"),
+      choice("voxel.injection", &v.injection, {"shadow-map-scatter", "voxel-gather"},
+             "radiance injection: scatter shadow-map texels into voxels, or gather shadow lookups per voxel"),
+      choice("voxel.mipFilter", &v.mipFilter, {"none", "box", "gaussian"},
+             "pre-filter of the full-resolution radiance before mipmapping (against banding)"),
+      range("voxel.bounces", &v.bounces, 1, 2,
+            "light bounces in the volume (2: every voxel gathers once more by cone tracing)"),
+      flag("voxel.revoxelizeEveryFrame", &v.revoxelizeEveryFrame,
+           "voxelize, inject and mipmap every frame (fully dynamic scenes; timing)"),
+      flag("voxel.thinWalls", &v.thinWalls,
+           "keep cone samples on their side of walls up to four voxels thick (a walls pass, flag fetches per "
+           "sample)"),
+      flag("cone.diffuse", &c.diffuse, "indirect diffuse light and ambient occlusion from diffuse cones"),
+      flag("cone.specular", &c.specular, "indirect specular light from one cone along the mirror direction"),
+      choice("cone.diffuseCones", &c.diffuseCones, {"4", "6", "9", "16"},
+             "diffuse cone set (count; weights integrate the cosine lobe)"),
+      oneOf("cone.downsample", &c.downsample, {1, 2, 4},
+            "deferred shading: cones traced per pixel (1) or per 2x2 (2) or 4x4 (4) block, upsampled by depth and "
+            "normal"),
+      range("cone.apertureScale", &c.apertureScale, 0.25, 2, "multiplies every cone's half-angle"),
+      range("cone.stepFactor", &c.stepFactor, 0.1, 2, "march step in cone diameters (smaller: slower, more accurate)"),
+      range("cone.startOffset", &c.startOffset, 0, 8, "cone apex offset along the surface normal, in voxels"),
+      range("cone.maxDistance", &c.maxDistance, 0.01, 2, "longest cone as a fraction of the volume's side"),
+      range("cone.surfaceLift", &c.surfaceLift, 0, 2,
+            "lift diffuse-cone samples off the tangent plane by this many footprints (less self-occlusion on flat "
+            "surfaces, less contact occlusion)"),
+      flag("cone.sceneBounds", &c.sceneBounds,
+           "cone samples beyond the scene's bounds (grown by the start offset and a voxel) bring no light, only "
+           "opacity"),
+      range("cone.occlusionThreshold", &c.occlusionThreshold, 0.5, 1,
+            "stop marching a cone at this opacity (0.999 in the seed design leaks colour)"),
+      range("cone.aoStrength", &c.aoStrength, 0, 1,
+            "scale indirect light by 1 - strength * AO (0: cones already account for occlusion)"),
+      range("cone.indirectScale", &c.indirectScale, 0, 16, "multiplies indirect light (1 is energy-correct)"),
+      choice("lights.culling", &l.culling, {"brute-force", "tiled", "clustered"},
+             "how shading finds the lights of a pixel: all lights, per-tile or per-cluster lists"),
+      oneOf("lights.tileSize", &l.tileSize, {8, 16, 32}, "tile side in pixels for tiled culling"),
+      range("lights.tileCapacity", &l.tileCapacity, 16, 4096,
+            "lights culled per round into a tile's shared list (more lights: more rounds)"),
+      flag("lights.boxTest", &l.boxTest,
+           "also test light spheres against the box around each tile's frustum (fewer false positives)"),
+      flag("lights.depthMask", &l.depthMask,
+           "2.5D culling: reject lights between a tile's surfaces (32-cell depth mask per tile; Forward+ without "
+           "MSAA)"),
+      flag("lights.depthReduction", &l.depthReduction,
+           "tile depth range by parallel reduction in shared memory instead of atomics"),
+      oneOf("lights.clusterTileSize", &l.clusterTileSize, {16, 32, 64, 128}, "cluster side in pixels"),
+      range("lights.clusterSlices", &l.clusterSlices, 1, 128, "exponential depth slices of the clusters"),
+      flag("lights.clusterOccupancy", &l.clusterOccupancy,
+           "only clusters that hold a visible surface take lights (not with MSAA or blending)"),
+      choice("lights.assignment", &l.assignment, {"brute-force", "binned"},
+             "light grid: a work group per cell tests every light, or each light visits its cells"),
+      range("lights.groupCellLimit", &l.groupCellLimit, 0, 1024,
+            "binned assignment: lights of at most this many candidate cells share a work group; more, a group each"),
+      range("lights.listCapacity", &l.listCapacity, 1024, 268435456,
+            "light grid: list entries in the pool (cells past it shade with every light)"),
+      range("lights.randomCount", &l.randomCount, 0, 1048576, "random point lights added to the scene (seeded)"),
+      range("lights.randomSeed", &l.randomSeed, 0, 2147483647, "seed of the random lights"),
+      range("lights.randomRange", &l.randomRange, 0, 1e4, "range of each random light in metres"),
+      range("lights.randomIntensity", &l.randomIntensity, 0, 1e6, "intensity of each random light in candela"),
+      choice("tonemap.operator", &s.tonemap.op, {"none", "khronos-pbr-neutral", "aces"}, "HDR to display mapping"),
+      range("tonemap.exposure", &s.tonemap.exposure, -20, 20,
+            "exposure compensation in EV; the HDR image is scaled by 2^EV"),
   };
 }
 
@@ -290,9 +175,24 @@ SettingEntry* findEntry(std::vector<SettingEntry>& table, const std::string& key
   fail("{}: unknown setting '{}' (known: {})", origin, key, known);
 }
 
-void checkRange(const SettingEntry& entry, double value, const std::string& origin) {
-  if (!std::isfinite(value) || value < entry.min || value > entry.max)
+std::string listText(const std::vector<int>& values) {
+  std::string text;
+  for (int value : values) text += (text.empty() ? "" : ", ") + std::to_string(value);
+  return text;
+}
+
+// Whether `value` is one `entry` takes (its range, or its set of allowed integers); throws Error otherwise. A float
+// field compares in float: its bound 0.01 is stored as 0.00999999978, which must still count as 0.01.
+void check(const SettingEntry& entry, double value, const std::string& origin, bool inFloat = false) {
+  double min = inFloat ? static_cast<float>(entry.min) : entry.min;
+  double max = inFloat ? static_cast<float>(entry.max) : entry.max;
+  if (inFloat && std::isfinite(value) && std::abs(value) < 3.4e38) value = static_cast<float>(value);
+  if (!std::isfinite(value) || value < min || value > max) {
+    if (!entry.allowed.empty()) fail("{}: {} = {} is not one of: {}", origin, entry.key, value, listText(entry.allowed));
     fail("{}: {} = {} is outside [{}, {}]", origin, entry.key, value, entry.min, entry.max);
+  }
+  if (!entry.allowed.empty() && std::find(entry.allowed.begin(), entry.allowed.end(), value) == entry.allowed.end())
+    fail("{}: {} = {} is not one of: {}", origin, entry.key, value, listText(entry.allowed));
 }
 
 void assign(SettingEntry& entry, const json& value, const std::string& origin) {
@@ -318,17 +218,17 @@ void assign(SettingEntry& entry, const json& value, const std::string& origin) {
             fail("{}: {} = '{}' is not one of: {}", origin, entry.key, name, names);
           }
           if (!value.is_number_integer()) fail("{}: {} must be an integer", origin, entry.key);
-          checkRange(entry, value.get<double>(), origin);
+          check(entry, value.get<double>(), origin);
           *field = value.get<int>();
         } else if constexpr (std::is_same_v<T, float>) {
           if (!value.is_number()) fail("{}: {} must be a number", origin, entry.key);
-          checkRange(entry, value.get<double>(), origin);
+          check(entry, value.get<double>(), origin, true);
           *field = value.get<float>();
         } else {
           if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
               !value[2].is_number())
             fail("{}: {} must be an array of 3 numbers", origin, entry.key);
-          for (int c = 0; c < 3; ++c) checkRange(entry, value[static_cast<size_t>(c)].get<double>(), origin);
+          for (int i = 0; i < 3; ++i) check(entry, value[static_cast<size_t>(i)].get<double>(), origin, true);
           *field = glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
         }
       },
@@ -352,21 +252,30 @@ json toJson(const SettingEntry& entry) {
 }  // namespace
 
 void validateSettings(const Settings& settings, const std::string& origin) {
-  int resolution = settings.voxel.resolution;
-  if ((resolution & (resolution - 1)) != 0) fail("{}: voxel.resolution = {} is not a power of two", origin, resolution);
-  int slots = settings.voxel.groupAverageSlots;
-  if (slots != 0 && slots != -1 && (slots < 64 || (slots & (slots - 1)) != 0))
-    fail("{}: voxel.groupAverageSlots = {} must be -1, 0 or a power of two in [64, 512]", origin, slots);
-  int tile = settings.lights.tileSize;
-  if (tile != 8 && tile != 16 && tile != 32) fail("{}: lights.tileSize = {} must be 8, 16 or 32", origin, tile);
-  int cluster = settings.lights.clusterTileSize;
-  if (cluster != 16 && cluster != 32 && cluster != 64 && cluster != 128)
-    fail("{}: lights.clusterTileSize = {} must be 16, 32, 64 or 128", origin, cluster);
-  int downsample = settings.cone.downsample;
-  if (downsample != 1 && downsample != 2 && downsample != 4)
-    fail("{}: cone.downsample = {} must be 1, 2 or 4", origin, downsample);
-  int msaa = settings.render.msaa;
-  if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8) fail("{}: render.msaa = {} must be 1, 2, 4 or 8", origin, msaa);
+  Settings copy = settings;
+  for (const SettingEntry& entry : settingsTable(copy))
+    std::visit(
+        [&](auto* field) {
+          using T = std::remove_pointer_t<decltype(field)>;
+          if constexpr (std::is_same_v<T, glm::vec3>) {
+            for (int i = 0; i < 3; ++i) check(entry, (*field)[i], origin, true);
+          } else if constexpr (!std::is_same_v<T, bool>) {
+            check(entry, static_cast<double>(*field), origin, std::is_same_v<T, float>);
+          }
+        },
+        entry.value);
+}
+
+std::string settingKey(const Settings& settings, const void* field) {
+  // The table's pointers point into `copy`: the field's offset in `settings` finds the same member there.
+  Settings copy = settings;
+  auto offset = reinterpret_cast<const char*>(field) - reinterpret_cast<const char*>(&settings);
+  const void* target = reinterpret_cast<const char*>(&copy) + offset;
+  for (const SettingEntry& entry : settingsTable(copy)) {
+    bool match = std::visit([&](auto* pointer) { return static_cast<const void*>(pointer) == target; }, entry.value);
+    if (match) return entry.key;
+  }
+  fail("internal error: no setting at offset {}", offset);
 }
 
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin) {
@@ -378,20 +287,20 @@ void applySetting(Settings& settings, const std::string& assignment, const std::
   json value = json::parse(text, nullptr, false);
   if (value.is_discarded()) value = json(text);  // a bare enum name
   assign(*entry, value, origin);
-  validateSettings(settings, origin);
 }
 
 void applySettingsJson(Settings& settings, const std::string& text, const std::string& origin) {
   json document = json::parse(text, nullptr, false);
   if (document.is_discarded()) fail("{}: not valid JSON", origin);
   if (!document.is_object()) fail("{}: the top level must be an object of setting groups", origin);
-  auto table = settingsTable(settings);
+  Settings result = settings;
+  auto table = settingsTable(result);
   for (const auto& [group, members] : document.items()) {
     if (!members.is_object()) fail("{}: '{}' must be an object of settings", origin, group);
     for (const auto& [name, value] : members.items())
       assign(*findEntry(table, group + "." + name, origin), value, origin);
   }
-  validateSettings(settings, origin);
+  settings = result;
 }
 
 void loadSettingsFile(Settings& settings, const std::string& path) {

@@ -1,6 +1,7 @@
-// Renderer settings: plain structs with defaults. Each field's key, range, unit and documentation live in one
-// table (settingsTable), which the JSON reader/writer, `--set key=value` and the viewer's panel all use, so a key
-// means the same everywhere.
+// Renderer settings: plain structs with defaults. Each field's key, type, range or allowed values, unit and
+// documentation live in one table (settingsTable, settings.cpp), through which the JSON reader/writer, `--set
+// key=value` and the viewer's panel all assign and validate, so a key means the same everywhere and its range is
+// written once. The comments here say what a field does; the table says which values it takes.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,44 +9,51 @@
 #include <variant>
 #include <vector>
 
+#include "glsl/shared/types.h"
+
 namespace lucent {
 
 struct ShadowSettings {
   bool enabled = true;
   bool updateEveryFrame = false;  // re-render shadow maps every frame (moving lights, timing); else only on change
-  int resolution = 2048;          // shadow map texels per side, [256, 8192]
-  int maxShadowedLights = 8;      // lights (in scene order) that get shadow maps; the rest are unshadowed, [0, 64]
-  float pcfRadius = 1.5f;         // PCF kernel radius in texels, [0, 4]; 0 = a single hardware-filtered tap
-  float normalOffset = 1.0f;      // receiver offset along its normal, in shadow-map texels, [0, 8]
-  float slopeBias = 2.0f;         // glPolygonOffset factor while rendering the map, [0, 16]
-  float constantBias = 2.0f;      // glPolygonOffset units while rendering the map, [0, 64]
+  int resolution = 2048;          // shadow map texels per side
+  int maxShadowedLights = 8;      // lights (in scene order) that get shadow maps; the rest are unshadowed
+  float pcfRadius = 1.5f;         // PCF kernel radius in texels; 0 = a single hardware-filtered tap
+  float normalOffset = 1.0f;      // receiver offset along its normal, in shadow-map texels
+  float slopeBias = 2.0f;         // glPolygonOffset factor while rendering the map
+  float constantBias = 2.0f;      // glPolygonOffset units while rendering the map
+
+  bool operator==(const ShadowSettings&) const = default;
 };
 
-enum class ToneMapOperator { none, khronosPbrNeutral, aces };
+enum class ToneMapOperator { none = LUCENT_TONEMAP_NONE, khronosPbrNeutral = LUCENT_TONEMAP_KHRONOS_PBR_NEUTRAL, aces = LUCENT_TONEMAP_ACES };
 
 struct ToneMapSettings {
   ToneMapOperator op = ToneMapOperator::khronosPbrNeutral;
-  float exposure = 0.0f;  // exposure compensation in EV (stops), [-20, 20]; the HDR image is scaled by 2^EV
+  float exposure = 0.0f;  // exposure compensation in EV (stops); the HDR image is scaled by 2^EV
+
+  bool operator==(const ToneMapSettings&) const = default;
 };
 
+// What the image shows (render.debugView); the values are the shaders' (glsl/shared/types.h), the names the table's.
 enum class DebugView {
-  final,
-  albedo,
-  normal,
-  roughness,
-  metallic,
-  emissive,
-  depth,
-  shadow,  // G-buffer and direct lighting
-  indirect,
-  indirectDiffuse,
-  indirectSpecular,
-  ambientOcclusion,  // cone-traced terms
-  voxelAlbedo,
-  voxelNormal,
-  voxelEmission,
-  voxelRadiance,  // ray-marched voxel volumes
-  lightCount      // lights per tile (tiled culling), as a heat map
+  final = LUCENT_VIEW_FINAL,
+  albedo = LUCENT_VIEW_ALBEDO,
+  normal = LUCENT_VIEW_NORMAL,
+  roughness = LUCENT_VIEW_ROUGHNESS,
+  metallic = LUCENT_VIEW_METALLIC,
+  emissive = LUCENT_VIEW_EMISSIVE,
+  depth = LUCENT_VIEW_DEPTH,
+  shadow = LUCENT_VIEW_SHADOW,  // G-buffer and direct lighting
+  indirect = LUCENT_VIEW_INDIRECT,
+  indirectDiffuse = LUCENT_VIEW_INDIRECT_DIFFUSE,
+  indirectSpecular = LUCENT_VIEW_INDIRECT_SPECULAR,
+  ambientOcclusion = LUCENT_VIEW_AMBIENT_OCCLUSION,  // cone-traced terms
+  voxelAlbedo = LUCENT_VIEW_VOXEL_ALBEDO,
+  voxelNormal = LUCENT_VIEW_VOXEL_NORMAL,
+  voxelEmission = LUCENT_VIEW_VOXEL_EMISSION,
+  voxelRadiance = LUCENT_VIEW_VOXEL_RADIANCE,  // ray-marched voxel volumes
+  lightCount = LUCENT_VIEW_LIGHT_COUNT         // lights per tile (tiled culling), as a heat map
 };
 
 enum class Voxelizer { rasterizer, compute };
@@ -57,7 +65,7 @@ enum class ConeSet { four, six, nine, sixteen };
 // Voxel cone traced global illumination (engine/voxel).
 struct VoxelSettings {
   bool enabled = true;
-  int resolution = 128;          // voxels per side, a power of two in [32, 512]
+  int resolution = 128;          // voxels per side, a power of two (the table lists the sizes)
   float volumeSize = 0.0f;       // metres per side; 0 fits the scene's bounds (cubic, with a one-voxel margin)
   glm::vec3 volumeCenter{0.0f};  // world centre when volumeSize > 0
   // rasterizer: the hardware rasterizer with conservative rasterization (the OpenGL Insights method); compute: a
@@ -67,7 +75,7 @@ struct VoxelSettings {
       ConservativeMode::automatic;  // rasterizer: automatic is hardware when present, else geometry shader
   // compute voxelizer: shared-memory slots in which a work group of 64 triangles sums its writes per voxel before
   // merging each sum with one compare-and-swap average (fewer retries where triangles share voxels); 0 writes every
-  // voxel with its own compare-and-swap loops, else a power of two in [64, 512] (512 fill the 32 KiB of shared
+  // voxel with its own compare-and-swap loops, else a power of two (512 fill the 32 KiB of shared
   // memory OpenGL guarantees a work group); -1 (automatic): 64 below 512^3, 0 at 512^3, the fastest on an H100
   // (docs/BENCHMARKS.md, runs 11-14: 64^3 1.65 -> 0.49 ms, 256^3 1.61 -> 1.40; at 512^3 a table costs 0.2 ms)
   int groupAverageSlots = -1;
@@ -75,7 +83,7 @@ struct VoxelSettings {
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too
   InjectionMethod injection = InjectionMethod::voxelGather;
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
-  int bounces = 1;  // light bounces in the volume, [1, 2]; 2 cone-traces every voxel once more (voxel_bounce.comp)
+  int bounces = 1;  // light bounces in the volume; 2 cone-traces every voxel once more (voxel_bounce.comp)
   bool revoxelizeEveryFrame = false;  // voxelize, inject and mipmap every frame (the fully dynamic frame; timing)
   // Cones keep to their side of walls thinner than their footprints (slabs up to four voxels thick): a walls pass
   // after each voxelization marks where directional texels meet or hold a slab's two faces, and each cone sample
@@ -84,31 +92,35 @@ struct VoxelSettings {
   // accuracy elsewhere (docs/ACCURACY.md, "Thin walls") and time (cone tracing 5x: docs/BENCHMARKS.md, runs 19-23).
   // Every cone tracer uses it: deferred cone tracing, forward shading and the second bounce (program variants).
   bool thinWalls = false;
+
+  bool operator==(const VoxelSettings&) const = default;
 };
 
 struct ConeSettings {
   bool diffuse = true;   // indirect diffuse (and ambient occlusion) from the diffuse cone set
   bool specular = true;  // indirect specular from one cone along the mirror direction
   ConeSet diffuseCones = ConeSet::six;
-  float apertureScale = 1.0f;        // multiplies every cone's half-angle, [0.25, 2]
-  float stepFactor = 0.5f;           // march step in cone diameters, [0.1, 2]; smaller is slower and more accurate
-  float startOffset = 1.5f;          // cone apex offset along the normal, in voxels, [0, 8]
-  float maxDistance = 2.0f;          // longest cone, as a fraction of the volume's side, [0.01, 2]; 2 > sqrt(3)
+  float apertureScale = 1.0f;        // multiplies every cone's half-angle
+  float stepFactor = 0.5f;           // march step in cone diameters; smaller is slower and more accurate
+  float startOffset = 1.5f;          // cone apex offset along the normal, in voxels
+  float maxDistance = 2.0f;          // longest cone, as a fraction of the volume's side; 2 > sqrt(3)
                                      // reaches anywhere in the volume
   float surfaceLift = 1.0f;          // lifts diffuse-cone samples off the surface's tangent plane by this many
-                                     // footprints (see glsl/lib/cone_trace.glsl), [0, 2]; 0 = the plain cone axis
+                                     // footprints (see glsl/lib/cone_trace.glsl); 0 = the plain cone axis
   bool sceneBounds = false;  // samples beyond the scene's bounds (grown by the start offset and a voxel) keep
                              // their opacity but bring no light: the cubic volume's empty margin holds only coarse
                              // texels that blur what lies inside (both sides of a wall in one). Closes the hollow
                              // shell of assets/two_room_leak_2vox.gltf with thinWalls; off by default, as it also
                              // drops light that surfaces on the bounds give coarse samples beyond them (the dome:
                              // bias -22 -> -38 %; docs/ACCURACY.md, "Scene bounds")
-  float occlusionThreshold = 0.99f;  // stop marching at this opacity, [0.5, 1]; the seed's 0.999 lets colour leak
-  float aoStrength = 0.0f;           // scales indirect light by 1 - aoStrength * AO, [0, 1]; cone tracing already
+  float occlusionThreshold = 0.99f;  // stop marching at this opacity; the seed's 0.999 lets colour leak
+  float aoStrength = 0.0f;           // scales indirect light by 1 - aoStrength * AO; cone tracing already
                                      // accounts for occlusion, so 0 is physically consistent
-  float indirectScale = 1.0f;        // multiplies indirect light, [0, 16]; 1 is energy-correct
+  float indirectScale = 1.0f;        // multiplies indirect light; 1 is energy-correct
   int downsample = 2;  // deferred shading: cones traced for every pixel (1) or for one pixel of each 2x2 (2) or 4x4
                        // (4) block, upsampled with depth and normal weights (cone_upsample_pass.h)
+
+  bool operator==(const ConeSettings&) const = default;
 };
 
 enum class ShadingPath { deferred, forward };
@@ -126,12 +138,12 @@ enum class GBufferPath { raster, visibility };
 enum class VisibilityRasterizer { hardware, compute };
 
 struct RenderSettings {
-  glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel), [0, 1e6]
+  glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel)
   ShadingPath shading = ShadingPath::deferred;  // forward: Forward+ / clustered forward / every light, with MSAA and
                                                 // alpha blending (deferred draws blended materials opaque)
   int msaa = 1;                // forward shading's samples per pixel: 1, 2, 4 or 8 (deferred ignores it)
   DebugView debugView = DebugView::final;
-  int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings, [1, 10000]
+  int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings
   GBufferPath gbuffer = GBufferPath::visibility;  // deferred: a visibility buffer resolved in compute, or the raster G-buffer
   bool visibilityPacking = true;  // visibility G-buffer: draw and triangle in one 32-bit word when they fit (else 64)
   VisibilityRasterizer rasterizer = VisibilityRasterizer::compute;  // visibility G-buffer: what draws it
@@ -145,8 +157,10 @@ struct RenderSettings {
   bool frontToBack = true;
   bool depthPrepass = true;    // raster G-buffer: depth-only pass first, so the G-buffer shades each pixel once
                                // (overdraw is costly on compute-first GPUs); forward shading always has one
-  int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution), [0, 9]
-  int voxelViewDirection = 0;  // voxel radiance view: 0 isotropic base, 1..6 directional +X -X +Y -Y +Z -Z, [0, 6]
+  int voxelViewLevel = 0;      // voxel debug views: mip level (0 = full resolution)
+  int voxelViewDirection = 0;  // voxel radiance view: 0 isotropic base, 1..6 directional +X -X +Y -Y +Z -Z
+
+  bool operator==(const RenderSettings&) const = default;
 };
 
 enum class LightCulling { bruteForce, tiled, clustered };
@@ -164,19 +178,21 @@ struct LightSettings {
   bool depthReduction = false;  // tile depth range by a shared-memory tree reduction instead of atomics
   bool depthMask = true;      // 2.5D culling: a 32-cell mask of the depths a tile's surfaces occupy (Harada 2012)
   int clusterTileSize = 32;   // cluster side in pixels: 16, 32, 64 or 128
-  int clusterSlices = 32;     // exponential depth slices between the near plane and the scene's far side, [1, 128]
+  int clusterSlices = 32;     // exponential depth slices between the near plane and the scene's far side
   bool clusterOccupancy = true;  // only clusters holding a visible surface take lights (off with MSAA or blending)
   LightAssignment assignment = LightAssignment::binned;  // light grid: a work group per cell testing every light,
                                                          // or binned: lights visit only the cells they may touch
                                                          // (64 a work group; past groupCellLimit, one a group)
   int groupCellLimit = 256;   // binned: lights of at most this many candidate cells share a work group, 64 at a
-                              // time; a light with more gets a work group of its own, [0, 1024]
-  int listCapacity = 1 << 24;  // light grid: list entries the pool may hold ([1024, 2^28]; 64 MiB); cells past it
+                              // time; a light with more gets a work group of its own
+  int listCapacity = 1 << 24;  // light grid: list entries the pool may hold (4 B each: 64 MiB); cells past it
                                // shade with every light (counted); the pool is never larger than cells x lights
-  int randomCount = 0;        // random point lights added to the scene, [0, 1048576]
-  int randomSeed = 1;         // their seed (the same seed gives the same lights), [0, 2^31)
-  float randomRange = 0.5f;   // their range in metres (attenuation reaches 0 there), [0, 1e4]
-  float randomIntensity = 0.5f;  // their intensity in candela, [0, 1e6]
+  int randomCount = 0;        // random point lights added to the scene
+  int randomSeed = 1;         // their seed (the same seed gives the same lights)
+  float randomRange = 0.5f;   // their range in metres (attenuation reaches 0 there)
+  float randomIntensity = 0.5f;  // their intensity in candela
+
+  bool operator==(const LightSettings&) const = default;
 };
 
 struct Settings {
@@ -186,6 +202,8 @@ struct Settings {
   VoxelSettings voxel;
   ConeSettings cone;
   LightSettings lights;
+
+  bool operator==(const Settings&) const = default;
 };
 
 // Deferred shading fills its G-buffer from the visibility buffer (VisibilityPass, MaterialBinPass,
@@ -194,24 +212,30 @@ inline bool usesVisibilityGBuffer(const Settings& s) {
   return s.render.shading == ShadingPath::deferred && s.render.gbuffer == GBufferPath::visibility;
 }
 
-// One row of the table: a pointer into a Settings instance plus its metadata.
+// One row of the table: a pointer into a Settings instance plus what values it takes.
 struct SettingEntry {
   std::string key;  // "group.name"
   std::string doc;  // one line: meaning and unit
-  double min = 0, max = 0;
-  std::vector<std::string> choices;  // for enums: names, in enum order
+  double min = 0, max = 0;           // numbers (each component of a vec3): the closed range
+  std::vector<std::string> choices;  // enums: names, indexed by the enum's value
+  std::vector<int> allowed;          // integers that take only these values (ascending; min and max are the ends)
   std::variant<bool*, int*, float*, glm::vec3*> value;
 };
 
 std::vector<SettingEntry> settingsTable(Settings& settings);
 
+// The key of the field at `field` (a member of `settings`), for messages that name a setting; throws if none.
+std::string settingKey(const Settings& settings, const void* field);
+
 // Applies "key=value" (value in JSON syntax or a bare enum name). Throws Error naming `origin` and the key.
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin = "--set");
-void loadSettingsFile(Settings& settings, const std::string& path);
-std::string settingsToJson(const Settings& settings);
-// Checks what one key's range cannot (voxel.resolution must be a power of two).
-void validateSettings(const Settings& settings,
-                      const std::string& origin);  // every key, grouped by struct, pretty-printed
+// Applies a JSON document {"group": {"name": value}}; throws Error naming `origin` and the key. Nothing is applied
+// unless every value is valid.
 void applySettingsJson(Settings& settings, const std::string& json, const std::string& origin);
+void loadSettingsFile(Settings& settings, const std::string& path);
+std::string settingsToJson(const Settings& settings);  // every key, grouped by struct, pretty-printed
+// Checks every field against its table entry (what assigning through the table guarantees); throws Error naming
+// `origin`, the key and the problem. The renderer checks what it is given.
+void validateSettings(const Settings& settings, const std::string& origin);
 
 }  // namespace lucent

@@ -13,8 +13,6 @@ namespace lucent {
 VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings) {
   VoxelVolume v;
   v.resolution = settings.resolution;
-  if (v.resolution < 32 || v.resolution > 512 || (v.resolution & (v.resolution - 1)) != 0)
-    fail("voxel.resolution = {} must be a power of two in [32, 512]", v.resolution);
   glm::vec3 center;
   if (settings.volumeSize > 0.0f) {
     v.size = settings.volumeSize;
