@@ -8,7 +8,7 @@
 #include "gl/debug.h"
 #include "platform/gl_context.h"
 #include "platform/gl_info.h"
-#include "render/passes/lighting_pass.h"
+#include "passes/lighting.h"
 #include "render/renderer.h"
 #include "scene/image_io.h"
 #include "voxel/voxel_volume.h"

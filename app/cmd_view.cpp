@@ -365,7 +365,7 @@ class Viewer {
     VoxelVolume* v = renderer_->voxels();
     if (!v) return;
     std::vector<uint32_t> data(static_cast<size_t>(v->resolution) * v->resolution * v->resolution);
-    glGetTextureImage(v->albedo.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(data.size() * 4),
+    glGetTextureImage(renderer_->resources().texture(Res::voxelAlbedo).get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(data.size() * 4),
                       data.data());
     statistics_.voxelsOccupied = std::count_if(data.begin(), data.end(), [](uint32_t x) { return (x >> 24) != 0; });
   }

@@ -9,44 +9,49 @@ add_library(lucent_engine STATIC
   gl/resources.cpp
   gl/timer.cpp
   metrics/image_metrics.cpp
+  passes/cone_gbuffer.cpp
+  passes/cone_trace.cpp
+  passes/cone_upsample.cpp
+  passes/depth_prepass.cpp
+  passes/forward.cpp
+  passes/gbuffer.cpp
+  passes/gbuffer_resolve.cpp
+  passes/inject.cpp
+  passes/light_grid_assign.cpp
+  passes/light_grid_cells.cpp
+  passes/lighting.cpp
+  passes/material_bins.cpp
+  passes/registry.cpp
+  passes/shadow.cpp
+  passes/targets.cpp
+  passes/tonemap.cpp
+  passes/visibility.cpp
+  passes/visibility_raster.cpp
+  passes/voxel_bounce.cpp
+  passes/voxel_debug.cpp
+  passes/voxel_mip.cpp
+  passes/voxel_walls.cpp
+  passes/voxelize.cpp
   platform/egl_context.cpp
   platform/gl_info.cpp
   platform/window_context.cpp
   shader/preprocessor.cpp
   shader/program.cpp
   scene/gltf_loader.cpp
-  lighting/forward_pass.cpp
-  lighting/light_assign_pass.cpp
-  lighting/light_grid.cpp
-  lighting/light_grid_cells_pass.cpp
   render/camera.cpp
   render/draw_chunks.cpp
+  render/frame_graph.cpp
   render/gpu_scene.cpp
+  render/light_grid.cpp
+  render/lights.cpp
   render/renderer.cpp
   render/settings.cpp
-  render/passes/depth_prepass.cpp
-  render/passes/gbuffer_pass.cpp
-  render/passes/gbuffer_resolve_pass.cpp
-  render/passes/material_bin_pass.cpp
-  render/passes/visibility_pass.cpp
-  render/passes/visibility_raster_pass.cpp
-  render/passes/lighting_pass.cpp
-  render/passes/shadow_pass.cpp
-  render/passes/tonemap_pass.cpp
   reference/path_tracer.cpp
   ui/camera_controller.cpp
   ui/performance_panel.cpp
   ui/settings_panel.cpp
   voxel/cone_sets.cpp
-  voxel/cone_gbuffer_pass.cpp
-  voxel/cone_trace_pass.cpp
-  voxel/cone_upsample_pass.cpp
-  voxel/inject_pass.cpp
-  voxel/mip_pass.cpp
-  voxel/voxel_debug_pass.cpp
   voxel/voxel_volume.cpp
-  voxel/voxelize_pass.cpp
-  voxel/wall_pass.cpp
   ${LUCENT_EMBEDDED_CPP})
 add_library(lucent::engine ALIAS lucent_engine)
 

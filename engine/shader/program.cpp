@@ -30,15 +30,18 @@ std::string infoLog(GLuint object, bool isProgram) {
 
 }  // namespace
 
-Program::Program(const std::string& label, const std::vector<std::string>& stageFiles,
-                 const std::vector<std::string>& defines) {
+Program::Program(const ProgramDesc& desc) {
+  const std::string& label = desc.label;
+  std::vector<std::string> defines;
+  for (const Define& define : desc.defines) defines.push_back(define.text());
+  std::vector<bool> mentioned(desc.defines.size(), false);
   GLuint program = glCreateProgram();
   handle_ = Handle<detail::deleteProgram>(program);
   std::vector<GLuint> shaders;
   auto cleanup = [&] {
     for (GLuint shader : shaders) glDeleteShader(shader);
   };
-  for (const std::string& path : stageFiles) {
+  for (const std::string& path : desc.stages) {
     GLenum stage = stageOf(path);
     ExpandedShader expanded;
     try {
@@ -47,6 +50,11 @@ Program::Program(const std::string& label, const std::vector<std::string>& stage
       cleanup();
       throw;
     }
+    // The expanded text starts with the defines themselves: look for the name after them.
+    size_t body = expanded.source.find("#line");
+    for (size_t i = 0; i < desc.defines.size(); ++i)
+      if (body != std::string::npos && expanded.source.find(desc.defines[i].name(), body) != std::string::npos)
+        mentioned[i] = true;
     GLuint shader = glCreateShader(stage);
     shaders.push_back(shader);
     const char* text = expanded.source.c_str();
@@ -62,6 +70,11 @@ Program::Program(const std::string& label, const std::vector<std::string>& stage
     }
     glAttachShader(program, shader);
   }
+  for (size_t i = 0; i < desc.defines.size(); ++i)
+    if (!mentioned[i]) {
+      cleanup();
+      fail("program {}: variant {} is read by none of its stages", label, desc.defines[i].name());
+    }
   glLinkProgram(program);
   cleanup();
   GLint ok = GL_FALSE;

@@ -6,17 +6,45 @@
 
 #include "core/error.h"
 #include "glsl/shared/bindings.h"
+#include "passes/pass.h"
 #include "platform/gl_info.h"
+#include "render/frame_graph.h"
+#include "voxel/cone_sets.h"
 
 namespace lucent {
 
-VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings) {
+VoxelVolume createVoxelVolume(const Scene& scene, const Settings& settings) {
   VoxelVolume v;
-  v.resolution = settings.resolution;
+  for (const Material& m : scene.materials)
+    if (m.emits())
+      v.emissionScale = std::max(
+          v.emissionScale, m.emissiveStrength * std::max({m.emissiveFactor.x, m.emissiveFactor.y, m.emissiveFactor.z}));
+  v.hasEmission =
+      std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.emits(); });
+  v.dummy = gl::Texture("voxel absent 1^3", {GL_TEXTURE_3D, GL_R32UI, 1, 1, 1, 1});
+  v.trilinear = gl::Sampler("voxel trilinear");
+  v.trilinear.set(GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  v.trilinear.set(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // Clamp to edge, not to a transparent border: a wall on the volume's boundary must stay opaque to samples that
+  // straddle the boundary, or coarse cones tunnel out of closed rooms.
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) v.trilinear.set(wrap, GL_CLAMP_TO_EDGE);
+  v.nearest = gl::Sampler("voxel nearest");
+  v.nearest.set(GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+  v.nearest.set(GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  v.uniforms = gl::Buffer("voxel uniforms", sizeof(gpu::VoxelUniforms));
+  gpu::VoxelStats zero{};
+  v.stats = gl::Buffer("voxel stats", sizeof(zero), &zero, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+  placeVoxelVolume(v, scene, settings);
+  return v;
+}
+
+void placeVoxelVolume(VoxelVolume& v, const Scene& scene, const Settings& settings) {
+  const VoxelSettings& s = settings.voxel;
+  v.resolution = s.resolution;
   glm::vec3 center;
-  if (settings.volumeSize > 0.0f) {
-    v.size = settings.volumeSize;
-    center = settings.volumeCenter;
+  if (s.volumeSize > 0.0f) {
+    v.size = s.volumeSize;
+    center = s.volumeCenter;
   } else {
     Bounds bounds = scene.bounds;
     if (bounds.empty()) bounds.extend(glm::vec3(-0.5f)), bounds.extend(glm::vec3(0.5f));
@@ -27,14 +55,16 @@ VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings)
   }
   v.voxelSize = v.size / static_cast<float>(v.resolution);
   v.min = center - glm::vec3(0.5f * v.size);
-
+  v.directionalLevels = gl::mipLevelCount(v.resolution / 2, v.resolution / 2, v.resolution / 2);
   bool hardware = hasExtension("GL_NV_conservative_raster");
-  switch (settings.conservative) {
+  switch (s.conservative) {
     case ConservativeMode::automatic:
       v.conservativeMode = hardware ? LUCENT_CONSERVATIVE_HARDWARE : LUCENT_CONSERVATIVE_GEOMETRY_SHADER;
       break;
     case ConservativeMode::hardware:
-      if (!hardware) fail("voxel.conservative = hardware needs GL_NV_conservative_raster, which this GL lacks");
+      if (!hardware)
+        fail("{} = hardware needs GL_NV_conservative_raster, which this GL lacks",
+             settingKey(settings, &settings.voxel.conservative));
       v.conservativeMode = LUCENT_CONSERVATIVE_HARDWARE;
       break;
     case ConservativeMode::geometryShader:
@@ -44,94 +74,66 @@ VoxelVolume createVoxelVolume(const Scene& scene, const VoxelSettings& settings)
       v.conservativeMode = LUCENT_CONSERVATIVE_OFF;
       break;
   }
-  v.injection = settings.injection;
-  v.mipFilter = settings.mipFilter;
-
-  for (const Material& m : scene.materials)
-    if (m.emits())
-      v.emissionScale = std::max(
-          v.emissionScale, m.emissiveStrength * std::max({m.emissiveFactor.x, m.emissiveFactor.y, m.emissiveFactor.z}));
-  v.hasEmission =
-      std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.emits(); });
-
-  int r = v.resolution;
-  auto volume = [&](const char* name, GLenum format, int res, int levels) {
-    return gl::Texture(fmt::format("voxel {} {}^3", name, res), {GL_TEXTURE_3D, format, res, res, res, levels});
-  };
-  v.albedo = volume("albedo", GL_R32UI, r, 1);
-  v.normal = volume("normal", GL_R32UI, r, 1);
-  if (v.hasEmission) v.emission = volume("emission", GL_R32UI, r, 1);
-  if (v.injection == InjectionMethod::shadowMapScatter) v.visibility = volume("visibility", GL_R32UI, r, 1);
-  v.radiance = volume("radiance", GL_RGBA16F, r, 1);
-  if (v.mipFilter != MipFilter::none) v.filtered = volume("filtered radiance", GL_RGBA16F, r, 1);
-  v.directionalLevels = gl::mipLevelCount(r / 2, r / 2, r / 2);
-  const char* names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
-  for (int d = 0; d < 6; ++d)
-    v.directional[static_cast<size_t>(d)] =
-        gl::Texture(fmt::format("voxel directional {} {}^3", names[d], r / 2),
-                    {GL_TEXTURE_3D, GL_RGBA16F, r / 2, r / 2, r / 2, v.directionalLevels});
-  if (settings.thinWalls) {
-    v.walls = gl::Texture(fmt::format("voxel walls {}^3", r / 2),
-                          {GL_TEXTURE_3D, GL_RG32UI, r / 2, r / 2, r / 2, v.directionalLevels});
-    v.wallFlags = gl::Texture(fmt::format("voxel wall flags {}^3", r / 2),
-                              {GL_TEXTURE_3D, GL_RG32UI, r / 2, r / 2, r / 2, v.directionalLevels});
-  }
-  v.dummy = volume("absent", GL_R32UI, 1, 1);
-
-  v.trilinear = gl::Sampler("voxel trilinear");
-  v.trilinear.set(GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  v.trilinear.set(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  // Clamp to edge, not to a transparent border: a wall on the volume's boundary must stay opaque to samples that
-  // straddle the boundary, or coarse cones tunnel out of closed rooms.
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) v.trilinear.set(wrap, GL_CLAMP_TO_EDGE);
-
-  v.nearest = gl::Sampler("voxel nearest");
-  v.nearest.set(GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
-  v.nearest.set(GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-
-  v.uniforms = gl::Buffer("voxel uniforms", sizeof(gpu::VoxelUniforms));
-  gpu::VoxelStats zero{};
-  v.stats = gl::Buffer("voxel stats", sizeof(zero), &zero, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
-  return v;
 }
 
-void bindVoxelTextures(const VoxelVolume& v) {
-  glBindTextureUnit(LUCENT_TEX_VOXEL_RADIANCE, v.traceRadiance().get());
+void updateVoxelUniforms(VoxelVolume& v, const Settings& settings, const GpuScene& scene, uint32_t lightCount) {
+  const ConeSettings& c = settings.cone;
+  const DiffuseCones& cones = diffuseCones(c.diffuseCones);
+  gpu::VoxelUniforms u{};
+  u.volumeMin = glm::vec4(v.min, v.voxelSize);
+  u.volume = glm::vec4(static_cast<float>(v.resolution), 1.0f / static_cast<float>(v.resolution), v.size,
+                       static_cast<float>(v.directionalLevels));
+  u.modes = glm::uvec4(
+      static_cast<uint32_t>(v.conservativeMode),
+      settings.voxel.injection == InjectionMethod::shadowMapScatter ? LUCENT_INJECT_SCATTER : LUCENT_INJECT_GATHER,
+      v.hasEmission ? 1u : 0u, lightCount);
+  u.emission = glm::vec4(v.emissionScale, 0.0f, 0.0f, 0.0f);
+  u.cone = glm::vec4(c.startOffset, c.stepFactor, c.maxDistance * v.size, c.occlusionThreshold);
+  u.coneShape = glm::vec4(std::tan(std::min(cones.halfAngle * c.apertureScale, 1.45f)), c.apertureScale,
+                          static_cast<float>(cones.axes.size()), c.aoStrength);
+  u.toggles =
+      glm::uvec4(c.diffuse ? 1u : 0u, c.specular ? 1u : 0u, static_cast<uint32_t>(settings.render.voxelViewLevel),
+                 static_cast<uint32_t>(settings.render.voxelViewDirection));
+  u.sky = glm::vec4(settings.render.background, c.surfaceLift);
+  u.voxelization = glm::uvec4(settings.voxel.exactCoverage ? 1u : 0u, 0u, 0u, 0u);
+  // Beyond this box cone samples bring no light (cone.sceneBounds): the draws' current bounds grown by a voxel
+  // (conservative voxelization reaches one past a triangle) and the start offset (a surface on the bounds starts its
+  // cones inside), in volume coordinates; the whole volume without cone.sceneBounds or geometry.
+  glm::vec3 sceneMin(0.0f), sceneMax(1.0f);
+  if (c.sceneBounds) {
+    Bounds drawn;
+    for (const DrawItem& d : scene.draws()) drawn.extend(d.worldBounds);
+    if (!drawn.empty()) {
+      float margin = (1.0f + c.startOffset) * v.voxelSize;
+      sceneMin = glm::clamp((drawn.min - margin - v.min) / v.size, 0.0f, 1.0f);
+      sceneMax = glm::clamp((drawn.max + margin - v.min) / v.size, 0.0f, 1.0f);
+    }
+  }
+  u.sceneMin = glm::vec4(sceneMin, 0.0f);
+  u.sceneMax = glm::vec4(sceneMax, 0.0f);
+  for (size_t i = 0; i < cones.axes.size(); ++i) u.coneDirections[i] = glm::vec4(cones.axes[i], cones.weights[i]);
+  v.uniforms.update(&u, sizeof(u));
+  glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_VOXEL, v.uniforms.get());
+}
+
+Res traceRadiance(const Settings& settings) {
+  return settings.voxel.mipFilter != MipFilter::none ? Res::voxelFiltered : Res::voxelRadiance;
+}
+
+void bindVoxelTextures(const Frame& frame) {
+  const VoxelVolume& v = *frame.voxels;
+  const FrameResources& r = frame.resources;
+  glBindTextureUnit(LUCENT_TEX_VOXEL_RADIANCE, r.texture(traceRadiance(frame.settings)).get());
   glBindSampler(LUCENT_TEX_VOXEL_RADIANCE, v.trilinear.get());
   GLuint textures[6], samplers[6];
   for (int d = 0; d < 6; ++d) {
-    textures[d] = v.directional[static_cast<size_t>(d)].get();
+    textures[d] = r.texture(Res::voxelDirectional, d).get();
     samplers[d] = v.trilinear.get();
   }
   glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, textures);
   glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, samplers);
-  glBindTextureUnit(LUCENT_TEX_VOXEL_WALLS, v.wallFlags ? v.wallFlags.get() : v.dummy.get());
+  glBindTextureUnit(LUCENT_TEX_VOXEL_WALLS, r.has(Res::voxelWallFlags) ? r.texture(Res::voxelWallFlags).get() : v.dummy.get());
   glBindSampler(LUCENT_TEX_VOXEL_WALLS, v.nearest.get());
-}
-
-bool voxelVolumeChanged(const VoxelSettings& a, const VoxelSettings& b) {
-  return a.enabled != b.enabled || a.resolution != b.resolution || a.volumeSize != b.volumeSize ||
-         a.exactCoverage != b.exactCoverage || a.volumeCenter != b.volumeCenter || a.conservative != b.conservative ||
-         a.injection != b.injection || a.mipFilter != b.mipFilter || a.voxelizer != b.voxelizer ||
-         a.thinWalls != b.thinWalls;
-}
-
-std::vector<std::pair<std::string, size_t>> VoxelVolume::memory() const {
-  std::vector<std::pair<std::string, size_t>> out;
-  out.emplace_back(fmt::format("voxel albedo {}^3 (r32ui)", resolution), albedo.bytes());
-  out.emplace_back(fmt::format("voxel normal {}^3 (r32ui)", resolution), normal.bytes());
-  if (emission) out.emplace_back(fmt::format("voxel emission {}^3 (r32ui)", resolution), emission.bytes());
-  if (visibility) out.emplace_back(fmt::format("voxel visibility {}^3 (r32ui)", resolution), visibility.bytes());
-  out.emplace_back(fmt::format("voxel radiance {}^3 (RGBA16F)", resolution), radiance.bytes());
-  if (filtered) out.emplace_back(fmt::format("voxel filtered radiance {}^3", resolution), filtered.bytes());
-  size_t directionalBytes = 0;
-  for (const gl::Texture& t : directional) directionalBytes += t.bytes();
-  out.emplace_back(fmt::format("voxel directional 6 x {}^3 + mips", resolution / 2), directionalBytes);
-  if (walls) out.emplace_back(fmt::format("voxel walls {}^3 + mips (RG32UI)", resolution / 2), walls.bytes());
-  if (wallFlags)
-    out.emplace_back(fmt::format("voxel wall flags {}^3 + mips (RG32UI)", resolution / 2), wallFlags.bytes());
-  if (largeTriangles) out.emplace_back("compute voxelizer: large-triangle list", largeTriangles.bytes());
-  return out;
 }
 
 }  // namespace lucent

@@ -38,7 +38,7 @@ in VertexOut {
   centroid vec3 position;
 } vin;
 
-layout(location = 0) out vec4 outColor;  // premultiplied linear radiance, alpha
+layout(location = LUCENT_OUT_COLOR) out vec4 outColor;  // premultiplied linear radiance, alpha
 
 void main() {
   GpuMaterial material = materials[draws[drawIndex].indices.x];

@@ -14,14 +14,14 @@ in VertexOut {
   vec3 position;
 } vin;
 
-layout(location = 0) out vec4 outAlbedo;    // rgb base colour (sRGB-encoded storage), a occlusion
-layout(location = 1) out vec4 outNormal;    // xy octahedral normal, z roughness, w metallic
-layout(location = 2) out vec3 outEmissive;  // emitted radiance
+layout(location = LUCENT_OUT_GBUFFER_ALBEDO) out vec4 outAlbedo;    // rgb base colour (sRGB-encoded storage), a occlusion
+layout(location = LUCENT_OUT_GBUFFER_NORMAL) out vec4 outNormal;    // xy octahedral normal, z roughness, w metallic
+layout(location = LUCENT_OUT_GBUFFER_EMISSIVE) out vec3 outEmissive;  // emitted radiance
 #ifdef LUCENT_CONE_GBUFFER
 // Forward shading's cone g-buffer (cone_gbuffer_pass.h): the fragment's own depth, which forward.frag compares with
 // its gl_FragCoord.z to tell whether the cones were traced for its surface (the same interpolation on both sides;
 // against the depth buffer's value a fifth of Sponza's fragments differed by over 0.1 % on an H100).
-layout(location = 3) out float outFragmentDepth;
+layout(location = LUCENT_OUT_FRAGMENT_DEPTH) out float outFragmentDepth;
 #endif
 
 void main() {

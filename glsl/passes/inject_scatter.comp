@@ -13,8 +13,8 @@ layout(binding = LUCENT_IMG_VOXEL_ALBEDO, r32ui) uniform readonly uimage3D voxel
 layout(binding = LUCENT_IMG_VOXEL_VISIBILITY, r32ui) uniform uimage3D voxelVisibility;
 layout(std430, binding = LUCENT_SSBO_VOXEL_STATS) buffer VoxelStatsBlock { VoxelStats voxelStats; };
 
-layout(location = 0) uniform int shadowLayer;
-layout(location = 1) uniform uint lightBit;
+layout(location = LUCENT_LOC_SCATTER_LAYER) uniform int shadowLayer;
+layout(location = LUCENT_LOC_SCATTER_LIGHT_BIT) uniform uint lightBit;
 
 void main() {
   ivec2 texel = ivec2(gl_GlobalInvocationID.xy);

@@ -16,7 +16,7 @@ layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 layout(location = LUCENT_LOC_TRIANGLE_OFFSET) uniform uint triangleOffset;  // the chunk's first (render/draw_chunks.h)
 
 in vec2 texcoord;
-layout(location = 0) out uvec2 outVisibility;
+layout(location = LUCENT_OUT_COLOR) out uvec2 outVisibility;
 
 void main() {
 #ifdef LUCENT_ALPHA_MASKED

@@ -7,8 +7,8 @@
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
 
 layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform sampler3D source;
-layout(binding = 0, rgba16f) uniform writeonly image3D filtered;
-layout(location = 0) uniform int gaussian;  // 1: binomial weights, 0: box
+layout(binding = LUCENT_IMG_VOXEL_FILTERED, rgba16f) uniform writeonly image3D filtered;
+layout(location = LUCENT_LOC_FILTER_GAUSSIAN) uniform int gaussian;  // 1: binomial weights, 0: box
 
 void main() {
   ivec3 p = ivec3(gl_GlobalInvocationID);

@@ -7,13 +7,13 @@
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
 
 layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D directional[6];
-layout(binding = 0, rgba16f) uniform writeonly image3D outPX;
-layout(binding = 1, rgba16f) uniform writeonly image3D outNX;
-layout(binding = 2, rgba16f) uniform writeonly image3D outPY;
-layout(binding = 3, rgba16f) uniform writeonly image3D outNY;
-layout(binding = 4, rgba16f) uniform writeonly image3D outPZ;
-layout(binding = 5, rgba16f) uniform writeonly image3D outNZ;
-layout(location = 0) uniform int sourceLevel;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 0, rgba16f) uniform writeonly image3D outPX;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 1, rgba16f) uniform writeonly image3D outNX;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 2, rgba16f) uniform writeonly image3D outPY;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 3, rgba16f) uniform writeonly image3D outNY;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 4, rgba16f) uniform writeonly image3D outPZ;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 5, rgba16f) uniform writeonly image3D outNZ;
+layout(location = LUCENT_LOC_SOURCE_LEVEL) uniform int sourceLevel;
 
 vec4 integrate(int direction, ivec3 p) {
   vec4 children[8];

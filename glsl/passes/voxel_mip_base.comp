@@ -7,12 +7,12 @@
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
 
 layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform sampler3D source;
-layout(binding = 0, rgba16f) uniform writeonly image3D outPX;
-layout(binding = 1, rgba16f) uniform writeonly image3D outNX;
-layout(binding = 2, rgba16f) uniform writeonly image3D outPY;
-layout(binding = 3, rgba16f) uniform writeonly image3D outNY;
-layout(binding = 4, rgba16f) uniform writeonly image3D outPZ;
-layout(binding = 5, rgba16f) uniform writeonly image3D outNZ;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 0, rgba16f) uniform writeonly image3D outPX;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 1, rgba16f) uniform writeonly image3D outNX;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 2, rgba16f) uniform writeonly image3D outPY;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 3, rgba16f) uniform writeonly image3D outNY;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 4, rgba16f) uniform writeonly image3D outPZ;
+layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 5, rgba16f) uniform writeonly image3D outNZ;
 
 void main() {
   ivec3 p = ivec3(gl_GlobalInvocationID);

@@ -12,7 +12,7 @@ layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, loc
 
 layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform usampler3D walls;
 layout(binding = LUCENT_IMG_VOXEL_WALLS_OUT, rg32ui) uniform writeonly uimage3D outFlags;
-layout(location = 0) uniform int level;
+layout(location = LUCENT_LOC_SOURCE_LEVEL) uniform int level;
 
 // Texels `upper` and `lower` (its low neighbour along the axis) are separated when each holds a wall within two
 // voxels of the face they share, lower's facing -axis and upper's +axis: a slab's two faces stand between their
@@ -80,7 +80,7 @@ layout(binding = LUCENT_IMG_VOXEL_NORMAL, r32ui) uniform readonly uimage3D voxel
 int sourceLevelOf() { return 0; }  // level 0 is two voxels wide
 #else
 layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform usampler3D walls;
-layout(location = 0) uniform int sourceLevel;
+layout(location = LUCENT_LOC_SOURCE_LEVEL) uniform int sourceLevel;
 int sourceLevelOf() { return sourceLevel + 1; }  // this level: 2^(level + 1) voxels wide
 #endif
 layout(binding = LUCENT_IMG_VOXEL_WALLS_OUT, rg32ui) uniform writeonly uimage3D outWalls;

@@ -65,6 +65,7 @@
 #define LUCENT_IMG_VOXEL_RADIANCE 3
 #define LUCENT_IMG_VOXEL_VISIBILITY 4
 #define LUCENT_IMG_VOXEL_MIP_OUT 0   // 6 units: directional outputs 0..5
+#define LUCENT_IMG_VOXEL_FILTERED 0  // voxel filter: the filtered radiance it writes
 #define LUCENT_IMG_VOXEL_DEBUG_OUT 5
 #define LUCENT_IMG_VOXEL_WALLS_OUT 5  // walls pass: the walls or wall flags level it writes
 #define LUCENT_IMG_INDIRECT_DIFFUSE 0
@@ -94,6 +95,17 @@
 #define LUCENT_LOC_RASTER_CLIP_CAPACITY 15  // compute rasterizer: entries the clip list holds
 #define LUCENT_LOC_FORWARD_TRACED 16        // forward shading with GI: 1 reads the indirect light the cone passes
                                             // traced for this pixel (opaque draws), 0 traces per fragment (blended)
+#define LUCENT_LOC_SOURCE_LEVEL 17          // voxel mipmaps and walls: the level a dispatch reads (or writes flags of)
+#define LUCENT_LOC_FILTER_GAUSSIAN 18       // voxel filter: 1 binomial weights, 0 box
+#define LUCENT_LOC_SCATTER_LAYER 19         // scatter injection: the shadow-map layer a dispatch reads
+#define LUCENT_LOC_SCATTER_LIGHT_BIT 20     // scatter injection: that layer's light's bit in the visibility volume
+
+// Fragment outputs (the colour attachment each writes)
+#define LUCENT_OUT_COLOR 0             // visibility ids, forward radiance
+#define LUCENT_OUT_GBUFFER_ALBEDO 0
+#define LUCENT_OUT_GBUFFER_NORMAL 1
+#define LUCENT_OUT_GBUFFER_EMISSIVE 2
+#define LUCENT_OUT_FRAGMENT_DEPTH 3    // cone g-buffer: the fragment's own depth
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0

@@ -40,7 +40,7 @@ void expectLayout(GLuint program, GLenum interface, const std::string& prefix, c
 }
 
 TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
-  gl::Program program("layout test", {"tests/layout.comp"});
+  gl::Program program({"layout test", {"tests/layout.comp"}, {}});
   expectLayout(program.get(), GL_UNIFORM, "frame.",
                {{"view", offsetof(FrameUniforms, view)},
                 {"projection", offsetof(FrameUniforms, projection)},

@@ -9,8 +9,8 @@
 
 #include "glsl/shared/light_grid.h"
 #include "gpu_test.h"
-#include "lighting/light_grid.h"
-#include "render/passes/lighting_pass.h"
+#include "render/light_grid.h"
+#include "passes/lighting.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 

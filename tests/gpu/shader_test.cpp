@@ -31,7 +31,7 @@ TEST_F(ShaderTest, EveryProgramCompilesAndLinks) {
   EXPECT_GE(programs.size(), 5u);
   for (const auto& [name, stages] : programs) {
     SCOPED_TRACE(name);
-    EXPECT_NO_THROW({ gl::Program program(name, stages); });
+    EXPECT_NO_THROW({ gl::Program program({name, stages, {}}); });
   }
 }
 
@@ -44,7 +44,7 @@ TEST_F(ShaderTest, CompileErrorNamesTheIncludedFileAndLine) {
   std::ofstream(dir / "lib/broken.glsl") << "// line 1\n// line 2\nfloat f() { return undeclaredThing; }\n";
   setenv("LUCENT_GLSL_DIR", dir.c_str(), 1);
   try {
-    gl::Program program("broken", {"passes/broken.comp"});
+    gl::Program program({"broken", {"passes/broken.comp"}, {}});
     ADD_FAILURE() << "compiled";
   } catch (const Error& error) {
     EXPECT_NE(std::string(error.what()).find("glsl/lib/broken.glsl:3:"), std::string::npos) << error.what();

@@ -14,7 +14,8 @@
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 #include "shader/program.h"
-#include "voxel/mip_pass.h"
+#include "passes/voxel_mip.h"
+#include "render/frame_graph.h"
 
 namespace lucent {
 namespace {
@@ -87,7 +88,7 @@ VoxelSet gpuVoxels(const std::vector<std::array<glm::dvec3, 3>>& triangles, int 
   applySetting(settings, std::string("voxel.exactCoverage=") + (exact ? "true" : "false"));
   Renderer renderer(scene, settings);
   renderer.render(sceneCamera(scene, -1, 1.0f), 8, 8);
-  std::vector<uint32_t> albedo = readVolume(renderer.voxels()->albedo);
+  std::vector<uint32_t> albedo = readVolume(renderer.resources().texture(Res::voxelAlbedo));
   VoxelSet out;
   for (int z = 0; z < resolution; ++z)
     for (int y = 0; y < resolution; ++y)
@@ -186,7 +187,7 @@ glm::dvec3 testColor(uint32_t i) {
 }
 
 TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
-  gl::Program program("voxel average test", {"tests/voxel_average.comp"});
+  gl::Program program({"voxel average test", {"tests/voxel_average.comp"}, {}});
   gl::Texture target("average target", {GL_TEXTURE_3D, GL_R32UI, 1, 1, 1, 1});
   gl::Texture second("second average target", {GL_TEXTURE_3D, GL_R32UI, 1, 1, 1, 1});
   gpu::VoxelStats zero{};
@@ -271,7 +272,7 @@ TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
   Scene scene = b.build();
   Settings settings;
   applySetting(settings, "voxel.resolution=32");
-  VoxelVolume volume = createVoxelVolume(scene, settings.voxel);
+  VoxelVolume volume = createVoxelVolume(scene, settings);
   // Random premultiplied radiance: opacity 0, 1 or in between, colour <= opacity * 4 (HDR).
   std::mt19937 random(7);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -281,18 +282,34 @@ TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
     float a = r < 0.4f ? 0.0f : r < 0.7f ? 1.0f : unit(random);
     t = glm::vec4(unit(random) * 4.0f * a, unit(random) * 4.0f * a, unit(random) * 4.0f * a, a);
   }
-  // Round to half floats first, as the GPU stores them, so the CPU integrates the same inputs.
-  glTextureSubImage3D(volume.radiance.get(), 0, 0, 0, 0, 32, 32, 32, GL_RGBA, GL_FLOAT, base.data());
-  glGetTextureImage(volume.radiance.get(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(base.size() * 16), base.data());
-
+  // A graph of two passes: one that creates the radiance volume and uploads `base`, then the mip pass.
+  struct UploadRadiance final : Pass {
+    Texels* texels = nullptr;
+    const char* name() const override { return "upload radiance"; }
+    bool enabled(const Frame&) const override { return true; }
+    void declare(PassBuilder& b, const Frame&) const override {
+      b.create(Res::voxelRadiance, texture3D("test radiance", GL_RGBA16F, 32));
+    }
+    void execute(Frame& frame) override {
+      // Round to half floats first, as the GPU stores them, so the CPU integrates the same inputs.
+      GLuint radiance = frame.resources.texture(Res::voxelRadiance).get();
+      glTextureSubImage3D(radiance, 0, 0, 0, 0, 32, 32, 32, GL_RGBA, GL_FLOAT, texels->data());
+      glGetTextureImage(radiance, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(texels->size() * 16), texels->data());
+    }
+    std::vector<gl::ProgramDesc> programs() const override { return {}; }
+  };
+  auto upload = std::make_unique<UploadRadiance>();
+  upload->texels = &base;
+  FrameGraph graph;
+  graph.add(std::move(upload));
+  graph.add(std::make_unique<VoxelMipPass>());
   GpuScene gpuScene(scene);
   gl::GpuTimers timers;
-  FrameTargets targets;
-  ShadowMaps shadows;
   gpu::FrameUniforms uniforms{};
-  Frame frame{settings, gpuScene, timers, targets, shadows, uniforms, &volume, nullptr};
-  VoxelMipPass pass;
-  pass.execute(frame);
+  ShadowViews shadows;
+  Frame frame{settings, gpuScene, timers, graph.resources(), uniforms, 8, 8, shadows, &volume};
+  graph.run(frame, {});
+  ASSERT_EQ(graph.ranLastFrame(), (std::vector<std::string>{"upload radiance", "voxel mipmaps"}));
 
   for (int d = 0; d < 6; ++d) {
     Texels level = base;
@@ -301,7 +318,7 @@ TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
       level = cpuIntegrate(level, size, d);
       size /= 2;
       Texels gpu(level.size());
-      glGetTextureImage(volume.directional[static_cast<size_t>(d)].get(), l, GL_RGBA, GL_FLOAT,
+      glGetTextureImage(graph.resources().texture(Res::voxelDirectional, d).get(), l, GL_RGBA, GL_FLOAT,
                         static_cast<GLsizei>(gpu.size() * 16), gpu.data());
       double worst = 0;
       for (size_t i = 0; i < gpu.size(); ++i)
@@ -643,7 +660,8 @@ TEST_F(VoxelTest, MovingADynamicNodeMatchesAFullVoxelizationOfTheMovedScene) {
     Scene moved = build(offset, nullptr);
     Renderer fresh(moved, settings);
     fresh.render(view, 8, 8);
-    std::vector<uint32_t> a = readVolume(moving.voxels()->albedo), b = readVolume(fresh.voxels()->albedo);
+    std::vector<uint32_t> a = readVolume(moving.resources().texture(Res::voxelAlbedo)),
+                          b = readVolume(fresh.resources().texture(Res::voxelAlbedo));
     ASSERT_EQ(a.size(), b.size());
     size_t occupied = 0, differ = 0;
     for (size_t i = 0; i < a.size(); ++i) {
@@ -679,8 +697,10 @@ TEST_F(VoxelTest, ComputeVoxelizerMatchesTheRasterizer) {
     applySetting(settings, std::string("voxel.voxelizer=") + voxelizer);
     Renderer renderer(scene, settings);
     renderer.render(sceneCamera(scene, 0, 1.0f), 8, 8);
-    const VoxelVolume& v = *renderer.voxels();
-    return std::array<std::vector<uint32_t>, 3>{readVolume(v.albedo), readVolume(v.normal), readVolume(v.emission)};
+    const FrameResources& r = renderer.resources();
+    return std::array<std::vector<uint32_t>, 3>{readVolume(r.texture(Res::voxelAlbedo)),
+                                                readVolume(r.texture(Res::voxelNormal)),
+                                                readVolume(r.texture(Res::voxelEmission))};
   };
   auto raster = volumes("rasterizer"), compute = volumes("compute");
   for (int volume = 0; volume < 3; ++volume) {
@@ -752,7 +772,7 @@ TEST_F(VoxelTest, GroupAveragesGiveEachVoxelTheMeanOfItsTriangles) {
     applySetting(settings, "voxel.groupAverageSlots=" + std::to_string(slots));
     Renderer renderer(scene, settings);
     renderer.render(sceneCamera(scene, -1, 1.0f), 8, 8);
-    std::vector<uint32_t> normals = readVolume(renderer.voxels()->normal);
+    std::vector<uint32_t> normals = readVolume(renderer.resources().texture(Res::voxelNormal));
     size_t otherCounts = 0, compared = 0, beyondBound = 0, crowdedCompared = 0;
     double worst = 0.0, sumError = 0.0, crowdedError = 0.0;
     for (const auto& [v, entry] : reference) {
