@@ -36,6 +36,7 @@ add_executable(lucent_gpu_tests
   gpu/viewer_test.cpp
   gpu/light_culling_test.cpp
   gpu/forward_test.cpp
+  gpu/frame_graph_test.cpp
   gpu/visibility_test.cpp
   gpu/bench_test.cpp)
 target_link_libraries(lucent_gpu_tests PRIVATE lucent::engine GTest::gtest_main lucent_warnings)

@@ -65,12 +65,14 @@ void main() {
     barrier();
     uint current = leader;  // the same for the whole group
     if (current == NONE) break;
-#ifdef LUCENT_BINS_COUNT
+#if defined(LUCENT_BINS_COUNT)
     if (t == 0u) atomicAdd(bins[current].counts.x, 1u);
-#else
+#elif defined(LUCENT_BINS_SCATTER)
     if (t == 0u)
       tileList[bins[current].counts.y + atomicAdd(bins[current].counts.z, 1u)] =
           gl_WorkGroupID.x | (gl_WorkGroupID.y << 16u);
+#else
+#error "material_bins.comp needs one of LUCENT_BINS_COUNT, LUCENT_BINS_OFFSETS, LUCENT_BINS_SCATTER"
 #endif
     if (pending && material == current) pending = false;
     barrier();

@@ -841,8 +841,9 @@ TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
   EXPECT_EQ(c.injections, 2u);
   EXPECT_EQ(c.mipBuilds, 2u);
   EXPECT_EQ(c.coneTraces, 3u);
-  // A cone setting: with one bounce only the cone tracing reads it; with two the per-voxel bounce (in the mipmap
-  // stage, after a fresh injection) traces the same cones, so changing it re-runs both.
+  // A cone setting: with one bounce only the cone tracing reads it; with two the per-voxel bounce traces the same
+  // cones, so changing it re-runs the bounce, and the injection and mips before it (the bounce adds to the injected
+  // radiance in place).
   settings.cone.stepFactor = 0.6f;
   renderer.setSettings(settings);
   renderer.render(view, 16, 16);
@@ -850,16 +851,22 @@ TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
   settings.voxel.bounces = 2;
   renderer.setSettings(settings);
   renderer.render(view, 16, 16);
-  EXPECT_TRUE(ran("inject radiance") && ran("voxel mipmaps"));
-  for (const char* change : {"cone.stepFactor=0.7", "cone.sceneBounds=true", "render.background=[0.1,0.2,0.3]"}) {
+  EXPECT_TRUE(ran("inject radiance") && ran("voxel mipmaps") && ran("voxel bounce"));
+  for (const char* change : {"cone.stepFactor=0.7", "cone.sceneBounds=true", "render.background=[0.1,0.2,0.3]",
+                             "voxel.mipFilter=box"}) {
     SCOPED_TRACE(change);
     applySetting(settings, change);
     renderer.setSettings(settings);
     renderer.render(view, 16, 16);
-    EXPECT_TRUE(ran("inject radiance") && ran("voxel mipmaps"));
+    EXPECT_TRUE(ran("inject radiance") && ran("voxel mipmaps") && ran("voxel bounce"));
     renderer.render(view, 16, 16);
-    EXPECT_FALSE(ran("inject radiance") || ran("voxel mipmaps"));
+    EXPECT_FALSE(ran("inject radiance") || ran("voxel mipmaps") || ran("voxel bounce"));
   }
+  // What only the screen reads runs nothing of the volume's.
+  applySetting(settings, "cone.indirectScale=2");
+  renderer.setSettings(settings);
+  renderer.render(view, 16, 16);
+  EXPECT_FALSE(ran("voxelize") || ran("inject radiance") || ran("voxel mipmaps") || ran("voxel bounce"));
   EXPECT_EQ(c.voxelizations, 1u);
 }
 
