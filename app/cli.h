@@ -33,6 +33,9 @@ Settings settingsFromArgs(Args& args);
 // The scene named on the command line, or the built-in default scene.
 Scene sceneFromArgs(const std::vector<std::string>& positional);
 
+// The commit the executable was built from (cmake/WriteCommit.cmake): "abc1234", "abc1234-dirty" or "unknown".
+const char* buildCommit();
+
 int runRender(int argc, char** argv);
 int runInfo(int argc, char** argv);
 int runView(int argc, char** argv);

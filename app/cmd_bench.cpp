@@ -1,7 +1,9 @@
 // lucent bench: runs a sweep file (scenes x resolutions x setting points), and for each point records per-pass GPU
 // times (median and spread over the measured frames), GPU memory and, where a reference image is given, the image
-// metrics of engine/metrics; writes results.csv and results.json. docs/ACCURACY.md ("Benchmark sweeps") documents
-// the sweep schema and the columns; scripts/plot_bench.py draws the CSV.
+// metrics of engine/metrics; writes results.csv and results.json, and with --append adds one JSON line per point to
+// a results file that keeps every run (bench/results.jsonl: docs/BENCHMARKS.md's figures come from it through
+// scripts/bench_tables.py). docs/BENCHMARKS.md documents the sweep schema and the columns; scripts/plot_bench.py
+// draws the CSV.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -31,7 +33,7 @@ namespace lucent::app {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-static const char* kBenchHelp = R"(usage: lucent bench SWEEP.json [-o DIR]
+static const char* kBenchHelp = R"(usage: lucent bench SWEEP.json [-o DIR] [--append RESULTS.jsonl]
 
 Runs every point of SWEEP.json (scenes x resolutions x setting points): for each, a fresh renderer draws `warmup`
 frames, then `frames` measured frames; records per-pass GPU times (median, min, max, interquartile range), GPU
@@ -40,8 +42,11 @@ Writes DIR/results.csv (one row per point) and DIR/results.json (the same plus t
 point's full settings). Progress goes to stderr. scripts/plot_bench.py DIR/results.csv draws the plots.
 
 options:
-  -o DIR    output directory (default bench-out)
-  --quiet   no progress lines
+  -o DIR              output directory (default bench-out)
+  --append FILE       also append one JSON line per point to FILE (created if missing): the commit this binary
+                      was built from, the date, the sweep, the GPU and driver, the scene, size and swept settings,
+                      every pass's median / min / max ms, the total, memory, the metrics and the full settings
+  --quiet             no progress lines
 
 sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
   {
@@ -368,6 +373,40 @@ void writeCsv(const fs::path& path, const Sweep& sweep, const std::vector<PointR
   writeFile(path, out);
 }
 
+json metricsJson(const std::optional<Metrics>& m);
+
+// One line of the results file: what docs/BENCHMARKS.md's tables are printed from (scripts/bench_tables.py).
+std::string resultLine(const Sweep& sweep, const GlInfo& info, const std::string& date, const PointResult& r) {
+  json line;
+  line["commit"] = buildCommit();
+  line["date"] = date;
+  line["sweep"] = sweep.name;
+  line["sweep_file"] = sweep.file.string();
+  line["card"] = info.renderer;
+  line["driver"] = info.version;
+  line["scene"] = r.scenePath;
+  line["width"] = r.width;
+  line["height"] = r.height;
+  line["point"] = r.point;
+  json swept = json::object();
+  for (const auto& [key, value] : r.swept) swept[key] = value;
+  line["swept"] = swept;
+  json passes = json::object();
+  for (const PassTime& p : r.passes)
+    passes[p.name] = {{"median_ms", p.median}, {"min_ms", p.min}, {"max_ms", p.max}, {"frames", p.frames}};
+  line["passes"] = passes;
+  line["total_ms"] = r.totalMs;
+  line["memory_mib"] = r.memoryMiB;
+  json memory = json::object();
+  for (const MemoryEntry& entry : r.memory) memory[entry.resource] = static_cast<double>(entry.bytes) / (1 << 20);
+  line["memory"] = memory;
+  line["metrics"] = metricsJson(r.metrics);
+  line["metrics_one_bounce"] = metricsJson(r.metricsOneBounce);
+  line["settings_hash"] = r.hash;
+  line["settings"] = r.settings;
+  return line.dump() + "\n";
+}
+
 json metricsJson(const std::optional<Metrics>& m) {
   if (!m) return nullptr;
   return {{"flip", jsonNumber(m->flip)},   {"hdrflip", jsonNumber(m->hdrflip)}, {"relmse", jsonNumber(m->relmse)},
@@ -379,6 +418,7 @@ void writeJson(const fs::path& path, const Sweep& sweep, const GlInfo& info, con
                const std::string& date, const std::vector<PointResult>& results) {
   json document;
   document["name"] = sweep.name;
+  document["commit"] = buildCommit();
   document["sweep"] = sweep.file.string();
   document["date"] = date;
   document["gpu"] = {{"renderer", info.renderer},
@@ -454,6 +494,7 @@ int runBench(int argc, char** argv) {
   }
   fs::path outDir = args.value("-o").value_or("bench-out");
   bool quiet = args.flag("--quiet");
+  std::optional<std::string> append = args.value("--append");
   std::vector<std::string> positional = args.positional();
   if (positional.size() != 1) throw UsageError{"expected one sweep file"};
 
@@ -564,6 +605,7 @@ int runBench(int argc, char** argv) {
         // Rewritten after every point, so an interrupted sweep keeps what it measured.
         writeCsv(outDir / "results.csv", sweep, results);
         writeJson(outDir / "results.json", sweep, info, context.platform(), date, results);
+        if (append) appendFile(*append, resultLine(sweep, info, date, results.back()));
 
         ++done;
         if (!quiet) {

@@ -19,6 +19,7 @@ int runInfo(int argc, char** argv) {
   args.positional();  // rejects unknown options
   HeadlessContext context;
   GlInfo info = queryGlInfo();
+  std::printf("commit     %s\n", buildCommit());
   std::printf("platform   %s\nvendor     %s\nrenderer   %s\nversion    %s\nGLSL       %s\nimage I/O  %s\n",
               context.platform().c_str(), info.vendor.c_str(), info.renderer.c_str(), info.version.c_str(),
               info.glsl.c_str(), imageBackendName());

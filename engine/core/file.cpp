@@ -21,12 +21,22 @@ std::string readFile(const std::filesystem::path& path) {
   return contents.str();
 }
 
-void writeFile(const std::filesystem::path& path, const std::string& contents) {
+namespace {
+void write(const std::filesystem::path& path, const std::string& contents, std::ios::openmode mode) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary);
+  std::ofstream out(path, mode);
   if (!out) fail("{}: cannot open for writing: {}", path.string(), std::strerror(errno));
   out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
   if (!out) fail("{}: write error", path.string());
+}
+}  // namespace
+
+void writeFile(const std::filesystem::path& path, const std::string& contents) {
+  write(path, contents, std::ios::binary);
+}
+
+void appendFile(const std::filesystem::path& path, const std::string& contents) {
+  write(path, contents, std::ios::binary | std::ios::app);
 }
 
 }  // namespace lucent

@@ -61,7 +61,10 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
     "resolutions": [[64, 48]],
     "base": {)") + kBase + R"(},
     "points": [{}, {"cone.diffuseCones": "4"}, {"cone.stepFactor": 1.0}]})");
-  std::string command = "cd " + dir.string() + " && " + kBench + "sweep.json -o out > stdout.txt 2> stderr.txt";
+  std::filesystem::remove(dir / "results.jsonl");
+  writeFile(dir / "results.jsonl", "{\"earlier\": \"run\"}\n");
+  std::string command = "cd " + dir.string() + " && " + kBench +
+                        "sweep.json -o out --append results.jsonl > stdout.txt 2> stderr.txt";
   ASSERT_EQ(run(command), 0) << readFile(dir / "stderr.txt");
 
   std::vector<std::string> lines = splitLines(readFile(dir / "out/results.csv"));
@@ -117,6 +120,16 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
   for (const char* expected :
        {"\"renderer\"", "\"version\"", "\"settings_hash\"", "\"iqr_ms\"", "\"date\"", "\"voxel\"", "\"memory\""})
     EXPECT_NE(json.find(expected), std::string::npos) << expected;
+  // The results file keeps what was there and gains a line per point, each naming the commit, the card and the
+  // settings, with every pass's median.
+  std::vector<std::string> results = splitLines(readFile(dir / "results.jsonl"));
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[0], "{\"earlier\": \"run\"}");
+  for (size_t i = 1; i < results.size(); ++i)
+    for (const char* expected : {"\"commit\":", "\"card\":", "\"driver\":", "\"sweep\":\"test\"", "\"tone map\":",
+                                 "\"median_ms\":", "\"total_ms\":", "\"memory_mib\":", "\"settings\":"})
+      EXPECT_NE(results[i].find(expected), std::string::npos) << expected << " missing from " << results[i];
+  EXPECT_NE(results[2].find("\"cone.diffuseCones\":\"4\""), std::string::npos) << results[2];
   EXPECT_TRUE(std::filesystem::exists(dir / "out/images/cornell_box_64x48_2.exr"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/images/cornell_box_64x48_2.png"));
   std::string progress = readFile(dir / "stderr.txt");
