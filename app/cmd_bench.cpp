@@ -555,6 +555,8 @@ int runBench(int argc, char** argv) {
           // Warm up for `warmup` frames and at least `warmup_ms`: each point follows seconds of CPU work (loading,
           // metrics) during which the GPU idles and clocks down; the first sweep on an H100 measured the same pass
           // 0.6 to 3.2 ms apart between points with 3 frames of warm-up.
+          // The bounce light converges first (voxel.feedback), as `lucent render` lets it; then the warm-up.
+          renderer.settle(view, width, height);
           auto warmStart = std::chrono::steady_clock::now();
           for (int frame = 0; frame < sweep.warmup ||
                               std::chrono::steady_clock::now() - warmStart < std::chrono::milliseconds(sweep.warmupMs);

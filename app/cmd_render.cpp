@@ -60,6 +60,8 @@ int runRender(int argc, char** argv) {
   HeadlessContext context;
   Renderer renderer(scene, settings);
   CameraView view = sceneCamera(scene, camera, static_cast<float>(width) / static_cast<float>(height));
+  // With voxel.feedback the light in the volume converges over frames: draw until it has, then the frames asked for.
+  int settleFrames = renderer.settle(view, width, height);
   for (int frame = 0; frame < settings.render.frames; ++frame) renderer.render(view, width, height);
   renderer.timers().finish();
   checkGlError("render");
@@ -86,7 +88,11 @@ int runRender(int argc, char** argv) {
                 settings.lights.randomCount, scene.cameraNodes.size());
     std::printf("device    %s | %s | %s (%s)\n", info.renderer.c_str(), info.vendor.c_str(), info.version.c_str(),
                 context.platform().c_str());
-    std::printf("image     %dx%d, %d frame(s)\n\n", width, height, settings.render.frames);
+    std::printf("image     %dx%d, %d frame(s)", width, height, settings.render.frames);
+    if (settleFrames > 0 && settings.voxel.feedback && renderer.voxels())
+      std::printf(" after %d for the bounce light to converge (last sweep changed it by %.2g)", settleFrames,
+                  renderer.voxels()->lastSweepChange);
+    std::printf("\n\n");
     std::printf("GPU time per pass (ms; median, min, max over the frames it ran in, after the first)\n");
     // A steady frame is the passes that ran in every frame; passes that ran in fewer (shadow maps or voxelization
     // of a static scene: the first frame only, with the driver's first-use costs) are summed apart.

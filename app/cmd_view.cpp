@@ -47,7 +47,7 @@ options:
   --camera N             start from the scene's N-th camera
   --settings FILE        settings JSON (the same file `lucent render --settings` reads)
   --set KEY=VALUE        change one setting (repeatable)
-  --frames N             close after N frames
+  --frames N             close after N frames (and, when the bounce light has not converged by then, once it has)
   --screenshot FILE      write the last frame (window with panel) to FILE (.png; .exr writes the HDR scene) and
                          FILE.json with the panel's rectangle
   --script FILE          commands by frame, one per line: `FRAME COMMAND ARGS`, with COMMAND one of
@@ -181,7 +181,11 @@ class Viewer {
     glfwSwapInterval(vsync ? 1 : 0);
     blitSource_ = gl::Framebuffer("viewer blit source");
     auto last = std::chrono::steady_clock::now();
-    for (frame_ = 0; !window_.shouldClose() && !quit_ && (frames == 0 || frame_ < frames); ++frame_) {
+    // A scripted run (--frames N) also waits, past frame N, for the bounce light to converge (voxel.feedback), so its
+    // last frame and screenshot show what `lucent render` writes; at most 1000 frames more.
+    int frameCount = frames;
+    for (frame_ = 0; !window_.shouldClose() && !quit_ && (frames == 0 || frame_ < frameCount); ++frame_) {
+      if (frames > 0 && frame_ == frameCount - 1 && !renderer_->settled() && frameCount < frames + 1000) ++frameCount;
       glfwPollEvents();
       for (const ScriptCommand& c : script)
         if (c.frame == frame_) applyCommand(c);
@@ -221,7 +225,7 @@ class Viewer {
                              GL_NEAREST);
       glViewport(0, 0, width, height);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      bool lastFrame = frames > 0 && frame_ == frames - 1;
+      bool lastFrame = frames > 0 && frame_ == frameCount - 1;
       if (!pendingScreenshot_.empty()) writeScreenshot(pendingScreenshot_, width, height), pendingScreenshot_.clear();
       if (lastFrame && !screenshot.empty()) writeScreenshot(screenshot, width, height);
       window_.swapBuffers();

@@ -24,6 +24,10 @@ void InjectPass::declare(PassBuilder& b, const Frame& frame) const {
   b.read(Res::lights);
   b.create(Res::voxelRadiance, texture3D(fmt::format("voxel radiance {}^3 (RGBA16F)", r), GL_RGBA16F, r));
   if (scatter) b.create(Res::voxelVisibility, texture3D(fmt::format("voxel visibility {}^3 (r32ui)", r), GL_R32UI, r));
+  // With feedback the stored bounce light goes back in (the bounce pass keeps it; it runs after, so this reads
+  // what it kept last frame).
+  if (frame.settings.voxel.feedback) b.read(Res::voxelBounce);
+  b.setting(frame.settings.voxel.feedback);
   b.setting(frame.settings.voxel.injection);
   b.setting(frame.settings.shadow.enabled);
 }
@@ -40,6 +44,9 @@ void InjectPass::execute(Frame& frame) {
                      r.has(Res::voxelEmission) ? r.texture(Res::voxelEmission).get() : v.dummy.get(), 0, GL_TRUE, 0,
                      GL_READ_ONLY, GL_R32UI);
   glBindImageTexture(LUCENT_IMG_VOXEL_VISIBILITY, visibility, 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+  // Without feedback the shader reads no bounce light; the 32-bit dummy stands in (same texel size).
+  GLuint bounce = frame.settings.voxel.feedback ? r.texture(Res::voxelBounce).get() : v.dummy.get();
+  glBindImageTexture(LUCENT_IMG_VOXEL_BOUNCE, bounce, 0, GL_TRUE, 0, GL_READ_ONLY, GL_R11F_G11F_B10F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
   bindShadowMaps(frame);
   const ShadowViews& shadows = frame.shadows;

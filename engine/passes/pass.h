@@ -48,6 +48,8 @@ struct Frame {
   // Set for the pass that runs: true when it runs because it is new to the frame, its settings changed, or what it
   // creates was (re)allocated or runs every frame; false when only something it reads changed.
   bool fullRun = true;
+  // Set for the pass that runs: true when it runs only because it (or a pass before it) runs every frame.
+  bool forcedOnly = false;
 };
 
 class PassBuilder {
@@ -59,6 +61,13 @@ class PassBuilder {
     writes.push_back(r);
     creates.emplace_back(r, std::move(desc));
   }
+  // Reads r and rewrites it in place so that it stays what its writer made of it (the bounce light swapped in the
+  // radiance volume): unlike read + write, running again does not need r's writer to run first.
+  void update(Res r) {
+    reads.push_back(r);
+    writes.push_back(r);
+    updates.push_back(r);
+  }
   // The pass runs again when this setting (a member of the frame's settings) changes.
   template <class T>
   void setting(const T& field) {
@@ -69,7 +78,7 @@ class PassBuilder {
   }
   void everyFrame() { always = true; }
 
-  std::vector<Res> reads, writes;
+  std::vector<Res> reads, writes, updates;
   std::vector<std::pair<Res, ResourceDesc>> creates;
   std::vector<char> settingBytes;
   std::vector<size_t> settingOffsets;

@@ -30,8 +30,8 @@ std::vector<std::unique_ptr<Pass>> makePasses() {
   passes.push_back(std::make_unique<VoxelizePass>());
   passes.push_back(std::make_unique<VoxelWallPass>());
   passes.push_back(std::make_unique<InjectPass>());
-  passes.push_back(std::make_unique<VoxelMipPass>());
   passes.push_back(std::make_unique<VoxelBouncePass>());
+  passes.push_back(std::make_unique<VoxelMipPass>());
   passes.push_back(std::make_unique<DepthPrepass>());
   passes.push_back(std::make_unique<GBufferPass>());
   passes.push_back(std::make_unique<VisibilityPass>());

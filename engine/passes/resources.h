@@ -52,6 +52,7 @@ enum class Res {
   voxelDirectional,  // six volumes: +X -X +Y -Y +Z -Z
   voxelWalls,
   voxelWallFlags,
+  voxelBounce,          // each voxel's bounce light (voxel_bounce.h)
   voxelLargeTriangles,  // compute voxelizer: per draw its large triangles' dispatch, count and indices
   // The light grid (render/light_grid.h)
   gridCells,
@@ -73,6 +74,7 @@ struct ResourceDesc {
   int count = 1;               // texture: this many textures of the same storage (the six directional volumes)
   Res viewOf = Res::count;     // view: the texture whose level 0 it views
   size_t bytes = 0;            // buffer: its size
+  bool clear = false;          // zeroed when allocated (else its contents are undefined until a pass writes them)
   bool operator==(const ResourceDesc& other) const;
 };
 

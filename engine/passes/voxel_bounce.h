@@ -1,9 +1,20 @@
-// Second bounce (voxel.bounces = 2, glsl/passes/voxel_bounce.comp): every occupied voxel cone-traces the diffuse
-// cone set around its normal through the first-bounce mipmaps and adds the light it reflects to its own radiance;
-// the mipmaps are then rebuilt from the result. It rewrites the radiance in place, so whenever it runs the
-// injection runs first (the frame graph sees to it).
+// Light bouncing in the volume (glsl/passes/voxel_bounce.comp): occupied voxels gather their diffuse cones through
+// the directional mipmaps and keep what they reflect as their bounce light, which the radiance volume holds beside
+// the direct light and emission. Every source's light bounces alike: emission is in the radiance the gathers see,
+// as the shadow-mapped direct light is.
+//   voxel.feedback (default): one gather per frame for one class of voxels (1 / voxel.feedbackStagger of them),
+//   through the mipmaps of the frame before, so the bounce light of frame t holds t bounces and converges to every
+//   bounce, geometrically (the rate is the scene's albedo times how much the cones see of other surfaces). The
+//   radiance is updated in place (+ new - old bounce light), so a gather needs no new injection, and injection adds
+//   the stored bounce light back: after lights or geometry change it starts from the last answer. Each gather adds
+//   up how much the bounce light changed; once a sweep over all classes changed it by less than
+//   voxel.feedbackTolerance of its total, the pass stops until something it reads changes (the statistics come back
+//   a few frames late, so it never waits on the GPU).
+//   Without feedback: voxel.bounces - 1 gathers of every voxel in the frame the lighting changes, each through mips
+//   rebuilt from the one before (voxel.bounces = 2 is the seed design's second bounce).
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "passes/voxel_mip.h"
@@ -13,16 +24,33 @@ namespace lucent {
 class VoxelBouncePass final : public Pass {
  public:
   VoxelBouncePass();
+  ~VoxelBouncePass() override;
   const char* name() const override { return "voxel bounce"; }
-  bool enabled(const Frame& frame) const override { return frame.voxels && frame.settings.voxel.bounces >= 2; }
+  bool enabled(const Frame& frame) const override {
+    return frame.voxels && (frame.settings.voxel.feedback || frame.settings.voxel.bounces >= 2);
+  }
   void declare(PassBuilder& b, const Frame& frame) const override;
   void execute(Frame& frame) override;
   std::vector<gl::ProgramDesc> programs() const override;
+  std::vector<MemoryEntry> memory() const override;
 
  private:
+  void gather(Frame& frame, GLuint mask, GLuint phase, bool first, bool stats);
+  void readStatistics(VoxelVolume& volume, int stagger, double tolerance, bool wait);
+
   gl::Program bounce_;
   std::optional<gl::Program> thinWalls_;  // voxel.thinWalls' variant, built on first use
   VoxelMipBuilder mips_;
+  // Convergence statistics of the last gathers, read back when their fences have passed.
+  struct Pending {
+    gl::Buffer stats;
+    GLsync fence = nullptr;
+    int epoch = -1, gather = -1;
+  };
+  std::array<Pending, 4> pending_;
+  int epoch_ = 0;           // a new epoch starts whenever something other than the feedback itself changed
+  int sweepFilled_ = 0;     // classes of the current sweep whose statistics arrived
+  double sweepChange_ = 0, sweepTotal_ = 0;
 };
 
 }  // namespace lucent

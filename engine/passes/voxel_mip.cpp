@@ -69,8 +69,10 @@ void declareVoxelMipOutputs(PassBuilder& b, const Frame& frame, bool create) {
   }
   if (filtered)
     b.create(Res::voxelFiltered, texture3D(fmt::format("voxel filtered radiance {}^3", r), GL_RGBA16F, r));
-  b.create(Res::voxelDirectional, texture3D(fmt::format("voxel directional 6 x {}^3 + mips", half), GL_RGBA16F, half,
-                                            v.directionalLevels, 6));
+  ResourceDesc directional = texture3D(fmt::format("voxel directional 6 x {}^3 + mips", half), GL_RGBA16F, half,
+                                       v.directionalLevels, 6);
+  directional.clear = true;  // the bounce feedback gathers through them before the first mipmaps are built
+  b.create(Res::voxelDirectional, directional);
 }
 
 void VoxelMipPass::declare(PassBuilder& b, const Frame& frame) const {

@@ -14,6 +14,7 @@ bool ResourceDesc::operator==(const ResourceDesc& o) const {
   const gl::TextureDesc& a = texture;
   const gl::TextureDesc& b = o.texture;
   return kind == o.kind && label == o.label && count == o.count && viewOf == o.viewOf && bytes == o.bytes &&
+         clear == o.clear &&
          a.target == b.target && a.format == b.format && a.width == b.width && a.height == b.height &&
          a.depth == b.depth && a.levels == b.levels && a.samples == b.samples;
 }
@@ -144,6 +145,11 @@ void FrameGraph::allocate(const std::vector<PassBuilder>& builders, const std::v
         for (int t = 0; t < desc->count; ++t) {
           slot.textures.emplace_back(desc->count > 1 ? fmt::format("{} [{}]", desc->label, t) : desc->label,
                                      desc->texture);
+          if (desc->clear) {
+            const float zero[4] = {0, 0, 0, 0};
+            for (int level = 0; level < desc->texture.levels; ++level)
+              glClearTexImage(slot.textures.back().get(), level, GL_RGBA, GL_FLOAT, zero);
+          }
           // An integer texture is incomplete (texelFetch returns 0) unless both its filters are GL_NEAREST.
           GLenum f = desc->texture.format;
           if (f == GL_R32UI || f == GL_RG32UI || f == GL_RGBA32UI) {
@@ -249,17 +255,21 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
   auto contains = [](const std::vector<Res>& list, Res r) { return std::find(list.begin(), list.end(), r) != list.end(); };
   // Why each pass runs: full (new, every frame, settings, fresh outputs) or only because of what it reads.
   std::vector<bool> full(n, false), run(n, false);
-  for (size_t i = 0; i < n; ++i) {
-    if (!enabled[i]) continue;
+  // Full for a reason other than running every frame: new, its settings changed, or its outputs are new.
+  auto needsFull = [&](size_t i) {
     const PassBuilder& b = builders[i];
     const Entry::State& s = passes_[i].state;
     bool outputsFresh = false;
     for (Res r : b.writes) outputsFresh = outputsFresh || fresh[static_cast<size_t>(r)];
-    full[i] = !s.ran || b.always || outputsFresh || s.settingBytes != b.settingBytes ||
-              s.settingOffsets != b.settingOffsets;
-    bool inputs = false;
-    for (Res r : b.reads) inputs = inputs || (isInput(r) && contains(changed, r));
-    run[i] = full[i] || inputs;
+    return !s.ran || outputsFresh || s.settingBytes != b.settingBytes || s.settingOffsets != b.settingOffsets;
+  };
+  std::vector<bool> inputsChanged(n, false);
+  for (size_t i = 0; i < n; ++i) {
+    if (!enabled[i]) continue;
+    const PassBuilder& b = builders[i];
+    full[i] = needsFull(i) || b.always;
+    for (Res r : b.reads) inputsChanged[i] = inputsChanged[i] || (isInput(r) && contains(changed, r));
+    run[i] = full[i] || inputsChanged[i];
   }
   // The writer of the version of r that pass i reads (the last writer before it in the order), and whether r is
   // written again at or after i.
@@ -273,22 +283,32 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
   };
   auto rewrittenLater = [&](size_t i, Res r) {
     for (size_t w = 0; w < n; ++w)
-      if (enabled[w] && contains(builders[w].writes, r) && position[w] >= position[i]) return true;
+      if (enabled[w] && contains(builders[w].writes, r) && !contains(builders[w].updates, r) &&
+          position[w] >= position[i])
+        return true;
     return false;
   };
-  for (bool changedAny = true; changedAny;) {
-    changedAny = false;
-    for (size_t i : sequence) {
-      if (!enabled[i]) continue;
-      for (Res r : builders[i].reads) {
-        if (isInput(r)) continue;
-        size_t w = versionWriter(i, r);
-        if (w == n) continue;
-        if (!run[i] && run[w]) run[i] = changedAny = true;
-        if (run[i] && !run[w] && rewrittenLater(i, r)) run[w] = changedAny = true;
+  auto propagate = [&](std::vector<bool>& runs) {
+    for (bool changedAny = true; changedAny;) {
+      changedAny = false;
+      for (size_t i : sequence) {
+        if (!enabled[i]) continue;
+        for (Res r : builders[i].reads) {
+          if (isInput(r)) continue;
+          size_t w = versionWriter(i, r);
+          if (w == n) continue;
+          if (!runs[i] && runs[w]) runs[i] = changedAny = true;
+          if (runs[i] && !runs[w] && rewrittenLater(i, r)) runs[w] = changedAny = true;
+        }
       }
     }
-  }
+  };
+  // What would run without the passes that run every frame, then with them: a pass in the second set only runs
+  // because of them (forcedOnly).
+  std::vector<bool> unforced(n, false);
+  for (size_t i = 0; i < n; ++i) unforced[i] = enabled[i] && (needsFull(i) || inputsChanged[i]);
+  propagate(unforced);
+  propagate(run);
 
   ran_.clear();
   frame.timers.beginFrame();
@@ -296,6 +316,7 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
     if (!run[i]) continue;
     Entry& e = passes_[i];
     frame.fullRun = full[i];
+    frame.forcedOnly = !unforced[i];
     {
       gl::PassScope scope(frame.timers, e.pass->name());
       e.pass->execute(frame);
@@ -306,6 +327,7 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
     ran_.push_back(e.pass->name());
   }
   frame.fullRun = true;
+  frame.forcedOnly = false;
 }
 
 std::vector<MemoryEntry> FrameGraph::memory() const {

@@ -138,6 +138,20 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   samples_ = forwardSamples(frame);
 }
 
+bool Renderer::settled() const {
+  return !voxels_ || !settings_.voxel.feedback || (voxels_->feedbackSettled && !settings_.voxel.revoxelizeEveryFrame);
+}
+
+int Renderer::settle(const CameraView& camera, int width, int height, int maxFrames) {
+  int frames = 0;
+  // The first frame lets the graph see what changed; a fully dynamic frame never settles.
+  while (frames < maxFrames && (frames == 0 || !settled()) && !settings_.voxel.revoxelizeEveryFrame) {
+    render(camera, width, height);
+    ++frames;
+  }
+  return frames;
+}
+
 namespace {
 // GL's row 0 is the bottom; images here start at the top.
 template <class T>

@@ -28,6 +28,10 @@ class Renderer {
   void setSettings(const Settings& settings);  // validated against the settings table (throws Error)
   const Settings& settings() const { return settings_; }
   void render(const CameraView& camera, int width, int height);
+  // Whether the light in the volume has converged (voxel.feedback: the bounce pass stopped), or needs no frames to.
+  bool settled() const;
+  // Renders frames until settled() or maxFrames; returns the frames drawn (0 when already settled).
+  int settle(const CameraView& camera, int width, int height, int maxFrames = 1000);
 
   ImageRGBA32F readHdr() const;          // linear radiance, row 0 at the top
   ImageRGBA8 readLdr() const;            // tone-mapped sRGB, row 0 at the top

@@ -83,7 +83,15 @@ struct VoxelSettings {
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too
   InjectionMethod injection = InjectionMethod::voxelGather;
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
-  int bounces = 1;  // light bounces in the volume; 2 cone-traces every voxel once more (voxel_bounce.comp)
+  // Light bouncing in the volume (passes/voxel_bounce.h). feedback (default): every bounce, converging over frames:
+  // each frame every voxel of one class (1 / feedbackStagger of them) gathers its diffuse cones through the last
+  // frame's mipmaps, until a sweep over all classes changes the bounce light by less than feedbackTolerance (then
+  // nothing runs until lights or geometry change). Without feedback: `bounces` gathers in the frame the lighting
+  // changes (1: none, the light cones see is the sources' direct light and emission only).
+  bool feedback = true;
+  int feedbackStagger = 2;
+  float feedbackTolerance = 1e-3f;
+  int bounces = 1;
   bool revoxelizeEveryFrame = false;  // voxelize, inject and mipmap every frame (the fully dynamic frame; timing)
   // Cones keep to their side of walls thinner than their footprints (slabs up to four voxels thick): a walls pass
   // after each voxelization marks where directional texels meet or hold a slab's two faces, and each cone sample

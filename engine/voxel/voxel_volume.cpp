@@ -95,7 +95,7 @@ void updateVoxelUniforms(VoxelVolume& v, const Settings& settings, const GpuScen
       glm::uvec4(c.diffuse ? 1u : 0u, c.specular ? 1u : 0u, static_cast<uint32_t>(settings.render.voxelViewLevel),
                  static_cast<uint32_t>(settings.render.voxelViewDirection));
   u.sky = glm::vec4(settings.render.background, c.surfaceLift);
-  u.voxelization = glm::uvec4(settings.voxel.exactCoverage ? 1u : 0u, 0u, 0u, 0u);
+  u.voxelization = glm::uvec4(settings.voxel.exactCoverage ? 1u : 0u, settings.voxel.feedback ? 1u : 0u, 0u, 0u);
   // Beyond this box cone samples bring no light (cone.sceneBounds): the draws' current bounds grown by a voxel
   // (conservative voxelization reaches one past a triangle) and the start offset (a surface on the bounds starts its
   // cones inside), in volume coordinates; the whole volume without cone.sceneBounds or geometry.

@@ -7,6 +7,7 @@
 //   radiance (+ filtered)     RGBA16F                 8 B/voxel, full resolution           (inject.h, voxel_mip.h)
 //   directional x 6           RGBA16F                 8 B/voxel at half resolution + mips  (voxel_mip.h)
 //   walls, wall flags         RG32UI x 2              8 + 8 B/voxel at half resolution + mips (voxel_walls.h)
+//   bounce light              R11F_G11F_B10F          4 B/voxel, full resolution           (voxel_bounce.h)
 #pragma once
 
 #include <cstdint>
@@ -47,6 +48,11 @@ struct VoxelVolume {
   bool regionPending = false;
   glm::ivec3 regionMin{0}, regionMax{0};
   VoxelCounters counters;
+  // Bounce feedback (passes/voxel_bounce.h): false while it converges, true once a sweep changed the bounce light by
+  // less than voxel.feedbackTolerance; `feedbackGathers` counts the gathers since lights or geometry last changed.
+  bool feedbackSettled = false;
+  int feedbackGathers = 0;
+  double lastSweepChange = 0;  // the relative change of the last complete sweep (statistics read so far)
 };
 
 // The volume's samplers, uniform and statistics buffers, and its placement for `settings`.

@@ -339,9 +339,8 @@ float specularConeTan(float roughness) {
 vec3 coneApex(vec3 position, vec3 N) { return position + N * voxel.cone.x * voxelSize(); }
 
 // Diffuse: the cone set over the hemisphere around N, whose weights integrate the cosine lobe (they sum to pi).
-// rgb: irradiance / pi, a: ambient occlusion. Zero when diffuse cones are off.
-vec4 traceDiffuseCones(vec3 position, vec3 N) {
-  if (voxel.toggles.x == 0u) return vec4(0.0);
+// rgb: irradiance / pi, a: ambient occlusion. The surface passes trace it per pixel, the voxel bounce per voxel.
+vec4 gatherDiffuse(vec3 position, vec3 N) {
   vec3 apex = coneApex(position, N);
   vec3 T = normalize(abs(N.x) < 0.9 ? cross(N, vec3(1, 0, 0)) : cross(N, vec3(0, 1, 0)));
   vec3 B = cross(N, T);
@@ -356,6 +355,12 @@ vec4 traceDiffuseCones(vec3 position, vec3 N) {
     occlusion += cone.w * traced.a;
   }
   return vec4(irradiance / PI, occlusion / PI);
+}
+
+// The same for a surface pixel: zero when diffuse cones are off.
+vec4 traceDiffuseCones(vec3 position, vec3 N) {
+  if (voxel.toggles.x == 0u) return vec4(0.0);
+  return gatherDiffuse(position, N);
 }
 
 // Specular: one cone along the mirror direction. Zero when specular cones are off.

@@ -1,7 +1,8 @@
 #version 450 core
 // Radiance injection, shading: for every occupied voxel, diffuse (Lambert) radiance from each light, times the
 // light's visibility, plus the voxel's emission. Visibility comes from the scatter pass's bits (method a) or, for
-// method (b), from looking the voxel up in the light's shadow map (directional, spot and point cube maps).
+// method (b), from looking the voxel up in the light's shadow map (directional, spot and point cube maps). With
+// voxel.feedback it adds the voxel's stored bounce light (voxel_bounce.comp), which the gathers keep up to date.
 // Output: RGBA16F radiance (rgb, premultiplied by opacity) and opacity (a) at full resolution.
 #include "lib/common.glsl"
 #include "lib/voxel.glsl"
@@ -15,6 +16,7 @@ layout(binding = LUCENT_IMG_VOXEL_NORMAL, r32ui) uniform readonly uimage3D voxel
 layout(binding = LUCENT_IMG_VOXEL_EMISSION, r32ui) uniform readonly uimage3D voxelEmission;
 layout(binding = LUCENT_IMG_VOXEL_VISIBILITY, r32ui) uniform readonly uimage3D voxelVisibility;
 layout(binding = LUCENT_IMG_VOXEL_RADIANCE, rgba16f) uniform writeonly image3D voxelRadiance;
+layout(binding = LUCENT_IMG_VOXEL_BOUNCE, r11f_g11f_b10f) uniform readonly image3D voxelBounce;
 
 void main() {
   ivec3 v = ivec3(gl_GlobalInvocationID);
@@ -54,5 +56,6 @@ void main() {
     if (cosine > 0.0) radiance += albedo / PI * s.irradiance * cosine * visible;
   }
   if (voxel.modes.z != 0u) radiance += voxelColor(imageLoad(voxelEmission, v).r) * voxel.emission.x;
+  if (voxel.voxelization.y != 0u) radiance += imageLoad(voxelBounce, v).rgb;
   imageStore(voxelRadiance, v, vec4(min(radiance, vec3(65504.0)), 1.0));
 }

@@ -30,6 +30,7 @@
 #define LUCENT_SSBO_RASTER_TILES 20      // compute rasterizer: (listed triangle, tile) pairs
 #define LUCENT_SSBO_RASTER_PIXELS 21     // compute rasterizer: each pixel's nearest depth and id, won by atomics
 #define LUCENT_SSBO_RASTER_CLIPPED 22    // compute rasterizer: triangles to clip (draw, first index, base vertex, id)
+#define LUCENT_SSBO_BOUNCE_STATS 23      // voxel bounce: convergence statistics (float bits, LUCENT_BOUNCE_STAT_SLOTS pairs)
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -68,6 +69,7 @@
 #define LUCENT_IMG_VOXEL_FILTERED 0  // voxel filter: the filtered radiance it writes
 #define LUCENT_IMG_VOXEL_DEBUG_OUT 5
 #define LUCENT_IMG_VOXEL_WALLS_OUT 5  // walls pass: the walls or wall flags level it writes
+#define LUCENT_IMG_VOXEL_BOUNCE 5     // inject, voxel bounce: each voxel's bounce light (R11F_G11F_B10F)
 #define LUCENT_IMG_INDIRECT_DIFFUSE 0
 #define LUCENT_IMG_INDIRECT_SPECULAR 1
 #define LUCENT_IMG_GBUFFER_ALBEDO 3    // visibility G-buffer resolve: the G-buffer (albedo through an RGBA8 view)
@@ -99,6 +101,8 @@
 #define LUCENT_LOC_FILTER_GAUSSIAN 18       // voxel filter: 1 binomial weights, 0 box
 #define LUCENT_LOC_SCATTER_LAYER 19         // scatter injection: the shadow-map layer a dispatch reads
 #define LUCENT_LOC_SCATTER_LIGHT_BIT 20     // scatter injection: that layer's light's bit in the visibility volume
+#define LUCENT_LOC_BOUNCE_SUBSET 21         // voxel bounce: x mask of the voxel classes (stagger - 1), y the class this
+                                            // dispatch gathers, z 1: no bounce light stored yet, w 1: collect stats
 
 // Fragment outputs (the colour attachment each writes)
 #define LUCENT_OUT_COLOR 0             // visibility ids, forward radiance

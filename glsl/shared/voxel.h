@@ -26,6 +26,9 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_VOXEL_GROUP 4           // 4x4x4 threads per group in voxel compute passes
 #define LUCENT_SCATTER_GROUP 16        // 16x16 shadow-map texels per group
 #define LUCENT_CONE_GROUP 8            // 8x8 pixels per group in cone tracing
+// Bounce feedback's convergence statistics: per slot (work groups spread over them, so their float additions do not
+// all contend for one word) the summed luminance change of the voxels' bounce light and its summed new value.
+#define LUCENT_BOUNCE_STAT_SLOTS 256
 
 LUCENT_STRUCT(VoxelUniforms) {
   vec4 volumeMin;        // xyz world position of the volume's min corner, w voxel size in metres
@@ -36,7 +39,8 @@ LUCENT_STRUCT(VoxelUniforms) {
   vec4 coneShape;        // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
   uvec4 toggles;         // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
   vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
-  uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage), yzw unused
+  uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage); y 1: injection
+                         // adds each voxel's stored bounce light (voxel.feedback); zw unused
   vec4 sceneMin;         // xyz volume coordinates ([0, 1]) of the box beyond which cone samples bring no light
                          // (cone.sceneBounds: the scene's bounds; else the volume), w unused
   vec4 sceneMax;         // xyz its max corner, w unused

@@ -87,6 +87,8 @@ void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 const std::vector<GoldenCase> kGoldenCases = {
     {"cornell_box_direct_128", {"voxel.enabled=false"}},
     {"cornell_box_gi_128", {"voxel.resolution=64"}},
+    // One bounce, no feedback: the light the cones see is the sources' direct light and emission only.
+    {"cornell_box_gi_one_bounce_128", {"voxel.resolution=64", "voxel.feedback=false"}},
     {"cornell_box_gi_scatter_128", {"voxel.resolution=64", "voxel.injection=shadow-map-scatter"}},
     {"cornell_box_indirect_128", {"voxel.resolution=64", "render.debugView=indirect"}},
     {"cornell_box_ao_128", {"voxel.resolution=64", "render.debugView=ambient-occlusion"}},
@@ -111,7 +113,7 @@ TEST_P(GoldenImages, DefaultSceneMatchesGolden) {
   Settings settings;
   for (const std::string& assignment : c.settings) applySetting(settings, assignment);
   Renderer renderer(scene, settings);
-  renderer.render(sceneCamera(scene, 0, 1.0f), 128, 128);
+  renderer.settle(sceneCamera(scene, 0, 1.0f), 128, 128);  // as `lucent render` draws it: the bounce light converged
   ImageRGBA8 image = renderer.readLdr();
   auto golden = std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/golden" / (c.name + ".png");
   if (const char* update = std::getenv("LUCENT_UPDATE_GOLDEN"); update && *update == '1') {

@@ -1,6 +1,7 @@
 // Voxel cone tracing against independent answers: a CPU reference voxelizer (exact triangle/box overlap), the
 // atomic moving average against the true mean, anisotropic mips against a CPU integration, and cone tracing in
 // scenes with analytic answers (closed box, open plane, emissive furnace, two sealed rooms).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -356,12 +357,13 @@ struct Readback {
   }
 };
 
+// One frame once the bounce light has converged (voxel.feedback, the default), as `lucent render` draws it.
 Readback renderView(const Scene& scene, const std::vector<std::string>& assignments, int camera = 0) {
   Settings settings;
   applySetting(settings, "voxel.resolution=64");
   for (const std::string& a : assignments) applySetting(settings, a);
   Renderer renderer(scene, settings);
-  renderer.render(sceneCamera(scene, camera, 1.0f), 48, 48);
+  renderer.settle(sceneCamera(scene, camera, 1.0f), 48, 48);
   return {renderer.readHdr()};
 }
 
@@ -495,11 +497,8 @@ TEST_F(VoxelTest, DownsampledConeTracingStaysCloseToFullResolution) {
   }
 }
 
-TEST_F(VoxelTest, SecondBounceAddsAlbedoTimesTheFirst) {
-  // Walls of albedo a emitting L: with one bounce in the volume every wall voxel holds L, with two L + a L (its
-  // reflection of the irradiance pi L of the other walls), so the indirect-diffuse view reads L and (1 + a) L.
-  // Same tolerance as the emissive furnace above (5% on the mean).
-  const float L = 1.0f, a = 0.5f;
+// A closed box whose walls of albedo a emit L: the furnace. Its radiance is L (1 + a + a^2 + ...) = L / (1 - a).
+Scene albedoFurnace(float L, float a) {
   test::SceneBuilder b;
   Material wall;
   wall.metallic = 0.0f;
@@ -508,11 +507,114 @@ TEST_F(VoxelTest, SecondBounceAddsAlbedoTimesTheFirst) {
   wall.emissiveStrength = L;
   b.addBox(glm::vec3(-1), glm::vec3(1), true, b.addMaterial(wall));
   b.addCamera(perspective(1.2f), {0.2f, -0.1f, 0.3f}, {-0.5f, -1, -1});
-  Scene scene = b.build();
-  Readback one = renderView(scene, {"render.debugView=indirect-diffuse", "voxel.bounces=1"});
-  Readback two = renderView(scene, {"render.debugView=indirect-diffuse", "voxel.bounces=2"});
-  EXPECT_NEAR(one.mean(1), L, 0.05 * L);
-  EXPECT_NEAR(two.mean(1), (1 + a) * L, 0.05 * (1 + a) * L);
+  return b.build();
+}
+
+TEST_F(VoxelTest, FixedBouncesAddAlbedoTimesTheLastOnce) {
+  // Without feedback, voxel.bounces = N: the walls' emission seen by the cones, then N - 1 gathers per voxel, each
+  // adding the reflection of the irradiance the last one left (a times it): the indirect-diffuse view reads L,
+  // (1 + a) L, (1 + a + a^2) L. Same tolerance as the emissive furnace above (5% on the mean).
+  const float L = 1.0f, a = 0.5f;
+  Scene scene = albedoFurnace(L, a);
+  float expected = 0.0f, term = L;
+  for (int bounces = 1; bounces <= 3; ++bounces, term *= a) {
+    SCOPED_TRACE(bounces);
+    expected += term;
+    Readback view = renderView(scene, {"render.debugView=indirect-diffuse", "voxel.feedback=false",
+                                       "voxel.bounces=" + std::to_string(bounces)});
+    EXPECT_NEAR(view.mean(1), expected, 0.05 * expected);
+  }
+}
+
+TEST_F(VoxelTest, FeedbackConvergesToEveryBounceOfTheFurnace) {
+  // With feedback (the default) the emitted light bounces until it converges: L / (1 - a), 2 L for a = 1/2. Every
+  // gather loses what the one-bounce furnace above loses (its walls lie on the volume's boundary, where cones that
+  // leave with some transmittance left see the black sky: 2-4 % low), and the loss compounds over the bounces:
+  // L / (1 - a (1 - e)) with e = 0.045 is the measured 1.91 L (-4.4 %). Mean within 5 %, every stagger converging
+  // to the same answer, no pixel far from it.
+  const float L = 1.0f, a = 0.5f;
+  Scene scene = albedoFurnace(L, a);
+  for (const char* stagger : {"1", "2", "8"}) {
+    SCOPED_TRACE(stagger);
+    Readback view = renderView(scene, {"render.debugView=indirect-diffuse", std::string("voxel.feedbackStagger=") + stagger});
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(view.mean(c), L / (1 - a), 0.05 * L / (1 - a)) << c;
+      EXPECT_GT(view.min(c), 0.85f * L / (1 - a)) << c;
+    }
+  }
+}
+
+TEST_F(VoxelTest, FeedbackReachesOnePercentInAFewSweepsAndThenStops) {
+  // The furnace of albedo 1/2 converges geometrically: frame t (stagger 1) holds 1 + a + ... + a^t of the answer,
+  // within 1 % after log(0.01) / log(a) = 6.6 sweeps. Measured frame by frame on the indirect-diffuse view: 1 % is
+  // reached within stagger x 8 frames (a sweep is `stagger` frames; one more for the frame the mips lag behind the
+  // gathers). Once settled the bounce pass stops: later frames are the same image bit for bit (no flicker), and
+  // nothing of the volume runs.
+  const float L = 1.0f, a = 0.5f;
+  Scene scene = albedoFurnace(L, a);
+  for (int stagger : {1, 2, 4}) {
+    SCOPED_TRACE(stagger);
+    Settings settings;
+    for (std::string set : {"voxel.resolution=64", "render.debugView=indirect-diffuse", "cone.downsample=1"})
+      applySetting(settings, set);
+    settings.voxel.feedbackStagger = stagger;
+    Renderer renderer(scene, settings);
+    CameraView view = sceneCamera(scene, 0, 1.0f);
+    std::vector<double> means;
+    for (int frame = 0; frame < 200 && !(frame > 0 && renderer.settled()); ++frame) {
+      renderer.render(view, 32, 32);
+      means.push_back(Readback{renderer.readHdr()}.mean(1));
+    }
+    ASSERT_TRUE(renderer.settled()) << "not settled after " << means.size() << " frames";
+    double final = means.back();
+    size_t within = 0;
+    while (within < means.size() && std::abs(means[within] - final) > 0.01 * final) ++within;
+    EXPECT_LE(within + 1, static_cast<size_t>(8 * stagger)) << "frames to 1 % of the converged light";
+    std::printf("stagger %d: within 1 %% after %zu frames, settled after %zu\n", stagger, within + 1, means.size());
+    ImageRGBA32F settled = renderer.readHdr();
+    for (int frame = 0; frame < 3; ++frame) {
+      renderer.render(view, 32, 32);
+      const auto& passes = renderer.timers().passesThisFrame();
+      EXPECT_EQ(std::count(passes.begin(), passes.end(), "voxel bounce"), 0);
+      EXPECT_EQ(renderer.readHdr().pixels, settled.pixels);
+    }
+  }
+}
+
+TEST_F(VoxelTest, FeedbackSettlesAgainAfterALightMoves) {
+  // The built-in Cornell box: settle, move its light, settle again from the bounce light it had: the image equals a
+  // fresh renderer's with the light already there (mean within 0.5 %, the change tolerance's reach). A small move
+  // starts close to the answer and settles in fewer frames than a fresh renderer takes (which starts from nothing);
+  // a large one in no more.
+  Scene moved = loadDefaultScene();
+  ASSERT_FALSE(moved.lightNodes.empty());
+  Node& light = moved.nodes[static_cast<size_t>(moved.lightNodes[0])];
+  glm::mat4 original = light.world;
+  Settings settings;
+  applySetting(settings, "voxel.resolution=32");
+  CameraView view = sceneCamera(moved, 0, 1.0f);
+  Renderer renderer(moved, settings);
+  int first = renderer.settle(view, 32, 32);
+  for (float step : {0.02f, 0.25f}) {
+    SCOPED_TRACE(step);
+    light.world = glm::translate(glm::mat4(1.0f), glm::vec3(step, -0.4f * step, 0.8f * step)) * original;
+    renderer.invalidateLighting();
+    int again = renderer.settle(view, 32, 32);
+    Readback after{renderer.readHdr()};
+    Renderer fresh(moved, settings);
+    int fromScratch = fresh.settle(view, 32, 32);
+    Readback expected{fresh.readHdr()};
+    EXPECT_TRUE(renderer.settled());
+    EXPECT_NEAR(after.mean(1), expected.mean(1), 0.005 * expected.mean(1));
+    if (step < 0.1f)
+      EXPECT_LT(again, fromScratch);
+    else
+      EXPECT_LE(again, fromScratch);
+    std::printf("settled after %d frames; after a %.2f m move %d, from scratch %d\n", first, step, again, fromScratch);
+    light.world = original;
+    renderer.invalidateLighting();
+    renderer.settle(view, 32, 32);
+  }
 }
 
 // The sealed two-room scene: a hall split at x = offset by a wall two voxels thick (64^3 volume over 2 m: 3.1 cm
@@ -549,11 +651,15 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakNoLightThroughATwoVoxelWallWithThinWalls) {
   // voxel apart (8 voxels: every phase of the wall against directional levels 0 to 2, and four of level 3). Without
   // it the same scene leaks irradiance / pi up to 0.085 into room B (mean 0.0048; the lit room's mean is 0.47-0.51):
   // coarse footprints beside and across the wall read the lit room's side of it (docs/ACCURACY.md, "Thin walls").
+  // The positions are a test of the cones, with the light of the panel alone (no bounce feedback: the panel's light
+  // reaches room A's walls, but no voxel holds it). With the feedback converged, room A's walls hold their bounce
+  // light, the dividing wall's lit face too, and thin walls do not keep that face's light from room B: up to 0.3
+  // there at offsets of 1.5 and 3.25 voxels (docs/ACCURACY.md, "Bounce feedback and thin walls": open).
   const float voxel = 2.0f / 64.0f;
   for (int step = 0; step < 32; ++step) {
     float offset = 0.25f * voxel * static_cast<float>(step);
     SCOPED_TRACE(offset / voxel);
-    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true"});
+    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "voxel.feedback=false"});
     EXPECT_GT(lit.mean(0), 0.3);  // the lit room is lit: the measurement below means something
     EXPECT_EQ(dark.max(0), 0.0f);
   }
@@ -565,7 +671,7 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakNoLightThroughATwoVoxelWallWithThinWalls) {
   for (int step = 0; step < 32; ++step) {
     float offset = 0.25f * voxel * static_cast<float>(step);
     SCOPED_TRACE(offset / voxel);
-    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "cone.downsample=1"});
+    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "cone.downsample=1", "voxel.feedback=false"});
     EXPECT_EQ(dark.max(0), 0.0f);
   }
 }
@@ -577,13 +683,15 @@ TEST_F(VoxelTest, TwoRoomAssetIsBlackWithThinWallsAndSceneBounds) {
   // 6.4 x 3.2 x 3.2). Without cone.sceneBounds (samples beyond the scene's bounds keep their opacity, bring no light)
   // the image's mean is 0.0107 even with thin walls (0.0244 with neither, 0.0132 with scene bounds only; 160x90).
   Scene scene = loadGltf(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets/two_room_leak_2vox.gltf");
+  // The default (bounce feedback) converged; the other cases one frame without it, as they test the cones.
   auto render = [&](const std::vector<std::string>& extra) {
     Settings settings;
     for (const char* a : {"voxel.resolution=64", "voxel.thinWalls=true", "cone.sceneBounds=true"})
       applySetting(settings, a);
+    if (!extra.empty()) applySetting(settings, "voxel.feedback=false");
     for (const std::string& a : extra) applySetting(settings, a);
     Renderer renderer(scene, settings);
-    renderer.render(sceneCamera(scene, 0, 128.0f / 72.0f), 128, 72);
+    renderer.settle(sceneCamera(scene, 0, 128.0f / 72.0f), 128, 72);
     return Readback{renderer.readHdr()};
   };
   Readback image = render({});
@@ -821,6 +929,7 @@ TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
   Scene scene = loadDefaultScene();
   Settings settings;
   applySetting(settings, "voxel.resolution=32");
+  applySetting(settings, "voxel.feedback=false");  // fixed bounces first; the feedback's policy at the end
   Renderer renderer(scene, settings);
   CameraView view = sceneCamera(scene, 0, 1.0f);
   auto ran = [&](const char* pass) {
@@ -867,6 +976,23 @@ TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
   renderer.setSettings(settings);
   renderer.render(view, 16, 16);
   EXPECT_FALSE(ran("voxelize") || ran("inject radiance") || ran("voxel mipmaps") || ran("voxel bounce"));
+  EXPECT_EQ(c.voxelizations, 1u);
+  // Feedback: injection once (it now adds the stored bounce light), then the bounce and the mips every frame until
+  // settled, injection not again; settled, nothing of the volume's; a light change: all of it again, no voxelization.
+  applySetting(settings, "voxel.feedback=true");
+  renderer.setSettings(settings);
+  renderer.render(view, 16, 16);
+  EXPECT_TRUE(ran("inject radiance") && ran("voxel bounce") && ran("voxel mipmaps"));
+  renderer.render(view, 16, 16);
+  EXPECT_TRUE(ran("voxel bounce") && ran("voxel mipmaps"));
+  EXPECT_FALSE(ran("inject radiance") || ran("voxelize"));
+  EXPECT_GT(renderer.settle(view, 16, 16), 0);
+  renderer.render(view, 16, 16);
+  EXPECT_FALSE(ran("voxelize") || ran("inject radiance") || ran("voxel mipmaps") || ran("voxel bounce"));
+  renderer.invalidateLighting();
+  renderer.render(view, 16, 16);
+  EXPECT_TRUE(ran("shadow maps") && ran("inject radiance") && ran("voxel bounce") && ran("voxel mipmaps"));
+  EXPECT_FALSE(renderer.settled());
   EXPECT_EQ(c.voxelizations, 1u);
 }
 
