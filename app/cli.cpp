@@ -60,6 +60,7 @@ std::vector<std::string> Args::positional() {
 
 Settings settingsFromArgs(Args& args) {
   Settings settings;
+  if (auto preset = args.value("--preset")) applyPreset(settings, *preset);
   if (auto file = args.value("--settings")) loadSettingsFile(settings, *file);
   for (const std::string& assignment : args.values("--set")) applySetting(settings, assignment);
   return settings;

@@ -28,7 +28,8 @@ class Args {
   std::vector<bool> used_;
 };
 
-// Options every rendering command takes: --settings FILE (applied first) and --set key=value (then, in order).
+// Options every rendering command takes: --preset NAME (applied first), --settings FILE (then) and --set key=value
+// (last, in order).
 Settings settingsFromArgs(Args& args);
 // The scene named on the command line, or the built-in default scene.
 Scene sceneFromArgs(const std::vector<std::string>& positional);

@@ -27,7 +27,8 @@ options:
   --height H           image height in pixels (default 720)
   --camera N           use the scene's N-th camera (default 0; a framing camera if the scene has none)
   --frames N           frames to draw (default: render.frames); times are medians over them
-  --settings FILE      settings JSON (the same keys as --set and the viewer's panel)
+  --preset NAME        fast, balanced (the defaults) or accurate: GI's speed/accuracy points (docs/ACCURACY.md)
+  --settings FILE      settings JSON (the same keys as --set and the viewer's panel; "preset": NAME allowed)
   --set KEY=VALUE      change one setting, e.g. --set tonemap.exposure=1.5 (repeatable)
   --print-settings     print every setting as JSON, with its current value, and exit
   --quiet              print only the output paths

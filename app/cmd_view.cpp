@@ -45,6 +45,7 @@ distance (orbit), Tab toggles the panel, F12 writes a screenshot.
 options:
   --width W --height H   window size in screen coordinates (default 1280x720)
   --camera N             start from the scene's N-th camera
+  --preset NAME          fast, balanced (the defaults) or accurate (as `lucent render --preset`)
   --settings FILE        settings JSON (the same file `lucent render --settings` reads)
   --set KEY=VALUE        change one setting (repeatable)
   --frames N             close after N frames (and, when the bounce light has not converged by then, once it has)

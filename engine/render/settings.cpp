@@ -295,13 +295,51 @@ void applySetting(Settings& settings, const std::string& assignment, const std::
   assign(*entry, value, origin);
 }
 
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> list = {
+      {"fast", "the fewest milliseconds: 64^3 voxels, 4 diffuse cones traced per 4x4 block, coarse steps",
+       {"voxel.resolution=64", "cone.diffuseCones=4", "cone.downsample=4", "cone.stepFactor=1.0",
+        "voxel.feedbackStagger=8"}},
+      {"balanced", "the defaults", {}},
+      {"accurate", "the smallest error: 256^3 voxels, 16 diffuse cones traced per pixel, fine steps, every voxel "
+                   "gathering every frame until the bounce light changes by less than 1e-4",
+       {"voxel.resolution=256", "cone.diffuseCones=16", "cone.downsample=1", "cone.stepFactor=0.25",
+        "voxel.feedbackStagger=1", "voxel.feedbackTolerance=1e-4"}},
+  };
+  return list;
+}
+
+void applyPreset(Settings& settings, const std::string& name, const std::string& origin) {
+  std::string names;
+  for (const Preset& preset : presets()) names += (names.empty() ? "" : ", ") + preset.name;
+  auto it = std::find_if(presets().begin(), presets().end(), [&](const Preset& p) { return p.name == name; });
+  if (it == presets().end()) fail("{}: preset '{}' is not one of: {}", origin, name, names);
+  // Every key some preset sets goes back to its default first, so presets replace each other (balanced after
+  // accurate is the defaults again); then this preset's values.
+  Settings result = settings, defaults;
+  auto table = settingsTable(result);
+  auto defaultTable = settingsTable(defaults);
+  for (const Preset& preset : presets())
+    for (const std::string& assignment : preset.assignments) {
+      std::string key = assignment.substr(0, assignment.find('='));
+      assign(*findEntry(table, key, origin), toJson(*findEntry(defaultTable, key, origin)), origin);
+    }
+  for (const std::string& assignment : it->assignments) applySetting(result, assignment, origin);
+  settings = result;
+}
+
 void applySettingsJson(Settings& settings, const std::string& text, const std::string& origin) {
   json document = json::parse(text, nullptr, false);
   if (document.is_discarded()) fail("{}: not valid JSON", origin);
   if (!document.is_object()) fail("{}: the top level must be an object of setting groups", origin);
   Settings result = settings;
+  if (document.contains("preset")) {
+    if (!document["preset"].is_string()) fail("{}: \"preset\" must be a preset's name", origin);
+    applyPreset(result, document["preset"].get<std::string>(), origin);
+  }
   auto table = settingsTable(result);
   for (const auto& [group, members] : document.items()) {
+    if (group == "preset") continue;
     if (!members.is_object()) fail("{}: '{}' must be an object of settings", origin, group);
     for (const auto& [name, value] : members.items())
       assign(*findEntry(table, group + "." + name, origin), value, origin);

@@ -235,10 +235,21 @@ std::vector<SettingEntry> settingsTable(Settings& settings);
 // The key of the field at `field` (a member of `settings`), for messages that name a setting; throws if none.
 std::string settingKey(const Settings& settings, const void* field);
 
+// Presets: named points on the speed/accuracy trade of GI (docs/ACCURACY.md measures each on every scene).
+// "balanced" is the defaults; a preset sets its keys and leaves every other setting as it was.
+struct Preset {
+  std::string name;
+  std::string doc;
+  std::vector<std::string> assignments;  // "key=value", as --set takes them
+};
+const std::vector<Preset>& presets();
+// Applies the preset `name` (fast, balanced, accurate); throws Error naming `origin` and the known names.
+void applyPreset(Settings& settings, const std::string& name, const std::string& origin = "--preset");
+
 // Applies "key=value" (value in JSON syntax or a bare enum name). Throws Error naming `origin` and the key.
 void applySetting(Settings& settings, const std::string& assignment, const std::string& origin = "--set");
-// Applies a JSON document {"group": {"name": value}}; throws Error naming `origin` and the key. Nothing is applied
-// unless every value is valid.
+// Applies a JSON document {"preset": "name", "group": {"name": value}} (the preset first, if any); throws Error
+// naming `origin` and the key. Nothing is applied unless every value is valid.
 void applySettingsJson(Settings& settings, const std::string& json, const std::string& origin);
 void loadSettingsFile(Settings& settings, const std::string& path);
 std::string settingsToJson(const Settings& settings);  // every key, grouped by struct, pretty-printed

@@ -106,6 +106,20 @@ bool drawSettingsPanel(Settings& settings, std::string& error) {
   std::vector<SettingEntry> before = settingsTable(original);
   std::string openGroup;
   bool groupOpen = false, changed = false;
+  // Presets first: each applies its keys through the same table (applyPreset), as --preset does.
+  ImGui::TextUnformatted("preset");
+  for (const Preset& preset : presets()) {
+    ImGui::SameLine();
+    if (ImGui::Button(preset.name.c_str())) {
+      try {
+        applyPreset(settings, preset.name, "viewer");
+        return true;
+      } catch (const Error& e) {
+        error = e.what();
+      }
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", preset.doc.c_str());
+  }
   for (size_t i = 0; i < table.size(); ++i) {
     const SettingEntry& entry = table[i];
     size_t dot = entry.key.find('.');

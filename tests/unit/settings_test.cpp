@@ -199,6 +199,33 @@ TEST(Settings, ValidationRefusesWhatTheTableRefuses) {
   EXPECT_NO_THROW(validateSettings(Settings{}, "renderer"));
 }
 
+TEST(Settings, PresetsReplaceEachOtherAndBalancedIsTheDefaults) {
+  ASSERT_EQ(presets().size(), 3u);
+  Settings s;
+  for (const Preset& preset : presets()) EXPECT_NO_THROW(applyPreset(s, preset.name)) << preset.name;
+  s = Settings{};
+  applyPreset(s, "accurate");
+  EXPECT_EQ(s.voxel.resolution, 256);
+  EXPECT_EQ(s.cone.downsample, 1);
+  EXPECT_EQ(s.voxel.feedbackStagger, 1);
+  applyPreset(s, "fast");
+  EXPECT_EQ(s.voxel.resolution, 64);
+  EXPECT_FLOAT_EQ(s.voxel.feedbackTolerance, Settings{}.voxel.feedbackTolerance);  // accurate's value went back
+  applyPreset(s, "balanced");
+  EXPECT_TRUE(s == Settings{});
+  // A preset leaves what it does not set alone; a settings file may name one, applied before its groups.
+  s = Settings{};
+  s.tonemap.exposure = 1.0f;
+  applyPreset(s, "fast");
+  EXPECT_FLOAT_EQ(s.tonemap.exposure, 1.0f);
+  Settings file;
+  applySettingsJson(file, R"({"preset": "accurate", "voxel": {"resolution": 128}})", "x.json");
+  EXPECT_EQ(file.voxel.resolution, 128);
+  EXPECT_EQ(file.cone.diffuseCones, ConeSet::sixteen);
+  expectError([&] { applyPreset(s, "ultra"); }, "--preset: preset 'ultra' is not one of: fast, balanced, accurate");
+  expectError([&] { applySettingsJson(s, R"({"preset": 3})", "x.json"); }, "x.json: \"preset\" must be");
+}
+
 TEST(Settings, SettingKeyNamesAFieldByItsAddress) {
   Settings s;
   EXPECT_EQ(settingKey(s, &s.render.msaa), "render.msaa");
