@@ -33,7 +33,7 @@ namespace lucent::app {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-static const char* kBenchHelp = R"(usage: lucent bench SWEEP.json [-o DIR] [--append RESULTS.jsonl]
+static const char* kBenchHelp = R"(usage: lucent bench SWEEP.json [-o DIR] [--append RESULTS.jsonl] [--set KEY=VALUE ...]
 
 Runs every point of SWEEP.json (scenes x resolutions x setting points): for each, a fresh renderer draws `warmup`
 frames, then `frames` measured frames; records per-pass GPU times (median, min, max, interquartile range), GPU
@@ -46,6 +46,8 @@ options:
   --append FILE       also append one JSON line per point to FILE (created if missing): the commit this binary
                       was built from, the date, the sweep, the GPU and driver, the scene, size and swept settings,
                       every pass's median / min / max ms, the total, memory, the metrics and the full settings
+  --set KEY=VALUE     a setting for every point, after the sweep's own (repeatable; recorded in each line's
+                      "set")
   --quiet             no progress lines
 
 sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
@@ -63,7 +65,8 @@ sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
     "grid": {"voxel.resolution": [64, 128], "cone.diffuseCones": ["4", "6"]},   cartesian product
     "points": [{}, {"cone.stepFactor": 0.25}]        explicit setting maps (one knob at a time)
   }
-  Setting keys and values are those of `lucent render --print-settings` / --set. The points are the grid's
+  Setting keys and values are those of `lucent render --print-settings` / --set; "preset": NAME applies a preset
+  (fast, balanced, accurate) where it stands. The points are the grid's
   combinations (keys in alphabetical order, the first varying slowest), each with every entry of "points" applied
   on top (a missing grid is one empty combination, missing points one empty point). "{width}" and "{height}" in a reference path are replaced by the point's resolution;
   a reference whose size differs from a resolution it is used at is an error before anything renders.
@@ -214,13 +217,18 @@ Sweep parseSweep(const fs::path& file) {
   return sweep;
 }
 
-Settings pointSettings(const Sweep& sweep, size_t pointIndex) {
+Settings pointSettings(const Sweep& sweep, size_t pointIndex, const std::vector<std::string>& extra) {
   Settings settings;
   std::string origin = sweep.file.string() + " base";
   for (const auto& [key, value] : sweep.base) applySetting(settings, key + "=" + settingValueText(value), origin);
   origin = sweep.file.string() + " point " + std::to_string(pointIndex);
-  for (const auto& [key, value] : sweep.points[pointIndex].assignments)
-    applySetting(settings, key + "=" + settingValueText(value), origin);
+  for (const auto& [key, value] : sweep.points[pointIndex].assignments) {
+    if (key == "preset" && value.is_string())
+      applyPreset(settings, value.get<std::string>(), origin);
+    else
+      applySetting(settings, key + "=" + settingValueText(value), origin);
+  }
+  for (const std::string& assignment : extra) applySetting(settings, assignment, "--set");
   return settings;
 }
 
@@ -376,7 +384,8 @@ void writeCsv(const fs::path& path, const Sweep& sweep, const std::vector<PointR
 json metricsJson(const std::optional<Metrics>& m);
 
 // One line of the results file: what docs/BENCHMARKS.md's tables are printed from (scripts/bench_tables.py).
-std::string resultLine(const Sweep& sweep, const GlInfo& info, const std::string& date, const PointResult& r) {
+std::string resultLine(const Sweep& sweep, const GlInfo& info, const std::string& date, const PointResult& r,
+                       const std::vector<std::string>& extra) {
   json line;
   line["commit"] = buildCommit();
   line["date"] = date;
@@ -402,6 +411,7 @@ std::string resultLine(const Sweep& sweep, const GlInfo& info, const std::string
   line["memory"] = memory;
   line["metrics"] = metricsJson(r.metrics);
   line["metrics_one_bounce"] = metricsJson(r.metricsOneBounce);
+  line["set"] = extra;
   line["settings_hash"] = r.hash;
   line["settings"] = r.settings;
   return line.dump() + "\n";
@@ -495,6 +505,7 @@ int runBench(int argc, char** argv) {
   fs::path outDir = args.value("-o").value_or("bench-out");
   bool quiet = args.flag("--quiet");
   std::optional<std::string> append = args.value("--append");
+  std::vector<std::string> extra = args.values("--set");
   std::vector<std::string> positional = args.positional();
   if (positional.size() != 1) throw UsageError{"expected one sweep file"};
 
@@ -502,7 +513,7 @@ int runBench(int argc, char** argv) {
   // settings, every scene's path and every reference's existence and size.
   Sweep sweep = parseSweep(positional[0]);
   std::vector<Settings> settingsOfPoint;
-  for (size_t i = 0; i < sweep.points.size(); ++i) settingsOfPoint.push_back(pointSettings(sweep, i));
+  for (size_t i = 0; i < sweep.points.size(); ++i) settingsOfPoint.push_back(pointSettings(sweep, i, extra));
   for (const SweepScene& scene : sweep.scenes)
     if (scene.path != "default" && !fs::exists(scene.path))
       fail("{}: scene {} does not exist", sweep.file.string(), scene.path);
@@ -545,6 +556,13 @@ int runBench(int argc, char** argv) {
         result.hash = fmt::format("{:016x}", fnv1a64(settingsJson));
         for (const std::string& key : sweep.sweptKeys) {
           size_t dot = key.find('.');
+          if (dot == std::string::npos) {  // "preset": what the point names, else none
+            std::string named = "-";
+            for (const auto& [k, value] : sweep.points[pointIndex].assignments)
+              if (k == key) named = settingValueText(value);
+            result.swept.emplace_back(key, named);
+            continue;
+          }
           result.swept.emplace_back(key, settingValueText(result.settings[key.substr(0, dot)][key.substr(dot + 1)]));
         }
 
@@ -607,7 +625,7 @@ int runBench(int argc, char** argv) {
         // Rewritten after every point, so an interrupted sweep keeps what it measured.
         writeCsv(outDir / "results.csv", sweep, results);
         writeJson(outDir / "results.json", sweep, info, context.platform(), date, results);
-        if (append) appendFile(*append, resultLine(sweep, info, date, results.back()));
+        if (append) appendFile(*append, resultLine(sweep, info, date, results.back(), extra));
 
         ++done;
         if (!quiet) {

@@ -64,12 +64,13 @@ def table(lines, sweep, commits, passes, card):
     rows = [l for l in rows if l["commit"] in commits]
     if not rows:
         sys.exit(f"no results for sweep '{sweep}' at commit(s) {', '.join(commits)}")
-    # The latest line of each (commit, scene, size, point): a rerun replaces what it measured again.
+    # The latest line of each (commit, --set, scene, size, point): a rerun replaces what it measured again.
     latest = {}
     for l in rows:
-        latest[(l["commit"], l["scene"], l["width"], l["height"], l["point"])] = l
+        latest[(l["commit"], " ".join(l.get("set", [])), l["scene"], l["width"], l["height"], l["point"])] = l
     rows = sorted(latest.values(), key=lambda l: (l["scene"], l["width"] * l["height"], l["point"],
-                                                  commits.index(l["commit"])))
+                                                  commits.index(l["commit"]), " ".join(l.get("set", []))))
+    extra = any(l.get("set") for l in rows)
     swept = []
     for l in rows:
         for key in l["swept"]:
@@ -85,15 +86,19 @@ def table(lines, sweep, commits, passes, card):
     cards = sorted({(l["card"], l["driver"]) for l in rows})
     print(f"Sweep `{sweep}`: " + "; ".join(f"{c} (OpenGL {d})" for c, d in cards) + ", commit " +
           ", ".join(f"`{c}`" for c in commits) + ". Medians of the measured frames, ms; memory in MiB.\n")
-    header = ["scene", "size"] + (["commit"] if len(commits) > 1 else []) + swept + passes + ["sum", "MiB"]
+    header = (["scene", "size"] + (["commit"] if len(commits) > 1 else []) + (["--set"] if extra else []) + swept +
+              passes + ["sum", "MiB"])
+    fixed = 2 + (len(commits) > 1) + bool(extra) + len(swept)
     if metrics:
         header += ["HDR-FLIP", "relMSE", "bias"]
     print("| " + " | ".join(header) + " |")
-    print("|" + "|".join(" --- " if i < 2 + (len(commits) > 1) + len(swept) else " ---: " for i in range(len(header))) + "|")
+    print("|" + "|".join(" --- " if i < fixed else " ---: " for i in range(len(header))) + "|")
     for l in rows:
         cells = [l["scene"].split("/")[-1], f"{l['width']}x{l['height']}"]
         if len(commits) > 1:
             cells.append(l["commit"])
+        if extra:
+            cells.append(" ".join(l.get("set", [])))
         cells += [str(l["swept"].get(k, "")) for k in swept]
         cells += [fmt(l["passes"][p]["median_ms"]) if p in l["passes"] else "-" for p in passes]
         cells += [f"**{fmt(l['total_ms'])}**", fmt(l["memory_mib"], 1)]
