@@ -31,6 +31,7 @@ options:
   --settings FILE      settings JSON (the same keys as --set and the viewer's panel; "preset": NAME allowed)
   --set KEY=VALUE      change one setting, e.g. --set tonemap.exposure=1.5 (repeatable)
   --print-settings     print every setting as JSON, with its current value, and exit
+  --print-graph        after rendering, print the last frame's passes: what each read and wrote, whether it ran
   --quiet              print only the output paths
 )";
 
@@ -51,6 +52,7 @@ int runRender(int argc, char** argv) {
   int camera = args.intValue("--camera", 0, 1 << 20).value_or(-1);
   if (auto frames = args.intValue("--frames", 1, 10000)) settings.render.frames = *frames;
   bool quiet = args.flag("--quiet");
+  bool printGraph = args.flag("--print-graph");
   std::vector<std::string> positional = args.positional();
   if (output) {
     std::string extension = std::filesystem::path(*output).extension().string();
@@ -159,6 +161,7 @@ int runRender(int argc, char** argv) {
       std::printf("  %-34s %10lld\n", "driver: in use on the GPU", used);
     std::printf("\n");
   }
+  if (printGraph) std::printf("%s\n", renderer.describeGraph().c_str());
   for (const auto& path : written) std::printf("wrote %s\n", path.string().c_str());
   if (glErrorCount() > 0) {
     std::fprintf(stderr, "lucent: %llu OpenGL error(s) during the render (first printed above)\n",

@@ -15,7 +15,7 @@ GpuTimers::~GpuTimers() {
 
 void GpuTimers::resolve(Slot& slot) {
   if (slot.passes.empty()) return;
-  // After a GPU reset the queries hold garbage (run 8 on an H100: 1.8e12 ms, then zeros): fail instead.
+  // After a GPU reset the queries hold garbage (seen on an H100: 1.8e12 ms, then zeros): fail instead.
   GLenum reset = glGetGraphicsResetStatus();
   if (reset != GL_NO_ERROR)
     fail("the GPU reset the GL context ({}) while running pass '{}' or one after it: a pass ran past the driver's "

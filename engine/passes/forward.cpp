@@ -83,7 +83,7 @@ void ForwardPass::execute(Frame& frame) {
     return scene.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend;
   };
   // 1. Opaque and masked: exactly the pre-pass's visible fragments. With GI they read the indirect light the cone
-  //    passes traced over the same surfaces (cone_gbuffer_pass.h).
+  //    passes traced over the same surfaces (cone_gbuffer.h).
   if (gi) glProgramUniform1i(program, LUCENT_LOC_FORWARD_TRACED, 1);
   glDepthFunc(GL_EQUAL);
   frame.scene.drawFromCamera(program, true, cameraDraw(frame), blended);

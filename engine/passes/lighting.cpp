@@ -64,7 +64,7 @@ void LightingPass::execute(Frame& frame) {
   GLuint width = static_cast<GLuint>(frame.width), height = static_cast<GLuint>(frame.height);
   // Tiled culling only where it can reject a light: with only directional and unbounded lights every tile's list is
   // every light, and building it is pure cost (Sponza's sun at 1080p on an H100: 0.41 ms tiled, 0.13 brute force,
-  // docs/BENCHMARKS.md run 17). The image is the same.
+  // docs/HISTORY.md). The image is the same.
   tiledLastFrame_ = s.culling == LightCulling::tiled && (frame.boundedLights > 0 || tileAlways_);
   if (!tiledLastFrame_) {
     (s.culling == LightCulling::clustered ? clustered_ : bruteForce_).use();

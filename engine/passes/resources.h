@@ -10,59 +10,34 @@
 
 namespace lucent {
 
+// Every resource by name, once: the enum and resourceName() both come from this list.
+#define LUCENT_RESOURCES(X)                                                                                       \
+  /* Inputs that are no allocation: the renderer marks them changed (the camera every frame, geometry when a node \
+     moves, lights when they change); a pass that reads one runs in the frames it changed. */                     \
+  X(camera) X(geometry) X(lights)                                                                                 \
+  /* Screen targets: hdr (RGBA16F linear radiance), ldr (RGBA8 sRGB), the G-buffer (passes/targets.h), its RGBA8   \
+     view the visibility resolve stores into, depth, the visibility buffer (visibility.h), material bins           \
+     (material_bins.h), the compute rasterizer's lists and per-pixel words (visibility_raster.h), forward shading's \
+     multisampled targets, forward GI's cone g-buffer (cone_gbuffer.h), the indirect light (cone_trace.h) and what \
+     downsampled cones traced (cone_upsample.h) */                                                                 \
+  X(hdr) X(ldr) X(gbufferAlbedo) X(gbufferAlbedoStorage) X(gbufferNormal) X(gbufferEmissive) X(depth)             \
+  X(visibility) X(materialBins) X(materialTiles) X(rasterCounters) X(rasterTriangles) X(rasterTiles)             \
+  X(rasterPixels) X(rasterClipped) X(forwardColor) X(forwardDepth) X(coneNormal) X(coneDepth)                     \
+  X(coneFragmentDepth) X(indirectDiffuse) X(indirectSpecular) X(coneDiffuse) X(coneSpecular)                      \
+  /* Shadow maps (shadow.h) and the voxel volumes (voxel/voxel_volume.h documents the formats) */                 \
+  X(shadowMaps) X(voxelAlbedo) X(voxelNormal) X(voxelEmission) X(voxelVisibility) X(voxelRadiance)                \
+  X(voxelFiltered) X(voxelDirectional) X(voxelWalls) X(voxelWallFlags) X(voxelBounce) X(voxelLargeTriangles)     \
+  /* The light grid (render/light_grid.h) */                                                                       \
+  X(gridCells) X(gridHeaders) X(gridList) X(gridBlocks) X(gridLargeLights) X(gridStats)
+
 enum class Res {
-  // Inputs that are no allocation: the renderer marks them changed (the camera every frame, geometry when a node
-  // moves, lights when they change); a pass that reads one runs in the frames it changed.
-  camera,
-  geometry,
-  lights,
-  // Screen targets
-  hdr,                   // RGBA16F linear radiance
-  ldr,                   // RGBA8 display-referred, sRGB-encoded
-  gbufferAlbedo,         // the G-buffer (gbuffer.h documents the formats)
-  gbufferAlbedoStorage,  // an RGBA8 view of gbufferAlbedo that the visibility resolve stores into
-  gbufferNormal,
-  gbufferEmissive,
-  depth,                 // reversed depth of the nearest surface (R32F when the compute rasterizer resolves it)
-  visibility,            // per pixel the draw index + 1 and the triangle (visibility.h)
-  materialBins,          // per material the 8x8 tiles that show it (material_bins.h)
-  materialTiles,
-  rasterCounters,        // the compute rasterizer's counters, lists and per-pixel words (visibility_raster.h)
-  rasterTriangles,
-  rasterTiles,
-  rasterPixels,
-  rasterClipped,
-  forwardColor,          // forward shading with MSAA: multisampled radiance and depth, resolved into hdr
-  forwardDepth,
-  coneNormal,            // forward shading with GI: the opaque surfaces' normal, depth and fragment depth
-  coneDepth,
-  coneFragmentDepth,
-  indirectDiffuse,       // cone-traced irradiance / pi (rgb) and ambient occlusion (a), full resolution
-  indirectSpecular,      // cone-traced specular radiance
-  coneDiffuse,           // cone.downsample > 1: what the cones traced, one texel per block (cone_upsample.h)
-  coneSpecular,
-  shadowMaps,            // depth layers of the shadowed lights (shadow.h)
-  // Voxel volumes (render/voxel_volume.h documents the formats)
-  voxelAlbedo,
-  voxelNormal,
-  voxelEmission,
-  voxelVisibility,
-  voxelRadiance,
-  voxelFiltered,
-  voxelDirectional,  // six volumes: +X -X +Y -Y +Z -Z
-  voxelWalls,
-  voxelWallFlags,
-  voxelBounce,          // each voxel's bounce light (voxel_bounce.h)
-  voxelLargeTriangles,  // compute voxelizer: per draw its large triangles' dispatch, count and indices
-  // The light grid (render/light_grid.h)
-  gridCells,
-  gridHeaders,
-  gridList,
-  gridBlocks,
-  gridLargeLights,
-  gridStats,
+#define LUCENT_RESOURCE_ENUM(name) name,
+  LUCENT_RESOURCES(LUCENT_RESOURCE_ENUM)
+#undef LUCENT_RESOURCE_ENUM
   count
 };
+
+const char* resourceName(Res r);
 
 inline bool isInput(Res r) { return r == Res::camera || r == Res::geometry || r == Res::lights; }
 

@@ -10,6 +10,15 @@
 
 namespace lucent {
 
+const char* resourceName(Res r) {
+  static const char* const names[] = {
+#define LUCENT_RESOURCE_NAME(name) #name,
+      LUCENT_RESOURCES(LUCENT_RESOURCE_NAME)
+#undef LUCENT_RESOURCE_NAME
+  };
+  return r < Res::count ? names[static_cast<size_t>(r)] : "?";
+}
+
 bool ResourceDesc::operator==(const ResourceDesc& o) const {
   const gl::TextureDesc& a = texture;
   const gl::TextureDesc& b = o.texture;
@@ -62,13 +71,13 @@ ResourceDesc buffer(std::string label, size_t bytes) {
 const gl::Texture& FrameResources::texture(Res r, int index) const {
   const Slot& slot = slots_[static_cast<size_t>(r)];
   if (!slot.live || slot.textures.size() <= static_cast<size_t>(index))
-    fail("internal error: texture resource {} is not allocated this frame", static_cast<int>(r));
+    fail("internal error: texture resource {} is not allocated this frame", resourceName(r));
   return slot.textures[static_cast<size_t>(index)];
 }
 
 const gl::Buffer& FrameResources::buffer(Res r) const {
   const Slot& slot = slots_[static_cast<size_t>(r)];
-  if (!slot.live || !slot.buffer) fail("internal error: buffer resource {} is not allocated this frame", static_cast<int>(r));
+  if (!slot.live || !slot.buffer) fail("internal error: buffer resource {} is not allocated this frame", resourceName(r));
   return slot.buffer;
 }
 
@@ -167,7 +176,7 @@ void FrameGraph::allocate(const std::vector<PassBuilder>& builders, const std::v
     auto check = [&](Res r, const char* what) {
       if (!isInput(r) && !resources_.has(r))
         fail("internal error: pass '{}' {} resource {}, which no enabled pass creates", passes_[i].pass->name(), what,
-             static_cast<int>(r));
+             resourceName(r));
     };
     for (Res r : builders[i].reads) check(r, "reads");
     for (Res r : builders[i].writes) check(r, "writes");
@@ -310,6 +319,17 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
   propagate(unforced);
   propagate(run);
 
+  described_.clear();
+  for (size_t i : sequence) {
+    if (!enabled[i]) continue;
+    Described d{passes_[i].pass->name(), run[i], builders[i].reads, {}, {}, builders[i].settingOffsets.size()};
+    for (Res r : builders[i].writes) {
+      bool created = std::any_of(builders[i].creates.begin(), builders[i].creates.end(),
+                                 [&](const auto& c) { return c.first == r; });
+      (created ? d.creates : d.writes).push_back(r);
+    }
+    described_.push_back(std::move(d));
+  }
   ran_.clear();
   frame.timers.beginFrame();
   for (size_t i : sequence) {
@@ -328,6 +348,22 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
   }
   frame.fullRun = true;
   frame.forcedOnly = false;
+}
+
+std::string FrameGraph::describe() const {
+  auto list = [](const std::vector<Res>& rs, const char* mark) {
+    std::string out;
+    for (Res r : rs) out += (out.empty() ? "" : ", ") + std::string(resourceName(r)) + mark;
+    return out.empty() ? std::string("-") : out;
+  };
+  std::string out = "| pass | ran | reads | writes (* created) | settings |\n| --- | --- | --- | --- | ---: |\n";
+  for (const Described& d : described_) {
+    std::string writes = list(d.creates, "*");
+    if (!d.writes.empty()) writes = (d.creates.empty() ? "" : writes + ", ") + list(d.writes, "");
+    out += fmt::format("| {} | {} | {} | {} | {} |\n", d.pass, d.ran ? "yes" : "no", list(d.reads, ""), writes,
+                       d.settings);
+  }
+  return out;
 }
 
 std::vector<MemoryEntry> FrameGraph::memory() const {

@@ -58,6 +58,9 @@ class FrameGraph {
   const FrameResources& resources() const { return resources_; }
   std::vector<MemoryEntry> memory() const;  // every live resource, then what passes own
   const std::vector<std::string>& ranLastFrame() const { return ran_; }
+  // The last frame's graph as a Markdown table: each enabled pass in order, whether it ran, what it read and wrote
+  // (what it created marked *), and the settings it depends on.
+  std::string describe() const;
   std::vector<Pass*> passList() const;  // in registration order
   template <class P>
   P& pass() {
@@ -82,6 +85,13 @@ class FrameGraph {
   std::vector<Entry> passes_;
   FrameResources resources_;
   std::vector<std::string> ran_;
+  struct Described {
+    std::string pass;
+    bool ran;
+    std::vector<Res> reads, writes, creates;
+    size_t settings;
+  };
+  std::vector<Described> described_;
 };
 
 }  // namespace lucent

@@ -62,6 +62,7 @@ class Renderer {
   static int maxMsaaSamples();                  // what this driver supports for the forward targets
   // Every pass, in registration order (tests compile each pass's programs).
   std::vector<Pass*> passes() const { return graph_.passList(); }
+  std::string describeGraph() const { return graph_.describe(); }  // the last frame's passes (frame_graph.h)
 
  private:
   const Scene& scene_;

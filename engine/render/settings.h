@@ -77,7 +77,7 @@ struct VoxelSettings {
   // merging each sum with one compare-and-swap average (fewer retries where triangles share voxels); 0 writes every
   // voxel with its own compare-and-swap loops, else a power of two (512 fill the 32 KiB of shared
   // memory OpenGL guarantees a work group); -1 (automatic): 64 below 512^3, 0 at 512^3, the fastest on an H100
-  // (docs/BENCHMARKS.md, runs 11-14: 64^3 1.65 -> 0.49 ms, 256^3 1.61 -> 1.40; at 512^3 a table costs 0.2 ms)
+  // (64^3 1.65 -> 0.49 ms, 256^3 1.61 -> 1.40; at 512^3 a table costs 0.2 ms: docs/HISTORY.md)
   int groupAverageSlots = -1;
   bool exactCoverage = true;        // with conservative rasterization, write only voxels the triangle overlaps (a
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too
@@ -97,7 +97,7 @@ struct VoxelSettings {
   // after each voxelization marks where directional texels meet or hold a slab's two faces, and each cone sample
   // reads one flag word per mip level (glsl/lib/voxel_walls.glsl). Off (default): light leaks through such walls
   // into the room behind (up to 9 % of the lit side's irradiance in the two-room test); on: none, at the price of
-  // accuracy elsewhere (docs/ACCURACY.md, "Thin walls") and time (cone tracing 5x: docs/BENCHMARKS.md, runs 19-23).
+  // accuracy elsewhere (docs/ACCURACY.md, "Thin walls") and time (cone tracing 5x: docs/BENCHMARKS.md, "GI costs").
   // Every cone tracer uses it: deferred cone tracing, forward shading and the second bounce (program variants).
   bool thinWalls = false;
 
@@ -126,7 +126,7 @@ struct ConeSettings {
                                      // accounts for occlusion, so 0 is physically consistent
   float indirectScale = 1.0f;        // multiplies indirect light; 1 is energy-correct
   int downsample = 2;  // deferred shading: cones traced for every pixel (1) or for one pixel of each 2x2 (2) or 4x4
-                       // (4) block, upsampled with depth and normal weights (cone_upsample_pass.h)
+                       // (4) block, upsampled with depth and normal weights (passes/cone_upsample.h)
 
   bool operator==(const ConeSettings&) const = default;
 };
@@ -135,13 +135,12 @@ enum class ShadingPath { deferred, forward };
 // How deferred shading fills its G-buffer. raster: a depth pre-pass, then a second raster pass sampling the
 // materials in the fragment stage. visibility (default): one raster pass writing each pixel's draw and triangle, then
 // the G-buffer resolved in compute, one dispatch per material over the 8x8 tiles that show it (the raster front end
-// and the fragment stage are a small part of compute-first GPUs: 1.61 instead of 2.89 ms on an H100 at 1080p,
-// docs/BENCHMARKS.md runs 9 and 10).
+// and the fragment stage are a small part of compute-first GPUs: docs/BENCHMARKS.md, "The frame").
 enum class GBufferPath { raster, visibility };
 // What draws the visibility buffer. hardware: the raster pipeline (visibility.frag). compute (default): a compute
-// rasterizer (visibility_raster_pass.h), one pass with 64-bit atomics (two with 32-bit ones where the GL has no
-// 64-bit atomics), for GPUs whose raster front end is a small part of the chip: 1.05 instead of 1.34 ms for Sponza
-// at 1080p on an H100 (docs/BENCHMARKS.md run 18). It needs the draw and triangle packed in 32 bits: scenes whose
+// rasterizer (passes/visibility_raster.h), one pass with 64-bit atomics (two with 32-bit ones where the GL has no
+// 64-bit atomics), for GPUs whose raster front end is a small part of the chip (docs/BENCHMARKS.md, "The frame").
+// It needs the draw and triangle packed in 32 bits: scenes whose
 // counts do not fit (or render.visibilityPacking = false) use the hardware path.
 enum class VisibilityRasterizer { hardware, compute };
 

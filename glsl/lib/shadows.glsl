@@ -33,7 +33,7 @@ float shadowFactor(GpuLight light, vec3 position, vec3 N, float lightDistance, f
   // would keep a divergent per-light loop in lockstep with its helper invocations.
   if (pcfRadius <= 0.0) return textureGrad(shadowMaps, vec4(uv, float(layer), p.z), vec2(0.0), vec2(0.0));
   // Taps up to 1.5 texels apart: each comparison tap is bilinear (it weighs a 2x2 texel footprint), so the grid of
-  // taps leaves no texel out, and a radius of 1.5 texels takes 3 x 3 taps instead of 5 x 5 (run 8 on an H100:
+  // taps leaves no texel out, and a radius of 1.5 texels takes 3 x 3 taps instead of 5 x 5 (on an H100
   // the 25 taps cost 0.37 ms of the lighting pass at 1080p).
   int taps = int(ceil(pcfRadius / 1.5));
   float step = pcfRadius / float(taps) * inverseResolution;

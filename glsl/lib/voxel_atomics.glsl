@@ -27,7 +27,7 @@ uint foldVoxelValue(uint previous, vec3 mean255, uint n) {
 // mean255 at once: the compute voxelizer's work groups sum their writes to one voxel in shared memory first
 // (passes/voxelize_compute.comp) and merge each sum with one such loop. The first swap assumes an empty voxel; its
 // result is the stored value. (Starting from an imageLoad of the coherent image instead measured 5.8x slower on an
-// H100: docs/BENCHMARKS.md, run 2.)
+// H100: docs/HISTORY.md.)
 #define LUCENT_DEFINE_VOXEL_AVERAGE(NAME, MERGE, IMAGE)                                   \
   void MERGE(ivec3 coord, vec3 mean255, uint n) {                                        \
     uint expected = 0u;                                                                  \

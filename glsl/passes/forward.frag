@@ -65,8 +65,8 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   // The same surface: the cone g-buffer's fragment at this pixel had this depth (reversed, near / distance) within
   // 0.1 % of the distance; the surfaces on two sides of an edge are far apart in comparison. (Against the depth
-  // buffer's value at 1e-5 a third of Sponza's fragments fell back on an H100, at 1e-3 a fifth: docs/BENCHMARKS.md
-  // run 26. On llvmpipe none does.)
+  // buffer's value at 1e-5 a third of Sponza's fragments fell back on an H100, at 1e-3 a fifth: docs/HISTORY.md.
+  // On llvmpipe none does.)
   float coneZ = texelFetch(coneFragmentDepth, pixel, 0).r;
   if (tracedPerPixel != 0 && abs(coneZ - gl_FragCoord.z) <= 1e-3 * gl_FragCoord.z) {
     terms.indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);

@@ -1,6 +1,6 @@
 #version 450 core
 // G-buffer pass, fragment stage: samples the five glTF material textures and writes the thin G-buffer
-// (formats and bytes per pixel in engine/render/passes/gbuffer_pass.h). Alpha-masked materials discard here.
+// (formats and bytes per pixel in engine/passes/targets.h). Alpha-masked materials discard here.
 #include "lib/common.glsl"
 #include "lib/packing.glsl"
 #include "lib/material.glsl"
@@ -18,7 +18,7 @@ layout(location = LUCENT_OUT_GBUFFER_ALBEDO) out vec4 outAlbedo;    // rgb base 
 layout(location = LUCENT_OUT_GBUFFER_NORMAL) out vec4 outNormal;    // xy octahedral normal, z roughness, w metallic
 layout(location = LUCENT_OUT_GBUFFER_EMISSIVE) out vec3 outEmissive;  // emitted radiance
 #ifdef LUCENT_CONE_GBUFFER
-// Forward shading's cone g-buffer (cone_gbuffer_pass.h): the fragment's own depth, which forward.frag compares with
+// Forward shading's cone g-buffer (engine/passes/cone_gbuffer.h): the fragment's own depth, which forward.frag compares with
 // its gl_FragCoord.z to tell whether the cones were traced for its surface (the same interpolation on both sides;
 // against the depth buffer's value a fifth of Sponza's fragments differed by over 0.1 % on an H100).
 layout(location = LUCENT_OUT_FRAGMENT_DEPTH) out float outFragmentDepth;

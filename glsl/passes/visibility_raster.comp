@@ -337,7 +337,7 @@ uint outsidePlanes(vec4 c[3]) {
 
 // The listed triangles that cross the near plane or the guard band, clipped (Sutherland-Hodgman against the planes
 // some corner lies beyond: at most 3 + 5 corners) and drawn as a fan. Kept out of the setup pass: its arrays and
-// loops cost the setup's every invocation registers and time (a third of the pass on an H200, run 15b).
+// loops cost the setup's every invocation registers and time (a third of the pass on an H200).
 void main() {
   uint count = min(counters[rasterPass.y].counts.w, clipCapacity);
   for (uint e = gl_GlobalInvocationID.x; e < count; e += gl_NumWorkGroups.x * LUCENT_RASTER_GROUP) {

@@ -1,8 +1,8 @@
 #version 450 core
 // Clears the albedo, normal and emission volumes inside [regionMin, regionMax) before voxelization (all of them, or
 // the box a dynamic node left and entered). A compute pass: glClearTex(Sub)Image of the r32ui volumes took 2.4 ms
-// at 256^3 on an H100 (run 7: the voxelizer with every invocation returning at once still cost 2.47 ms at 256^3
-// and 0.11 at 64^3), 128 MiB at ~53 GB/s; this writes them at memory speed.
+// at 256^3 on an H100 (the voxelizer with every invocation returning at once still cost 2.47 ms at 256^3 and 0.11
+// at 64^3), 128 MiB at ~53 GB/s; this writes them at memory speed.
 #include "lib/voxel.glsl"
 
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;

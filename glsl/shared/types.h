@@ -52,7 +52,7 @@ LUCENT_STRUCT(LightCullStats) {
 };
 LUCENT_SIZE_CHECK(LightCullStats, 16);
 
-// The light grid (engine/lighting/light_grid.h): screen tiles (Forward+) or clusters (tiles x exponential depth
+// The light grid (engine/render/light_grid.h): screen tiles (Forward+) or clusters (tiles x exponential depth
 // slices), each with a compact list of the lights whose range reaches it.
 LUCENT_STRUCT(LightGridUniforms) {
   uvec4 cells;    // x cells across, y cells down, z depth slices (1 for tiles), w cell side in pixels

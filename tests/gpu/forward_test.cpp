@@ -62,9 +62,9 @@ TEST_F(ForwardTest, ForwardEqualsDeferredUpToTheGBufferQuantization) {
 }
 
 // With voxel GI: forward shading's opaque surfaces read the indirect light the compute cone passes traced over
-// its cone g-buffer (cone_gbuffer_pass.h), deferred shading's over its G-buffer: the same cones from the same
+// its cone g-buffer (passes/cone_gbuffer.h), deferred shading's over its G-buffer: the same cones from the same
 // surfaces, so the images agree as closely as without GI. (Before, forward traced per fragment: 35x slower on
-// compute-first GPUs, docs/BENCHMARKS.md run 24.) The cone passes must have run in the forward frame.
+// compute-first GPUs, docs/HISTORY.md.) The cone passes must have run in the forward frame.
 TEST_F(ForwardTest, ForwardGiEqualsDeferredGi) {
   Scene scene = loadDefaultScene();
   Settings deferred;
