@@ -33,7 +33,8 @@ namespace lucent::app {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-static const char* kBenchHelp = R"(usage: lucent bench SWEEP.json [-o DIR] [--append RESULTS.jsonl] [--set KEY=VALUE ...]
+static const char* kBenchHelp =
+    R"(usage: lucent bench SWEEP.json [-o DIR] [--append RESULTS.jsonl] [--set KEY=VALUE ...]
 
 Runs every point of SWEEP.json (scenes x resolutions x setting points): for each, a fresh renderer draws `warmup`
 frames, then `frames` measured frames; records per-pass GPU times (median, min, max, interquartile range), GPU

@@ -6,9 +6,9 @@
 #include "cli.h"
 #include "core/error.h"
 #include "gl/debug.h"
+#include "passes/lighting.h"
 #include "platform/gl_context.h"
 #include "platform/gl_info.h"
-#include "passes/lighting.h"
 #include "render/renderer.h"
 #include "scene/image_io.h"
 #include "voxel/voxel_volume.h"
@@ -123,31 +123,36 @@ int runRender(int argc, char** argv) {
     if (l.culling == LightCulling::tiled && !forward && !renderer.lightingPass().tiledLastFrame()) {
       std::printf("tiled culling skipped: no light has a finite range, every pixel shades every light\n\n");
     } else if (l.culling == LightCulling::tiled && !forward) {
-      std::printf("tiled culling (%dpx tiles, %d lights per round): %u tiles with surfaces, %u needed more than one "
-                  "round, largest list %u, %u list entries\n\n",
-                  l.tileSize, l.tileCapacity, stats.counters.w, stats.counters.x, stats.counters.z, stats.counters.y);
+      std::printf(
+          "tiled culling (%dpx tiles, %d lights per round): %u tiles with surfaces, %u needed more than one "
+          "round, largest list %u, %u list entries\n\n",
+          l.tileSize, l.tileCapacity, stats.counters.w, stats.counters.x, stats.counters.z, stats.counters.y);
     } else if (l.culling != LightCulling::bruteForce) {
       bool clustered = l.culling == LightCulling::clustered;
-      std::printf("light grid (%s, %s assignment): %u cells take lights, largest list %u, %u list entries wanted, "
-                  "%u cells did not fit the pool and shaded with every light\n\n",
-                  clustered ? fmt::format("{}px clusters x {} slices", l.clusterTileSize, l.clusterSlices).c_str()
-                            : fmt::format("{}px tiles", l.tileSize).c_str(),
-                  l.assignment == LightAssignment::binned ? "binned" : "brute-force", stats.counters.w,
-                  stats.counters.z, stats.counters.y, stats.counters.x);
+      std::printf(
+          "light grid (%s, %s assignment): %u cells take lights, largest list %u, %u list entries wanted, "
+          "%u cells did not fit the pool and shaded with every light\n\n",
+          clustered ? fmt::format("{}px clusters x {} slices", l.clusterTileSize, l.clusterSlices).c_str()
+                    : fmt::format("{}px tiles", l.tileSize).c_str(),
+          l.assignment == LightAssignment::binned ? "binned" : "brute-force", stats.counters.w, stats.counters.z,
+          stats.counters.y, stats.counters.x);
     }
     if (glm::uvec4 raster = renderer.rasterCounts(); raster != glm::uvec4(0)) {
       // Summed over the two passes (each lists the same triangles).
-      std::printf("compute rasterizer: %u large triangles listed with %u tiles, %u did not fit the lists and drew "
-                  "themselves\n\n",
-                  raster.x / 2, raster.y / 2, raster.z / 2);
+      std::printf(
+          "compute rasterizer: %u large triangles listed with %u tiles, %u did not fit the lists and drew "
+          "themselves\n\n",
+          raster.x / 2, raster.y / 2, raster.z / 2);
     }
     if (VoxelVolume* voxels = renderer.voxels()) {
       gpu::VoxelStats v{};
       glGetNamedBufferSubData(voxels->stats.get(), 0, sizeof(v), &v);
-      std::printf("voxel stats: %u fragment writes dropped (compare-and-swap retries exhausted), %u scatter texels hit "
-                  "a voxel",
-                  v.counters.x, v.counters.z);
-      if (v.counters.y != 0 || v.counters.w != 0) std::printf(", instrumentation y %u w %u", v.counters.y, v.counters.w);
+      std::printf(
+          "voxel stats: %u fragment writes dropped (compare-and-swap retries exhausted), %u scatter texels hit "
+          "a voxel",
+          v.counters.x, v.counters.z);
+      if (v.counters.y != 0 || v.counters.w != 0)
+        std::printf(", instrumentation y %u w %u", v.counters.y, v.counters.w);
       std::printf("\n\n");
     }
     std::printf("GPU memory (MiB)\n");

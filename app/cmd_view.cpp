@@ -83,8 +83,7 @@ std::vector<ScriptCommand> readScript(const std::string& path) {
 
 class Viewer {
  public:
-  Viewer(Scene scene, Settings settings, int camera, WindowContext& window)
-      : window_(window), settings_(std::move(settings)) {
+  Viewer(Scene scene, Settings settings, int camera, WindowContext& window) : window_(window), settings_(settings) {
     adopt(std::make_unique<Scene>(std::move(scene)));
     if (camera >= 0) {
       cameraIndex_ = camera;
@@ -341,9 +340,11 @@ class Viewer {
     const int steps = 48;
     for (int i = 0; i < steps; ++i) {
       float t = (static_cast<float>(i) + 0.5f) / steps;
-      float r = std::clamp(2.0f * t - 0.5f, 0.0f, 1.0f), g = std::clamp(1.0f - std::abs(2.0f * t - 1.0f) * 1.5f, 0.0f, 1.0f),
+      float r = std::clamp(2.0f * t - 0.5f, 0.0f, 1.0f),
+            g = std::clamp(1.0f - std::abs(2.0f * t - 1.0f) * 1.5f, 0.0f, 1.0f),
             b = std::clamp(1.0f - 2.0f * t + 0.5f, 0.0f, 1.0f);
-      float x0 = origin.x + width * static_cast<float>(i) / steps, x1 = origin.x + width * static_cast<float>(i + 1) / steps;
+      float x0 = origin.x + width * static_cast<float>(i) / steps,
+            x1 = origin.x + width * static_cast<float>(i + 1) / steps;
       draw->AddRectFilled(ImVec2(x0, origin.y), ImVec2(x1, origin.y + height), ImGui::GetColorU32(ImVec4(r, g, b, 1)));
     }
     ImGui::Dummy(ImVec2(width, height));
@@ -370,8 +371,8 @@ class Viewer {
     VoxelVolume* v = renderer_->voxels();
     if (!v) return;
     std::vector<uint32_t> data(static_cast<size_t>(v->resolution) * v->resolution * v->resolution);
-    glGetTextureImage(renderer_->resources().texture(Res::voxelAlbedo).get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(data.size() * 4),
-                      data.data());
+    glGetTextureImage(renderer_->resources().texture(Res::voxelAlbedo).get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                      static_cast<GLsizei>(data.size() * 4), data.data());
     statistics_.voxelsOccupied = std::count_if(data.begin(), data.end(), [](uint32_t x) { return (x >> 24) != 0; });
   }
 

@@ -15,6 +15,7 @@ packages=(
   libimgui-dev                                   # the viewer's panel
   libembree-dev                                  # ray queries of the reference path tracer (Embree 3)
   libgtest-dev libgmock-dev                      # tests
+  clang-format clang-tidy                        # the layout and lint checks of scripts/test (.clang-format, .clang-tidy)
   python3-matplotlib                             # scripts/plot_bench.py only (bench plots); no test needs it
 )
 

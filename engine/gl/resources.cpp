@@ -74,7 +74,7 @@ size_t bytesPerTexel(GLenum format) {
     case GL_RGBA32F:
       return 16;
     default:
-      LUCENT_ASSERT(!"bytesPerTexel: add this format");
+      LUCENT_ASSERT(false && "bytesPerTexel: add this format");
       return 0;
   }
 }

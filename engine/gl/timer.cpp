@@ -18,10 +18,11 @@ void GpuTimers::resolve(Slot& slot) {
   // After a GPU reset the queries hold garbage (seen on an H100: 1.8e12 ms, then zeros): fail instead.
   GLenum reset = glGetGraphicsResetStatus();
   if (reset != GL_NO_ERROR)
-    fail("the GPU reset the GL context ({}) while running pass '{}' or one after it: a pass ran past the driver's "
-         "limit or the device failed; no timing of this frame is valid",
-         reset == GL_GUILTY_CONTEXT_RESET ? "caused by this context" : "status 0x" + fmt::format("{:x}", reset),
-         slot.passes.front());
+    fail(
+        "the GPU reset the GL context ({}) while running pass '{}' or one after it: a pass ran past the driver's "
+        "limit or the device failed; no timing of this frame is valid",
+        reset == GL_GUILTY_CONTEXT_RESET ? "caused by this context" : "status 0x" + fmt::format("{:x}", reset),
+        slot.passes.front());
   for (size_t i = 0; i < slot.passes.size(); ++i) {
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(slot.queries[i], GL_QUERY_RESULT, &nanoseconds);

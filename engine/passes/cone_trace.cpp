@@ -65,7 +65,8 @@ void ConeTracePass::execute(Frame& frame) {
   glProgramUniform1i(program.get(), LUCENT_LOC_CONE_DOWNSAMPLE, d);
   program.use();
   GLuint w = static_cast<GLuint>((frame.width + d - 1) / d), h = static_cast<GLuint>((frame.height + d - 1) / d);
-  glDispatchCompute((w + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, (h + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, 1);
+  glDispatchCompute((w + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, (h + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP,
+                    1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   ++frame.voxels->counters.coneTraces;
 }

@@ -29,8 +29,8 @@ void ConeUpsamplePass::execute(Frame& frame) {
     glBindTextureUnit(unit, r.texture(texture).get());
     glBindSampler(unit, 0);  // texelFetch only
   }
-  glBindImageTexture(LUCENT_IMG_INDIRECT_DIFFUSE, r.texture(Res::indirectDiffuse).get(), 0, GL_FALSE, 0,
-                     GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(LUCENT_IMG_INDIRECT_DIFFUSE, r.texture(Res::indirectDiffuse).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_RGBA16F);
   glBindImageTexture(LUCENT_IMG_INDIRECT_SPECULAR, r.texture(Res::indirectSpecular).get(), 0, GL_FALSE, 0,
                      GL_WRITE_ONLY, GL_RGBA16F);
   glProgramUniform1i(program_.get(), LUCENT_LOC_CONE_DOWNSAMPLE, frame.settings.cone.downsample);

@@ -34,8 +34,8 @@ void GBufferResolvePass::execute(Frame& frame) {
                      GL_WRITE_ONLY, GL_RGBA8);
   glBindImageTexture(LUCENT_IMG_GBUFFER_NORMAL, r.texture(Res::gbufferNormal).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                      GL_RGBA16);
-  glBindImageTexture(LUCENT_IMG_GBUFFER_EMISSIVE, r.texture(Res::gbufferEmissive).get(), 0, GL_FALSE, 0,
-                     GL_WRITE_ONLY, GL_R11F_G11F_B10F);
+  glBindImageTexture(LUCENT_IMG_GBUFFER_EMISSIVE, r.texture(Res::gbufferEmissive).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_R11F_G11F_B10F);
   glProgramUniform1ui(program_.get(), LUCENT_LOC_VISIBILITY_BITS, visibilityLayout(frame).primitiveBits);
   glUseProgram(program_.get());
   // Every material's dispatch, back to back: they write disjoint pixels. A material no pixel shows dispatches no

@@ -46,8 +46,9 @@ void LightGridCellsPass::declare(PassBuilder& b, const Frame& frame) const {
   b.create(Res::gridList, buffer("light grid lists (pool)", pool * sizeof(uint32_t)));
   b.create(Res::gridStats, buffer("light grid stats", sizeof(gpu::LightCullStats)));
   if (frame.settings.lights.assignment == LightAssignment::binned)
-    b.create(Res::gridLargeLights, buffer("light grid large lights",
-                                          (4 + static_cast<size_t>(std::max(frame.lightCount, 1u))) * sizeof(uint32_t)));
+    b.create(Res::gridLargeLights,
+             buffer("light grid large lights",
+                    (4 + static_cast<size_t>(std::max(frame.lightCount, 1u))) * sizeof(uint32_t)));
 }
 
 void LightGridCellsPass::execute(Frame& frame) {
@@ -63,9 +64,9 @@ void LightGridCellsPass::execute(Frame& frame) {
                   (corner & 4) ? d.worldBounds.max.z : d.worldBounds.min.z);
       farDistance = std::max(farDistance, -(view * glm::vec4(p, 1.0f)).z);
     }
-    transparent = transparent || (frame.settings.render.shading == ShadingPath::forward &&
-                                  frame.scene.scene().materials[static_cast<size_t>(d.material)].alphaMode ==
-                                      AlphaMode::blend);
+    transparent =
+        transparent || (frame.settings.render.shading == ShadingPath::forward &&
+                        frame.scene.scene().materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend);
   }
   LightGrid& grid = *frame.grid;
   grid.prepare(frame, nearDistance, farDistance, transparent, forwardSamples(frame));

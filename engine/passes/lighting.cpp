@@ -81,7 +81,8 @@ void LightingPass::execute(Frame& frame) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_LIGHT_CULL_STATS, stats_.get());
     GLuint stride = exportLists_ ? frame.uniforms.counts.x + 1u : 0u;
     size_t listBytes = std::max<size_t>(static_cast<size_t>(tilesX) * tilesY * stride * 4, 4);
-    if (lists_.bytes() != listBytes) lists_ = gl::Buffer(exportLists_ ? "tile lists (tests)" : "tile lists (unused)", listBytes);
+    if (lists_.bytes() != listBytes)
+      lists_ = gl::Buffer(exportLists_ ? "tile lists (tests)" : "tile lists (unused)", listBytes);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_TILE_LISTS, lists_.get());
     glProgramUniform1ui(it->second.get(), LUCENT_LOC_EXPORT_TILE_LISTS, stride);
     glProgramUniform1ui(it->second.get(), LUCENT_LOC_TILE_OPTIONS,

@@ -23,8 +23,8 @@ class LightingPass final : public Pass {
   std::vector<gl::ProgramDesc> programs() const override;
   std::vector<MemoryEntry> memory() const override;
 
-  gpu::LightCullStats stats() const;  // of the last frame (waits for the GPU)
-  bool tiledLastFrame() const { return tiledLastFrame_; }  // whether the last frame culled lights per tile
+  gpu::LightCullStats stats() const;                          // of the last frame (waits for the GPU)
+  bool tiledLastFrame() const { return tiledLastFrame_; }     // whether the last frame culled lights per tile
   void tileEveryFrame(bool enable) { tileAlways_ = enable; }  // tests: cull per tile even without bounded lights
   // Tests: the next frames also write each tile's whole list ([count, indices...], light count + 1 entries per tile).
   void exportTileLists(bool enable) { exportLists_ = enable; }

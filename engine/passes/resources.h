@@ -11,6 +11,7 @@
 namespace lucent {
 
 // Every resource by name, once: the enum and resourceName() both come from this list.
+// clang-format off
 #define LUCENT_RESOURCES(X)                                                                                       \
   /* Inputs that are no allocation: the renderer marks them changed (the camera every frame, geometry when a node \
      moves, lights when they change); a pass that reads one runs in the frames it changed. */                     \
@@ -36,6 +37,7 @@ enum class Res {
 #undef LUCENT_RESOURCE_ENUM
   count
 };
+// clang-format on
 
 const char* resourceName(Res r);
 
@@ -44,12 +46,12 @@ inline bool isInput(Res r) { return r == Res::camera || r == Res::geometry || r 
 struct ResourceDesc {
   enum class Kind { texture, view, buffer };
   Kind kind = Kind::texture;
-  std::string label;           // the GL object's label and its line in the memory report
-  gl::TextureDesc texture;     // texture: its storage; view: the view's format in texture.format
-  int count = 1;               // texture: this many textures of the same storage (the six directional volumes)
-  Res viewOf = Res::count;     // view: the texture whose level 0 it views
-  size_t bytes = 0;            // buffer: its size
-  bool clear = false;          // zeroed when allocated (else its contents are undefined until a pass writes them)
+  std::string label;        // the GL object's label and its line in the memory report
+  gl::TextureDesc texture;  // texture: its storage; view: the view's format in texture.format
+  int count = 1;            // texture: this many textures of the same storage (the six directional volumes)
+  Res viewOf = Res::count;  // view: the texture whose level 0 it views
+  size_t bytes = 0;         // buffer: its size
+  bool clear = false;       // zeroed when allocated (else its contents are undefined until a pass writes them)
   bool operator==(const ResourceDesc& other) const;
 };
 

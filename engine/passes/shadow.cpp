@@ -16,9 +16,9 @@ bool ShadowPass::enabled(const Frame& frame) const { return hasShadowMaps(frame)
 
 void ShadowPass::declare(PassBuilder& b, const Frame& frame) const {
   const ShadowViews& s = frame.shadows;
-  b.create(Res::shadowMaps, textureArray(fmt::format("shadow maps {}x{}x{}", s.resolution, s.resolution, s.views.size()),
-                                         GL_DEPTH_COMPONENT32F, s.resolution, s.resolution,
-                                         static_cast<int>(s.views.size())));
+  b.create(Res::shadowMaps,
+           textureArray(fmt::format("shadow maps {}x{}x{}", s.resolution, s.resolution, s.views.size()),
+                        GL_DEPTH_COMPONENT32F, s.resolution, s.resolution, static_cast<int>(s.views.size())));
   b.read(Res::lights);
   b.read(Res::geometry);
   b.setting(frame.settings.shadow.slopeBias);

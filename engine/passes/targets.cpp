@@ -20,8 +20,7 @@ VisibilityLayout visibilityLayout(const Frame& frame) {
   auto drawBits = static_cast<unsigned>(std::bit_width(frame.scene.draws().size()));  // index + 1, up to the count
   bool fits = bits + drawBits <= 32;
   layout.primitiveBits = frame.settings.render.visibilityPacking && fits ? bits : 0;
-  layout.computeRaster =
-      layout.primitiveBits > 0 && frame.settings.render.rasterizer == VisibilityRasterizer::compute;
+  layout.computeRaster = layout.primitiveBits > 0 && frame.settings.render.rasterizer == VisibilityRasterizer::compute;
   layout.rasterInt64 = layout.computeRaster && frame.settings.render.rasterInt64 &&
                        hasExtension("GL_NV_shader_atomic_int64") && hasExtension("GL_ARB_gpu_shader_int64");
   return layout;
@@ -56,8 +55,8 @@ int forwardSamples(const Frame& frame) {
 }
 
 ResourceDesc forwardColorDesc(const Frame& frame) {
-  return texture2D(fmt::format("forward radiance {}x MSAA", frame.msaaSamples), GL_RGBA16F, frame.width,
-                   frame.height, frame.msaaSamples);
+  return texture2D(fmt::format("forward radiance {}x MSAA", frame.msaaSamples), GL_RGBA16F, frame.width, frame.height,
+                   frame.msaaSamples);
 }
 
 ResourceDesc forwardDepthDesc(const Frame& frame) {

@@ -24,7 +24,7 @@ struct VisibilityLayout {
 VisibilityLayout visibilityLayout(const Frame& frame);
 
 ResourceDesc hdrDesc(const Frame& frame);
-ResourceDesc depthDesc(const Frame& frame);  // the depth the camera passes test and the cone passes read
+ResourceDesc depthDesc(const Frame& frame);           // the depth the camera passes test and the cone passes read
 ResourceDesc gbufferDesc(const Frame& frame, Res r);  // albedo, normal or emissive
 ResourceDesc forwardColorDesc(const Frame& frame);    // forward shading with MSAA (frame.msaaSamples > 1)
 ResourceDesc forwardDepthDesc(const Frame& frame);

@@ -145,8 +145,8 @@ void VisibilityRasterPass::execute(Frame& frame) {
       bool masked = b > 0;
       Stages& stages = masked ? masked_ : opaque_;
       for (const gl::Program* program : {&stages.setup, &stages.clip, &stages.expand, &stages.tiles}) {
-        glProgramUniform4ui(program->get(), LUCENT_LOC_RASTER_PASS, pass, pass * slots + b,
-                            capacity.triangles, capacity.tiles);
+        glProgramUniform4ui(program->get(), LUCENT_LOC_RASTER_PASS, pass, pass * slots + b, capacity.triangles,
+                            capacity.tiles);
         if (masked) glProgramUniform1ui(program->get(), LUCENT_LOC_DRAW_INDEX, batches[b][0]->drawIndex);
       }
       if (masked) scene.bindMaterial(batches[b][0]->material);
@@ -174,7 +174,8 @@ void VisibilityRasterPass::execute(Frame& frame) {
     }
   }
   glBindImageTexture(LUCENT_IMG_RASTER_DEPTH, r.texture(Res::depth).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-  glBindImageTexture(LUCENT_IMG_RASTER_VISIBILITY, r.texture(Res::visibility).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
+  glBindImageTexture(LUCENT_IMG_RASTER_VISIBILITY, r.texture(Res::visibility).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_R32UI);
   resolve_.use();
   glDispatchCompute(static_cast<GLuint>((frame.width + 15) / 16), static_cast<GLuint>((frame.height + 15) / 16), 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

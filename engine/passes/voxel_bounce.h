@@ -48,8 +48,8 @@ class VoxelBouncePass final : public Pass {
     int epoch = -1, gather = -1;
   };
   std::array<Pending, 4> pending_;
-  int epoch_ = 0;           // a new epoch starts whenever something other than the feedback itself changed
-  int sweepFilled_ = 0;     // classes of the current sweep whose statistics arrived
+  int epoch_ = 0;        // a new epoch starts whenever something other than the feedback itself changed
+  int sweepFilled_ = 0;  // classes of the current sweep whose statistics arrived
   double sweepChange_ = 0, sweepTotal_ = 0;
 };
 

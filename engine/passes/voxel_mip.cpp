@@ -67,10 +67,9 @@ void declareVoxelMipOutputs(PassBuilder& b, const Frame& frame, bool create) {
     b.write(Res::voxelDirectional);
     return;
   }
-  if (filtered)
-    b.create(Res::voxelFiltered, texture3D(fmt::format("voxel filtered radiance {}^3", r), GL_RGBA16F, r));
-  ResourceDesc directional = texture3D(fmt::format("voxel directional 6 x {}^3 + mips", half), GL_RGBA16F, half,
-                                       v.directionalLevels, 6);
+  if (filtered) b.create(Res::voxelFiltered, texture3D(fmt::format("voxel filtered radiance {}^3", r), GL_RGBA16F, r));
+  ResourceDesc directional =
+      texture3D(fmt::format("voxel directional 6 x {}^3 + mips", half), GL_RGBA16F, half, v.directionalLevels, 6);
   directional.clear = true;  // the bounce feedback gathers through them before the first mipmaps are built
   b.create(Res::voxelDirectional, directional);
 }

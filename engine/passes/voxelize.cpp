@@ -50,7 +50,8 @@ void VoxelizePass::declare(PassBuilder& b, const Frame& frame) const {
   int r = v.resolution;
   b.create(Res::voxelAlbedo, texture3D(fmt::format("voxel albedo {}^3 (r32ui)", r), GL_R32UI, r));
   b.create(Res::voxelNormal, texture3D(fmt::format("voxel normal {}^3 (r32ui)", r), GL_R32UI, r));
-  if (v.hasEmission) b.create(Res::voxelEmission, texture3D(fmt::format("voxel emission {}^3 (r32ui)", r), GL_R32UI, r));
+  if (v.hasEmission)
+    b.create(Res::voxelEmission, texture3D(fmt::format("voxel emission {}^3 (r32ui)", r), GL_R32UI, r));
   if (frame.settings.voxel.voxelizer == Voxelizer::compute) {
     // Per draw a header (the indirect dispatch and count of its large triangles) and room for all its triangles.
     size_t words = 0;
@@ -101,8 +102,10 @@ void VoxelizePass::execute(Frame& frame) {
   region.extend(v.min + glm::vec3(lo) * v.voxelSize);
   region.extend(v.min + glm::vec3(hi) * v.voxelSize);
   const FrameResources& r = frame.resources;
-  glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, r.texture(Res::voxelAlbedo).get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
-  glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, r.texture(Res::voxelNormal).get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, r.texture(Res::voxelAlbedo).get(), 0, GL_TRUE, 0, GL_READ_WRITE,
+                     GL_R32UI);
+  glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, r.texture(Res::voxelNormal).get(), 0, GL_TRUE, 0, GL_READ_WRITE,
+                     GL_R32UI);
   glBindImageTexture(LUCENT_IMG_VOXEL_EMISSION,
                      r.has(Res::voxelEmission) ? r.texture(Res::voxelEmission).get() : v.dummy.get(), 0, GL_TRUE, 0,
                      GL_READ_WRITE, GL_R32UI);
@@ -161,8 +164,7 @@ void VoxelizePass::compute(Frame& frame, bool partial, const Bounds& region) {
   const gl::Buffer& large = frame.resources.buffer(Res::voxelLargeTriangles);
   std::vector<uint32_t> headers(headerWords, 0);
   for (size_t i = 0; i < draws.size(); ++i) headers[4 * i + 2] = 1;  // no work groups yet, none listed
-  glNamedBufferSubData(large.get(), 0, static_cast<GLsizeiptr>(headerWords * sizeof(uint32_t)),
-                       headers.data());
+  glNamedBufferSubData(large.get(), 0, static_cast<GLsizeiptr>(headerWords * sizeof(uint32_t)), headers.data());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_VERTICES, scene.vertexBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_INDICES, scene.indexBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_LARGE_TRIANGLES, large.get());

@@ -43,20 +43,13 @@ EGLContext createContext(EGLDisplay display, const ContextOptions& options, std:
   EGLConfig config = nullptr;
   EGLint configCount = 0;
   bool haveConfig = eglChooseConfig(display, configAttributes, &config, 1, &configCount) && configCount > 0;
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                      4,
-                                      EGL_CONTEXT_MINOR_VERSION,
-                                      5,
-                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                      EGL_CONTEXT_OPENGL_DEBUG,
-                                      options.debug ? EGL_TRUE : EGL_FALSE,
-                                      // Lose the context on a GPU reset (e.g. a dispatch that ran past the
-                                      // driver's limit), so glGetGraphicsResetStatus reports it instead of the
-                                      // frame's timer queries returning garbage (EGL 1.5).
-                                      EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY,
-                                      EGL_LOSE_CONTEXT_ON_RESET,
-                                      EGL_NONE};
+  const EGLint contextAttributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_CONTEXT_OPENGL_DEBUG, options.debug ? EGL_TRUE : EGL_FALSE,
+      // Lose the context on a GPU reset (e.g. a dispatch that ran past the
+      // driver's limit), so glGetGraphicsResetStatus reports it instead of the
+      // frame's timer queries returning garbage (EGL 1.5).
+      EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY, EGL_LOSE_CONTEXT_ON_RESET, EGL_NONE};
   EGLConfig chosen = haveConfig ? config : EGL_NO_CONFIG_KHR;
   EGLContext context = eglCreateContext(display, chosen, EGL_NO_CONTEXT, contextAttributes);
   if (context == EGL_NO_CONTEXT) {  // a driver without reset notification: the same context without it

@@ -23,16 +23,15 @@ bool ResourceDesc::operator==(const ResourceDesc& o) const {
   const gl::TextureDesc& a = texture;
   const gl::TextureDesc& b = o.texture;
   return kind == o.kind && label == o.label && count == o.count && viewOf == o.viewOf && bytes == o.bytes &&
-         clear == o.clear &&
-         a.target == b.target && a.format == b.format && a.width == b.width && a.height == b.height &&
-         a.depth == b.depth && a.levels == b.levels && a.samples == b.samples;
+         clear == o.clear && a.target == b.target && a.format == b.format && a.width == b.width &&
+         a.height == b.height && a.depth == b.depth && a.levels == b.levels && a.samples == b.samples;
 }
 
 ResourceDesc texture2D(std::string label, GLenum format, int width, int height, int samples) {
   ResourceDesc d;
   d.label = std::move(label);
-  d.texture = {samples > 1 ? GLenum(GL_TEXTURE_2D_MULTISAMPLE) : GLenum(GL_TEXTURE_2D), format, width, height, 1, 1,
-               samples};
+  d.texture = {
+      samples > 1 ? GLenum(GL_TEXTURE_2D_MULTISAMPLE) : GLenum(GL_TEXTURE_2D), format, width, height, 1, 1, samples};
   return d;
 }
 
@@ -77,7 +76,8 @@ const gl::Texture& FrameResources::texture(Res r, int index) const {
 
 const gl::Buffer& FrameResources::buffer(Res r) const {
   const Slot& slot = slots_[static_cast<size_t>(r)];
-  if (!slot.live || !slot.buffer) fail("internal error: buffer resource {} is not allocated this frame", resourceName(r));
+  if (!slot.live || !slot.buffer)
+    fail("internal error: buffer resource {} is not allocated this frame", resourceName(r));
   return slot.buffer;
 }
 
@@ -261,7 +261,9 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
   std::vector<size_t> position(n);
   for (size_t p = 0; p < n; ++p) position[sequence[p]] = p;
 
-  auto contains = [](const std::vector<Res>& list, Res r) { return std::find(list.begin(), list.end(), r) != list.end(); };
+  auto contains = [](const std::vector<Res>& list, Res r) {
+    return std::find(list.begin(), list.end(), r) != list.end();
+  };
   // Why each pass runs: full (new, every frame, settings, fresh outputs) or only because of what it reads.
   std::vector<bool> full(n, false), run(n, false);
   // Full for a reason other than running every frame: new, its settings changed, or its outputs are new.
@@ -373,8 +375,8 @@ std::vector<MemoryEntry> FrameGraph::memory() const {
     size_t bytes = slot.buffer.bytes();
     for (const gl::Texture& t : slot.textures) bytes += t.bytes();
     if (slot.desc.kind == ResourceDesc::Kind::view) continue;  // shares its texture's storage
-    out.push_back({slot.desc.count > 1 ? fmt::format("{} (x{})", slot.desc.label, slot.desc.count) : slot.desc.label,
-                   bytes});
+    out.push_back(
+        {slot.desc.count > 1 ? fmt::format("{} (x{})", slot.desc.label, slot.desc.count) : slot.desc.label, bytes});
   }
   for (const Entry& e : passes_)
     for (MemoryEntry& m : e.pass->memory()) out.push_back(std::move(m));

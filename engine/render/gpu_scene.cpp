@@ -120,7 +120,8 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       gpu::GpuDraw d{};
       d.model = node.world;
       d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(node.world)));
-      d.indices = glm::uvec4(static_cast<uint32_t>(primitive.material), primitive.firstIndex, primitive.firstVertex, 0u);
+      d.indices =
+          glm::uvec4(static_cast<uint32_t>(primitive.material), primitive.firstIndex, primitive.firstVertex, 0u);
       draws_.push_back(DrawItem{static_cast<uint32_t>(draws.size()), primitive.firstIndex, primitive.indexCount,
                                 primitive.firstVertex, primitive.material,
                                 scene.materials[static_cast<size_t>(primitive.material)].doubleSided, nodeIndex,
@@ -223,8 +224,8 @@ size_t GpuScene::drawFromCamera(GLuint program, bool cullBackFaces, const Camera
     for (uint32_t c = item.firstChunk; c < item.firstChunk + item.chunkCount; ++c) {
       const DrawChunk& chunk = chunks_[c];
       if (view.frustumCulling && frustum.excludes(chunk.worldBounds)) continue;
-      float key = view.frontToBack ? viewDistance(chunk.worldBounds, glm::vec3(view.cameraPosition), orthographic)
-                                   : 0.0f;
+      float key =
+          view.frontToBack ? viewDistance(chunk.worldBounds, glm::vec3(view.cameraPosition), orthographic) : 0.0f;
       visible.emplace_back(key, &chunk);
     }
   }

@@ -17,9 +17,9 @@ struct DrawItem {
   uint32_t firstIndex, indexCount, baseVertex;
   int material;
   bool doubleSided;
-  int node;            // the scene node that draws it
-  Bounds localBounds;  // object space
-  Bounds worldBounds;  // at the node's current transform
+  int node;                                 // the scene node that draws it
+  Bounds localBounds;                       // object space
+  Bounds worldBounds;                       // at the node's current transform
   uint32_t firstChunk = 0, chunkCount = 0;  // its chunks in GpuScene::chunks() (render/draw_chunks.h)
 };
 
@@ -60,7 +60,7 @@ class GpuScene {
   const gl::Buffer& drawBuffer() const { return drawBuffer_; }
   const gl::Buffer& materialBuffer() const { return materialBuffer_; }
   size_t materialCount() const { return materialTextures_.size(); }  // GpuMaterial entries (at least 1)
-  const gl::Buffer& vertexBuffer() const { return vertexBuffer_; }  // Vertex array (the compute voxelizer reads it)
+  const gl::Buffer& vertexBuffer() const { return vertexBuffer_; }   // Vertex array (the compute voxelizer reads it)
   const gl::Buffer& indexBuffer() const { return indexBuffer_; }
 
   size_t geometryBytes() const { return vertexBuffer_.bytes() + indexBuffer_.bytes(); }

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
 #include <random>
 #include <string_view>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/log.h"
 #include "glsl/shared/bindings.h"
@@ -103,10 +103,10 @@ SceneLights buildLights(const Scene& scene, const Settings& settings) {
 
   shadows.resolution = shadows.views.empty() ? 0 : resolution;
   static const gpu::GpuShadowView noView{};
-  shadows.viewBuffer = shadows.views.empty()
-                           ? gl::Buffer("shadow views", sizeof(noView), &noView, 0)
-                           : gl::Buffer("shadow views", shadows.views.size() * sizeof(gpu::GpuShadowView),
-                                        shadows.views.data(), 0);
+  shadows.viewBuffer =
+      shadows.views.empty()
+          ? gl::Buffer("shadow views", sizeof(noView), &noView, 0)
+          : gl::Buffer("shadow views", shadows.views.size() * sizeof(gpu::GpuShadowView), shadows.views.data(), 0);
   shadows.compareSampler = gl::Sampler("shadow comparison");
   shadows.compareSampler.set(GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   shadows.compareSampler.set(GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);

@@ -42,7 +42,8 @@ void Renderer::invalidateLighting() {
   lights_ = buildLights(scene_, settings_);
   static const gpu::GpuLight noLight{};
   const std::vector<gpu::GpuLight>& l = lights_.lights;
-  lightBuffer_ = gl::Buffer("lights", std::max<size_t>(l.size(), 1) * sizeof(gpu::GpuLight), l.empty() ? &noLight : l.data(), 0);
+  lightBuffer_ =
+      gl::Buffer("lights", std::max<size_t>(l.size(), 1) * sizeof(gpu::GpuLight), l.empty() ? &noLight : l.data(), 0);
   changed_.push_back(Res::lights);
 }
 
@@ -129,9 +130,20 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   uint32_t bounded = 0;
   for (const gpu::GpuLight& light : lights_.lights)
     bounded += static_cast<int>(light.directionType.w) != LUCENT_LIGHT_DIRECTIONAL && light.positionRange.w > 0.0f;
-  Frame frame{settings_, gpuScene_, timers_, graph_.resources(), u, width, height, shadows,
-              voxels_ ? &*voxels_ : nullptr, LightGrid::used(settings_) ? &grid_ : nullptr, lightCount, bounded,
-              samples, blackTexture_.get()};
+  Frame frame{settings_,
+              gpuScene_,
+              timers_,
+              graph_.resources(),
+              u,
+              width,
+              height,
+              shadows,
+              voxels_ ? &*voxels_ : nullptr,
+              LightGrid::used(settings_) ? &grid_ : nullptr,
+              lightCount,
+              bounded,
+              samples,
+              blackTexture_.get()};
   changed_.push_back(Res::camera);
   graph_.run(frame, changed_);
   changed_.clear();

@@ -54,8 +54,8 @@ class Renderer {
   // Moves a mesh node (one flagged dynamic, typically) to a new world transform: its draws move, shadows are
   // re-rendered, and only the voxels it left and entered are voxelized again.
   void setNodeWorld(int node, const glm::mat4& world);
-  LightingPass& lightingPass();                             // tiled-culling statistics and test hooks
-  const LightGrid& lightGrid() const { return grid_; }      // per-cell lists (forward, clustered)
+  LightingPass& lightingPass();                         // tiled-culling statistics and test hooks
+  const LightGrid& lightGrid() const { return grid_; }  // per-cell lists (forward, clustered)
   // Culling statistics of the last frame for the path in use (waits for the GPU); zeros for brute force.
   gpu::LightCullStats lightCullStats();
   int msaaSamples() const { return samples_; }  // forward shading's real samples per pixel

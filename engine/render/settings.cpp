@@ -50,7 +50,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
               "voxel-emission", "voxel-radiance", "light-count"},
              "what the image shows: the lit result, a G-buffer channel, a GI term, a voxel volume or the lights per "
              "tile"),
-      range("render.voxelViewLevel", &r.voxelViewLevel, 0, 9, "voxel debug views: mip level shown (0 = full resolution)"),
+      range("render.voxelViewLevel", &r.voxelViewLevel, 0, 9,
+            "voxel debug views: mip level shown (0 = full resolution)"),
       range("render.voxelViewDirection", &r.voxelViewDirection, 0, 6,
             "voxel radiance view: 0 isotropic base, 1..6 directional volume +X -X +Y -Y +Z -Z"),
       choice("render.gbuffer", &r.gbuffer, {"raster", "visibility"},
@@ -194,7 +195,8 @@ void check(const SettingEntry& entry, double value, const std::string& origin, b
   double max = inFloat ? static_cast<float>(entry.max) : entry.max;
   if (inFloat && std::isfinite(value) && std::abs(value) < 3.4e38) value = static_cast<float>(value);
   if (!std::isfinite(value) || value < min || value > max) {
-    if (!entry.allowed.empty()) fail("{}: {} = {} is not one of: {}", origin, entry.key, value, listText(entry.allowed));
+    if (!entry.allowed.empty())
+      fail("{}: {} = {} is not one of: {}", origin, entry.key, value, listText(entry.allowed));
     fail("{}: {} = {} is outside [{}, {}]", origin, entry.key, value, entry.min, entry.max);
   }
   if (!entry.allowed.empty() && std::find(entry.allowed.begin(), entry.allowed.end(), value) == entry.allowed.end())
@@ -297,12 +299,14 @@ void applySetting(Settings& settings, const std::string& assignment, const std::
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> list = {
-      {"fast", "the fewest milliseconds: 64^3 voxels, 4 diffuse cones traced per 4x4 block, coarse steps",
+      {"fast",
+       "the fewest milliseconds: 64^3 voxels, 4 diffuse cones traced per 4x4 block, coarse steps",
        {"voxel.resolution=64", "cone.diffuseCones=4", "cone.downsample=4", "cone.stepFactor=1.0",
         "voxel.feedbackStagger=8"}},
       {"balanced", "the defaults", {}},
-      {"accurate", "the smallest error: 256^3 voxels, 16 diffuse cones traced per pixel, fine steps, every voxel "
-                   "gathering every frame until the bounce light changes by less than 1e-4",
+      {"accurate",
+       "the smallest error: 256^3 voxels, 16 diffuse cones traced per pixel, fine steps, every voxel "
+       "gathering every frame until the bounce light changes by less than 1e-4",
        {"voxel.resolution=256", "cone.diffuseCones=16", "cone.downsample=1", "cone.stepFactor=0.25",
         "voxel.feedbackStagger=1", "voxel.feedbackTolerance=1e-4"}},
   };

@@ -26,7 +26,11 @@ struct ShadowSettings {
   bool operator==(const ShadowSettings&) const = default;
 };
 
-enum class ToneMapOperator { none = LUCENT_TONEMAP_NONE, khronosPbrNeutral = LUCENT_TONEMAP_KHRONOS_PBR_NEUTRAL, aces = LUCENT_TONEMAP_ACES };
+enum class ToneMapOperator {
+  none = LUCENT_TONEMAP_NONE,
+  khronosPbrNeutral = LUCENT_TONEMAP_KHRONOS_PBR_NEUTRAL,
+  aces = LUCENT_TONEMAP_ACES
+};
 
 struct ToneMapSettings {
   ToneMapOperator op = ToneMapOperator::khronosPbrNeutral;
@@ -79,7 +83,7 @@ struct VoxelSettings {
   // memory OpenGL guarantees a work group); -1 (automatic): 64 below 512^3, 0 at 512^3, the fastest on an H100
   // (64^3 1.65 -> 0.49 ms, 256^3 1.61 -> 1.40; at 512^3 a table costs 0.2 ms: docs/HISTORY.md)
   int groupAverageSlots = -1;
-  bool exactCoverage = true;        // with conservative rasterization, write only voxels the triangle overlaps (a
+  bool exactCoverage = true;  // with conservative rasterization, write only voxels the triangle overlaps (a
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too
   InjectionMethod injection = InjectionMethod::voxelGather;
   MipFilter mipFilter = MipFilter::none;  // pre-filter of the full-resolution radiance before mipmapping
@@ -108,19 +112,19 @@ struct ConeSettings {
   bool diffuse = true;   // indirect diffuse (and ambient occlusion) from the diffuse cone set
   bool specular = true;  // indirect specular from one cone along the mirror direction
   ConeSet diffuseCones = ConeSet::six;
-  float apertureScale = 1.0f;        // multiplies every cone's half-angle
-  float stepFactor = 0.5f;           // march step in cone diameters; smaller is slower and more accurate
-  float startOffset = 1.5f;          // cone apex offset along the normal, in voxels
-  float maxDistance = 2.0f;          // longest cone, as a fraction of the volume's side; 2 > sqrt(3)
-                                     // reaches anywhere in the volume
-  float surfaceLift = 1.0f;          // lifts diffuse-cone samples off the surface's tangent plane by this many
-                                     // footprints (see glsl/lib/cone_trace.glsl); 0 = the plain cone axis
-  bool sceneBounds = false;  // samples beyond the scene's bounds (grown by the start offset and a voxel) keep
-                             // their opacity but bring no light: the cubic volume's empty margin holds only coarse
-                             // texels that blur what lies inside (both sides of a wall in one). Closes the hollow
-                             // shell of assets/two_room_leak_2vox.gltf with thinWalls; off by default, as it also
-                             // drops light that surfaces on the bounds give coarse samples beyond them (the dome:
-                             // bias -22 -> -38 %; docs/ACCURACY.md, "Scene bounds")
+  float apertureScale = 1.0f;  // multiplies every cone's half-angle
+  float stepFactor = 0.5f;     // march step in cone diameters; smaller is slower and more accurate
+  float startOffset = 1.5f;    // cone apex offset along the normal, in voxels
+  float maxDistance = 2.0f;    // longest cone, as a fraction of the volume's side; 2 > sqrt(3)
+                               // reaches anywhere in the volume
+  float surfaceLift = 1.0f;    // lifts diffuse-cone samples off the surface's tangent plane by this many
+                               // footprints (see glsl/lib/cone_trace.glsl); 0 = the plain cone axis
+  bool sceneBounds = false;    // samples beyond the scene's bounds (grown by the start offset and a voxel) keep
+                               // their opacity but bring no light: the cubic volume's empty margin holds only coarse
+                               // texels that blur what lies inside (both sides of a wall in one). Closes the hollow
+                               // shell of assets/two_room_leak_2vox.gltf with thinWalls; off by default, as it also
+                               // drops light that surfaces on the bounds give coarse samples beyond them (the dome:
+                               // bias -22 -> -38 %; docs/ACCURACY.md, "Scene bounds")
   float occlusionThreshold = 0.99f;  // stop marching at this opacity; the seed's 0.999 lets colour leak
   float aoStrength = 0.0f;           // scales indirect light by 1 - aoStrength * AO; cone tracing already
                                      // accounts for occlusion, so 0 is physically consistent
@@ -145,13 +149,14 @@ enum class GBufferPath { raster, visibility };
 enum class VisibilityRasterizer { hardware, compute };
 
 struct RenderSettings {
-  glm::vec3 background{0.0f};  // radiance where no surface is seen (W/sr/m^2 per channel)
+  glm::vec3 background{0.0f};                   // radiance where no surface is seen (W/sr/m^2 per channel)
   ShadingPath shading = ShadingPath::deferred;  // forward: Forward+ / clustered forward / every light, with MSAA and
                                                 // alpha blending (deferred draws blended materials opaque)
-  int msaa = 1;                // forward shading's samples per pixel: 1, 2, 4 or 8 (deferred ignores it)
+  int msaa = 1;  // forward shading's samples per pixel: 1, 2, 4 or 8 (deferred ignores it)
   DebugView debugView = DebugView::final;
-  int frames = 1;              // frames `lucent render` draws; >1 gives median GPU timings
-  GBufferPath gbuffer = GBufferPath::visibility;  // deferred: a visibility buffer resolved in compute, or the raster G-buffer
+  int frames = 1;  // frames `lucent render` draws; >1 gives median GPU timings
+  GBufferPath gbuffer =
+      GBufferPath::visibility;    // deferred: a visibility buffer resolved in compute, or the raster G-buffer
   bool visibilityPacking = true;  // visibility G-buffer: draw and triangle in one 32-bit word when they fit (else 64)
   VisibilityRasterizer rasterizer = VisibilityRasterizer::compute;  // visibility G-buffer: what draws it
   bool rasterInt64 = true;  // compute rasterizer: one pass with 64-bit atomics where the GL has them
@@ -179,24 +184,24 @@ enum class LightAssignment { bruteForce, binned };
 // from the light grid (tiles of clusterTileSize pixels times clusterSlices exponential depth slices).
 struct LightSettings {
   LightCulling culling = LightCulling::tiled;
-  int tileSize = 16;          // tile side in pixels: 8, 16 or 32
-  int tileCapacity = 512;     // lights culled per round into a tile's shared list; a tile with more takes more rounds
-  bool boxTest = true;        // also test each light's sphere against the box around the tile's frustum slab
+  int tileSize = 16;            // tile side in pixels: 8, 16 or 32
+  int tileCapacity = 512;       // lights culled per round into a tile's shared list; a tile with more takes more rounds
+  bool boxTest = true;          // also test each light's sphere against the box around the tile's frustum slab
   bool depthReduction = false;  // tile depth range by a shared-memory tree reduction instead of atomics
-  bool depthMask = true;      // 2.5D culling: a 32-cell mask of the depths a tile's surfaces occupy (Harada 2012)
-  int clusterTileSize = 32;   // cluster side in pixels: 16, 32, 64 or 128
-  int clusterSlices = 32;     // exponential depth slices between the near plane and the scene's far side
+  bool depthMask = true;        // 2.5D culling: a 32-cell mask of the depths a tile's surfaces occupy (Harada 2012)
+  int clusterTileSize = 32;     // cluster side in pixels: 16, 32, 64 or 128
+  int clusterSlices = 32;       // exponential depth slices between the near plane and the scene's far side
   bool clusterOccupancy = true;  // only clusters holding a visible surface take lights (off with MSAA or blending)
   LightAssignment assignment = LightAssignment::binned;  // light grid: a work group per cell testing every light,
                                                          // or binned: lights visit only the cells they may touch
                                                          // (64 a work group; past groupCellLimit, one a group)
-  int groupCellLimit = 256;   // binned: lights of at most this many candidate cells share a work group, 64 at a
-                              // time; a light with more gets a work group of its own
-  int listCapacity = 1 << 24;  // light grid: list entries the pool may hold (4 B each: 64 MiB); cells past it
-                               // shade with every light (counted); the pool is never larger than cells x lights
-  int randomCount = 0;        // random point lights added to the scene
-  int randomSeed = 1;         // their seed (the same seed gives the same lights)
-  float randomRange = 0.5f;   // their range in metres (attenuation reaches 0 there)
+  int groupCellLimit = 256;      // binned: lights of at most this many candidate cells share a work group, 64 at a
+                                 // time; a light with more gets a work group of its own
+  int listCapacity = 1 << 24;    // light grid: list entries the pool may hold (4 B each: 64 MiB); cells past it
+                                 // shade with every light (counted); the pool is never larger than cells x lights
+  int randomCount = 0;           // random point lights added to the scene
+  int randomSeed = 1;            // their seed (the same seed gives the same lights)
+  float randomRange = 0.5f;      // their range in metres (attenuation reaches 0 there)
   float randomIntensity = 0.5f;  // their intensity in candela
 
   bool operator==(const LightSettings&) const = default;
@@ -221,8 +226,8 @@ inline bool usesVisibilityGBuffer(const Settings& s) {
 
 // One row of the table: a pointer into a Settings instance plus what values it takes.
 struct SettingEntry {
-  std::string key;  // "group.name"
-  std::string doc;  // one line: meaning and unit
+  std::string key;                   // "group.name"
+  std::string doc;                   // one line: meaning and unit
   double min = 0, max = 0;           // numbers (each component of a vec3): the closed range
   std::vector<std::string> choices;  // enums: names, indexed by the enum's value
   std::vector<int> allowed;          // integers that take only these values (ascending; min and max are the ends)

@@ -63,9 +63,7 @@ void drawWidget(const SettingEntry& entry, const std::string& name) {
           if (!entry.choices.empty() || !entry.allowed.empty()) {
             bool named = !entry.choices.empty();
             size_t count = named ? entry.choices.size() : entry.allowed.size();
-            auto label = [&](size_t i) {
-              return named ? entry.choices[i] : std::to_string(entry.allowed[i]);
-            };
+            auto label = [&](size_t i) { return named ? entry.choices[i] : std::to_string(entry.allowed[i]); };
             auto current = [&](size_t i) { return named ? static_cast<int>(i) == *field : entry.allowed[i] == *field; };
             std::string preview;
             for (size_t i = 0; i < count; ++i)

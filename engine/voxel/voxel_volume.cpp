@@ -132,7 +132,8 @@ void bindVoxelTextures(const Frame& frame) {
   }
   glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, textures);
   glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, samplers);
-  glBindTextureUnit(LUCENT_TEX_VOXEL_WALLS, r.has(Res::voxelWallFlags) ? r.texture(Res::voxelWallFlags).get() : v.dummy.get());
+  glBindTextureUnit(LUCENT_TEX_VOXEL_WALLS,
+                    r.has(Res::voxelWallFlags) ? r.texture(Res::voxelWallFlags).get() : v.dummy.get());
   glBindSampler(LUCENT_TEX_VOXEL_WALLS, v.nearest.get());
 }
 

@@ -14,8 +14,8 @@
 #include <glm/glm.hpp>
 
 #include "gl/resources.h"
-#include "passes/resources.h"
 #include "glsl/shared/voxel.h"
+#include "passes/resources.h"
 #include "render/gpu_scene.h"
 #include "render/settings.h"
 

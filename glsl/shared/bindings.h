@@ -13,24 +13,25 @@
 #define LUCENT_SSBO_SHADOW_VIEWS 3
 #define LUCENT_SSBO_VOXEL_STATS 4
 #define LUCENT_SSBO_LIGHT_CULL_STATS 5
-#define LUCENT_SSBO_TILE_LISTS 6   // tests only: every tile's light list ([count, index...] per tile)
+#define LUCENT_SSBO_TILE_LISTS 6  // tests only: every tile's light list ([count, index...] per tile)
 #define LUCENT_SSBO_LAYOUT_TEST 7
-#define LUCENT_SSBO_GRID_CELLS 8    // LightGridCell per tile/cluster
-#define LUCENT_SSBO_GRID_HEADERS 9  // uvec4 per cell: list offset, light count, fill cursor, occupancy mark
-#define LUCENT_SSBO_GRID_LIST 10    // the lists: light indices
-#define LUCENT_SSBO_GRID_BLOCKS 11  // the prefix sum's per-block totals (1024 cells a block)
+#define LUCENT_SSBO_GRID_CELLS 8          // LightGridCell per tile/cluster
+#define LUCENT_SSBO_GRID_HEADERS 9        // uvec4 per cell: list offset, light count, fill cursor, occupancy mark
+#define LUCENT_SSBO_GRID_LIST 10          // the lists: light indices
+#define LUCENT_SSBO_GRID_BLOCKS 11        // the prefix sum's per-block totals (1024 cells a block)
 #define LUCENT_SSBO_GRID_LARGE_LIGHTS 12  // binned assignment: the indirect dispatch, count and indices of large lights
-#define LUCENT_SSBO_SCENE_VERTICES 13        // compute voxelizer: the scene's vertex buffer (Vertex, 12 floats)
-#define LUCENT_SSBO_SCENE_INDICES 14         // compute voxelizer: the scene's index buffer
-#define LUCENT_SSBO_VOXEL_LARGE_TRIANGLES 15  // compute voxelizer: indirect dispatch, count and indices of large triangles
-#define LUCENT_SSBO_MATERIAL_BINS 16   // visibility G-buffer: per material, its pixels' count, offset and dispatch
-#define LUCENT_SSBO_MATERIAL_TILES 17  // visibility G-buffer: per material, the 8x8 tiles that show it
+#define LUCENT_SSBO_SCENE_VERTICES 13     // compute voxelizer: the scene's vertex buffer (Vertex, 12 floats)
+#define LUCENT_SSBO_SCENE_INDICES 14      // compute voxelizer: the scene's index buffer
+#define LUCENT_SSBO_VOXEL_LARGE_TRIANGLES 15  // compute voxelizer: dispatch, count and indices of large triangles
+#define LUCENT_SSBO_MATERIAL_BINS 16     // visibility G-buffer: per material, its pixels' count, offset and dispatch
+#define LUCENT_SSBO_MATERIAL_TILES 17    // visibility G-buffer: per material, the 8x8 tiles that show it
 #define LUCENT_SSBO_RASTER_COUNTERS 18   // compute rasterizer: RasterCounters per batch and pass
 #define LUCENT_SSBO_RASTER_TRIANGLES 19  // compute rasterizer: RasterTriangle of each listed (large) triangle
 #define LUCENT_SSBO_RASTER_TILES 20      // compute rasterizer: (listed triangle, tile) pairs
 #define LUCENT_SSBO_RASTER_PIXELS 21     // compute rasterizer: each pixel's nearest depth and id, won by atomics
 #define LUCENT_SSBO_RASTER_CLIPPED 22    // compute rasterizer: triangles to clip (draw, first index, base vertex, id)
-#define LUCENT_SSBO_BOUNCE_STATS 23      // voxel bounce: convergence statistics (float bits, LUCENT_BOUNCE_STAT_SLOTS pairs)
+// voxel bounce: convergence statistics (float bits, LUCENT_BOUNCE_STAT_SLOTS pairs)
+#define LUCENT_SSBO_BOUNCE_STATS 23
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -53,8 +54,8 @@
 #define LUCENT_TEX_SCENE_DEPTH 21        // light grid: the depth pre-pass's depth (multisampled with MSAA)
 #define LUCENT_TEX_CONE_DIFFUSE 22       // cone.downsample > 1: the downsampled traces the upsampling reads
 #define LUCENT_TEX_CONE_SPECULAR 23
-#define LUCENT_TEX_VISIBILITY 24         // visibility G-buffer: draw index + 1 and triangle (R32UI or RG32UI)
-#define LUCENT_TEX_VOXEL_WALLS 25        // cone tracing: the wall flags volume (RG32UI, glsl/lib/voxel_walls.glsl)
+#define LUCENT_TEX_VISIBILITY 24   // visibility G-buffer: draw index + 1 and triangle (R32UI or RG32UI)
+#define LUCENT_TEX_VOXEL_WALLS 25  // cone tracing: the wall flags volume (RG32UI, glsl/lib/voxel_walls.glsl)
 
 // Image units
 #define LUCENT_IMG_HDR 0
@@ -72,7 +73,7 @@
 #define LUCENT_IMG_VOXEL_BOUNCE 5     // inject, voxel bounce: each voxel's bounce light (R11F_G11F_B10F)
 #define LUCENT_IMG_INDIRECT_DIFFUSE 0
 #define LUCENT_IMG_INDIRECT_SPECULAR 1
-#define LUCENT_IMG_GBUFFER_ALBEDO 3    // visibility G-buffer resolve: the G-buffer (albedo through an RGBA8 view)
+#define LUCENT_IMG_GBUFFER_ALBEDO 3  // visibility G-buffer resolve: the G-buffer (albedo through an RGBA8 view)
 #define LUCENT_IMG_GBUFFER_NORMAL 4
 #define LUCENT_IMG_GBUFFER_EMISSIVE 5
 #define LUCENT_IMG_RASTER_DEPTH 0       // compute rasterizer's resolve: the R32F depth
@@ -83,10 +84,10 @@
 #define LUCENT_LOC_SHADOW_LAYER 1
 #define LUCENT_LOC_VOXEL_REGION_MIN 2  // voxelization writes only voxels in [min, max)
 #define LUCENT_LOC_VOXEL_REGION_MAX 3
-#define LUCENT_LOC_EXPORT_TILE_LISTS 4  // lighting pass: entries per tile written to LUCENT_SSBO_TILE_LISTS (0: off)
-#define LUCENT_LOC_TILE_OPTIONS 5       // lighting pass: bit 0 box test, 1 depth range by reduction, 2 2.5D depth mask
-#define LUCENT_LOC_VOXEL_TRIANGLES 6    // compute voxelizer: the draw's first index, triangle count, base vertex
-#define LUCENT_LOC_CONE_DOWNSAMPLE 7    // cone tracing and its upsampling: block side in pixels (cone.downsample)
+#define LUCENT_LOC_EXPORT_TILE_LISTS 4   // lighting pass: entries per tile written to LUCENT_SSBO_TILE_LISTS (0: off)
+#define LUCENT_LOC_TILE_OPTIONS 5        // lighting pass: bit 0 box test, 1 depth range by reduction, 2 2.5D depth mask
+#define LUCENT_LOC_VOXEL_TRIANGLES 6     // compute voxelizer: the draw's first index, triangle count, base vertex
+#define LUCENT_LOC_CONE_DOWNSAMPLE 7     // cone tracing and its upsampling: block side in pixels (cone.downsample)
 #define LUCENT_LOC_VOXEL_LARGE_REGION 8  // compute voxelizer: the draw's large-triangle header and list start
 #define LUCENT_LOC_MATERIAL_INDEX 9      // visibility G-buffer resolve: the material this dispatch resolves
 #define LUCENT_LOC_MATERIAL_COUNT 10     // visibility G-buffer: materials in the scene (bins)
@@ -95,21 +96,23 @@
 #define LUCENT_LOC_RASTER_TRIANGLES 13   // compute rasterizer: the draw's first index, triangles, base vertex, cull
 #define LUCENT_LOC_RASTER_PASS 14        // compute rasterizer: pass, counter slot, list capacities
 #define LUCENT_LOC_RASTER_CLIP_CAPACITY 15  // compute rasterizer: entries the clip list holds
-#define LUCENT_LOC_FORWARD_TRACED 16        // forward shading with GI: 1 reads the indirect light the cone passes
-                                            // traced for this pixel (opaque draws), 0 traces per fragment (blended)
-#define LUCENT_LOC_SOURCE_LEVEL 17          // voxel mipmaps and walls: the level a dispatch reads (or writes flags of)
-#define LUCENT_LOC_FILTER_GAUSSIAN 18       // voxel filter: 1 binomial weights, 0 box
-#define LUCENT_LOC_SCATTER_LAYER 19         // scatter injection: the shadow-map layer a dispatch reads
-#define LUCENT_LOC_SCATTER_LIGHT_BIT 20     // scatter injection: that layer's light's bit in the visibility volume
-#define LUCENT_LOC_BOUNCE_SUBSET 21         // voxel bounce: x mask of the voxel classes (stagger - 1), y the class this
-                                            // dispatch gathers, z 1: no bounce light stored yet, w 1: collect stats
+// forward shading with GI: 1 reads the indirect light the cone passes traced for this pixel (opaque draws), 0 traces
+// per fragment (blended)
+#define LUCENT_LOC_FORWARD_TRACED 16
+#define LUCENT_LOC_SOURCE_LEVEL 17       // voxel mipmaps and walls: the level a dispatch reads (or writes flags of)
+#define LUCENT_LOC_FILTER_GAUSSIAN 18    // voxel filter: 1 binomial weights, 0 box
+#define LUCENT_LOC_SCATTER_LAYER 19      // scatter injection: the shadow-map layer a dispatch reads
+#define LUCENT_LOC_SCATTER_LIGHT_BIT 20  // scatter injection: that layer's light's bit in the visibility volume
+// voxel bounce: x mask of the voxel classes (stagger - 1), y the class this dispatch gathers, z 1: no bounce light
+// stored yet, w 1: collect stats
+#define LUCENT_LOC_BOUNCE_SUBSET 21
 
 // Fragment outputs (the colour attachment each writes)
-#define LUCENT_OUT_COLOR 0             // visibility ids, forward radiance
+#define LUCENT_OUT_COLOR 0  // visibility ids, forward radiance
 #define LUCENT_OUT_GBUFFER_ALBEDO 0
 #define LUCENT_OUT_GBUFFER_NORMAL 1
 #define LUCENT_OUT_GBUFFER_EMISSIVE 2
-#define LUCENT_OUT_FRAGMENT_DEPTH 3    // cone g-buffer: the fragment's own depth
+#define LUCENT_OUT_FRAGMENT_DEPTH 3  // cone g-buffer: the fragment's own depth
 
 // Vertex attribute locations
 #define LUCENT_ATTR_POSITION 0
@@ -120,14 +123,15 @@
 // Compute work-group sizes
 #define LUCENT_LIGHTING_GROUP 8
 #define LUCENT_TONEMAP_GROUP 8
-#define LUCENT_GRID_GROUP 64  // light grid passes that run a thread per cell or per light
-#define LUCENT_GRID_LARGE_GROUP 256  // binned assignment: the work group that visits one large light's cells
-#define LUCENT_VOXELIZE_GROUP 64          // compute voxelizer: triangles a work group shares out
-#define LUCENT_VOXELIZE_LARGE_GROUP 256   // compute voxelizer: the work group of one large triangle
-#define LUCENT_BIN_GROUP 8                // visibility G-buffer: tiles of 8x8 pixels, a work group each
-#define LUCENT_RESOLVE_ROW 32768u         // visibility G-buffer: resolve groups per row of an indirect dispatch
-#define LUCENT_RASTER_GROUP 64            // compute rasterizer: triangles a setup work group takes
-#define LUCENT_RASTER_SMALL 32            // compute rasterizer: a triangle whose box holds at most this many pixel
-                                          // centres is rasterized by its own invocation, a larger one by tiles
-#define LUCENT_RASTER_TILE 32             // compute rasterizer: tile side in pixels (a 16x16 work group per tile)
-#define LUCENT_RASTER_GUARD 8192          // compute rasterizer: guard band in pixels around the viewport
+#define LUCENT_GRID_GROUP 64             // light grid passes that run a thread per cell or per light
+#define LUCENT_GRID_LARGE_GROUP 256      // binned assignment: the work group that visits one large light's cells
+#define LUCENT_VOXELIZE_GROUP 64         // compute voxelizer: triangles a work group shares out
+#define LUCENT_VOXELIZE_LARGE_GROUP 256  // compute voxelizer: the work group of one large triangle
+#define LUCENT_BIN_GROUP 8               // visibility G-buffer: tiles of 8x8 pixels, a work group each
+#define LUCENT_RESOLVE_ROW 32768u        // visibility G-buffer: resolve groups per row of an indirect dispatch
+#define LUCENT_RASTER_GROUP 64           // compute rasterizer: triangles a setup work group takes
+// compute rasterizer: a triangle whose box holds at most this many pixel centres is rasterized by its own
+// invocation, a larger one by tiles
+#define LUCENT_RASTER_SMALL 32
+#define LUCENT_RASTER_TILE 32     // compute rasterizer: tile side in pixels (a 16x16 work group per tile)
+#define LUCENT_RASTER_GUARD 8192  // compute rasterizer: guard band in pixels around the viewport

@@ -6,8 +6,13 @@
 #ifdef __cplusplus
 #include <cstdint>
 #include <glm/glm.hpp>
-#define LUCENT_BEGIN_SHARED namespace lucent::gpu { using vec4 = glm::vec4; using uvec4 = glm::uvec4; \
-  using ivec4 = glm::ivec4; using mat4 = glm::mat4; using uint = std::uint32_t;
+#define LUCENT_BEGIN_SHARED \
+  namespace lucent::gpu {   \
+  using vec4 = glm::vec4;   \
+  using uvec4 = glm::uvec4; \
+  using ivec4 = glm::ivec4; \
+  using mat4 = glm::mat4;   \
+  using uint = std::uint32_t;
 #define LUCENT_END_SHARED }
 #define LUCENT_STRUCT(name) struct alignas(16) name
 #define LUCENT_SIZE_CHECK(name, bytes) static_assert(sizeof(name) == (bytes), #name " layout changed")
@@ -24,11 +29,24 @@
 // namespace with GLSL's vector types and built-ins.
 #ifdef __cplusplus
 #include <cmath>
-#define LUCENT_BEGIN_SHARED_CODE namespace lucent::gpu { using vec2 = glm::vec2; using vec3 = glm::vec3; \
-  using vec4 = glm::vec4; using glm::clamp; using glm::cross; using glm::dot; using glm::length; using glm::max; \
-  using glm::min; using glm::mix; using glm::normalize; using std::sqrt;
+#define LUCENT_BEGIN_SHARED_CODE \
+  namespace lucent::gpu {        \
+  using vec2 = glm::vec2;        \
+  using vec3 = glm::vec3;        \
+  using vec4 = glm::vec4;        \
+  using glm::clamp;              \
+  using glm::cross;              \
+  using glm::dot;                \
+  using glm::length;             \
+  using glm::max;                \
+  using glm::min;                \
+  using glm::mix;                \
+  using glm::normalize;          \
+  using std::sqrt;
 #define LUCENT_FUNCTION inline
-namespace lucent::gpu { inline constexpr float PI = 3.14159265358979f; }
+namespace lucent::gpu {
+inline constexpr float PI = 3.14159265358979f;
+}
 #else
 #define LUCENT_BEGIN_SHARED_CODE
 #define LUCENT_FUNCTION

@@ -89,11 +89,11 @@ LUCENT_STRUCT(FrameUniforms) {
 LUCENT_SIZE_CHECK(FrameUniforms, 4 * 64 + 7 * 16);
 
 LUCENT_STRUCT(GpuLight) {
-  vec4 positionRange;   // xyz world position; w range in metres (0 = infinite, the glTF default)
-  vec4 directionType;   // xyz unit direction the light travels; w LUCENT_LIGHT_*
-  vec4 color;           // rgb = colour * intensity (candela for point/spot, lux for directional); w unused
-  vec4 spotShadow;      // x spot angle scale, y spot angle offset (glTF's smooth cone), z first shadow layer or -1
-                        // (point lights own 6 consecutive layers: +X -X +Y -Y +Z -Z), w unused
+  vec4 positionRange;  // xyz world position; w range in metres (0 = infinite, the glTF default)
+  vec4 directionType;  // xyz unit direction the light travels; w LUCENT_LIGHT_*
+  vec4 color;          // rgb = colour * intensity (candela for point/spot, lux for directional); w unused
+  vec4 spotShadow;     // x spot angle scale, y spot angle offset (glTF's smooth cone), z first shadow layer or -1
+                       // (point lights own 6 consecutive layers: +X -X +Y -Y +Z -Z), w unused
 };
 LUCENT_SIZE_CHECK(GpuLight, 4 * 16);
 

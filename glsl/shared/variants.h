@@ -33,8 +33,8 @@ inline constexpr Flag phaseFill{"LUCENT_PHASE_FILL"};          // light assignme
 inline constexpr Flag binsCount{"LUCENT_BINS_COUNT"};          // material bins: the three phases
 inline constexpr Flag binsOffsets{"LUCENT_BINS_OFFSETS"};
 inline constexpr Flag binsScatter{"LUCENT_BINS_SCATTER"};
-inline constexpr Flag rasterInt64{"LUCENT_RASTER_INT64"};      // compute rasterizer: 64-bit atomics, one pass
-inline constexpr Flag rasterClip{"LUCENT_RASTER_CLIP"};        // compute rasterizer stages (setup without any)
+inline constexpr Flag rasterInt64{"LUCENT_RASTER_INT64"};  // compute rasterizer: 64-bit atomics, one pass
+inline constexpr Flag rasterClip{"LUCENT_RASTER_CLIP"};    // compute rasterizer stages (setup without any)
 inline constexpr Flag rasterExpand{"LUCENT_RASTER_EXPAND"};
 inline constexpr Flag rasterTiles{"LUCENT_RASTER_TILES"};
 inline constexpr Flag rasterResolve{"LUCENT_RASTER_RESOLVE"};

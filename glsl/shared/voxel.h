@@ -23,27 +23,29 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_WALL_THRESHOLD 0.5
 #define LUCENT_WALL_PLANE_STEPS 256  // a straddled texel's wall plane: (q + 0.5) / 256 of the texel, q in 8 bits
 
-#define LUCENT_VOXEL_GROUP 4           // 4x4x4 threads per group in voxel compute passes
-#define LUCENT_SCATTER_GROUP 16        // 16x16 shadow-map texels per group
-#define LUCENT_CONE_GROUP 8            // 8x8 pixels per group in cone tracing
+#define LUCENT_VOXEL_GROUP 4     // 4x4x4 threads per group in voxel compute passes
+#define LUCENT_SCATTER_GROUP 16  // 16x16 shadow-map texels per group
+#define LUCENT_CONE_GROUP 8      // 8x8 pixels per group in cone tracing
 // Bounce feedback's convergence statistics: per slot (work groups spread over them, so their float additions do not
 // all contend for one word) the summed luminance change of the voxels' bounce light and its summed new value.
 #define LUCENT_BOUNCE_STAT_SLOTS 256
 
 LUCENT_STRUCT(VoxelUniforms) {
-  vec4 volumeMin;        // xyz world position of the volume's min corner, w voxel size in metres
-  vec4 volume;           // x resolution (voxels per side), y 1/resolution, z volume size in metres, w directional mip levels
-  uvec4 modes;           // x conservative mode (LUCENT_CONSERVATIVE_*), y injection (LUCENT_INJECT_*), z emission volume present, w light count
-  vec4 emission;         // x scale: emission volume stores radiance / scale in RGBA8 (scale = the scene's largest emission), yzw unused
-  vec4 cone;             // x start offset (voxels), y step factor, z max distance (m), w occlusion threshold
-  vec4 coneShape;        // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
-  uvec4 toggles;         // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
-  vec4 sky;              // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
-  uvec4 voxelization;    // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage); y 1: injection
-                         // adds each voxel's stored bounce light (voxel.feedback); zw unused
-  vec4 sceneMin;         // xyz volume coordinates ([0, 1]) of the box beyond which cone samples bring no light
-                         // (cone.sceneBounds: the scene's bounds; else the volume), w unused
-  vec4 sceneMax;         // xyz its max corner, w unused
+  vec4 volumeMin;  // xyz world position of the volume's min corner, w voxel size in metres
+  vec4 volume;     // x resolution (voxels per side), y 1/resolution, z volume size in metres, w directional mip levels
+  uvec4 modes;     // x conservative mode (LUCENT_CONSERVATIVE_*), y injection (LUCENT_INJECT_*), z emission volume
+                   // present, w light count
+  vec4 emission;   // x scale: emission volume stores radiance / scale in RGBA8 (scale = the scene's largest emission),
+                   // yzw unused
+  vec4 cone;       // x start offset (voxels), y step factor, z max distance (m), w occlusion threshold
+  vec4 coneShape;  // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
+  uvec4 toggles;   // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
+  vec4 sky;        // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
+  uvec4 voxelization;  // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage); y 1: injection
+                       // adds each voxel's stored bounce light (voxel.feedback); zw unused
+  vec4 sceneMin;       // xyz volume coordinates ([0, 1]) of the box beyond which cone samples bring no light
+                       // (cone.sceneBounds: the scene's bounds; else the volume), w unused
+  vec4 sceneMax;       // xyz its max corner, w unused
   vec4 coneDirections[LUCENT_MAX_DIFFUSE_CONES];  // xyz tangent-space axis (z = normal), w weight; weights sum to pi
 };
 LUCENT_SIZE_CHECK(VoxelUniforms, 11 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);

@@ -63,8 +63,8 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
     "points": [{}, {"cone.diffuseCones": "4"}, {"cone.stepFactor": 1.0}]})");
   std::filesystem::remove(dir / "results.jsonl");
   writeFile(dir / "results.jsonl", "{\"earlier\": \"run\"}\n");
-  std::string command = "cd " + dir.string() + " && " + kBench +
-                        "sweep.json -o out --append results.jsonl > stdout.txt 2> stderr.txt";
+  std::string command =
+      "cd " + dir.string() + " && " + kBench + "sweep.json -o out --append results.jsonl > stdout.txt 2> stderr.txt";
   ASSERT_EQ(run(command), 0) << readFile(dir / "stderr.txt");
 
   std::vector<std::string> lines = splitLines(readFile(dir / "out/results.csv"));
@@ -95,8 +95,8 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
     EXPECT_EQ(fields[2], "48");
     EXPECT_EQ(fields[3], std::to_string(row - 1));
     EXPECT_TRUE(std::regex_match(fields[4], std::regex("[0-9a-f]{16}"))) << fields[4];
-    for (const char* name : {"total_ms", "pass_g_buffer_resolve_ms", "memory_mib", "flip", "hdrflip", "relmse", "smape", "bias",
-                             "psnr", "ssim", "flip_1b", "hdrflip_1b", "relmse_1b"})
+    for (const char* name : {"total_ms", "pass_g_buffer_resolve_ms", "memory_mib", "flip", "hdrflip", "relmse", "smape",
+                             "bias", "psnr", "ssim", "flip_1b", "hdrflip_1b", "relmse_1b"})
       EXPECT_TRUE(isNumber(fields[column(name)])) << name << " = '" << fields[column(name)] << "' in " << lines[row];
     EXPECT_GT(std::stod(fields[column("total_ms")]), 0.0);
     EXPECT_GT(std::stod(fields[column("memory_mib")]), 0.0);

@@ -184,8 +184,8 @@ TEST_F(FrameGraphTest, RendererRefusesSettingsOutsideTheTable) {
   Settings good;
   Renderer renderer(scene, good);
   for (auto change : std::vector<std::function<void(Settings&)>>{[](Settings& s) { s.cone.downsample = 3; },
-                                                                  [](Settings& s) { s.render.msaa = 3; },
-                                                                  [](Settings& s) { s.lights.tileSize = 13; }}) {
+                                                                 [](Settings& s) { s.render.msaa = 3; },
+                                                                 [](Settings& s) { s.lights.tileSize = 13; }}) {
     Settings bad = good;
     change(bad);
     EXPECT_THROW(renderer.setSettings(bad), Error);

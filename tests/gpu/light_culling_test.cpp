@@ -9,8 +9,8 @@
 
 #include "glsl/shared/light_grid.h"
 #include "gpu_test.h"
-#include "render/light_grid.h"
 #include "passes/lighting.h"
+#include "render/light_grid.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 
@@ -85,8 +85,8 @@ void forEachSurfacePixel(const CameraView& view, const std::vector<float>& depth
     for (int x = 0; x < width; ++x) {
       double d = depth[static_cast<size_t>(y) * width + x];
       if (d <= 0.0) continue;
-      glm::dvec4 p = inverseViewProjection *
-                     glm::dvec4((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, d, 1.0);
+      glm::dvec4 p =
+          inverseViewProjection * glm::dvec4((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, d, 1.0);
       fn(x, y, glm::dvec3(p) / p.w);
     }
 }
@@ -232,8 +232,8 @@ Scene extremesScene() {
   point.type = LightType::point;
   point.intensity = 2.0f;
   point.range = 1.5f;
-  b.addLight(point, eye - forward * 0.5f, {0, -1, 0});    // behind the camera, its sphere reaching past it
-  b.addLight(point, eye + forward * 1e-3f, {0, -1, 0});   // straddling the near plane
+  b.addLight(point, eye - forward * 0.5f, {0, -1, 0});   // behind the camera, its sphere reaching past it
+  b.addLight(point, eye + forward * 1e-3f, {0, -1, 0});  // straddling the near plane
   Light around = point;
   around.range = 3.0f;
   b.addLight(around, eye + glm::vec3(0.1f, 0, 0), {0, -1, 0});  // the camera inside its sphere
@@ -374,8 +374,8 @@ void expectListsHoldReachingLights(const Scene& scene, const Settings& settings,
   size_t checked = 0, missing = 0, overflowed = 0;
   forEachSurfacePixel(view, depth, width, height, [&](int x, int y, glm::dvec3 world) {
     float distanceAlong = static_cast<float>(-(glm::dmat4(view.view) * glm::dvec4(world, 1.0)).z);
-    uint32_t cell = gpu::lightGridCell(static_cast<uint32_t>(x), static_cast<uint32_t>(y), distanceAlong, u.cells,
-                                       u.depth);
+    uint32_t cell =
+        gpu::lightGridCell(static_cast<uint32_t>(x), static_cast<uint32_t>(y), distanceAlong, u.cells, u.depth);
     ASSERT_LT(cell, headers.size());  // leaves this pixel only
     glm::uvec4 h = headers[cell];
     bool fits = h.y <= u.options.x && h.x <= u.options.x - h.y;

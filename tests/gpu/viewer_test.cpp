@@ -25,7 +25,8 @@ std::string runViewer(const std::filesystem::path& dir, const std::string& argum
   // Under the asan preset, LeakSanitizer reports two 56-byte blocks allocated by Mesa's GLX driver, which is unloaded
   // before the leak check (frames "<unknown module>", so no suppression can name them): leak detection is off for
   // the viewer process only. (Without sanitizers the variable does nothing.)
-  std::string command = "cd " + dir.string() + " && ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1280x720x24' " + LUCENT_EXECUTABLE +
+  std::string command = "cd " + dir.string() +
+                        " && ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1280x720x24' " + LUCENT_EXECUTABLE +
                         " view --no-vsync --width " + std::to_string(kWidth) + " --height " + std::to_string(kHeight) +
                         " --frames " + std::to_string(frames) + " " + arguments + " > viewer.out 2> viewer.err";
   EXPECT_EQ(shell(command), 0) << readFile(dir / "viewer.err");

@@ -27,7 +27,8 @@ Image ramp(const std::string& name, glm::vec3 dx, glm::vec3 dy, glm::vec3 base, 
   Image image{name, 64, 64, {}};
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) {
-      glm::vec3 c = glm::clamp(base + dx * (static_cast<float>(x) / 63.0f) + dy * (static_cast<float>(y) / 63.0f), 0.0f, 1.0f);
+      glm::vec3 c =
+          glm::clamp(base + dx * (static_cast<float>(x) / 63.0f) + dy * (static_cast<float>(y) / 63.0f), 0.0f, 1.0f);
       for (int k = 0; k < 3; ++k) image.rgba.push_back(static_cast<uint8_t>(std::lround(c[k] * 255.0f)));
       image.rgba.push_back(alpha);
     }
@@ -94,7 +95,7 @@ Scene testScene(bool checkerFloor) {
   twoSided.roughness = 0.4f;
   int mTwoSided = b.addMaterial(twoSided);
 
-  b.addQuad({0, 0, -3}, {4, 0, 0}, {0, 0, -5}, mFloor);         // the floor y = 0 from z = -8 to 2, facing +y
+  b.addQuad({0, 0, -3}, {4, 0, 0}, {0, 0, -5}, mFloor);               // the floor y = 0 from z = -8 to 2, facing +y
   b.addQuad({-0.8f, 0.9f, -1}, {0.7f, 0, 0}, {0, 0.7f, 0}, mMasked);  // facing the camera
   b.addQuad({1.0f, 0.8f, -2}, {0, 0.6f, 0}, {0.5f, 0, -0.5f}, mTwoSided);  // turned so the camera sees its back
   Light sun;
@@ -169,7 +170,8 @@ TEST_F(VisibilityTest, EveryGBufferChannelMatchesTheRasterGBuffer) {
   for (bool packed : {true, false}) {  // draw and triangle in one R32UI word (this scene fits) or in RG32UI
     SCOPED_TRACE(packed ? "R32UI" : "RG32UI");
     for (const char* view : {"albedo", "normal", "roughness", "metallic", "emissive"}) {
-      ImageRGBA32F a = render(scene, GBufferPath::raster, view), b = render(scene, GBufferPath::visibility, view, packed);
+      ImageRGBA32F a = render(scene, GBufferPath::raster, view),
+                   b = render(scene, GBufferPath::visibility, view, packed);
       Difference d = compare(a, b);
       EXPECT_LT(d.max, 0.02f) << view << ": mean " << d.mean;
     }
@@ -258,7 +260,8 @@ TEST_F(VisibilityTest, CulledAndSortedChunksDrawTheSameImage) {
     }
   // And the visibility path's triangles (chunk offsets included) against the raster G-buffer's: normals within the
   // 16-bit octahedral encoding.
-  Difference d = compare(render(scene, GBufferPath::raster, "normal"), render(scene, GBufferPath::visibility, "normal"));
+  Difference d =
+      compare(render(scene, GBufferPath::raster, "normal"), render(scene, GBufferPath::visibility, "normal"));
   EXPECT_LT(d.max, 0.002f) << "mean " << d.mean;
 }
 
@@ -282,10 +285,10 @@ Visibility drawVisibility(const Scene& scene, VisibilityRasterizer rasterizer, i
 }
 
 struct RasterAgreement {
-  size_t surface = 0;     // pixels the hardware covers
-  size_t sameId = 0;      // pixels where both name the same triangle (or both nothing)
-  size_t edgeShifts = 0;  // pixels that differ, where the compute answer is the hardware's at a neighbouring pixel
-  size_t otherwise = 0;   // pixels that differ any other way
+  size_t surface = 0;          // pixels the hardware covers
+  size_t sameId = 0;           // pixels where both name the same triangle (or both nothing)
+  size_t edgeShifts = 0;       // pixels that differ, where the compute answer is the hardware's at a neighbouring pixel
+  size_t otherwise = 0;        // pixels that differ any other way
   double maxDepthError = 0.0;  // relative, over pixels of the same triangle
 };
 
@@ -386,8 +389,8 @@ Scene extremeScene() {
   masked.baseColor = {0, 0};
   masked.alphaMode = AlphaMode::mask;
   int mMasked = b.addMaterial(masked);
-  b.addQuad({0, -1, 0}, {0, 0, 1e4f}, {1e4f, 0, 0}, m);     // facing up
-  b.addQuad({1.5f, 0, -10}, {0, 2, 0}, {0, 0, -15}, m);     // facing the eye (-x)
+  b.addQuad({0, -1, 0}, {0, 0, 1e4f}, {1e4f, 0, 0}, m);  // facing up
+  b.addQuad({1.5f, 0, -10}, {0, 2, 0}, {0, 0, -15}, m);  // facing the eye (-x)
   b.addQuad({-0.6f, -0.2f, -1.5f}, {0.4f, 0, 0}, {0, 0.4f, 0}, mMasked);
   std::vector<std::array<glm::vec3, 3>> squares;
   for (int i = 0; i < 3000; ++i) {

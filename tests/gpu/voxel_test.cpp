@@ -12,11 +12,11 @@
 
 #include "glsl/shared/bindings.h"
 #include "gpu_test.h"
+#include "passes/voxel_mip.h"
+#include "render/frame_graph.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 #include "shader/program.h"
-#include "passes/voxel_mip.h"
-#include "render/frame_graph.h"
 
 namespace lucent {
 namespace {
@@ -203,35 +203,35 @@ TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
   // into `target` and, as .zxy, into `second` at once through the interleaved two-image loop (MERGE2).
   const std::vector<std::pair<uint32_t, double>> cases = {{1, 0.5}, {7, 2.0}, {255, 6.0}, {1000, 8.0}};
   for (uint32_t pair : {0u, 1u})
-  for (uint32_t group : {1u, 16u})
-    for (auto [count, bound] : cases) {
-      SCOPED_TRACE("group " + std::to_string(group) + " pair " + std::to_string(pair));
-      glm::dvec3 mean(0.0);
-      for (uint32_t i = 0; i < count; ++i) mean += testColor(i);
-      mean /= count;
-      for (int run = 0; run < 5; ++run) {
-        const GLuint empty = 0;
-        glClearTexImage(target.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
-        glClearTexImage(second.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
-        glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, target.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
-        glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, second.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
-        glProgramUniform1ui(program.get(), 0, count);
-        glProgramUniform1ui(program.get(), 1, group);
-        glProgramUniform1ui(program.get(), 2, pair);
-        program.use();
-        glDispatchCompute((count + 63) / 64, 1, 1);
-        glMemoryBarrier(GL_ALL_BARRIER_BITS);
-        for (int image = 0; image < (pair ? 2 : 1); ++image) {
-          uint32_t stored = readVolume(image == 0 ? target : second)[0];
-          glm::dvec3 value(stored & 255u, (stored >> 8) & 255u, (stored >> 16) & 255u);
-          glm::dvec3 expected = image == 0 ? mean : glm::dvec3(mean.z, mean.x, mean.y);
-          EXPECT_EQ(stored >> 24, std::min(count, 255u)) << "count " << count << " image " << image;
-          for (int c = 0; c < 3; ++c)
-            EXPECT_LE(std::abs(value[c] - expected[c] * 255.0), bound)
-                << "N " << count << " run " << run << " channel " << c << " image " << image;
+    for (uint32_t group : {1u, 16u})
+      for (auto [count, bound] : cases) {
+        SCOPED_TRACE("group " + std::to_string(group) + " pair " + std::to_string(pair));
+        glm::dvec3 mean(0.0);
+        for (uint32_t i = 0; i < count; ++i) mean += testColor(i);
+        mean /= count;
+        for (int run = 0; run < 5; ++run) {
+          const GLuint empty = 0;
+          glClearTexImage(target.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+          glClearTexImage(second.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+          glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, target.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+          glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, second.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+          glProgramUniform1ui(program.get(), 0, count);
+          glProgramUniform1ui(program.get(), 1, group);
+          glProgramUniform1ui(program.get(), 2, pair);
+          program.use();
+          glDispatchCompute((count + 63) / 64, 1, 1);
+          glMemoryBarrier(GL_ALL_BARRIER_BITS);
+          for (int image = 0; image < (pair ? 2 : 1); ++image) {
+            uint32_t stored = readVolume(image == 0 ? target : second)[0];
+            glm::dvec3 value(stored & 255u, (stored >> 8) & 255u, (stored >> 16) & 255u);
+            glm::dvec3 expected = image == 0 ? mean : glm::dvec3(mean.z, mean.x, mean.y);
+            EXPECT_EQ(stored >> 24, std::min(count, 255u)) << "count " << count << " image " << image;
+            for (int c = 0; c < 3; ++c)
+              EXPECT_LE(std::abs(value[c] - expected[c] * 255.0), bound)
+                  << "N " << count << " run " << run << " channel " << c << " image " << image;
+          }
         }
       }
-    }
   gpu::VoxelStats result{};
   glGetNamedBufferSubData(stats.get(), 0, sizeof(result), &result);
   EXPECT_EQ(result.counters.x, 0u) << "writers dropped after exhausting their retries";
@@ -422,8 +422,8 @@ TEST_F(VoxelTest, PlaneUnderOpenSkyHasLittleOcclusion) {
   b.addCamera(perspective(0.6f), {0, 0, 2}, {0, 0, 0});
   Scene scene = b.build();
   auto ao = [&](const char* lift) {
-    return renderView(scene, {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]",
-                              lift});
+    return renderView(scene,
+                      {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]", lift});
   };
   Readback lifted = ao("cone.surfaceLift=1"), noLift = ao("cone.surfaceLift=0"), high = ao("cone.surfaceLift=2");
   EXPECT_LT(lifted.max(0), 0.2f);
@@ -447,9 +447,9 @@ TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
     SCOPED_TRACE(cones);
     std::string set(cones);
     std::string downsample = set.size() > 2 ? set.substr(set.find('=') + 1) : "1";
-    Readback irradiance = renderView(scene, {"render.debugView=indirect-diffuse",
-                                             "cone.diffuseCones=" + set.substr(0, set.find(' ')),
-                                             "cone.downsample=" + downsample});
+    Readback irradiance =
+        renderView(scene, {"render.debugView=indirect-diffuse", "cone.diffuseCones=" + set.substr(0, set.find(' ')),
+                           "cone.downsample=" + downsample});
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(irradiance.mean(c), L, 0.05 * L) << c;
       EXPECT_GT(irradiance.min(c), 0.88f * L) << c;
@@ -536,7 +536,8 @@ TEST_F(VoxelTest, FeedbackConvergesToEveryBounceOfTheFurnace) {
   Scene scene = albedoFurnace(L, a);
   for (const char* stagger : {"1", "2", "8"}) {
     SCOPED_TRACE(stagger);
-    Readback view = renderView(scene, {"render.debugView=indirect-diffuse", std::string("voxel.feedbackStagger=") + stagger});
+    Readback view =
+        renderView(scene, {"render.debugView=indirect-diffuse", std::string("voxel.feedbackStagger=") + stagger});
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(view.mean(c), L / (1 - a), 0.05 * L / (1 - a)) << c;
       EXPECT_GT(view.min(c), 0.85f * L / (1 - a)) << c;
@@ -633,10 +634,10 @@ std::pair<Readback, Readback> twoRooms(float offset, const std::vector<std::stri
   glow.emissiveStrength = 10.0f;
   int g = b.addMaterial(grey), e = b.addMaterial(glow);
   glm::vec3 lo(-0.9f, 0.0f, -0.45f), hi(0.9f, 0.9f, 0.45f);
-  b.addBox(lo, hi, true, g);                 // the hall's inner faces
-  b.addBox(lo - wall, hi + wall, false, g);  // and its outer faces
+  b.addBox(lo, hi, true, g);                                                                // the hall's inner faces
+  b.addBox(lo - wall, hi + wall, false, g);                                                 // and its outer faces
   b.addBox({offset - 0.5f * wall, 0, lo.z}, {offset + 0.5f * wall, hi.y, hi.z}, false, g);  // the dividing wall
-  b.addQuad({-0.5f, 0.01f, 0}, {0.35f, 0, 0}, {0, 0, -0.35f}, e);  // glowing floor panel in room A, facing up
+  b.addQuad({-0.5f, 0.01f, 0}, {0.35f, 0, 0}, {0, 0, -0.35f}, e);            // glowing floor panel in room A, facing up
   b.addCamera(perspective(1.0f), {0.8f, 0.7f, 0.0f}, {0.2f, 0.2f, 0.0f});    // in room B, facing its floor and wall
   b.addCamera(perspective(1.0f), {-0.8f, 0.7f, 0.0f}, {-0.2f, 0.2f, 0.0f});  // the same view of room A
   Scene scene = b.build();
@@ -718,8 +719,8 @@ TEST_F(VoxelTest, ThinWallsKeepTheClosedBoxAndTheEmissiveFurnace) {
   EXPECT_GT(ao.min(0), 0.85f);
 
   const float L = 2.0f;
-  Readback irradiance = renderView(emissiveFurnace(L), {"render.debugView=indirect-diffuse", "cone.downsample=1",
-                                                        "voxel.thinWalls=true"});
+  Readback irradiance = renderView(emissiveFurnace(L),
+                                   {"render.debugView=indirect-diffuse", "cone.downsample=1", "voxel.thinWalls=true"});
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(irradiance.mean(c), L, 0.05 * L) << c;
     EXPECT_LT(irradiance.max(c), 1.02f * L) << c;
@@ -961,8 +962,8 @@ TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
   renderer.setSettings(settings);
   renderer.render(view, 16, 16);
   EXPECT_TRUE(ran("inject radiance") && ran("voxel mipmaps") && ran("voxel bounce"));
-  for (const char* change : {"cone.stepFactor=0.7", "cone.sceneBounds=true", "render.background=[0.1,0.2,0.3]",
-                             "voxel.mipFilter=box"}) {
+  for (const char* change :
+       {"cone.stepFactor=0.7", "cone.sceneBounds=true", "render.background=[0.1,0.2,0.3]", "voxel.mipFilter=box"}) {
     SCOPED_TRACE(change);
     applySetting(settings, change);
     renderer.setSettings(settings);

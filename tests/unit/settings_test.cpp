@@ -105,20 +105,19 @@ std::vector<EntryPoint> entryPoints() {
       return e.what();
     }
   };
-  return {
-      {"--set",
-       [=](Settings& s, const std::string& key, const std::string& value) {
-         return guarded([&] { applySetting(s, key + "=" + value, "--set"); });
-       }},
-      {"settings file",
-       [=](Settings& s, const std::string& key, const std::string& value) {
-         size_t dot = key.find('.');
-         std::string json = "{\"" + key.substr(0, dot) + "\": {\"" + key.substr(dot + 1) + "\": " + value + "}}";
-         return guarded([&] { applySettingsJson(s, json, "x.json"); });
-       }},
-      {"viewer", [](Settings& s, const std::string& key, const std::string& value) {
-         return applyPanelEdit(s, key, value);
-       }}};
+  return {{"--set",
+           [=](Settings& s, const std::string& key, const std::string& value) {
+             return guarded([&] { applySetting(s, key + "=" + value, "--set"); });
+           }},
+          {"settings file",
+           [=](Settings& s, const std::string& key, const std::string& value) {
+             size_t dot = key.find('.');
+             std::string json = "{\"" + key.substr(0, dot) + "\": {\"" + key.substr(dot + 1) + "\": " + value + "}}";
+             return guarded([&] { applySettingsJson(s, json, "x.json"); });
+           }},
+          {"viewer", [](Settings& s, const std::string& key, const std::string& value) {
+             return applyPanelEdit(s, key, value);
+           }}};
 }
 
 // Values each key must take (its bounds, or the ends of its set) and values it must refuse (one past each bound, a
@@ -147,8 +146,7 @@ void valuesFor(const SettingEntry& entry, std::vector<std::string>& good, std::v
         } else {
           double past = std::max(1e-3 * (entry.max - entry.min), 1e-6 * std::max(std::abs(entry.max), 1.0));
           std::vector<double> in = {entry.min, entry.max}, out = {entry.min - past, entry.max + past};
-          for (double v : in)
-            good.push_back(std::is_same_v<T, float> ? number(v) : fmt::format("[{0}, {0}, {0}]", v));
+          for (double v : in) good.push_back(std::is_same_v<T, float> ? number(v) : fmt::format("[{0}, {0}, {0}]", v));
           for (double v : out)
             bad.push_back(std::is_same_v<T, float> ? number(v) : fmt::format("[{0}, {1}, {1}]", v, entry.min));
           bad.push_back("\"text\"");
@@ -244,9 +242,12 @@ TEST(Settings, CompareEqualOnlyWhenEveryFieldIs) {
         std::visit(
             [&](auto* field) {
               using T = std::remove_pointer_t<decltype(field)>;
-              if constexpr (std::is_same_v<T, bool>) *field = !*field;
-              else if constexpr (std::is_same_v<T, glm::vec3>) field->x += 1.0f;
-              else *field = *field + 1;
+              if constexpr (std::is_same_v<T, bool>)
+                *field = !*field;
+              else if constexpr (std::is_same_v<T, glm::vec3>)
+                field->x += 1.0f;
+              else
+                *field = *field + 1;
             },
             e.value);
     EXPECT_FALSE(changed == a) << entry.key;
