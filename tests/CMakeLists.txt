@@ -27,6 +27,7 @@ gtest_discover_tests(lucent_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS un
 # GPU tests: a real OpenGL 4.5 core context through EGL (llvmpipe on CI). Any GL error fails the test.
 add_executable(lucent_gpu_tests
   gpu/gpu_test.cpp
+  gpu/accuracy_test.cpp
   gpu/layout_test.cpp
   gpu/shader_test.cpp
   gpu/lighting_test.cpp

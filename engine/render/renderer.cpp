@@ -148,6 +148,7 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   graph_.run(frame, changed_);
   changed_.clear();
   samples_ = forwardSamples(frame);
+  primitiveBits_ = visibilityLayout(frame).primitiveBits;
 }
 
 bool Renderer::settled() const {
@@ -216,6 +217,21 @@ std::vector<uint32_t> Renderer::readVisibility() const {
   std::vector<uint32_t> first(pixels);
   for (size_t p = 0; p < pixels; ++p) first[p] = words[2 * p];
   return first;
+}
+
+std::vector<int> Renderer::readMaterials() const {
+  std::vector<uint32_t> words = readVisibility();
+  if (words.empty()) return {};
+  std::vector<int> materials(words.size(), -1);
+  const std::vector<DrawItem>& draws = gpuScene_.draws();
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      uint32_t word = words[static_cast<size_t>(height_ - 1 - y) * static_cast<size_t>(width_) + x];
+      uint32_t draw = primitiveBits_ > 0 ? word >> primitiveBits_ : word;  // draw index + 1; 0: nothing drawn
+      if (draw == 0 || draw > draws.size()) continue;
+      materials[static_cast<size_t>(y) * static_cast<size_t>(width_) + x] = draws[draw - 1].material;
+    }
+  return materials;
 }
 
 glm::uvec4 Renderer::rasterCounts() const {

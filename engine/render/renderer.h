@@ -39,6 +39,9 @@ class Renderer {
   // The visibility buffer's first word per pixel (lib/visibility.glsl; packed: (draw + 1) << bits | triangle), GL's
   // order; empty unless render.gbuffer = visibility.
   std::vector<uint32_t> readVisibility() const;
+  // Per pixel the material of the surface seen (scene material index), -1 where none; row 0 at the top. Needs the
+  // visibility G-buffer (render.gbuffer = visibility, deferred shading); empty otherwise.
+  std::vector<int> readMaterials() const;
   // The compute rasterizer's counters of the last frame (waits for the GPU): x triangles listed, y tile entries,
   // z triangles that did not fit the lists and drew themselves, summed over batches and passes; zeros otherwise.
   glm::uvec4 rasterCounts() const;
@@ -77,6 +80,7 @@ class Renderer {
   FrameGraph graph_;
   std::vector<Res> changed_;  // inputs that changed since the last frame
   int width_ = 0, height_ = 0, samples_ = 1, warnedSamples_ = 0;
+  unsigned primitiveBits_ = 0;  // the last frame's visibility packing (passes/targets.h)
 };
 
 }  // namespace lucent

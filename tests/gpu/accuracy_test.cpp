@@ -1,0 +1,106 @@
+// The regression guard of GI's accuracy: every built-in scene with the default settings (bounce feedback converged),
+// against its path-traced reference (tests/references/<scene>_96x54.exr: `lucent reference --spp 8192`, two seeds
+// 0.3 % or less apart in mean luminance). What is checked, per scene:
+//   - the image's mean luminance within the stated bias of the reference's;
+//   - the region check: every material covering 1 % of the image or more within +-20 % of the reference's mean
+//     luminance over that material's pixels (masks from the visibility buffer's draw ids), except the materials
+//     listed as not there yet, which must stay within their own stated range;
+//   - HDR-FLIP no worse than the stated bound.
+// The bounds are today's errors with a margin for drivers (llvmpipe's rounding of half floats and atomics' order),
+// not the targets: docs/ACCURACY.md has the targets and where each scene stands. Not there yet: the glossy floor's
+// floor (58 % of the reference: its mirror cone is too dark) and white cubes (167 %), whose errors cancel in the
+// image's mean, and the open-plane dome's ground (53 %: its cones see their own plane, the whole image 26 % dark).
+#include <cmath>
+#include <map>
+
+#include "gpu_test.h"
+#include "metrics/image_metrics.h"
+#include "render/renderer.h"
+#include "scene/gltf_loader.h"
+
+namespace lucent {
+namespace {
+
+class AccuracyTest : public test::GpuTest {};
+
+struct OpenRegion {
+  std::string material;
+  double low, high;  // its luminance over the reference's, today's with a margin
+};
+
+struct AccuracyCase {
+  std::string scene;
+  double biasLow, biasHigh;  // relative bias bounds (test - reference) / reference
+  double hdrFlip;            // upper bound
+  std::vector<OpenRegion> open;
+};
+
+void PrintTo(const AccuracyCase& c, std::ostream* os) { *os << c.scene; }
+
+double luminance(const ImageRGBA32F& image, size_t pixel) {
+  const float* p = &image.pixels[pixel * 4];
+  return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+}
+
+// Measured at 96x54 on llvmpipe (bias, HDR-FLIP): the bounds leave a point or two of bias and 0.03 of HDR-FLIP.
+const std::vector<AccuracyCase> kCases = {
+    {"cornell_box", -0.05, 0.05, 0.30, {}},
+    {"furnace_box", -0.03, 0.03, 0.04, {}},
+    {"sunlit_courtyard", -0.05, 0.05, 0.32, {}},
+    {"glossy_floor_cubes", -0.05, 0.05, 0.56, {{"glossy_floor", 0.53, 0.8}, {"white", 1.2, 1.75}}},
+    {"open_plane_dome", -0.30, -0.20, 0.30, {{"ground", 0.48, 0.8}}},
+};
+
+class DefaultsAgainstReference : public AccuracyTest, public ::testing::WithParamInterface<AccuracyCase> {};
+
+TEST_P(DefaultsAgainstReference, MeanRegionsAndFlipStayWithinTheirBounds) {
+  const AccuracyCase& c = GetParam();
+  auto root = std::filesystem::path(LUCENT_SOURCE_DIR);
+  Scene scene = loadGltf(root / "assets" / (c.scene + ".gltf"));
+  ImageRGBA32F reference = readExr(root / "tests/references" / (c.scene + "_96x54.exr"));
+  ASSERT_EQ(reference.width, 96);
+  Renderer renderer(scene, Settings{});
+  CameraView view = sceneCamera(scene, 0, 96.0f / 54.0f);
+  int frames = renderer.settle(view, 96, 54);
+  ASSERT_TRUE(renderer.settled()) << "not settled after " << frames << " frames";
+  ImageRGBA32F image = renderer.readHdr();
+  ImageComparison m = compareImages(image, reference, c.scene, "reference");
+  double flip = m.hdrFlip ? m.hdrFlip->map.mean : 1.0;
+  std::printf("%s: bias %+.2f %%, HDR-FLIP %.3f, relMSE %.3f after %d frames\n", c.scene.c_str(), 100 * m.bias, flip,
+              m.relMse, frames);
+  EXPECT_GE(m.bias, c.biasLow);
+  EXPECT_LE(m.bias, c.biasHigh);
+  EXPECT_LE(flip, c.hdrFlip);
+
+  std::vector<int> materials = renderer.readMaterials();
+  ASSERT_EQ(materials.size(), static_cast<size_t>(96 * 54));
+  std::map<int, std::pair<double, double>> sums;  // material: (test, reference) luminance
+  std::map<int, size_t> counts;
+  for (size_t p = 0; p < materials.size(); ++p) {
+    if (materials[p] < 0) continue;
+    sums[materials[p]].first += luminance(image, p);
+    sums[materials[p]].second += luminance(reference, p);
+    ++counts[materials[p]];
+  }
+  size_t checked = 0;
+  for (const auto& [material, sum] : sums) {
+    if (counts[material] * 100 < materials.size() || sum.second <= 0.0) continue;
+    double ratio = sum.first / sum.second;
+    std::printf("  material %d (%s): %zu pixels, %.1f %% of the reference\n", material,
+                scene.materials[static_cast<size_t>(material)].name.c_str(), counts[material], 100 * ratio);
+    ++checked;
+    const std::string& name = scene.materials[static_cast<size_t>(material)].name;
+    double low = 0.8, high = 1.2;
+    for (const OpenRegion& open : c.open)
+      if (open.material == name) low = open.low, high = open.high;
+    EXPECT_GT(ratio, low) << name;
+    EXPECT_LT(ratio, high) << name;
+  }
+  EXPECT_GT(checked, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltInScenes, DefaultsAgainstReference, ::testing::ValuesIn(kCases),
+                         [](const auto& param) { return param.param.scene; });
+
+}  // namespace
+}  // namespace lucent
