@@ -55,6 +55,7 @@ void VoxelBouncePass::declare(PassBuilder& b, const Frame& frame) const {
   } else {
     // The gathers add to the injected radiance: running them again needs a fresh injection.
     b.read(Res::voxelRadiance);
+    if (frame.voxels->hasEmission) b.read(Res::voxelEmission);
     b.write(Res::voxelRadiance);
     declareVoxelMipOutputs(b, frame, false);  // rebuilt between gathers
   }
@@ -101,9 +102,17 @@ void VoxelBouncePass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
   const VoxelSettings& s = frame.settings.voxel;
   if (!s.feedback) {
+    // voxel.bounces = N: N bounces after every source. Shadow-mapped light arrives in the volume as its first
+    // bounce (injection), emitted light only as it leaves its emitter: its first gather, through the mips of the
+    // emission alone, is its first bounce. Then N - 1 gathers, each through the mips of the one before.
+    bool emission = v.hasEmission && s.bounces >= 1;
+    if (emission) {
+      mips_.buildFromEmission(frame);
+      gather(frame, 0, 0, true, false);
+    }
     for (int bounce = 2; bounce <= s.bounces; ++bounce) {
       mips_.build(frame);
-      gather(frame, 0, 0, bounce == 2, false);
+      gather(frame, 0, 0, bounce == 2 && !emission, false);
     }
     return;
   }

@@ -10,14 +10,16 @@
 //   up how much the bounce light changed; once a sweep over all classes changed it by less than
 //   voxel.feedbackTolerance of its total, the pass stops until something it reads changes (the statistics come back
 //   a few frames late, so it never waits on the GPU).
-//   Without feedback: voxel.bounces - 1 gathers of every voxel in the frame the lighting changes, each through mips
-//   rebuilt from the one before (voxel.bounces = 2 is the seed design's second bounce).
+//   Without feedback: voxel.bounces = N bounces after every source, in the frame the lighting changes: injected
+//   direct light is its first bounce, and emitted light gets its first one from a gather through mips of the
+//   emission alone; then N - 1 gathers of every voxel, each through mips rebuilt from the one before.
 #pragma once
 
 #include <array>
 #include <optional>
 
 #include "passes/voxel_mip.h"
+#include "voxel/voxel_volume.h"
 
 namespace lucent {
 
@@ -27,7 +29,8 @@ class VoxelBouncePass final : public Pass {
   ~VoxelBouncePass() override;
   const char* name() const override { return "voxel bounce"; }
   bool enabled(const Frame& frame) const override {
-    return frame.voxels && (frame.settings.voxel.feedback || frame.settings.voxel.bounces >= 2);
+    const VoxelSettings& v = frame.settings.voxel;
+    return frame.voxels && (v.feedback || v.bounces >= 2 || (v.bounces == 1 && frame.voxels->hasEmission));
   }
   void declare(PassBuilder& b, const Frame& frame) const override;
   void execute(Frame& frame) override;

@@ -11,10 +11,32 @@ namespace lucent {
 std::vector<gl::ProgramDesc> VoxelMipBuilder::programs() {
   return {{"voxel filter", {"passes/voxel_filter.comp"}, {}},
           {"voxel mip base", {"passes/voxel_mip_base.comp"}, {}},
-          {"voxel mip level", {"passes/voxel_mip.comp"}, {}}};
+          {"voxel mip level", {"passes/voxel_mip.comp"}, {}},
+          {"voxel mip base, emission only", {"passes/voxel_mip_base.comp"}, {variant::mipEmission}}};
 }
 
-VoxelMipBuilder::VoxelMipBuilder() : filter_(programs()[0]), base_(programs()[1]), level_(programs()[2]) {}
+VoxelMipBuilder::VoxelMipBuilder()
+    : filter_(programs()[0]), base_(programs()[1]), level_(programs()[2]), emissionBase_(programs()[3]) {}
+
+void VoxelMipBuilder::buildFromEmission(Frame& frame) const {
+  const VoxelVolume& v = *frame.voxels;
+  const FrameResources& r = frame.resources;
+  glBindTextureUnit(LUCENT_TEX_VOXEL_EMISSION_SOURCE, r.texture(Res::voxelEmission).get());
+  glBindTextureUnit(LUCENT_TEX_VOXEL_ALBEDO_SOURCE, r.texture(Res::voxelAlbedo).get());
+  glBindSampler(LUCENT_TEX_VOXEL_EMISSION_SOURCE, 0);
+  glBindSampler(LUCENT_TEX_VOXEL_ALBEDO_SOURCE, 0);
+  GLuint directional[6];
+  for (int d = 0; d < 6; ++d) {
+    directional[d] = r.texture(Res::voxelDirectional, d).get();
+    glBindImageTexture(static_cast<GLuint>(LUCENT_IMG_VOXEL_MIP_OUT + d), directional[d], 0, GL_TRUE, 0, GL_WRITE_ONLY,
+                       GL_RGBA16F);
+  }
+  emissionBase_.use();
+  int half = v.resolution / 2;
+  glDispatchCompute(voxelGroups(half), voxelGroups(half), voxelGroups(half));
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  buildLevels(frame, directional);
+}
 
 void VoxelMipBuilder::build(Frame& frame) const {
   const VoxelVolume& v = *frame.voxels;
@@ -41,7 +63,13 @@ void VoxelMipBuilder::build(Frame& frame) const {
   int half = v.resolution / 2;
   glDispatchCompute(voxelGroups(half), voxelGroups(half), voxelGroups(half));
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  buildLevels(frame, sources);
+}
 
+// Levels 1.. of the six directional volumes from the level below.
+void VoxelMipBuilder::buildLevels(Frame& frame, const GLuint* sources) const {
+  const VoxelVolume& v = *frame.voxels;
+  int half = v.resolution / 2;
   glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, sources);
   const GLuint noSamplers[6] = {0, 0, 0, 0, 0, 0};
   glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL, 6, noSamplers);

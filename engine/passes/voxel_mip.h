@@ -13,9 +13,13 @@ class VoxelMipBuilder {
   VoxelMipBuilder();
   static std::vector<gl::ProgramDesc> programs();
   void build(Frame& frame) const;
+  // The same mips from the voxels' emission alone (opaque where occupied): what emitted light looks like before it
+  // has bounced.
+  void buildFromEmission(Frame& frame) const;
 
  private:
-  gl::Program filter_, base_, level_;
+  void buildLevels(Frame& frame, const GLuint* directional) const;
+  gl::Program filter_, base_, level_, emissionBase_;
 };
 
 class VoxelMipPass final : public Pass {

@@ -109,8 +109,10 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
             "feedback: voxels are split into this many classes and one class gathers per frame"),
       range("voxel.feedbackTolerance", &v.feedbackTolerance, 1e-5, 0.1,
             "feedback: stop when a sweep over all classes changes the bounce light by less than this fraction"),
-      range("voxel.bounces", &v.bounces, 1, 8,
-            "without feedback: light bounces in the volume (each past the first, a gather per voxel by cone tracing)"),
+      range(
+          "voxel.bounces", &v.bounces, 0, 8,
+          "without feedback: light bounces after every source (each a gather per voxel by cone tracing; shadow-mapped "
+          "light's first is its injection; 0: the cones see emitters and injected light only)"),
       flag("voxel.revoxelizeEveryFrame", &v.revoxelizeEveryFrame,
            "voxelize, inject and mipmap every frame (fully dynamic scenes; timing)"),
       flag("voxel.thinWalls", &v.thinWalls,

@@ -90,8 +90,9 @@ struct VoxelSettings {
   // Light bouncing in the volume (passes/voxel_bounce.h). feedback (default): every bounce, converging over frames:
   // each frame every voxel of one class (1 / feedbackStagger of them) gathers its diffuse cones through the last
   // frame's mipmaps, until a sweep over all classes changes the bounce light by less than feedbackTolerance (then
-  // nothing runs until lights or geometry change). Without feedback: `bounces` gathers in the frame the lighting
-  // changes (1: none, the light cones see is the sources' direct light and emission only).
+  // nothing runs until lights or geometry change). Without feedback: `bounces` bounces after every source, in the
+  // frame the lighting changes (1: the sources' light on the first surface it reaches: direct light and emission's
+  // first bounce; 0: no gather, the cones see the emitters and the injected direct light only).
   bool feedback = true;
   int feedbackStagger = 2;
   float feedbackTolerance = 1e-3f;

@@ -54,8 +54,10 @@
 #define LUCENT_TEX_SCENE_DEPTH 21        // light grid: the depth pre-pass's depth (multisampled with MSAA)
 #define LUCENT_TEX_CONE_DIFFUSE 22       // cone.downsample > 1: the downsampled traces the upsampling reads
 #define LUCENT_TEX_CONE_SPECULAR 23
-#define LUCENT_TEX_VISIBILITY 24   // visibility G-buffer: draw index + 1 and triangle (R32UI or RG32UI)
-#define LUCENT_TEX_VOXEL_WALLS 25  // cone tracing: the wall flags volume (RG32UI, glsl/lib/voxel_walls.glsl)
+#define LUCENT_TEX_VISIBILITY 24             // visibility G-buffer: draw index + 1 and triangle (R32UI or RG32UI)
+#define LUCENT_TEX_VOXEL_WALLS 25            // cone tracing: the wall flags volume (RG32UI, glsl/lib/voxel_walls.glsl)
+#define LUCENT_TEX_VOXEL_EMISSION_SOURCE 26  // emission-only mips: the emission and albedo volumes (r32ui)
+#define LUCENT_TEX_VOXEL_ALBEDO_SOURCE 27
 
 // Image units
 #define LUCENT_IMG_HDR 0
@@ -106,6 +108,11 @@
 // voxel bounce: x mask of the voxel classes (stagger - 1), y the class this dispatch gathers, z 1: no bounce light
 // stored yet, w 1: collect stats
 #define LUCENT_LOC_BOUNCE_SUBSET 21
+
+// The voxel-average test shader (glsl/tests/voxel_average.comp): writers, group size, the pair merge
+#define LUCENT_LOC_TEST_COUNT 22
+#define LUCENT_LOC_TEST_GROUP 23
+#define LUCENT_LOC_TEST_PAIR 24
 
 // Fragment outputs (the colour attachment each writes)
 #define LUCENT_OUT_COLOR 0  // visibility ids, forward radiance

@@ -38,6 +38,7 @@ inline constexpr Flag rasterClip{"LUCENT_RASTER_CLIP"};    // compute rasterizer
 inline constexpr Flag rasterExpand{"LUCENT_RASTER_EXPAND"};
 inline constexpr Flag rasterTiles{"LUCENT_RASTER_TILES"};
 inline constexpr Flag rasterResolve{"LUCENT_RASTER_RESOLVE"};
+inline constexpr Flag mipEmission{"LUCENT_MIP_EMISSION"};      // mip base: from the voxels' emission alone
 inline constexpr Flag wallsBase{"LUCENT_WALLS_BASE"};          // walls pass: level 0 from the voxels
 inline constexpr Flag wallsFlags{"LUCENT_WALLS_FLAGS"};        // walls pass: the flags of a level
 inline constexpr Flag voxelizeLarge{"LUCENT_VOXELIZE_LARGE"};  // compute voxelizer: a work group per large triangle

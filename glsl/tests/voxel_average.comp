@@ -8,9 +8,9 @@
 layout(local_size_x = 64) in;
 layout(binding = LUCENT_IMG_VOXEL_ALBEDO, r32ui) uniform coherent volatile uimage3D target;
 layout(binding = LUCENT_IMG_VOXEL_NORMAL, r32ui) uniform coherent volatile uimage3D second;  // pair: colours .zxy
-layout(location = 0) uniform uint count;
-layout(location = 1) uniform uint group;
-layout(location = 2) uniform uint pair;  // 1: both images through the interleaved pair merge (MERGE2)
+layout(location = LUCENT_LOC_TEST_COUNT) uniform uint count;
+layout(location = LUCENT_LOC_TEST_GROUP) uniform uint group;
+layout(location = LUCENT_LOC_TEST_PAIR) uniform uint pair;  // 1: both images through the interleaved pair merge (MERGE2)
 
 LUCENT_DEFINE_VOXEL_AVERAGE(averageTarget, mergeTarget, target)
 LUCENT_DEFINE_VOXEL_AVERAGE_PAIR(mergeBoth, target, second)

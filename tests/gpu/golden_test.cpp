@@ -87,8 +87,8 @@ void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 const std::vector<GoldenCase> kGoldenCases = {
     {"cornell_box_direct_128", {"voxel.enabled=false"}},
     {"cornell_box_gi_128", {"voxel.resolution=64"}},
-    // One bounce, no feedback: the light the cones see is the sources' direct light and emission only.
-    {"cornell_box_gi_one_bounce_128", {"voxel.resolution=64", "voxel.feedback=false"}},
+    // No gather in the volume: the light the cones see is the sources' direct light and emission only.
+    {"cornell_box_gi_no_gather_128", {"voxel.resolution=64", "voxel.feedback=false", "voxel.bounces=0"}},
     {"cornell_box_gi_scatter_128", {"voxel.resolution=64", "voxel.injection=shadow-map-scatter"}},
     {"cornell_box_indirect_128", {"voxel.resolution=64", "render.debugView=indirect"}},
     {"cornell_box_ao_128", {"voxel.resolution=64", "render.debugView=ambient-occlusion"}},

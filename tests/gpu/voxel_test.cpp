@@ -215,9 +215,9 @@ TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
           glClearTexImage(second.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
           glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, target.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
           glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, second.get(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
-          glProgramUniform1ui(program.get(), 0, count);
-          glProgramUniform1ui(program.get(), 1, group);
-          glProgramUniform1ui(program.get(), 2, pair);
+          glProgramUniform1ui(program.get(), LUCENT_LOC_TEST_COUNT, count);
+          glProgramUniform1ui(program.get(), LUCENT_LOC_TEST_GROUP, group);
+          glProgramUniform1ui(program.get(), LUCENT_LOC_TEST_PAIR, pair);
           program.use();
           glDispatchCompute((count + 63) / 64, 1, 1);
           glMemoryBarrier(GL_ALL_BARRIER_BITS);
@@ -510,14 +510,17 @@ Scene albedoFurnace(float L, float a) {
   return b.build();
 }
 
-TEST_F(VoxelTest, FixedBouncesAddAlbedoTimesTheLastOnce) {
-  // Without feedback, voxel.bounces = N: the walls' emission seen by the cones, then N - 1 gathers per voxel, each
-  // adding the reflection of the irradiance the last one left (a times it): the indirect-diffuse view reads L,
-  // (1 + a) L, (1 + a + a^2) L. Same tolerance as the emissive furnace above (5% on the mean).
+TEST_F(VoxelTest, FixedBouncesGiveEmittedLightNBounces) {
+  // Without feedback, voxel.bounces = N bounces after every source: the walls' emitted light L, then N bounces, each
+  // the reflection (a times it) of the irradiance the one before left: the indirect-diffuse view reads (1 + a) L,
+  // (1 + a + a^2) L, (1 + a + a^2 + a^3) L. The first bounce of emitted light is the gather through the mips of the
+  // emission alone (shadow-mapped light gets its first from injection). Same tolerance as the emissive furnace
+  // above (5 % on the mean; each gather loses 2-4 % at the walls on the volume's boundary).
+  // voxel.bounces = 0 gathers nothing: L.
   const float L = 1.0f, a = 0.5f;
   Scene scene = albedoFurnace(L, a);
   float expected = 0.0f, term = L;
-  for (int bounces = 1; bounces <= 3; ++bounces, term *= a) {
+  for (int bounces = 0; bounces <= 3; ++bounces, term *= a) {
     SCOPED_TRACE(bounces);
     expected += term;
     Readback view = renderView(scene, {"render.debugView=indirect-diffuse", "voxel.feedback=false",
@@ -652,15 +655,16 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakNoLightThroughATwoVoxelWallWithThinWalls) {
   // voxel apart (8 voxels: every phase of the wall against directional levels 0 to 2, and four of level 3). Without
   // it the same scene leaks irradiance / pi up to 0.085 into room B (mean 0.0048; the lit room's mean is 0.47-0.51):
   // coarse footprints beside and across the wall read the lit room's side of it (docs/ACCURACY.md, "Thin walls").
-  // The positions are a test of the cones, with the light of the panel alone (no bounce feedback: the panel's light
-  // reaches room A's walls, but no voxel holds it). With the feedback converged, room A's walls hold their bounce
-  // light, the dividing wall's lit face too, and thin walls do not keep that face's light from room B: up to 0.3
-  // there at offsets of 1.5 and 3.25 voxels (docs/ACCURACY.md, "Bounce feedback and thin walls": open).
+  // The positions are a test of the cones, with the light of the panel alone (voxel.bounces=0 without feedback: the
+  // panel's light reaches room A's walls through the cones, but no voxel holds it). Once the panel's light bounces
+  // (one fixed bounce, or the feedback), room A's walls hold it, the dividing wall's lit face too, and thin walls do
+  // not keep that face's light from room B: 0.06 there with one bounce, up to 0.3 converged, at offsets of 1.5 and
+  // 3.25 voxels (docs/ACCURACY.md, "Known limits": open).
   const float voxel = 2.0f / 64.0f;
   for (int step = 0; step < 32; ++step) {
     float offset = 0.25f * voxel * static_cast<float>(step);
     SCOPED_TRACE(offset / voxel);
-    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "voxel.feedback=false"});
+    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "voxel.feedback=false", "voxel.bounces=0"});
     EXPECT_GT(lit.mean(0), 0.3);  // the lit room is lit: the measurement below means something
     EXPECT_EQ(dark.max(0), 0.0f);
   }
@@ -672,7 +676,8 @@ TEST_F(VoxelTest, SealedTwoRoomsLeakNoLightThroughATwoVoxelWallWithThinWalls) {
   for (int step = 0; step < 32; ++step) {
     float offset = 0.25f * voxel * static_cast<float>(step);
     SCOPED_TRACE(offset / voxel);
-    auto [dark, lit] = twoRooms(offset, {"voxel.thinWalls=true", "cone.downsample=1", "voxel.feedback=false"});
+    auto [dark, lit] =
+        twoRooms(offset, {"voxel.thinWalls=true", "cone.downsample=1", "voxel.feedback=false", "voxel.bounces=0"});
     EXPECT_EQ(dark.max(0), 0.0f);
   }
 }
@@ -927,7 +932,10 @@ TEST_F(VoxelTest, GroupAveragesGiveEachVoxelTheMeanOfItsTriangles) {
 }
 
 TEST_F(VoxelTest, UpdatePolicyRunsOnlyWhatChanged) {
+  // The Cornell box lit by its point light alone: with emission, one fixed bounce already gathers once (the emitted
+  // light's first bounce), which the second part below covers.
   Scene scene = loadDefaultScene();
+  for (Material& m : scene.materials) m.emissiveFactor = glm::vec3(0.0f);
   Settings settings;
   applySetting(settings, "voxel.resolution=32");
   applySetting(settings, "voxel.feedback=false");  // fixed bounces first; the feedback's policy at the end
