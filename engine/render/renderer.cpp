@@ -152,12 +152,13 @@ void Renderer::render(const CameraView& camera, int width, int height) {
 }
 
 bool Renderer::settled() const {
-  return !voxels_ || !settings_.voxel.feedback || (voxels_->feedbackSettled && !settings_.voxel.revoxelizeEveryFrame);
+  // A fully dynamic frame (re-voxelized every frame) gathers every frame: there is nothing to wait for.
+  return !voxels_ || !settings_.voxel.feedback || settings_.voxel.revoxelizeEveryFrame || voxels_->feedbackSettled;
 }
 
 int Renderer::settle(const CameraView& camera, int width, int height, int maxFrames) {
   int frames = 0;
-  // The first frame lets the graph see what changed; a fully dynamic frame never settles.
+  // The first frame lets the graph see what changed.
   while (frames < maxFrames && (frames == 0 || !settled()) && !settings_.voxel.revoxelizeEveryFrame) {
     render(camera, width, height);
     ++frames;

@@ -28,7 +28,8 @@ class Renderer {
   void setSettings(const Settings& settings);  // validated against the settings table (throws Error)
   const Settings& settings() const { return settings_; }
   void render(const CameraView& camera, int width, int height);
-  // Whether the light in the volume has converged (voxel.feedback: the bounce pass stopped), or needs no frames to.
+  // Whether the light in the volume has converged (voxel.feedback: the bounce pass stopped), or there is nothing to
+  // wait for (no feedback, or a fully dynamic frame that gathers every frame).
   bool settled() const;
   // Renders frames until settled() or maxFrames; returns the frames drawn (0 when already settled).
   int settle(const CameraView& camera, int width, int height, int maxFrames = 1000);
