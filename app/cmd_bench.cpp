@@ -525,8 +525,8 @@ int runBench(int argc, char** argv) {
       loadReference(references, sweep, scene.referenceOneBounce, width, height);
     }
 
-  fs::create_directories(outDir);
-  if (sweep.saveImages) fs::create_directories(outDir / "images");
+  createFolder(outDir, outDir);
+  if (sweep.saveImages) createFolder(outDir / "images", outDir / "images");
   HeadlessContext context;
   GlInfo info = queryGlInfo();
   std::string date = utcDate();

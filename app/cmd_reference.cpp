@@ -12,6 +12,7 @@
 
 #include "cli.h"
 #include "core/error.h"
+#include "core/file.h"
 #include "reference/path_tracer.h"
 #include "scene/image_io.h"
 
@@ -118,7 +119,7 @@ int runReference(int argc, char** argv) {
   size_t saturated = 0;
   for (float& value : result.image.pixels)
     if (value > kHalfMax) value = kHalfMax, ++saturated;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  createParentFolder(path);
   writeExr(path, result.image);
 
   if (!quiet) {

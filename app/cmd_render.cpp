@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "core/error.h"
+#include "core/file.h"
 #include "gl/debug.h"
 #include "passes/lighting.h"
 #include "platform/gl_context.h"
@@ -59,6 +60,12 @@ int runRender(int argc, char** argv) {
     if (extension != ".png" && extension != ".exr") throw UsageError{"-o must name a .png or .exr file"};
   }
 
+  // Before the render, so that a path that cannot be written to fails at once.
+  if (output)
+    createParentFolder(*output);
+  else
+    createFolder("out", "out");
+
   Scene scene = sceneFromArgs(positional);
   HeadlessContext context;
   Renderer renderer(scene, settings);
@@ -105,6 +112,10 @@ int runRender(int argc, char** argv) {
     double total = 0, fewer = 0;
     for (const std::string& pass : renderer.timers().passOrder()) {
       std::vector<double> samples = renderer.timers().samples(pass);
+      if (samples.empty()) {
+        std::printf("  %-20s unavailable (the driver's timer returned more than the wall-clock time)\n", pass.c_str());
+        continue;
+      }
       bool everyFrame = samples.size() == most;
       // The first frame pays for first-use costs (driver shader compilation, uploads): drop it when there are more.
       if (samples.size() > 1) samples.erase(samples.begin());

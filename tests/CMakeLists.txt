@@ -11,6 +11,7 @@ add_executable(lucent_unit_tests
   unit/draw_chunks_test.cpp
   unit/geometry_test.cpp
   unit/gltf_import_test.cpp
+  unit/hostile_input_test.cpp
   unit/bad_input_test.cpp
   unit/image_io_test.cpp
   unit/metrics_test.cpp

@@ -21,9 +21,21 @@ std::string readFile(const std::filesystem::path& path) {
   return contents.str();
 }
 
+void createFolder(const std::filesystem::path& folder, const std::filesystem::path& forPath) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !std::filesystem::is_directory(folder))
+    fail("{}: cannot create the folder {}: {}", forPath.string(), folder.string(),
+         ec ? ec.message() : "a file of that name is in the way");
+}
+
+void createParentFolder(const std::filesystem::path& path) {
+  if (path.has_parent_path()) createFolder(path.parent_path(), path);
+}
+
 namespace {
 void write(const std::filesystem::path& path, const std::string& contents, std::ios::openmode mode) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  createParentFolder(path);
   std::ofstream out(path, mode);
   if (!out) fail("{}: cannot open for writing: {}", path.string(), std::strerror(errno));
   out.write(contents.data(), static_cast<std::streamsize>(contents.size()));

@@ -30,12 +30,19 @@ void GpuTimers::resolve(Slot& slot) {
     // lost query returned (1.8e18 ns).
     if (nanoseconds > 100000000000000000ull)
       fail("GPU timer of pass '{}' returned {} ns: the GPU lost this frame", slot.passes[i], nanoseconds);
+    // The GPU ran the pass between the query's start and now: a longer time is not a measurement.
+    auto wall = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - slot.begun[i]);
+    if (nanoseconds > static_cast<GLuint64>(wall.count())) {
+      ++unavailable_[slot.passes[i]];
+      continue;
+    }
     std::vector<double>& history = samples_[slot.passes[i]];
     history.push_back(static_cast<double>(nanoseconds) * 1e-6);
     // Long interactive sessions keep the most recent samples only.
     if (history.size() > 8192) history.erase(history.begin(), history.begin() + 4096);
   }
   slot.passes.clear();
+  slot.begun.clear();
 }
 
 void GpuTimers::beginFrame() {
@@ -52,6 +59,7 @@ void GpuTimers::begin(const std::string& pass) {
     glCreateQueries(GL_TIME_ELAPSED, 1, &query);
     slot.queries.push_back(query);
   }
+  slot.begun.push_back(std::chrono::steady_clock::now());
   glBeginQuery(GL_TIME_ELAPSED, slot.queries[slot.passes.size()]);
   slot.passes.push_back(pass);
   if (std::find(order_.begin(), order_.end(), pass) == order_.end()) order_.push_back(pass);
@@ -74,7 +82,15 @@ const std::vector<double>& GpuTimers::samples(const std::string& pass) const {
   return it == samples_.end() ? none : it->second;
 }
 
-void GpuTimers::clearSamples() { samples_.clear(); }
+size_t GpuTimers::unavailable(const std::string& pass) const {
+  auto it = unavailable_.find(pass);
+  return it == unavailable_.end() ? 0 : it->second;
+}
+
+void GpuTimers::clearSamples() {
+  samples_.clear();
+  unavailable_.clear();
+}
 
 PassScope::PassScope(GpuTimers& timers, const std::string& pass) : timers_(timers) {
   glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, -1, pass.c_str());

@@ -5,6 +5,7 @@
 #include <epoxy/gl.h>
 
 #include <array>
+#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ class GpuTimers {
   // Milliseconds for every resolved frame of each pass, in pass order of first appearance.
   const std::vector<std::string>& passOrder() const { return order_; }
   const std::vector<double>& samples(const std::string& pass) const;
+  // Frames of `pass` whose query returned more than the wall-clock time from its start to its read-back: no
+  // figure (llvmpipe's first queries return the time since boot). They are left out of samples().
+  size_t unavailable(const std::string& pass) const;
   void clearSamples();
   // Passes that ran in the most recently begun frame.
   const std::vector<std::string>& passesThisFrame() const { return slots_[frame_ % kLatency].passes; }
@@ -36,6 +40,7 @@ class GpuTimers {
   struct Slot {
     std::vector<GLuint> queries;  // pool, grown on demand
     std::vector<std::string> passes;
+    std::vector<std::chrono::steady_clock::time_point> begun;  // when each query began, on the CPU
   };
   void resolve(Slot& slot);
 
@@ -44,6 +49,7 @@ class GpuTimers {
   bool open_ = false;
   std::vector<std::string> order_;
   std::map<std::string, std::vector<double>> samples_;
+  std::map<std::string, size_t> unavailable_;
 };
 
 // Scoped: a debug group and a timer around one pass.

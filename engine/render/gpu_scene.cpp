@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "core/log.h"
 #include "glsl/shared/bindings.h"
 #include "render/draw_chunks.h"
 
@@ -31,6 +32,28 @@ void configureSampler(gl::Sampler& sampler, const SamplerDesc& desc) {
   sampler.set(GL_TEXTURE_WRAP_T, toGl(desc.wrapT));
   if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_gl_version() >= 46)
     sampler.setFloat(GL_TEXTURE_MAX_ANISOTROPY_EXT, desc.maxAnisotropy);
+}
+
+// `image` halved (2x2 box filter; an odd last row or column is averaged with itself) until both sides fit `limit`.
+Image fitTextureLimit(const Image& image, int limit) {
+  Image out = image;
+  while (out.width > limit || out.height > limit) {
+    int w = std::max(out.width / 2, 1), h = std::max(out.height / 2, 1);
+    std::vector<uint8_t> half(static_cast<size_t>(w) * h * 4);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int c = 0; c < 4; ++c) {
+          int sum = 0;
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+              int sx = std::min(2 * x + dx, out.width - 1), sy = std::min(2 * y + dy, out.height - 1);
+              sum += out.rgba[(static_cast<size_t>(sy) * out.width + sx) * 4 + c];
+            }
+          half[(static_cast<size_t>(y) * w + x) * 4 + c] = static_cast<uint8_t>((sum + 2) / 4);
+        }
+    out.width = w, out.height = h, out.rgba = std::move(half);
+  }
+  return out;
 }
 
 gl::Texture solidTexture(const char* label, uint8_t r, uint8_t g, uint8_t b) {
@@ -147,16 +170,26 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
 GLuint GpuScene::texture(int image, bool srgb) {
   auto key = std::make_pair(image, srgb);
   if (auto it = textures_.find(key); it != textures_.end()) return it->second.get();
-  const Image& source = scene_.images[static_cast<size_t>(image)];
+  const Image* source = &scene_.images[static_cast<size_t>(image)];
+  // A texture larger than the driver allows would fail glTexStorage2D: it is halved until it fits, with a warning.
+  GLint limit = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limit);
+  Image fitted;
+  if (source->width > limit || source->height > limit) {
+    fitted = fitTextureLimit(*source, limit);
+    log(LogLevel::warning, "{}: image {} '{}' is {}x{}, larger than this GPU's texture limit of {}; using {}x{}",
+        scene_.source, image, source->name, source->width, source->height, limit, fitted.width, fitted.height);
+    source = &fitted;
+  }
   gl::TextureDesc desc{GL_TEXTURE_2D,
                        static_cast<GLenum>(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8),
-                       source.width,
-                       source.height,
+                       source->width,
+                       source->height,
                        1,
-                       gl::mipLevelCount(source.width, source.height)};
-  gl::Texture texture(fmt::format("image {} '{}'{}", image, source.name, srgb ? " (sRGB)" : ""), desc);
-  glTextureSubImage2D(texture.get(), 0, 0, 0, source.width, source.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                      source.rgba.data());
+                       gl::mipLevelCount(source->width, source->height)};
+  gl::Texture texture(fmt::format("image {} '{}'{}", image, source->name, srgb ? " (sRGB)" : ""), desc);
+  glTextureSubImage2D(texture.get(), 0, 0, 0, source->width, source->height, GL_RGBA, GL_UNSIGNED_BYTE,
+                      source->rgba.data());
   glGenerateTextureMipmap(texture.get());
   GLuint name = texture.get();
   textures_.emplace(key, std::move(texture));

@@ -40,7 +40,8 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
   ConeSettings& c = s.cone;
   LightSettings& l = s.lights;
   return {
-      range("render.background", &r.background, 0, 1e6, "radiance seen where no surface is (linear RGB)"),
+      range("render.background", &r.background, 0, 65504,
+            "radiance seen where no surface is (linear RGB; at most 65504, the largest half float the frame holds)"),
       choice("render.shading", &r.shading, {"deferred", "forward"},
              "deferred, or forward (Forward+ / clustered forward; MSAA and alpha blending)"),
       oneOf("render.msaa", &r.msaa, {1, 2, 4, 8}, "forward shading: samples per pixel (deferred ignores it)"),

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <span>
 #include <sstream>
@@ -23,6 +24,19 @@
 namespace lucent {
 namespace {
 
+// Cameras narrower than this (radians, or metres of orthographic half-width) are refused: they cannot resolve an
+// image in float precision, and a file that asks for one is broken.
+constexpr float kMinFieldOfView = 1e-4f;
+constexpr float kMinMagnification = 1e-6f;
+
+// Quoted input in a message is cut to this many characters (a data uri can be hundreds of megabytes).
+constexpr size_t kQuotedLength = 80;
+
+std::string shortened(const std::string& text) {
+  if (text.size() <= kQuotedLength) return text;
+  return fmt::format("{}... ({} characters)", text.substr(0, kQuotedLength), text.size());
+}
+
 // Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
 
@@ -30,12 +44,112 @@ struct ImageLoaderContext {
   std::string file;
 };
 
+// The files a scene may read: only those inside its own folder, after resolving "..", symbolic links and
+// percent-encoding (tinygltf decodes a uri before it asks). tinygltf looks for an external file in the scene's
+// folder and then in the working directory ("."); the second is only accepted where it is the same folder.
+struct FileAccess {
+  std::filesystem::path root;  // the scene's folder, canonical
+  std::string baseDir;         // as given to tinygltf, which joins it with each uri
+  std::string refused;         // why the first file outside the folder was refused, naming its uri
+};
+
+// The uri tinygltf joined with one of its search folders, for messages.
+std::string uriOf(const FileAccess& access, const std::string& path) {
+  for (const std::string& prefix : {access.baseDir + "/", std::string("./")})
+    if (!access.baseDir.empty() || prefix == "./")
+      if (path.rfind(prefix, 0) == 0) return path.substr(prefix.size());
+  return path;
+}
+
+bool insideSceneFolder(FileAccess& access, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path resolved = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  if (ec) return false;
+  std::filesystem::path relative = resolved.lexically_relative(access.root);
+  bool inside = !relative.empty() && *relative.begin() != ".." && relative != ".";
+  if (!inside && access.refused.empty() && path.rfind("./", 0) != 0)
+    access.refused = fmt::format(
+        "uri '{}' resolves to {}, outside the scene's folder {} (a scene reads only files "
+        "inside its own folder)",
+        shortened(uriOf(access, path)), shortened(resolved.string()), access.root.string());
+  return inside;
+}
+
+bool sceneFileExists(const std::string& path, void* user) {
+  auto& access = *static_cast<FileAccess*>(user);
+  std::error_code ec;
+  return insideSceneFolder(access, path) && std::filesystem::is_regular_file(path, ec);
+}
+
+// tinygltf's default expands "~" and "$VARIABLES" (wordexp): a uri is a path, nothing more.
+std::string keepFilePath(const std::string& path, void*) { return path; }
+
+bool readSceneFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  auto& access = *static_cast<FileAccess*>(user);
+  if (!insideSceneFolder(access, path)) {
+    *err = access.refused;
+    return false;
+  }
+  try {
+    std::string bytes = readFile(path);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const Error& error) {
+    *err = error.what();
+    return false;
+  }
+}
+
+bool writeNothing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  *err = "Lucent does not write glTF files";
+  return false;
+}
+
+// JSON nesting deeper than this is refused before tinygltf parses it: its JSON-to-Value conversion recurses once per
+// level and overflows the stack at some thousands (glTF itself nests about 8 levels; extras may nest more).
+constexpr int kMaxJsonDepth = 256;
+
+// The deepest nesting of arrays and objects in `json` and the byte offset where it is first reached.
+std::pair<int, size_t> jsonDepth(std::string_view json) {
+  int depth = 0, deepest = 0;
+  size_t at = 0;
+  bool inString = false;
+  for (size_t i = 0; i < json.size(); ++i) {
+    char c = json[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > deepest) deepest = depth, at = i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return {deepest, at};
+}
+
+// The JSON chunk of a binary glTF (glTF 2.0, 4.4.3), or the whole text of a .gltf; empty if the header is broken
+// (tinygltf then says what is wrong).
+std::string_view jsonText(bool binary, const std::string& bytes) {
+  if (!binary) return bytes;
+  if (bytes.size() < 20) return {};
+  uint32_t length = 0, type = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  std::memcpy(&type, bytes.data() + 16, 4);
+  if (type != 0x4E4F534Au || length > bytes.size() - 20) return {};
+  return std::string_view(bytes).substr(20, length);
+}
+
 bool decodeImageForTinygltf(tinygltf::Image* image, const int imageIndex, std::string* err, std::string*, int, int,
                             const unsigned char* bytes, int size, void* user) {
   auto* context = static_cast<ImageLoaderContext*>(user);
   std::string name =
       fmt::format("{}: image {}{}", context->file, imageIndex,
-                  image->uri.empty() || image->uri.rfind("data:", 0) == 0 ? "" : " ('" + image->uri + "')");
+                  image->uri.empty() || image->uri.rfind("data:", 0) == 0 ? "" : " ('" + shortened(image->uri) + "')");
   try {
     Image decoded = decodeImage(bytes, static_cast<size_t>(std::max(size, 0)), name);
     image->width = decoded.width;
@@ -51,12 +165,28 @@ bool decodeImageForTinygltf(tinygltf::Image* image, const int imageIndex, std::s
   }
 }
 
+// `line` with each quoted part ('...' or "...") cut to kQuotedLength characters, and the whole to a few of those.
+std::string shortenQuoted(const std::string& line) {
+  std::string out;
+  for (size_t i = 0; i < line.size();) {
+    char quote = line[i];
+    size_t end = quote == '\'' || quote == '"' ? line.find(quote, i + 1) : std::string::npos;
+    if (end == std::string::npos) {
+      out += line[i++];
+      continue;
+    }
+    out += quote + shortened(line.substr(i + 1, end - i - 1)) + quote;
+    i = end + 1;
+  }
+  return out.size() > 4 * kQuotedLength ? shortened(out) : out;
+}
+
 std::string firstLine(const std::string& text) {
   std::istringstream lines(text);
   std::string line;
   while (std::getline(lines, line)) {
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    if (!line.empty()) return line;
+    if (!line.empty()) return shortenQuoted(line);
   }
   return "unknown error";
 }
@@ -120,13 +250,12 @@ class Importer {
   Importer(const tinygltf::Model& model, std::string file) : model_(model), file_(std::move(file)) {}
 
   Scene run() {
-    checkExtensions();
     scene_.images.reserve(model_.images.size());
     for (size_t i = 0; i < model_.images.size(); ++i) {
       const tinygltf::Image& in = model_.images[i];
       if (in.image.empty() || in.component != 4 || in.bits != 8)
         error("image {}{} could not be read (missing file or unsupported format)", i,
-              in.uri.empty() || in.uri.rfind("data:", 0) == 0 ? "" : " ('" + in.uri + "')");
+              in.uri.empty() || in.uri.rfind("data:", 0) == 0 ? "" : " ('" + shortened(in.uri) + "')");
       scene_.images.push_back(Image{in.name.empty() ? in.uri : in.name, in.width, in.height, in.image});
     }
     for (const tinygltf::Sampler& in : model_.samplers) scene_.samplers.push_back(convertSampler(in));
@@ -142,11 +271,6 @@ class Importer {
   template <class... Args>
   [[noreturn]] void error(fmt::format_string<Args...> format, Args&&... args) const {
     fail("{}: {}", file_, fmt::format(format, std::forward<Args>(args)...));
-  }
-
-  void checkExtensions() const {
-    for (const std::string& name : model_.extensionsRequired)
-      if (!kSupportedExtensions.count(name)) error("requires unsupported extension {}", name);
   }
 
   static Wrap convertWrap(int mode) {
@@ -388,16 +512,28 @@ class Importer {
       out.ymag = static_cast<float>(in.orthographic.ymag);
       out.znear = static_cast<float>(in.orthographic.znear);
       out.zfar = static_cast<float>(in.orthographic.zfar);
-      if (!(out.zfar > out.znear) || out.xmag == 0.0f || out.ymag == 0.0f)
-        error("camera '{}' has an invalid orthographic projection", out.name);
+      if (!(out.zfar > out.znear) || !(out.znear >= 0.0f))
+        error("camera '{}' has an invalid orthographic depth range [{}, {}]", out.name, out.znear, out.zfar);
+      if (!(std::abs(out.xmag) >= kMinMagnification) || !(std::abs(out.ymag) >= kMinMagnification) ||
+          !std::isfinite(out.xmag) || !std::isfinite(out.ymag))
+        error("camera '{}' has an orthographic magnification of {} x {}: each must be a finite {} or more", out.name,
+              out.xmag, out.ymag, kMinMagnification);
+      if (out.xmag < 0.0f || out.ymag < 0.0f) {
+        // glTF 2.0 (5.13): xmag and ymag SHOULD NOT be negative; read as the magnitude they give.
+        log(LogLevel::warning, "{}: camera '{}' has a negative orthographic magnification ({} x {}); using {} x {}",
+            file_, out.name, out.xmag, out.ymag, std::abs(out.xmag), std::abs(out.ymag));
+        out.xmag = std::abs(out.xmag), out.ymag = std::abs(out.ymag);
+      }
     } else {
       out.yfov = static_cast<float>(in.perspective.yfov);
       out.aspectRatio = static_cast<float>(in.perspective.aspectRatio);
       out.znear = static_cast<float>(in.perspective.znear);
       out.zfar = static_cast<float>(in.perspective.zfar);
-      if (!(out.yfov > 0.0f && out.yfov < 3.14159f) || !(out.znear > 0.0f) ||
-          (out.zfar != 0.0f && !(out.zfar > out.znear)))
-        error("camera '{}' has an invalid perspective projection", out.name);
+      if (!(out.yfov >= kMinFieldOfView && out.yfov < 3.14159f))
+        error("camera '{}' has a vertical field of view of {} rad, outside [{}, pi)", out.name, out.yfov,
+              kMinFieldOfView);
+      if (!(out.znear > 0.0f) || (out.zfar != 0.0f && !(out.zfar > out.znear)))
+        error("camera '{}' has an invalid perspective depth range [{}, {}]", out.name, out.znear, out.zfar);
     }
     return out;
   }
@@ -415,6 +551,10 @@ class Importer {
     else
       error("light '{}' has unknown type '{}'", out.name, in.type);
     if (in.color.size() == 3) out.color = glm::vec3(glm::make_vec3(in.color.data()));
+    if (!(out.color.x >= 0.0f && out.color.y >= 0.0f && out.color.z >= 0.0f) ||
+        !std::isfinite(out.color.x + out.color.y + out.color.z))
+      error("light '{}' has colour ({}, {}, {}): each component must be finite and >= 0", out.name, out.color.x,
+            out.color.y, out.color.z);
     out.intensity = static_cast<float>(in.intensity);
     out.range = static_cast<float>(in.range);
     out.innerConeAngle = static_cast<float>(in.spot.innerConeAngle);
@@ -498,23 +638,40 @@ class Importer {
       for (size_t i = 0; i < count; ++i)
         if (scene_.nodes[i].parent < 0) scene_.roots.push_back(static_cast<int>(i));
     }
+    // Depth first, in the file's order, without recursion: a chain of nodes may be as long as the file.
     std::vector<bool> visited(count, false);
-    for (int root : scene_.roots) visit(root, glm::mat4(1.0f), visited, 0);
-  }
-
-  void visit(int index, const glm::mat4& parentWorld, std::vector<bool>& visited, int depth) {
-    Node& node = scene_.nodes[static_cast<size_t>(index)];
-    if (visited[static_cast<size_t>(index)] || depth > 1000) error("node '{}' is part of a cycle", node.name);
-    visited[static_cast<size_t>(index)] = true;
-    node.world = parentWorld * node.local;
-    if (node.mesh >= 0) {
-      scene_.meshNodes.push_back(index);
-      for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
-        scene_.bounds.extend(transformBounds(primitive.bounds, node.world));
+    std::vector<std::pair<int, glm::mat4>> pending;
+    for (auto root = scene_.roots.rbegin(); root != scene_.roots.rend(); ++root)
+      pending.push_back({*root, glm::mat4(1.0f)});
+    while (!pending.empty()) {
+      auto [index, parentWorld] = pending.back();
+      pending.pop_back();
+      Node& node = scene_.nodes[static_cast<size_t>(index)];
+      if (visited[static_cast<size_t>(index)]) error("node '{}' is part of a cycle", node.name);
+      visited[static_cast<size_t>(index)] = true;
+      node.world = parentWorld * node.local;
+      if (node.mesh >= 0) {
+        scene_.meshNodes.push_back(index);
+        for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
+          scene_.bounds.extend(transformBounds(primitive.bounds, node.world));
+      }
+      if (node.camera >= 0) {
+        // The camera's axes are the world matrix's columns with their scale removed: a zero scale leaves none.
+        glm::mat3 axes(node.world);
+        bool degenerate = false;
+        for (int c = 0; c < 3; ++c) {
+          float length = glm::length(axes[c]);
+          degenerate = degenerate || !(length > 0.0f) || !std::isfinite(length);
+          if (!degenerate) axes[c] /= length;
+        }
+        if (degenerate || !(std::abs(glm::determinant(axes)) > 1e-6f))
+          error("camera node '{}' has a degenerate transform (a zero scale): it has no view direction", node.name);
+        scene_.cameraNodes.push_back(index);
+      }
+      if (node.light >= 0) scene_.lightNodes.push_back(index);
+      for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
+        pending.push_back({*child, node.world});
     }
-    if (node.camera >= 0) scene_.cameraNodes.push_back(index);
-    if (node.light >= 0) scene_.lightNodes.push_back(index);
-    for (int child : node.children) visit(child, node.world, visited, depth + 1);
   }
 
   const tinygltf::Model& model_;
@@ -523,11 +680,32 @@ class Importer {
   int defaultMaterial_ = -1;
 };
 
+// What can be refused before tinygltf parses the file: nesting too deep for it, extensions Lucent does not read.
+void checkBeforeParsing(bool binary, const std::string& bytes, const std::string& name) {
+  std::string_view json = jsonText(binary, bytes);
+  auto [depth, at] = jsonDepth(json);
+  if (depth > kMaxJsonDepth)
+    fail("{}: JSON nests {} levels deep (at byte {}); Lucent reads at most {}", name, depth, at, kMaxJsonDepth);
+  nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
+  if (!document.is_object()) return;  // tinygltf says what is wrong
+  auto required = document.find("extensionsRequired");
+  if (required == document.end() || !required->is_array()) return;
+  for (const nlohmann::json& extension : *required)
+    if (extension.is_string() && !kSupportedExtensions.count(extension.get<std::string>()))
+      fail("{}: requires unsupported extension {}", name, shortened(extension.get<std::string>()));
+}
+
 Scene importModel(bool binary, const std::string& bytes, const std::string& name,
                   const std::filesystem::path& baseDir) {
+  checkBeforeParsing(binary, bytes, name);
   tinygltf::TinyGLTF gltf;
   ImageLoaderContext context{name};
   gltf.SetImageLoader(decodeImageForTinygltf, &context);
+  std::error_code ec;
+  FileAccess access{std::filesystem::weakly_canonical(std::filesystem::absolute(baseDir.empty() ? "." : baseDir), ec),
+                    baseDir.string(),
+                    {}};
+  gltf.SetFsCallbacks({sceneFileExists, keepFilePath, readSceneFile, writeNothing, &access});
   tinygltf::Model model;
   std::string err, warn;
   bool ok = binary
@@ -535,6 +713,7 @@ Scene importModel(bool binary, const std::string& bytes, const std::string& name
                                             static_cast<unsigned int>(bytes.size()), baseDir.string())
                 : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
                                            baseDir.string());
+  if (!access.refused.empty()) fail("{}: {}", name, access.refused);
   if (!ok) {
     std::string message = firstLine(err);
     if (message.find("json.exception.parse_error") != std::string::npos) message = "not valid JSON: " + message;

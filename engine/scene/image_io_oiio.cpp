@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "scene/image_io.h"
 #include "scene/image_io_common.h"
 
@@ -21,8 +22,13 @@ Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
   config.attribute("oiio:UnassociatedAlpha", 1);
   OIIO::Filesystem::IOProxy* proxy = &reader;
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);  // with a config, OIIO 2.4 takes the proxy from it
-  auto input = OIIO::ImageInput::open(std::string("memory") + extension, &config, &reader);
-  if (!input) fail("{}: cannot decode image: {}", name, OIIO::geterror());
+  // Only the sniffed format's reader, opened here: ImageInput::open would, when that reader refuses the bytes, try
+  // every other format on them, and some of those read past the end of a memory buffer (DPX reads 2 KiB headers).
+  std::string memoryName = std::string("memory") + extension;
+  auto input = OIIO::ImageInput::create(memoryName, false, &config, &reader);
+  OIIO::ImageSpec opened;
+  if (!input || !input->open(memoryName, opened, config))
+    fail("{}: cannot decode image: {}", name, input ? input->geterror() : OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 32768 || spec.height > 32768)
     fail("{}: image has unusable size {}x{} with {} channels", name, spec.width, spec.height, spec.nchannels);
@@ -41,7 +47,7 @@ namespace {
 template <class T>
 void writeImage(const std::filesystem::path& path, int width, int height, const T* pixels, OIIO::TypeDesc stored,
                 OIIO::TypeDesc given) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  createParentFolder(path);
   auto output = OIIO::ImageOutput::create(path.string());
   if (!output) fail("{}: cannot write image: {}", path.string(), OIIO::geterror());
   OIIO::ImageSpec spec(width, height, 4, stored);

@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "scene/image_io.h"
 #include "scene/image_io_common.h"
 
@@ -39,7 +40,7 @@ Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
 }
 
 void writeExr(const std::filesystem::path& path, const ImageRGBA32F& image) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  createParentFolder(path);
   const char* error = nullptr;
   if (SaveEXR(image.pixels.data(), image.width, image.height, 4, 1, path.c_str(), &error) != TINYEXR_SUCCESS) {
     std::string message = error ? error : "unknown error";
@@ -49,7 +50,7 @@ void writeExr(const std::filesystem::path& path, const ImageRGBA32F& image) {
 }
 
 void writePng(const std::filesystem::path& path, const ImageRGBA8& image) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  createParentFolder(path);
   if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.pixels.data(), image.width * 4))
     fail("{}: cannot write PNG", path.string());
 }

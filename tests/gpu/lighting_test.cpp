@@ -210,6 +210,24 @@ TEST_F(LightingTest, DebugViewsShowTheGBuffer) {
   EXPECT_NEAR(albedo.pixels[centre], 1.0f, 1e-3f);
 }
 
+TEST_F(LightingTest, ATextureLargerThanTheDriverAllowsIsHalvedUntilItFits) {
+  // One texel wider than GL_MAX_TEXTURE_SIZE: glTexStorage2D would refuse it (GL_INVALID_VALUE, a failed test).
+  GLint limit = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limit);
+  test::SceneBuilder b = planeScene(1.0f);
+  Image wide{"wide", limit + 1, 4, {}};
+  wide.rgba.resize(static_cast<size_t>(wide.width) * wide.height * 4);
+  for (size_t i = 0; i < wide.rgba.size(); i += 4) wide.rgba[i + 1] = wide.rgba[i + 3] = 255;  // opaque green
+  b.scene.images.push_back(wide);
+  b.scene.materials[0].baseColor = TextureRef{0, -1};
+  Settings settings;
+  settings.render.debugView = DebugView::albedo;
+  ImageRGBA32F albedo = render(b.build(), settings);
+  size_t centre = (static_cast<size_t>(kSize / 2) * kSize + kSize / 2) * 4;
+  EXPECT_NEAR(albedo.pixels[centre + 0], 0.0f, 1e-3f);
+  EXPECT_NEAR(albedo.pixels[centre + 1], 1.0f, 1e-3f);
+}
+
 TEST_F(LightingTest, HugeIntensityStaysFiniteAndEmptyScenesRender) {
   test::SceneBuilder b = planeScene(1.0f);
   Light point;

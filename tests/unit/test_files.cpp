@@ -67,8 +67,9 @@ nlohmann::json TriangleFile::json() const {
   return doc;
 }
 
-std::string makeGlb(const nlohmann::json& json, const std::string& bin) {
-  std::string text = json.dump();
+std::string makeGlb(const nlohmann::json& json, const std::string& bin) { return makeGlb(json.dump(), bin); }
+
+std::string makeGlb(std::string text, const std::string& bin) {
   while (text.size() % 4) text += ' ';
   std::string padded = bin;
   while (padded.size() % 4) padded += '\0';

@@ -21,6 +21,7 @@ struct TriangleFile {
 
 // A .glb container around `json` and `bin`.
 std::string makeGlb(const nlohmann::json& json, const std::string& bin);
+std::string makeGlb(std::string jsonText, const std::string& bin);
 void write(const std::filesystem::path& path, const std::string& bytes);
 
 }  // namespace lucent::test

@@ -1,0 +1,257 @@
+// Files made to break the loader (docs/ROBUSTNESS.md): nesting deeper than the JSON parser's stack, uris that point
+// outside the scene's folder, inputs that would be quoted whole in an error, node chains longer than a recursion,
+// images that one decoder refuses and another would over-read, values that mean nothing. Each is refused with one
+// line naming the file and the problem, or loaded with a stated repair.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "core/error.h"
+#include "core/file.h"
+#include "scene/gltf_loader.h"
+#include "scene/image_io.h"
+#include "test_files.h"
+
+namespace lucent {
+namespace {
+
+using nlohmann::json;
+
+// The message of the Error that loading `path` throws ("" if it loads).
+std::string loadError(const std::filesystem::path& path) {
+  try {
+    loadGltf(path);
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// The triangle file with node 0's extras replaced by `extras` (raw JSON text); forGlb: its buffer is the BIN chunk.
+std::string withExtras(const std::string& extras, bool forGlb = false) {
+  json doc = test::TriangleFile().json();
+  if (forGlb) doc["buffers"][0].erase("uri");
+  doc["nodes"][0]["extras"] = "EXTRAS";
+  std::string text = doc.dump();
+  text.replace(text.find("\"EXTRAS\""), 8, extras);
+  return text;
+}
+
+std::string nested(const std::string& open, const std::string& inner, const std::string& close, int levels) {
+  std::string text;
+  text.reserve((open.size() + close.size()) * levels + inner.size());
+  for (int i = 0; i < levels; ++i) text += open;
+  text += inner;
+  for (int i = 0; i < levels; ++i) text += close;
+  return text;
+}
+
+TEST(HostileInput, JsonNestedDeeperThanTheLimitIsRefusedBeforeParsing) {
+  // tinygltf converts JSON to its Value type by recursion: 20,000 levels overflowed the stack (a crash).
+  auto dir = test::scratchDir("deep_json");
+  test::TriangleFile triangle;
+  for (auto [open, close] : {std::pair{"[", "]"}, std::pair{"{\"a\":", "}"}}) {
+    SCOPED_TRACE(open);
+    std::string deep = withExtras(nested(open, "0", close, 20000));
+    test::write(dir / "deep.gltf", deep);
+    std::string message = loadError(dir / "deep.gltf");
+    EXPECT_EQ(message.rfind((dir / "deep.gltf").string() + ": JSON nests 20003 levels deep", 0), 0u) << message;
+    EXPECT_NE(message.find("at most 256"), std::string::npos) << message;
+
+    // The same inside a .glb's JSON chunk; 103 levels load.
+    test::write(dir / "fine.glb", test::makeGlb(withExtras(nested(open, "0", close, 100), true), triangle.binary()));
+    EXPECT_EQ(loadError(dir / "fine.glb"), "");
+    test::write(dir / "deep.glb", test::makeGlb(withExtras(nested(open, "0", close, 20000), true), triangle.binary()));
+    message = loadError(dir / "deep.glb");
+    EXPECT_NE(message.find("JSON nests 20003 levels deep"), std::string::npos) << message;
+  }
+}
+
+struct OutsideFixture {
+  std::filesystem::path dir = test::scratchDir("outside");
+  std::filesystem::path scene = dir / "scene";
+  std::filesystem::path secret = dir / "secret";
+  test::TriangleFile triangle;
+
+  OutsideFixture() {
+    std::filesystem::create_directories(scene / "data");
+    std::filesystem::create_directories(secret);
+    test::write(secret / "x.bin", triangle.binary());
+    test::write(scene / "data" / "x.bin", triangle.binary());
+    std::filesystem::create_symlink(secret / "x.bin", scene / "link.bin");
+  }
+  // The scene file with its buffer at `uri`.
+  std::filesystem::path withBuffer(const std::string& uri) const {
+    json doc = triangle.json();
+    doc["buffers"][0]["uri"] = uri;
+    test::write(scene / "s.gltf", doc.dump());
+    return scene / "s.gltf";
+  }
+};
+
+TEST(HostileInput, ASceneReadsOnlyFilesInsideItsOwnFolder) {
+  OutsideFixture f;
+  EXPECT_EQ(loadError(f.withBuffer("data/x.bin")), "");
+  EXPECT_EQ(loadError(f.withBuffer("data/../data/x.bin")), "");
+  EXPECT_EQ(loadError(f.withBuffer("data%2Fx.bin")), "");
+  // Each of these names the secret file, which exists and is a valid buffer: loading it would succeed.
+  for (std::string uri : {"../secret/x.bin", "..%2Fsecret%2Fx.bin", "data/..%2F..%2Fsecret/x.bin",
+                          "data/../../secret/x.bin", "link.bin"}) {
+    SCOPED_TRACE(uri);
+    std::string message = loadError(f.withBuffer(uri));
+    EXPECT_EQ(message.rfind((f.scene / "s.gltf").string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("outside the scene's folder"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  // Absolute paths and file: uris are looked up inside the folder, where nothing of that name is.
+  for (std::string uri : {(f.secret / "x.bin").string(), "file://" + (f.secret / "x.bin").string(),
+                          "file:" + (f.secret / "x.bin").string()}) {
+    SCOPED_TRACE(uri);
+    EXPECT_NE(loadError(f.withBuffer(uri)), "");
+  }
+  // Images follow the same rule.
+  json doc = f.triangle.json();
+  ImageRGBA8 pixel{1, 1, {255, 0, 0, 255}};
+  writePng(f.secret / "i.png", pixel);
+  doc["images"] = json::array({{{"uri", "../secret/i.png"}}});
+  doc["textures"] = json::array({{{"source", 0}}});
+  doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  test::write(f.scene / "image.gltf", doc.dump());
+  std::string message = loadError(f.scene / "image.gltf");
+  EXPECT_NE(message.find("uri '../secret/i.png' resolves to"), std::string::npos) << message;
+}
+
+TEST(HostileInput, AUriMissingFromTheSceneFolderIsNotLookedUpInTheWorkingDirectory) {
+  OutsideFixture f;
+  std::filesystem::path work = f.dir / "work";
+  std::filesystem::create_directories(work);
+  test::write(work / "only_here.bin", f.triangle.binary());
+  std::filesystem::path scene = f.withBuffer("only_here.bin");
+  std::filesystem::path previous = std::filesystem::current_path();
+  std::filesystem::current_path(work);
+  std::string message = loadError(scene);
+  std::filesystem::current_path(previous);
+  EXPECT_NE(message.find("only_here.bin"), std::string::npos) << message;
+  // Where the working directory is the scene's folder, the same lookup finds the file inside it.
+  std::filesystem::current_path(f.scene);
+  test::write(f.scene / "only_here.bin", f.triangle.binary());
+  message = loadError("s.gltf");
+  std::filesystem::current_path(previous);
+  EXPECT_EQ(message, "");
+}
+
+TEST(HostileInput, ErrorsQuoteAtMostAShortPartOfTheInput) {
+  auto dir = test::scratchDir("long_uri");
+  json doc = test::TriangleFile().json();
+  doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + std::string(4'000'000, 'A') + "!";
+  test::write(dir / "long.gltf", doc.dump());
+  std::string message = loadError(dir / "long.gltf");
+  EXPECT_NE(message, "");
+  EXPECT_LT(message.size(), 500u) << message.substr(0, 500);
+  doc["buffers"][0]["uri"] = std::string(100'000, 'b') + ".bin";
+  test::write(dir / "long_name.gltf", doc.dump());
+  message = loadError(dir / "long_name.gltf");
+  EXPECT_NE(message, "");
+  EXPECT_LT(message.size(), 500u) << message.substr(0, 500);
+}
+
+TEST(HostileInput, AChainOfNodesAsLongAsTheFileLoadsWithoutRecursion) {
+  auto dir = test::scratchDir("node_chain");
+  json doc = test::TriangleFile().json();
+  const int length = 50000;  // a recursive walk of this depth overflows a thread's stack with sanitizers
+  json nodes = json::array();
+  for (int i = 0; i < length; ++i) {
+    json node = {{"translation", {0.0, 0.0, 0.001}}};
+    if (i + 1 < length) node["children"] = json::array({i + 1});
+    if (i + 1 == length) node["mesh"] = 0;
+    nodes.push_back(node);
+  }
+  doc["nodes"] = nodes;
+  test::write(dir / "chain.gltf", doc.dump());
+  Scene scene = loadGltf(dir / "chain.gltf");
+  ASSERT_EQ(scene.meshNodes.size(), 1u);
+  EXPECT_NEAR(scene.nodes[length - 1].world[3].z, 0.001f * length, 0.05f);  // float sums of 50,000 steps
+  // A cycle is still a cycle.
+  doc["nodes"][length - 1]["children"] = json::array({0});
+  test::write(dir / "cycle.gltf", doc.dump());
+  EXPECT_NE(loadError(dir / "cycle.gltf").find("is part of a cycle"), std::string::npos);
+}
+
+TEST(HostileInput, AnImageThatItsFormatRefusesIsNotHandedToOtherDecoders) {
+  // A PNG signature and a broken body: OpenImageIO's ImageInput::open, once the PNG reader refused it, tried every
+  // other reader, and the DPX reader read 2 KiB past the end of the memory buffer (ASan; the asan preset runs this).
+  std::string bytes = std::string("\x89PNG\r\n\x1a\n", 8) + std::string(2580, '\x7f');
+  try {
+    decodeImage(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), "broken.png");
+    ADD_FAILURE() << "decoded";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("broken.png: cannot decode image", 0), 0u) << error.what();
+  }
+}
+
+TEST(HostileInput, CompressedGeometryIsRefusedByItsExtensionsName) {
+  auto dir = test::scratchDir("draco");
+  json doc = test::TriangleFile().json();
+  doc["extensionsUsed"] = json::array({"KHR_draco_mesh_compression"});
+  doc["extensionsRequired"] = json::array({"KHR_draco_mesh_compression"});
+  doc["accessors"][0].erase("bufferView");  // as in a Draco file: the data lives in the extension
+  doc["meshes"][0]["primitives"][0]["extensions"] = {
+      {"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}};
+  test::write(dir / "draco.gltf", doc.dump());
+  EXPECT_NE(loadError(dir / "draco.gltf").find("requires unsupported extension KHR_draco_mesh_compression"),
+            std::string::npos);
+}
+
+TEST(HostileInput, CamerasAndLightsThatMeanNothingAreRefusedOrRepaired) {
+  auto dir = test::scratchDir("meaningless");
+  auto withCamera = [&](const json& camera, const json& node) {
+    json doc = test::TriangleFile().json();
+    doc["cameras"] = json::array({camera});
+    json cameraNode = node;
+    cameraNode["camera"] = 0;
+    doc["nodes"].push_back(cameraNode);
+    doc["scenes"][0]["nodes"].push_back(1);
+    test::write(dir / "camera.gltf", doc.dump());
+    return dir / "camera.gltf";
+  };
+  json perspective = {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}};
+  EXPECT_EQ(loadError(withCamera(perspective, json::object())), "");
+  json narrow = perspective;
+  narrow["perspective"]["yfov"] = 1e-30;
+  EXPECT_NE(loadError(withCamera(narrow, json::object())).find("vertical field of view of 1e-30 rad"),
+            std::string::npos);
+  EXPECT_NE(loadError(withCamera(perspective, {{"scale", {0.0, 0.0, 0.0}}})).find("degenerate transform"),
+            std::string::npos);
+  json ortho = {{"type", "orthographic"},
+                {"orthographic", {{"xmag", -2.0}, {"ymag", 1.0}, {"znear", 0.0}, {"zfar", 10.0}}}};
+  Scene scene = loadGltf(withCamera(ortho, json::object()));  // SHOULD NOT be negative: read as its magnitude
+  EXPECT_EQ(scene.cameras[0].xmag, 2.0f);
+
+  json doc = test::TriangleFile().json();
+  doc["extensionsUsed"] = json::array({"KHR_lights_punctual"});
+  doc["extensions"] = {
+      {"KHR_lights_punctual", {{"lights", json::array({{{"type", "point"}, {"color", {1.0, -0.5, 1.0}}}})}}}};
+  doc["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 0}}}};
+  test::write(dir / "light.gltf", doc.dump());
+  EXPECT_NE(loadError(dir / "light.gltf").find("has colour (1, -0.5, 1)"), std::string::npos);
+}
+
+TEST(HostileInput, AnOutputPathUnderAFileIsAOneLineError) {
+  auto dir = test::scratchDir("output_under_file");
+  test::write(dir / "file.txt", "a file, not a folder");
+  std::string command = std::string(LUCENT_EXECUTABLE) + " render --width 8 --height 8 -o " +
+                        (dir / "file.txt" / "out.png").string() + " >/dev/null 2>" + (dir / "err.txt").string();
+  int status = std::system(command.c_str());
+  std::string err = readFile(dir / "err.txt");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("cannot create the folder"), std::string::npos) << err;
+  EXPECT_EQ(err.find("internal error"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace lucent
