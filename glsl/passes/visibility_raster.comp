@@ -278,8 +278,10 @@ void rasterize(Window w, bool cullBack) {
     return;
   }
   if (record != NONE) atomicAdd(counters[rasterPass.y].counts.z, 1u);
-  for (int y = box.y; y <= box.w; ++y)
-    for (int x = box.x; x <= box.z; ++x) fragment(w, area, ivec2(x, y));
+  // One loop over the box, not one per row and column: on llvmpipe nested loops around an alpha-masked draw's
+  // texture fetch made this dispatch take 26 s for a 7,080-triangle sphere whose fetch ran 7 times.
+  ivec2 size = box.zw - box.xy + 1;
+  for (int k = 0; k < size.x * size.y; ++k) fragment(w, area, box.xy + ivec2(k % size.x, k / size.x));
 }
 
 Window toWindow(vec4 c0, vec4 c1, vec4 c2, vec2 uv[3], uint id) {

@@ -428,5 +428,60 @@ TEST_F(VisibilityTest, ComputeRasterizerClipsCullsAndOverflowsLikeTheHardware) {
   expectAgreement(a);
 }
 
+// An alpha-masked, double-sided sphere of 7,080 small triangles (the mesh of the Khronos TransmissionTest's spheres)
+// in a 16x16 and a 64x64 image: most triangles are smaller than a pixel and take the setup's small-triangle path,
+// with the mask's texture fetch in its loop over the box.
+TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCovers) {
+  test::SceneBuilder b;
+  b.scene.images.push_back(holes());
+  Material masked;
+  masked.baseColor = {0, -1};
+  masked.alphaMode = AlphaMode::mask;
+  masked.doubleSided = true;
+  int m = b.addMaterial(masked);
+  std::vector<std::array<glm::vec3, 3>> triangles;
+  const int rings = 60, segments = 59;  // 2 x 60 x 59 = 7,080 triangles
+  auto point = [](int ring, int segment) {
+    float theta = 3.14159265f * float(ring) / float(rings), phi = 6.2831853f * float(segment) / float(segments);
+    return glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi) - 4.0f);
+  };
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < segments; ++k) {
+      triangles.push_back({point(r, k), point(r + 1, k), point(r + 1, k + 1)});
+      triangles.push_back({point(r, k), point(r + 1, k + 1), point(r, k + 1)});
+    }
+  b.addTriangles(triangles, m);
+  Camera camera;
+  camera.yfov = 0.6f;
+  camera.znear = 0.01f;
+  camera.zfar = 100.0f;
+  b.addCamera(camera, {0, 0, 0}, {0, 0, -1});
+  Scene scene = b.build();
+  for (int size : {16, 64}) {
+    SCOPED_TRACE(size);
+    Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, size);
+    // Many triangles meet within a pixel here, so the two paths may name different ones where rounding decides (the
+    // id check of expectAgreement does not apply); both must cover the same pixels at the sphere's depth.
+    Visibility hardware = drawVisibility(scene, VisibilityRasterizer::hardware, size);
+    size_t covered = 0, differ = 0;
+    double depthError = 0;
+    for (size_t p = 0; p < hardware.depth.size(); ++p) {
+      bool h = hardware.depth[p] > 0.0f, c = compute.depth[p] > 0.0f;
+      covered += h;
+      differ += h != c;
+      int x = static_cast<int>(p) % size, y = static_cast<int>(p) / size;
+      bool interior = x > 0 && y > 0 && x + 1 < size && y + 1 < size;
+      for (int dy = -1; dy <= 1 && interior; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) interior = interior && hardware.depth[p + dy * size + dx] > 0.0f;
+      if (h && c && interior)
+        depthError = std::max(
+            depthError, std::abs(double(compute.depth[p]) - double(hardware.depth[p])) / double(hardware.depth[p]));
+    }
+    EXPECT_GT(covered, hardware.depth.size() / 10);
+    EXPECT_LE(differ, std::max<size_t>(2, covered / 50));  // silhouette pixels whose centre rounding decides
+    EXPECT_LT(depthError, 1e-3);                           // neighbouring facets of the sphere differ by less
+  }
+}
+
 }  // namespace
 }  // namespace lucent
