@@ -38,6 +38,7 @@ add_library(lucent_engine STATIC
   shader/preprocessor.cpp
   shader/program.cpp
   scene/gltf_loader.cpp
+  scene/gltf_schema.cpp
   render/camera.cpp
   render/draw_chunks.cpp
   render/frame_graph.cpp

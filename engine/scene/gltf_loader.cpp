@@ -19,6 +19,7 @@
 #include "core/file.h"
 #include "core/log.h"
 #include "embedded/embedded.h"
+#include "scene/gltf_schema.h"
 #include "scene/image_io.h"
 
 namespace lucent {
@@ -427,16 +428,18 @@ class Importer {
       }
       return true;
     };
-    bool hasNormals = readAttribute("NORMAL", TINYGLTF_TYPE_VEC3, 3, [](Vertex& vertex, const float* v) {
+    std::vector<size_t> zeroNormals;
+    bool hasNormals = readAttribute("NORMAL", TINYGLTF_TYPE_VEC3, 3, [&](Vertex& vertex, const float* v) {
       glm::vec3 n(v[0], v[1], v[2]);
       float length = glm::length(n);
+      if (!(length > 0.0f)) zeroNormals.push_back(static_cast<size_t>(&vertex - vertices.data()));
       vertex.normal = length > 0.0f ? n / length : glm::vec3(0, 0, 1);
     });
     bool hasTangents = readAttribute("TANGENT", TINYGLTF_TYPE_VEC4, 4, [](Vertex& vertex, const float* v) {
       vertex.tangent = glm::vec4(v[0], v[1], v[2], v[3] < 0.0f ? -1.0f : 1.0f);
     });
-    readAttribute("TEXCOORD_0", TINYGLTF_TYPE_VEC2, 2,
-                  [](Vertex& vertex, const float* v) { vertex.texcoord = glm::vec2(v[0], v[1]); });
+    bool hasTexcoords = readAttribute("TEXCOORD_0", TINYGLTF_TYPE_VEC2, 2,
+                                      [](Vertex& vertex, const float* v) { vertex.texcoord = glm::vec2(v[0], v[1]); });
 
     std::vector<uint32_t> indices;
     if (in.indices >= 0) {
@@ -470,11 +473,28 @@ class Importer {
     if (indices.size() % 3 != 0) error("{} has {} indices, not a multiple of 3", where, indices.size());
     if (indices.empty()) return;
     if (!hasNormals) generateNormals(vertices, indices);
+    if (!zeroNormals.empty()) {
+      // A zero normal has no direction: such vertices take the area-weighted normal of their faces.
+      std::vector<Vertex> faces = vertices;
+      generateNormals(faces, indices);
+      for (size_t i : zeroNormals) vertices[i].normal = faces[i].normal;
+      log(LogLevel::warning, "{}: {} NORMAL has {} zero vector(s) of {}; using the faces' normals there", file_, where,
+          zeroNormals.size(), vertexCount);
+    }
     if (!hasTangents) generateTangents(vertices, indices);
 
     if (in.material >= 0 && static_cast<size_t>(in.material) >= model_.materials.size())
       error("{} refers to material {}, but the file has {}", where, in.material, model_.materials.size());
     out.material = in.material >= 0 ? in.material : defaultMaterial();
+    if (!hasTexcoords && in.material >= 0) {
+      const Material& m = scene_.materials[static_cast<size_t>(in.material)];
+      if (m.baseColor.valid() || m.metallicRoughness.valid() || m.normal.valid() || m.occlusion.valid() ||
+          m.emissive.valid())
+        log(LogLevel::warning,
+            "{}: {} has no TEXCOORD_0, but its material '{}' is textured: its textures are read at "
+            "(0, 0)",
+            file_, where, m.name);
+    }
     out.firstIndex = static_cast<uint32_t>(scene_.indices.size());
     out.indexCount = static_cast<uint32_t>(indices.size());
     scene_.vertices.insert(scene_.vertices.end(), vertices.begin(), vertices.end());
@@ -637,7 +657,11 @@ class Importer {
     } else {
       for (size_t i = 0; i < count; ++i)
         if (scene_.nodes[i].parent < 0) scene_.roots.push_back(static_cast<int>(i));
+      if (count > 0)
+        log(LogLevel::warning, "{}: the file has no scene; showing its {} node(s) without a parent", file_,
+            scene_.roots.size());
     }
+    if (scene_.roots.empty()) log(LogLevel::warning, "{}: the scene has no nodes: nothing to draw", file_);
     // Depth first, in the file's order, without recursion: a chain of nodes may be as long as the file.
     std::vector<bool> visited(count, false);
     std::vector<std::pair<int, glm::mat4>> pending;
@@ -688,6 +712,7 @@ void checkBeforeParsing(bool binary, const std::string& bytes, const std::string
     fail("{}: JSON nests {} levels deep (at byte {}); Lucent reads at most {}", name, depth, at, kMaxJsonDepth);
   nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
   if (!document.is_object()) return;  // tinygltf says what is wrong
+  checkGltfTypes(document, name);
   auto required = document.find("extensionsRequired");
   if (required == document.end() || !required->is_array()) return;
   for (const nlohmann::json& extension : *required)

@@ -240,6 +240,92 @@ TEST(HostileInput, CamerasAndLightsThatMeanNothingAreRefusedOrRepaired) {
   EXPECT_NE(loadError(dir / "light.gltf").find("has colour (1, -0.5, 1)"), std::string::npos);
 }
 
+TEST(HostileInput, PropertiesOfTheWrongJsonTypeAreRefusedNotSkipped) {
+  // tinygltf skipped a property of the wrong type and used its default: "mesh": "0" drew nothing, silently.
+  auto dir = test::scratchDir("wrong_types");
+  struct WrongType {
+    const char* pointer;  // JSON pointer into the triangle file
+    json value;
+    const char* expected;
+  };
+  std::vector<WrongType> cases = {
+      {"/nodes/0/mesh", "0", "nodes[0].mesh is string \"0\"; glTF requires an integer >= 0"},
+      {"/nodes/0/translation", "1 2 3",
+       "nodes[0].translation is string \"1 2 3\"; glTF requires an array of 3 numbers"},
+      {"/nodes/0/children", json::array({1.5}), "nodes[0].children is array [1.5]"},
+      {"/meshes/0/primitives", json::object({{"a", 1}}), "meshes[0].primitives is object"},
+      {"/scenes/0/nodes", "0", "scenes[0].nodes is string"},
+      {"/accessors/0/count", "3", "accessors[0].count is string \"3\""},
+      {"/accessors/0/type", 3, "accessors[0].type is the integer 3; glTF requires a string"},
+      {"/buffers/0/byteLength", true, "buffers[0].byteLength is boolean true"},
+      {"/meshes/0/primitives/0/attributes/POSITION", -1, "attributes.POSITION is the integer -1"},
+  };
+  for (const WrongType& c : cases) {
+    SCOPED_TRACE(c.pointer);
+    json doc = test::TriangleFile().json();
+    doc[json::json_pointer(c.pointer)] = c.value;
+    test::write(dir / "wrong.gltf", doc.dump());
+    std::string message = loadError(dir / "wrong.gltf");
+    EXPECT_EQ(message.rfind((dir / "wrong.gltf").string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
+  }
+  json doc = test::TriangleFile().json();
+  doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1}}}}}});
+  test::write(dir / "short.gltf", doc.dump());
+  EXPECT_NE(loadError(dir / "short.gltf").find("(2 elements); glTF requires an array of 4 numbers"), std::string::npos);
+  doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1.0, 1.0, 1.0, 1.0};
+  doc["accessors"][0]["byteOffset"] = 0.0;  // JSON Schema's integer: a number without a fraction
+  test::write(dir / "fine.gltf", doc.dump());
+  EXPECT_EQ(loadError(dir / "fine.gltf"), "");
+}
+
+TEST(HostileInput, FilesWithoutASceneOrNodesOrNormalsLoadWithAStatedRepair) {
+  auto dir = test::scratchDir("repairs");
+  auto warningsOf = [&](const json& doc, Scene* scene = nullptr) {
+    test::write(dir / "file.gltf", doc.dump());
+    testing::internal::CaptureStderr();
+    Scene loaded = loadGltf(dir / "file.gltf");
+    if (scene) *scene = loaded;
+    return testing::internal::GetCapturedStderr();
+  };
+  json noScene = test::TriangleFile().json();
+  noScene.erase("scene");
+  noScene.erase("scenes");
+  Scene scene;
+  EXPECT_NE(warningsOf(noScene, &scene).find("the file has no scene; showing its 1 node(s) without a parent"),
+            std::string::npos);
+  EXPECT_EQ(scene.meshNodes.size(), 1u);
+  json noNodes = test::TriangleFile().json();
+  noNodes["scenes"][0]["nodes"] = json::array();
+  EXPECT_NE(warningsOf(noNodes).find("the scene has no nodes: nothing to draw"), std::string::npos);
+
+  // Zero normals (BoxBadNormals): the faces' normal, not an arbitrary +Z. The triangle faces +Z; tilt it to face +X.
+  test::TriangleFile tilted;
+  tilted.positions = {0, 0, 0, 0, 1, 0, 0, 0, 1};
+  json doc = tilted.json();
+  std::string bin = tilted.binary() + std::string(36, '\0');  // three zero normals after the indices
+  doc["buffers"][0] = {{"byteLength", bin.size()},
+                       {"uri", "data:application/octet-stream;base64," + test::base64(bin)}};
+  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", tilted.binary().size()}, {"byteLength", 36}});
+  doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+  doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
+  EXPECT_NE(warningsOf(doc, &scene).find("NORMAL has 3 zero vector(s) of 3; using the faces' normals there"),
+            std::string::npos);
+  for (const Vertex& v : scene.vertices) EXPECT_NEAR(v.normal.x, 1.0f, 1e-6f);
+
+  // A textured material on a primitive without TEXCOORD_0 (assimp's texcoord_crash.gltf has only TEXCOORD_1).
+  json untextured = test::TriangleFile().json();
+  ImageRGBA8 pixel{1, 1, {255, 255, 255, 255}};
+  writePng(dir / "white.png", pixel);
+  untextured["images"] = json::array({{{"uri", "white.png"}}});
+  untextured["textures"] = json::array({{{"source", 0}}});
+  untextured["materials"] =
+      json::array({{{"name", "painted"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  untextured["meshes"][0]["primitives"][0]["material"] = 0;
+  EXPECT_NE(warningsOf(untextured).find("has no TEXCOORD_0, but its material 'painted' is textured"),
+            std::string::npos);
+}
+
 TEST(HostileInput, AnOutputPathUnderAFileIsAOneLineError) {
   auto dir = test::scratchDir("output_under_file");
   test::write(dir / "file.txt", "a file, not a folder");
