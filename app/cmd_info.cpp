@@ -1,4 +1,6 @@
 // lucent info: the GL device and the optional extensions Lucent uses on it.
+#include <epoxy/gl.h>
+
 #include <cstdio>
 
 #include "cli.h"
@@ -27,6 +29,16 @@ int runInfo(int argc, char** argv) {
   if (info.dedicatedMemoryMiB >= 0)
     std::printf("memory     %lld MiB dedicated, %lld MiB available\n", info.dedicatedMemoryMiB,
                 info.availableMemoryMiB);
+  // The limits the frame graph checks each resource against before allocating it (render/frame_graph.cpp).
+  GLint texture2D = 0, texture3D = 0, layers = 0, samples = 0;
+  GLint64 storage = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture2D);
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &texture3D);
+  glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &layers);
+  glGetIntegerv(GL_MAX_SAMPLES, &samples);
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &storage);
+  std::printf("limits     textures %d (3D %d, %d layers, %d samples), storage buffers %lld MiB\n", texture2D, texture3D,
+              layers, samples, static_cast<long long>(storage >> 20));
   std::printf("\noptional extensions ([used]: present and used; [ -- ]: present, not used by this build yet):\n");
   for (const OptionalFeature& feature : info.features)
     std::printf("  [%s] %-34s %s\n",

@@ -90,15 +90,20 @@ Texture::Texture(std::string_view label, const TextureDesc& desc) : desc_(desc) 
   else
     glTextureStorage3D(name, desc.levels, desc.format, desc.width, desc.height, desc.depth);
   labelObject(GL_TEXTURE, name, label);
-  size_t texelBytes = bytesPerTexel(desc.format);
+  bytes_ = storageBytes(desc);
+  liveBytes += static_cast<int64_t>(bytes_);
+}
+
+size_t storageBytes(const TextureDesc& desc) {
+  size_t texelBytes = bytesPerTexel(desc.format), bytes = 0;
   for (int level = 0; level < desc.levels; ++level) {
     size_t w = static_cast<size_t>(std::max(desc.width >> level, 1));
     size_t h = static_cast<size_t>(std::max(desc.height >> level, 1));
     size_t d = desc.target == GL_TEXTURE_3D ? static_cast<size_t>(std::max(desc.depth >> level, 1))
                                             : static_cast<size_t>(desc.depth);
-    bytes_ += w * h * d * texelBytes * static_cast<size_t>(std::max(desc.samples, 1));
+    bytes += w * h * d * texelBytes * static_cast<size_t>(std::max(desc.samples, 1));
   }
-  liveBytes += static_cast<int64_t>(bytes_);
+  return bytes;
 }
 
 Texture Texture::view(std::string_view label, const Texture& source, GLenum format) {

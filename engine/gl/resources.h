@@ -55,6 +55,7 @@ struct TextureDesc {
 
 int mipLevelCount(int width, int height, int depth = 1);
 size_t bytesPerTexel(GLenum format);
+size_t storageBytes(const TextureDesc& desc);  // every level and sample
 
 class Texture {
  public:

@@ -45,6 +45,13 @@ GlInfo queryGlInfo() {
   return info;
 }
 
+long long driverMemoryAvailableMiB() {
+  if (!hasExtension("GL_NVX_gpu_memory_info")) return -1;
+  GLint available = 0;
+  glGetIntegerv(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, &available);
+  return available / 1024;
+}
+
 long long driverMemoryUsedMiB() {
   if (!hasExtension("GL_NVX_gpu_memory_info")) return -1;
   GLint total = 0, available = 0;

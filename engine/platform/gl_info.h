@@ -24,5 +24,6 @@ GlInfo queryGlInfo();
 bool hasExtension(const char* name);
 // Driver-reported GPU memory in use (MiB) where the driver tells (NVIDIA), else -1.
 long long driverMemoryUsedMiB();
+long long driverMemoryAvailableMiB();  // free GPU memory (MiB) where the driver tells, else -1
 
 }  // namespace lucent

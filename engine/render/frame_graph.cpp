@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "gl/debug.h"
+#include "platform/gl_info.h"
 
 namespace lucent {
 
@@ -107,14 +108,59 @@ GLuint FrameResources::framebuffer(const std::vector<std::pair<GLenum, Res>>& at
 
 FrameGraph::FrameGraph() = default;
 
+namespace {
+
+GLint glLimit(GLenum name) {
+  GLint value = 0;
+  glGetIntegerv(name, &value);
+  return value;
+}
+
+// What in `desc` this GL cannot hold, or "": texture sizes against GL_MAX_*_TEXTURE_SIZE, layers, samples, and a
+// buffer against GL_MAX_SHADER_STORAGE_BLOCK_SIZE (every buffer of the graph is bound as a storage buffer).
+std::string pastDriverLimit(const ResourceDesc& desc) {
+  if (desc.kind == ResourceDesc::Kind::buffer) {
+    GLint64 limit = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
+    if (limit > 0 && desc.bytes > static_cast<size_t>(limit))
+      return fmt::format("{} bytes, more than this GPU's largest storage buffer ({} bytes)", desc.bytes, limit);
+    return "";
+  }
+  if (desc.kind != ResourceDesc::Kind::texture) return "";
+  const gl::TextureDesc& t = desc.texture;
+  GLenum sizeLimit = t.target == GL_TEXTURE_3D ? GL_MAX_3D_TEXTURE_SIZE : GL_MAX_TEXTURE_SIZE;
+  int largest = std::max({t.width, t.height, t.target == GL_TEXTURE_3D ? t.depth : 1});
+  if (largest > glLimit(sizeLimit))
+    return fmt::format("{}x{}x{} texels, more than this GPU's {} ({})", t.width, t.height, t.depth,
+                       t.target == GL_TEXTURE_3D ? "GL_MAX_3D_TEXTURE_SIZE" : "GL_MAX_TEXTURE_SIZE",
+                       glLimit(sizeLimit));
+  if (t.target == GL_TEXTURE_2D_ARRAY && t.depth > glLimit(GL_MAX_ARRAY_TEXTURE_LAYERS))
+    return fmt::format("{} layers, more than this GPU's {}", t.depth, glLimit(GL_MAX_ARRAY_TEXTURE_LAYERS));
+  if (t.samples > 1 && t.samples > glLimit(GL_MAX_SAMPLES))
+    return fmt::format("{} samples, more than this GPU's {}", t.samples, glLimit(GL_MAX_SAMPLES));
+  return "";
+}
+
+// The settings a pass depends on, for the message that says what to lower.
+std::string settingNames(const Settings& settings, const PassBuilder& builder) {
+  std::string out;
+  for (size_t offset : builder.settingOffsets) {
+    std::string key = settingKey(settings, reinterpret_cast<const char*>(&settings) + offset);
+    if (out.find(key) == std::string::npos) out += (out.empty() ? "" : ", ") + key;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Pass*> FrameGraph::passList() const {
   std::vector<Pass*> out;
   for (const Entry& e : passes_) out.push_back(e.pass.get());
   return out;
 }
 
-void FrameGraph::allocate(const std::vector<PassBuilder>& builders, const std::vector<bool>& enabled,
-                          std::vector<bool>& fresh) {
+void FrameGraph::allocate(const Settings& settings, const std::vector<PassBuilder>& builders,
+                          const std::vector<bool>& enabled, std::vector<bool>& fresh) {
   constexpr size_t kCount = static_cast<size_t>(Res::count);
   std::vector<const ResourceDesc*> wanted(kCount, nullptr);
   std::vector<const char*> creator(kCount, nullptr);
@@ -127,8 +173,35 @@ void FrameGraph::allocate(const std::vector<PassBuilder>& builders, const std::v
              desc.label);
       wanted[k] = &desc;
       creator[k] = passes_[i].pass->name();
+      // Checked against the driver before anything is allocated: past a limit the GL would fail (or the driver
+      // lose the context) with an error that names nothing the user can change.
+      if (std::string past = pastDriverLimit(desc); !past.empty()) {
+        std::string keys = settingNames(settings, builders[i]);
+        fail("GPU limit: '{}' (pass '{}') would be {}{}", desc.label, passes_[i].pass->name(), past,
+             keys.empty() ? "" : "; it depends on " + keys);
+      }
     }
   }
+  // What this frame allocates anew, against what the driver says is free (GL_NVX_gpu_memory_info; other drivers
+  // report nothing, and then only the limits above are checked). Conservative on a resize: the new storage is
+  // counted while the old still holds its memory.
+  size_t needed = 0;
+  std::string largest;
+  size_t largestBytes = 0;
+  for (size_t k = 0; k < kCount; ++k) {
+    const ResourceDesc* desc = wanted[k];
+    const FrameResources::Slot& slot = resources_.slots_[k];
+    if (!desc || desc->kind == ResourceDesc::Kind::view || (slot.live && slot.desc == *desc)) continue;
+    size_t bytes = desc->kind == ResourceDesc::Kind::buffer
+                       ? desc->bytes
+                       : gl::storageBytes(desc->texture) * static_cast<size_t>(desc->count);
+    needed += bytes;
+    if (bytes > largestBytes) largestBytes = bytes, largest = desc->label;
+  }
+  if (long long availableMiB = needed > 0 ? driverMemoryAvailableMiB() : -1;
+      availableMiB >= 0 && static_cast<long long>(needed >> 20) > availableMiB)
+    fail("GPU memory: this frame allocates {} MiB (the largest: '{}', {} MiB), but the GPU has {} MiB free",
+         needed >> 20, largest, largestBytes >> 20, availableMiB);
   bool changed = false;
   // Textures and buffers first, then views of them (a view follows its texture's reallocation).
   for (int round = 0; round < 2; ++round)
@@ -256,7 +329,7 @@ void FrameGraph::run(Frame& frame, const std::vector<Res>& changed) {
       passes_[i].state = {};
   }
   std::vector<bool> fresh(static_cast<size_t>(Res::count), false);
-  allocate(builders, enabled, fresh);
+  allocate(frame.settings, builders, enabled, fresh);
   std::vector<size_t> sequence = order(builders, enabled);
   std::vector<size_t> position(n);
   for (size_t p = 0; p < n; ++p) position[sequence[p]] = p;

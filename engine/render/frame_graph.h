@@ -78,7 +78,8 @@ class FrameGraph {
       std::vector<size_t> settingOffsets;
     } state;
   };
-  void allocate(const std::vector<PassBuilder>& builders, const std::vector<bool>& enabled, std::vector<bool>& fresh);
+  void allocate(const Settings& settings, const std::vector<PassBuilder>& builders, const std::vector<bool>& enabled,
+                std::vector<bool>& fresh);
   std::vector<size_t> order(const std::vector<PassBuilder>& builders, const std::vector<bool>& enabled) const;
 
   std::vector<Entry> passes_;

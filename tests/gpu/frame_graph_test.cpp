@@ -176,6 +176,40 @@ TEST_F(FrameGraphTest, TwoPassesCreatingOneResourceDifferentlyIsAnError) {
   EXPECT_THROW(g.run(), Error);
 }
 
+TEST_F(FrameGraphTest, AResourcePastTheDriversLimitsIsRefusedBeforeAnythingIsAllocated) {
+  GLint64 storage = 0;
+  GLint size = 0, size3D = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &storage);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &size3D);
+  auto messageOf = [](Harness& h) {
+    try {
+      h.run();
+    } catch (const Error& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  Harness buffer;
+  buffer.add("lists", [&](PassBuilder& b, const Frame& f) {
+    b.setting(f.settings.lights.tileSize);
+    b.create(Res::rasterPixels, lucent::buffer("pixels", static_cast<size_t>(storage) + 4));
+  });
+  EXPECT_NE(messageOf(buffer).find("GPU limit: 'pixels' (pass 'lists') would be " + std::to_string(storage + 4) +
+                                   " bytes, more than this GPU's largest storage buffer"),
+            std::string::npos);
+  EXPECT_NE(messageOf(buffer).find("it depends on lights.tileSize"), std::string::npos);
+  Harness wide;
+  wide.add("wide",
+           [&](PassBuilder& b, const Frame&) { b.create(Res::hdr, texture2D("hdr", GL_RGBA16F, size + 1, 8)); });
+  EXPECT_NE(messageOf(wide).find("GL_MAX_TEXTURE_SIZE"), std::string::npos);
+  Harness deep;
+  deep.add("deep", [&](PassBuilder& b, const Frame&) {
+    b.create(Res::voxelAlbedo, texture3D("albedo", GL_RGBA8, size3D + 1));
+  });
+  EXPECT_NE(messageOf(deep).find("GL_MAX_3D_TEXTURE_SIZE"), std::string::npos);
+}
+
 TEST_F(FrameGraphTest, RendererRefusesSettingsOutsideTheTable) {
   Scene scene = loadDefaultScene();
   Settings settings;
