@@ -5,6 +5,6 @@ add_custom_target(lucent_commit
   BYPRODUCTS ${LUCENT_COMMIT_CPP}
   COMMENT "Recording the commit")
 add_executable(lucent main.cpp cli.cpp cmd_render.cpp cmd_info.cpp cmd_view.cpp cmd_reference.cpp cmd_compare.cpp
-                      cmd_bench.cpp ${LUCENT_COMMIT_CPP})
+                      cmd_bench.cpp sweep.cpp ${LUCENT_COMMIT_CPP})
 add_dependencies(lucent lucent_commit)
 target_link_libraries(lucent PRIVATE lucent::engine nlohmann_json::nlohmann_json lucent_warnings)

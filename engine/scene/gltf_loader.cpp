@@ -781,8 +781,9 @@ Scene loadGltf(const std::filesystem::path& path) {
   return scene;
 }
 
-Scene loadGltfFromMemory(const std::string& text, const std::string& name, const std::filesystem::path& baseDir) {
-  Scene scene = importModel(false, text, name, baseDir);
+Scene loadGltfFromMemory(const std::string& bytes, const std::string& name, const std::filesystem::path& baseDir) {
+  bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  Scene scene = importModel(binary, bytes, name, baseDir);
   scene.name = std::filesystem::path(name).stem().string();
   scene.source = name;
   return scene;

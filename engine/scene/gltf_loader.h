@@ -10,8 +10,9 @@
 namespace lucent {
 
 Scene loadGltf(const std::filesystem::path& path);
-// `text` is a whole .gltf (JSON) document; `name` is used in messages and as the scene's name.
-Scene loadGltfFromMemory(const std::string& text, const std::string& name, const std::filesystem::path& baseDir);
+// `bytes` is a whole .gltf (JSON) or .glb (it starts with "glTF") file; `name` is used in messages and as the scene's
+// name; external files are read from inside `baseDir` only.
+Scene loadGltfFromMemory(const std::string& bytes, const std::string& name, const std::filesystem::path& baseDir);
 // The built-in default scene (assets/cornell_box.gltf, compiled into the executable).
 Scene loadDefaultScene();
 
