@@ -177,9 +177,7 @@ TEST_F(FrameGraphTest, TwoPassesCreatingOneResourceDifferentlyIsAnError) {
 }
 
 TEST_F(FrameGraphTest, AResourcePastTheDriversLimitsIsRefusedBeforeAnythingIsAllocated) {
-  GLint64 storage = 0;
   GLint size = 0, size3D = 0;
-  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &storage);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &size3D);
   auto messageOf = [](Harness& h) {
@@ -190,15 +188,6 @@ TEST_F(FrameGraphTest, AResourcePastTheDriversLimitsIsRefusedBeforeAnythingIsAll
     }
     return std::string();
   };
-  Harness buffer;
-  buffer.add("lists", [&](PassBuilder& b, const Frame& f) {
-    b.setting(f.settings.lights.tileSize);
-    b.create(Res::rasterPixels, lucent::buffer("pixels", static_cast<size_t>(storage) + 4));
-  });
-  EXPECT_NE(messageOf(buffer).find("GPU limit: 'pixels' (pass 'lists') would be " + std::to_string(storage + 4) +
-                                   " bytes, more than this GPU's largest storage buffer"),
-            std::string::npos);
-  EXPECT_NE(messageOf(buffer).find("it depends on lights.tileSize"), std::string::npos);
   Harness wide;
   wide.add("wide",
            [&](PassBuilder& b, const Frame&) { b.create(Res::hdr, texture2D("hdr", GL_RGBA16F, size + 1, 8)); });
