@@ -36,7 +36,8 @@ void configureSampler(gl::Sampler& sampler, const SamplerDesc& desc) {
 
 // `image` halved (2x2 box filter; an odd last row or column is averaged with itself) until both sides fit `limit`.
 Image fitTextureLimit(const Image& image, int limit) {
-  Image out = image;
+  Image out{image.name, image.width, image.height, {}};
+  const std::vector<uint8_t>* from = &image.rgba;  // the first halving reads the image itself: no copy of it
   while (out.width > limit || out.height > limit) {
     int w = std::max(out.width / 2, 1), h = std::max(out.height / 2, 1);
     std::vector<uint8_t> half(static_cast<size_t>(w) * h * 4);
@@ -47,11 +48,12 @@ Image fitTextureLimit(const Image& image, int limit) {
           for (int dy = 0; dy < 2; ++dy)
             for (int dx = 0; dx < 2; ++dx) {
               int sx = std::min(2 * x + dx, out.width - 1), sy = std::min(2 * y + dy, out.height - 1);
-              sum += out.rgba[(static_cast<size_t>(sy) * out.width + sx) * 4 + c];
+              sum += (*from)[(static_cast<size_t>(sy) * out.width + sx) * 4 + c];
             }
           half[(static_cast<size_t>(y) * w + x) * 4 + c] = static_cast<uint8_t>((sum + 2) / 4);
         }
     out.width = w, out.height = h, out.rgba = std::move(half);
+    from = &out.rgba;
   }
   return out;
 }

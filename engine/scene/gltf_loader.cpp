@@ -68,7 +68,9 @@ bool insideSceneFolder(FileAccess& access, const std::string& path) {
   if (ec) return false;
   std::filesystem::path relative = resolved.lexically_relative(access.root);
   bool inside = !relative.empty() && *relative.begin() != ".." && relative != ".";
-  if (!inside && access.refused.empty() && path.rfind("./", 0) != 0)
+  // The working-directory candidate ("./uri") is tinygltf's fallback, not what the file names: its refusal is silent.
+  bool fallback = path.rfind("./", 0) == 0 && (access.baseDir.empty() || path.rfind(access.baseDir + "/", 0) != 0);
+  if (!inside && access.refused.empty() && !fallback)
     access.refused = fmt::format(
         "uri '{}' resolves to {}, outside the scene's folder {} (a scene reads only files "
         "inside its own folder)",
