@@ -136,9 +136,16 @@ TEST(HostileInput, AUriMissingFromTheSceneFolderIsNotLookedUpInTheWorkingDirecto
   std::string message = loadError(scene);
   std::filesystem::current_path(previous);
   EXPECT_NE(message.find("only_here.bin"), std::string::npos) << message;
+  // A scene named by a relative path ("./scene/s.gltf"): the refusal still names the uri.
+  f.withBuffer("../secret/x.bin");
+  std::filesystem::current_path(f.dir);
+  message = loadError("./scene/s.gltf");
+  std::filesystem::current_path(previous);
+  EXPECT_NE(message.find("uri '../secret/x.bin' resolves to"), std::string::npos) << message;
   // Where the working directory is the scene's folder, the same lookup finds the file inside it.
   std::filesystem::current_path(f.scene);
   test::write(f.scene / "only_here.bin", f.triangle.binary());
+  f.withBuffer("only_here.bin");
   message = loadError("s.gltf");
   std::filesystem::current_path(previous);
   EXPECT_EQ(message, "");
