@@ -435,7 +435,9 @@ int runBench(int argc, char** argv) {
             std::vector<double> samples = renderer.timers().samples(pass);
             // Without warm-up the first frame pays for first-use costs (as in lucent render): drop it.
             if (sweep.warmup == 0 && samples.size() > 1) samples.erase(samples.begin());
-            if (samples.empty()) continue;  // ran only during warm-up (e.g. voxelization of a static scene)
+            // Ran only during warm-up (e.g. voxelization of a static scene), or its timer gave no figure
+            // (GpuTimers::unavailable): nothing to record.
+            if (samples.empty()) continue;
             PassTime time;
             time.name = pass;
             time.median = gl::median(samples);
