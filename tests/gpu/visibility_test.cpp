@@ -479,7 +479,9 @@ TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCov
     }
     EXPECT_GT(covered, hardware.depth.size() / 10);
     EXPECT_LE(differ, std::max<size_t>(2, covered / 50));  // silhouette pixels whose centre rounding decides
-    EXPECT_LT(depthError, 1e-3);                           // neighbouring facets of the sphere differ by less
+    // Inside the outline (where a back facet cannot win on one path only), neighbouring facets' planes differ by
+    // about their sagitta, 1 m x (1 - cos 1.5 deg) = 3.4e-4 m at 3 m: 1.1e-4 relative.
+    EXPECT_LT(depthError, 3e-4);
   }
 }
 
