@@ -58,6 +58,8 @@ sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
     "warmup": 3, "frames": 16,         frames drawn before measuring, frames measured (defaults 3, 16)
     "warmup_ms": 500,                  the warm-up also lasts at least this many milliseconds (GPU clocks ramp up)
     "save_images": false,              also write DIR/images/<scene>_<W>x<H>_<point>.exr and .png
+    "settle": true,                    let the bounce feedback converge before the warm-up (false: time the
+                                       frames that converge it, as after a light or an object moved)
     "scenes": [{"path": "assets/cornell_box.gltf",   glTF path relative to the current directory, or "default"
                 "camera": 0,                        the scene's camera (default 0; a framing camera if none)
                 "reference": "refs/cornell_box.exr",            optional, relative to the sweep file
@@ -282,6 +284,7 @@ void writeJson(const fs::path& path, const Sweep& sweep, const GlInfo& info, con
                      {"platform", platform}};
   document["warmup"] = sweep.warmup;
   document["warmup_ms"] = sweep.warmupMs;
+  document["settle"] = sweep.settle;
   document["frames"] = sweep.frames;
   document["swept_keys"] = sweep.sweptKeys;
   json points = json::array();
@@ -418,7 +421,7 @@ int runBench(int argc, char** argv) {
           // metrics) during which the GPU idles and clocks down; the first sweep on an H100 measured the same pass
           // 0.6 to 3.2 ms apart between points with 3 frames of warm-up.
           // The bounce light converges first (voxel.feedback), as `lucent render` lets it; then the warm-up.
-          renderer.settle(view, width, height);
+          if (sweep.settle) renderer.settle(view, width, height);
           auto warmStart = std::chrono::steady_clock::now();
           for (int frame = 0; frame < sweep.warmup ||
                               std::chrono::steady_clock::now() - warmStart < std::chrono::milliseconds(sweep.warmupMs);

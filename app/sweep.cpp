@@ -45,7 +45,7 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
   if (document.is_discarded()) fail("{}: not valid JSON", origin);
   if (!document.is_object()) fail("{}: the top level must be an object", origin);
   static const std::set<std::string> known = {"name",   "warmup",      "warmup_ms", "frames", "save_images",
-                                              "scenes", "resolutions", "base",      "grid",   "points"};
+                                              "settle", "scenes",      "resolutions", "base",   "grid", "points"};
   for (const auto& [key, value] : document.items())
     if (!known.count(key)) fail("{}: unknown member \"{}\"", origin, key);
   sweep.name = stringMember(document, "name", origin, "the top-level");
@@ -56,6 +56,10 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
   if (document.contains("save_images")) {
     if (!document["save_images"].is_boolean()) fail("{}: \"save_images\" must be true or false", origin);
     sweep.saveImages = document["save_images"].get<bool>();
+  }
+  if (document.contains("settle")) {
+    if (!document["settle"].is_boolean()) fail("{}: \"settle\" must be true or false", origin);
+    sweep.settle = document["settle"].get<bool>();
   }
 
   if (!document.contains("scenes") || !document["scenes"].is_array() || document["scenes"].empty())

@@ -31,6 +31,9 @@ struct Sweep {
   int warmup = 3, frames = 16;
   int warmupMs = 500;  // the warm-up also lasts at least this long (GPU clocks ramp up after the CPU-only gaps)
   bool saveImages = false;
+  // false: the frames are timed while the bounce feedback still converges (as after a light or an object moved)
+  // instead of after `lucent render`'s settling.
+  bool settle = true;
   std::vector<SweepScene> scenes;
   std::vector<std::pair<int, int>> resolutions;
   std::vector<std::pair<std::string, json>> base;

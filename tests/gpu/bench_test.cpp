@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
@@ -137,6 +138,32 @@ TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
   EXPECT_NE(progress.find("ETA"), std::string::npos) << progress;
 }
 
+// By default the bounce feedback converges before anything is timed (once settled its gathers stop, so no frame
+// measures them); "settle": false times the frames that converge it: the Cornell box at 32^3 takes about 19 frames
+// to settle, so every one of 1 + 3 frames gathers.
+TEST(BenchCommand, SettleFalseTimesTheFramesThatConvergeTheFeedback) {
+  auto dir = test::outputDir("bench_settle");
+  for (bool settle : {true, false}) {
+    std::filesystem::remove_all(dir / "out");
+    writeFile(dir / "sweep.json", std::string(R"({"name": "settle", "warmup": 1, "warmup_ms": 0, "frames": 3,
+      "settle": )") + (settle ? "true" : "false") + R"(, "scenes": [{"path": "default"}], "resolutions": [[16, 16]],
+      "base": {)" + kBase + "}}");
+    std::string command = "cd " + dir.string() + " && " + kBench + "sweep.json -o out --quiet > stdout.txt 2>&1";
+    ASSERT_EQ(run(command), 0) << readFile(dir / "stdout.txt");
+    nlohmann::json document = nlohmann::json::parse(readFile(dir / "out" / "results.json"));
+    EXPECT_EQ(document["settle"], settle);
+    const nlohmann::json* bounce = nullptr;
+    for (const nlohmann::json& pass : document["points"][0]["passes"])
+      if (pass["name"] == "voxel bounce") bounce = &pass;
+    if (settle) {
+      EXPECT_EQ(bounce, nullptr) << document["points"][0]["passes"].dump();
+    } else {
+      ASSERT_NE(bounce, nullptr) << document["points"][0]["passes"].dump();
+      EXPECT_EQ((*bounce)["frames"], 3);
+    }
+  }
+}
+
 TEST(BenchCommand, BadSweepFilesGiveOneLineNamingTheFile) {
   auto dir = test::outputDir("bench_cli_errors");
   std::filesystem::remove_all(dir / "out");
@@ -153,6 +180,7 @@ TEST(BenchCommand, BadSweepFilesGiveOneLineNamingTheFile) {
       {"bad_value.json", "{" + scene + R"(, "grid": {"voxel.resolution": [48]}})", "voxel.resolution"},
       {"missing_scene.json", R"({"scenes": [{"path": "no/such/scene.gltf"}]})", "no/such/scene.gltf"},
       {"missing_reference.json", R"({"scenes": [{"path": "default", "reference": "nothing.exr"}]})", "nothing.exr"},
+      {"bad_settle.json", "{" + scene + R"(, "settle": 1})", "\"settle\" must be true or false"},
       {"wrong_size.json", R"({"scenes": [{"path": "default", "reference": "small.exr"}], "resolutions": [[16, 16]]})",
        "small.exr is 8x8 but is used at 16x16"},
   };
