@@ -46,6 +46,7 @@ add_library(lucent_engine STATIC
   render/light_grid.cpp
   render/lights.cpp
   render/renderer.cpp
+  render/renderer_readback.cpp
   render/settings.cpp
   reference/path_tracer.cpp
   ui/camera_controller.cpp

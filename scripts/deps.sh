@@ -16,7 +16,7 @@ packages=(
   libembree-dev                                  # ray queries of the reference path tracer (Embree 3)
   libgtest-dev libgmock-dev                      # tests
   clang-format clang-tidy                        # the layout and lint checks of scripts/test (.clang-format, .clang-tidy)
-  clang-14 libclang-rt-14-dev                    # libFuzzer for the fuzz targets (tests/fuzz, scripts/fuzz)
+  clang-14 libclang-rt-14-dev                    # libFuzzer for the fuzz targets (tests/fuzz, tests/fuzz/run)
   python3-matplotlib                             # scripts/plot_bench.py only (bench plots); no test needs it
 )
 

@@ -1,5 +1,5 @@
 # libFuzzer targets (clang's -fsanitize=fuzzer, with AddressSanitizer and UndefinedBehaviorSanitizer): the preset
-# "fuzz" builds them, scripts/test runs each for a few seconds over its corpus, scripts/fuzz for as long as asked.
+# "fuzz" builds them, scripts/test runs each for a few seconds over its corpus, tests/fuzz/run for as long as asked.
 # They compile the few engine sources that read untrusted input, not the whole engine (no GL context is needed).
 lucent_embed_files(LUCENT_FUZZ_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cpp ${PROJECT_SOURCE_DIR}
                    ${PROJECT_SOURCE_DIR}/assets/cornell_box.gltf)
