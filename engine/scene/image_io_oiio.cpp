@@ -2,16 +2,78 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstring>
 
 #include "core/error.h"
 #include "core/file.h"
+#include "core/log.h"
 #include "scene/image_io.h"
 #include "scene/image_io_common.h"
 
 namespace lucent {
 
 const char* imageBackendName() { return "OpenImageIO " OIIO_VERSION_STRING; }
+
+namespace {
+// Lines joined by "; ", at most 300 characters: what a library wrote, for one line of Lucent's.
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\n' || c == '\r') {
+      if (!out.empty() && out.back() != ' ') out += "; ";
+    } else {
+      out += c;
+    }
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  return out.size() > 300 ? out.substr(0, 300) + "..." : out;
+}
+
+// OpenImageIO's PNG reader leaves libpng's default handlers in place on some paths, and those print "libpng error:"
+// and "libpng warning:" lines to stderr themselves, before Lucent's own line. While a decoder runs, stderr goes to an
+// anonymous file instead; what it wrote is given back as one line, for an error or a warning that names the image.
+// (Scene loading decodes on one thread, so nothing else writes to stderr meanwhile.)
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    saved_ = file_ ? dup(STDERR_FILENO) : -1;
+    if (saved_ >= 0) {
+      dup2(fileno(file_), STDERR_FILENO);
+    } else if (file_) {
+      std::fclose(file_);  // no capture: stderr stays as it is
+      file_ = nullptr;
+    }
+  }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+  ~StderrCapture() { text(); }
+  // What was written since the capture began, its lines joined by "; " (at most 300 characters); restores stderr.
+  std::string text() {
+    if (saved_ < 0) return captured_;
+    std::fflush(stderr);
+    dup2(saved_, STDERR_FILENO);
+    close(saved_);
+    saved_ = -1;
+    std::rewind(file_);
+    char buffer[512];
+    size_t n = std::fread(buffer, 1, sizeof(buffer), file_);
+    std::fclose(file_);
+    file_ = nullptr;
+    captured_ = oneLine(std::string(buffer, n));
+    return captured_;
+  }
+
+ private:
+  FILE* file_ = nullptr;
+  int saved_ = -1;
+  std::string captured_;
+};
+}  // namespace
 
 Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
   const char* extension = sniffImageExtension(bytes, size);
@@ -25,16 +87,25 @@ Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
   // Only the sniffed format's reader, opened here: ImageInput::open would, when that reader refuses the bytes, try
   // every other format on them, and some of those read past the end of a memory buffer (DPX reads 2 KiB headers).
   std::string memoryName = std::string("memory") + extension;
+  StderrCapture capture;
   auto input = OIIO::ImageInput::create(memoryName, false, &config, &reader);
   OIIO::ImageSpec opened;
-  if (!input || !input->open(memoryName, opened, config))
-    fail("{}: cannot decode image: {}", name, input ? input->geterror() : OIIO::geterror());
+  if (!input || !input->open(memoryName, opened, config)) {
+    capture.text();
+    fail("{}: cannot decode image: {}", name, oneLine(input ? input->geterror() : OIIO::geterror()));
+  }
   const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 32768 || spec.height > 32768)
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 32768 || spec.height > 32768) {
+    capture.text();
     fail("{}: image has unusable size {}x{} with {} channels", name, spec.width, spec.height, spec.nchannels);
+  }
   std::vector<uint8_t> raw(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
-    fail("{}: cannot decode image: {}", name, input->geterror());
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data())) {
+    capture.text();
+    fail("{}: cannot decode image: {}", name, oneLine(input->geterror()));
+  }
+  input.reset();
+  if (std::string said = capture.text(); !said.empty()) log(LogLevel::warning, "{}: {}", name, said);
   Image image;
   image.name = name;
   image.width = spec.width;
@@ -60,14 +131,22 @@ template <class T>
 std::vector<T> readImage(const std::filesystem::path& path, OIIO::TypeDesc type, int& width, int& height) {
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
+  StderrCapture capture;
   auto input = OIIO::ImageInput::open(path.string(), &config);
-  if (!input) fail("{}: cannot read image: {}", path.string(), OIIO::geterror());
+  if (!input) {
+    capture.text();
+    fail("{}: cannot read image: {}", path.string(), oneLine(OIIO::geterror()));
+  }
   const OIIO::ImageSpec& spec = input->spec();
   width = spec.width;
   height = spec.height;
   std::vector<T> raw(static_cast<size_t>(width) * height * spec.nchannels);
-  if (!input->read_image(0, 0, 0, spec.nchannels, type, raw.data()))
-    fail("{}: cannot read image: {}", path.string(), input->geterror());
+  if (!input->read_image(0, 0, 0, spec.nchannels, type, raw.data())) {
+    capture.text();
+    fail("{}: cannot read image: {}", path.string(), oneLine(input->geterror()));
+  }
+  input.reset();
+  if (std::string said = capture.text(); !said.empty()) log(LogLevel::warning, "{}: {}", path.string(), said);
   if (spec.nchannels == 4) return raw;
   std::vector<T> rgba(static_cast<size_t>(width) * height * 4);
   for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -198,6 +199,54 @@ TEST(HostileInput, AnImageThatItsFormatRefusesIsNotHandedToOtherDecoders) {
   } catch (const Error& error) {
     EXPECT_EQ(std::string(error.what()).rfind("broken.png: cannot decode image", 0), 0u) << error.what();
   }
+}
+
+// The bytes of a 4x4 RGB PNG whose IDAT holds a damaged zlib stream (chunk CRCs correct, so libpng reads the
+// chunk and fails inflating it).
+std::string corruptPng() {
+  auto be32 = [](uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    std::string typed = type + data;
+    uint32_t crc = 0xffffffffu;  // the PNG specification's CRC-32 (ISO 3309), bit by bit
+    for (char c : typed) {
+      crc ^= static_cast<uint8_t>(c);
+      for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return be32(static_cast<uint32_t>(data.size())) + typed + be32(crc ^ 0xffffffffu);
+  };
+  std::string header = be32(4) + be32(4) + std::string{8, 2, 0, 0, 0};  // 8-bit RGB, no interlace
+  // A zlib header, then a stored block whose length and its complement disagree.
+  std::string idat = std::string{0x78, 0x01, 0x01, 0x10, 0x00, 0x12, 0x34} + std::string(16, '\x55');
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header) + chunk("IDAT", idat) + chunk("IEND", "");
+}
+
+TEST(HostileInput, ACorruptPngGivesLucentsOneLineAndNothingFromLibpng) {
+  std::string bytes = corruptPng();
+  // Everything written to stderr during the decode goes to a file this test reads afterwards.
+  std::fflush(stderr);
+  FILE* sink = std::tmpfile();
+  ASSERT_NE(sink, nullptr);
+  int saved = dup(STDERR_FILENO);
+  dup2(fileno(sink), STDERR_FILENO);
+  std::string message;
+  try {
+    decodeImage(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), "scene.gltf: image 0 (t.png)");
+  } catch (const Error& error) {
+    message = error.what();
+  }
+  std::fflush(stderr);
+  dup2(saved, STDERR_FILENO);
+  close(saved);
+  std::rewind(sink);
+  char buffer[1024];
+  std::string printed(buffer, std::fread(buffer, 1, sizeof(buffer), sink));
+  std::fclose(sink);
+  EXPECT_EQ(printed, "") << "a library wrote its own line";
+  EXPECT_EQ(message.rfind("scene.gltf: image 0 (t.png): cannot decode image", 0), 0u) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
 TEST(HostileInput, CompressedGeometryIsRefusedByItsExtensionsName) {
