@@ -39,6 +39,7 @@ add_library(lucent_engine STATIC
   shader/program.cpp
   scene/gltf_loader.cpp
   scene/gltf_schema.cpp
+  scene/image_io_common.cpp
   render/camera.cpp
   render/draw_chunks.cpp
   render/frame_graph.cpp

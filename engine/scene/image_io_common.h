@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace lucent {
@@ -15,6 +16,10 @@ inline const char* sniffImageExtension(const uint8_t* bytes, size_t size) {
   if (size >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff) return ".jpg";
   return nullptr;
 }
+
+// A PNG's chunks lie inside its `size` bytes and its image fits what its compressed data can hold; else an Error
+// naming `name` and the chunk or size at fault. Before any decoder allocates what the file declares.
+void checkPngStructure(const uint8_t* bytes, size_t size, const std::string& name);
 
 // Grey, grey+alpha, RGB or RGBA 8-bit texels to RGBA.
 inline std::vector<uint8_t> expandToRgba(const uint8_t* raw, int width, int height, int channels) {

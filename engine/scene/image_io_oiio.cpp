@@ -78,6 +78,7 @@ class StderrCapture {
 Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
   const char* extension = sniffImageExtension(bytes, size);
   if (!extension) fail("{}: not a PNG or JPEG image", name);
+  if (std::strcmp(extension, ".png") == 0) checkPngStructure(bytes, size, name);
   OIIO::Filesystem::IOMemReader reader(const_cast<uint8_t*>(bytes), size);
   // glTF textures carry straight (unassociated) alpha: keep it so, OIIO would otherwise premultiply.
   OIIO::ImageSpec config;
@@ -167,6 +168,10 @@ void writePng(const std::filesystem::path& path, const ImageRGBA8& image) {
 }
 
 ImageRGBA8 readPng(const std::filesystem::path& path) {
+  std::string bytes = readFile(path);  // its chunks checked against its size first, as a texture's are
+  const auto* data = reinterpret_cast<const uint8_t*>(bytes.data());
+  if (const char* extension = sniffImageExtension(data, bytes.size()); extension && std::strcmp(extension, ".png") == 0)
+    checkPngStructure(data, bytes.size(), path.string());
   ImageRGBA8 image;
   image.pixels = readImage<uint8_t>(path, OIIO::TypeDesc::UINT8, image.width, image.height);
   return image;

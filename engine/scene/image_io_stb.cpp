@@ -26,7 +26,9 @@ namespace lucent {
 const char* imageBackendName() { return "stb_image + tinyexr"; }
 
 Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
-  if (!sniffImageExtension(bytes, size)) fail("{}: not a PNG or JPEG image", name);
+  const char* extension = sniffImageExtension(bytes, size);
+  if (!extension) fail("{}: not a PNG or JPEG image", name);
+  if (std::strcmp(extension, ".png") == 0) checkPngStructure(bytes, size, name);
   int width = 0, height = 0, channels = 0;
   std::unique_ptr<uint8_t, void (*)(void*)> data(
       stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4), stbi_image_free);
@@ -56,9 +58,13 @@ void writePng(const std::filesystem::path& path, const ImageRGBA8& image) {
 }
 
 ImageRGBA8 readPng(const std::filesystem::path& path) {
+  std::string bytes = readFile(path);  // its chunks checked against its size first, as a texture's are
+  const auto* file = reinterpret_cast<const uint8_t*>(bytes.data());
+  if (const char* extension = sniffImageExtension(file, bytes.size()); extension && std::strcmp(extension, ".png") == 0)
+    checkPngStructure(file, bytes.size(), path.string());
   int width = 0, height = 0, channels = 0;
-  std::unique_ptr<uint8_t, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 4),
-                                                 stbi_image_free);
+  std::unique_ptr<uint8_t, void (*)(void*)> data(
+      stbi_load_from_memory(file, static_cast<int>(bytes.size()), &width, &height, &channels, 4), stbi_image_free);
   if (!data) fail("{}: cannot read image: {}", path.string(), stbi_failure_reason());
   ImageRGBA8 image{width, height, {}};
   image.pixels.assign(data.get(), data.get() + static_cast<size_t>(width) * height * 4);

@@ -8,6 +8,7 @@ add_library(lucent_fuzz_inputs STATIC
   ${PROJECT_SOURCE_DIR}/engine/core/log.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_loader.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_schema.cpp
+  ${PROJECT_SOURCE_DIR}/engine/scene/image_io_common.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/image_io_oiio.cpp
   ${PROJECT_SOURCE_DIR}/engine/render/settings.cpp
   ${PROJECT_SOURCE_DIR}/app/sweep.cpp

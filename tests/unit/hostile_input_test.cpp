@@ -189,38 +189,73 @@ TEST(HostileInput, AChainOfNodesAsLongAsTheFileLoadsWithoutRecursion) {
   EXPECT_NE(loadError(dir / "cycle.gltf").find("is part of a cycle"), std::string::npos);
 }
 
-TEST(HostileInput, AnImageThatItsFormatRefusesIsNotHandedToOtherDecoders) {
-  // A PNG signature and a broken body: OpenImageIO's ImageInput::open, once the PNG reader refused it, tried every
-  // other reader, and the DPX reader read 2 KiB past the end of the memory buffer (ASan; the asan preset runs this).
-  std::string bytes = std::string("\x89PNG\r\n\x1a\n", 8) + std::string(2580, '\x7f');
-  try {
-    decodeImage(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), "broken.png");
-    ADD_FAILURE() << "decoded";
-  } catch (const Error& error) {
-    EXPECT_EQ(std::string(error.what()).rfind("broken.png: cannot decode image", 0), 0u) << error.what();
-  }
-}
-
-// The bytes of a 4x4 RGB PNG whose IDAT holds a damaged zlib stream (chunk CRCs correct, so libpng reads the
-// chunk and fails inflating it).
-std::string corruptPng() {
+// A PNG of the given chunks (type, data), each with its length and CRC-32 (the PNG specification's, ISO 3309).
+std::string pngBytes(const std::vector<std::pair<std::string, std::string>>& chunks) {
   auto be32 = [](uint32_t v) {
     return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
                        static_cast<char>(v)};
   };
-  auto chunk = [&](const std::string& type, const std::string& data) {
+  std::string out("\x89PNG\r\n\x1a\n", 8);
+  for (const auto& [type, data] : chunks) {
     std::string typed = type + data;
-    uint32_t crc = 0xffffffffu;  // the PNG specification's CRC-32 (ISO 3309), bit by bit
+    uint32_t crc = 0xffffffffu;
     for (char c : typed) {
       crc ^= static_cast<uint8_t>(c);
       for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
     }
-    return be32(static_cast<uint32_t>(data.size())) + typed + be32(crc ^ 0xffffffffu);
-  };
-  std::string header = be32(4) + be32(4) + std::string{8, 2, 0, 0, 0};  // 8-bit RGB, no interlace
-  // A zlib header, then a stored block whose length and its complement disagree.
-  std::string idat = std::string{0x78, 0x01, 0x01, 0x10, 0x00, 0x12, 0x34} + std::string(16, '\x55');
-  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header) + chunk("IDAT", idat) + chunk("IEND", "");
+    out += be32(static_cast<uint32_t>(data.size())) + typed + be32(crc ^ 0xffffffffu);
+  }
+  return out;
+}
+
+std::string pngHeader(uint32_t width, uint32_t height) {  // 8-bit RGB, no interlace
+  std::string h;
+  for (uint32_t v : {width, height})
+    for (int shift = 24; shift >= 0; shift -= 8) h += static_cast<char>(v >> shift);
+  return h + std::string{8, 2, 0, 0, 0};
+}
+
+// A 4x4 RGB PNG whose IDAT holds a damaged zlib stream (a stored block whose length and complement disagree; the
+// chunk CRCs are right, so libpng reads the chunk and fails inflating it).
+std::string corruptPng() {
+  return pngBytes({{"IHDR", pngHeader(4, 4)},
+                   {"IDAT", std::string{0x78, 0x01, 0x01, 0x10, 0x00, 0x12, 0x34} + std::string(16, '\x55')},
+                   {"IEND", ""}});
+}
+
+std::string decodeError(const std::string& bytes, const std::string& name) {
+  try {
+    decodeImage(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name);
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "decoded";
+}
+
+// Found by the image fuzz target: a 189-byte PNG whose tEXt chunk declared 1,936,523,374 bytes, which libpng
+// allocated and cleared before reading (1.9 GB, seconds; the fuzzer's memory limit). And a header whose image its
+// compressed data cannot hold (deflate expands at most 1032:1), which a decoder would allocate whole.
+TEST(HostileInput, APngChunkOrImageLargerThanTheFileIsRefusedBeforeDecoding) {
+  std::string image = pngBytes({{"IHDR", pngHeader(2, 2)}, {"IDAT", std::string(12, '\0')}, {"IEND", ""}});
+  std::string hugeText = image.substr(0, 33);  // the signature and IHDR
+  hugeText += std::string("\x73\x6d\x00\x6e", 4) + "tEXt" + "Exif:Image";
+  EXPECT_EQ(decodeError(hugeText, "t.png"), "t.png: PNG chunk tEXt at byte 33 declares 1936523374 bytes, but 6 remain");
+  std::string bomb = pngBytes({{"IHDR", pngHeader(30000, 30000)}, {"IDAT", std::string(100, '\0')}, {"IEND", ""}});
+  EXPECT_EQ(decodeError(bomb, "b.png"),
+            "b.png: PNG of 30000x30000 needs 2700030000 bytes of scanlines, more than its 100 compressed bytes can "
+            "hold");
+  std::string cut = image.substr(0, 50);
+  EXPECT_NE(decodeError(cut, "c.png").find("c.png: PNG chunk IDAT at byte 33 declares 12 bytes"), std::string::npos);
+}
+
+TEST(HostileInput, AnImageThatItsFormatRefusesIsNotHandedToOtherDecoders) {
+  // A PNG whose chunks fit the file but whose header's CRC is wrong: OpenImageIO's ImageInput::open, once the PNG
+  // reader refused it, tried every other reader, and the DPX reader read 2 KiB past the end of the memory buffer
+  // (ASan; the asan preset runs this).
+  std::string bytes = pngBytes({{"IHDR", pngHeader(4, 4)}, {"tEXt", std::string(2500, '\x7f')}, {"IEND", ""}});
+  bytes[29] ^= 0x5a;  // the IHDR chunk's CRC
+  EXPECT_EQ(decodeError(bytes, "broken.png").rfind("broken.png: cannot decode image", 0), 0u)
+      << decodeError(bytes, "broken.png");
 }
 
 TEST(HostileInput, ACorruptPngGivesLucentsOneLineAndNothingFromLibpng) {
