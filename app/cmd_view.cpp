@@ -40,7 +40,8 @@ Opens a window on SCENE (.gltf/.glb; the built-in Cornell box when omitted) with
 Drop a .gltf/.glb on the window to load it; a file that fails to load leaves the current scene and shows why.
 
 Controls: right mouse drag looks (fly) or rotates (orbit), WASD/QE move, mouse wheel changes speed (fly) or
-distance (orbit), Tab toggles the panel, F12 writes a screenshot.
+distance (orbit), F frames the whole scene (as a file without a camera starts), Tab toggles the panel, F12 writes a
+screenshot.
 
 options:
   --width W --height H   window size in screen coordinates (default 1280x720)
@@ -53,7 +54,7 @@ options:
                          FILE.json with the panel's rectangle
   --script FILE          commands by frame, one per line: `FRAME COMMAND ARGS`, with COMMAND one of
                          set KEY=VALUE | move RIGHT UP FORWARD | turn YAW PITCH (degrees) | fly | orbit |
-                         camera N (-1: free camera) | panel show|hide | load PATH | drop PATH |
+                         camera N (-1: free camera) | frame | panel show|hide | load PATH | drop PATH |
                          save-settings PATH | load-settings PATH | screenshot PATH | quit
   --no-vsync             do not wait for the display
 )";
@@ -140,6 +141,8 @@ class Viewer {
       controller_.mode = c.command == "fly" ? CameraController::Mode::fly : CameraController::Mode::orbit;
     } else if (c.command == "camera") {
       args >> cameraIndex_;
+    } else if (c.command == "frame") {
+      frameScene();
     } else if (c.command == "panel") {
       showPanel_ = c.arguments != "hide";
     } else if (c.command == "load" || c.command == "drop") {
@@ -260,6 +263,7 @@ class Viewer {
     if (!io.WantCaptureKeyboard) {
       if (pressed(GLFW_KEY_TAB)) showPanel_ = !showPanel_;
       if (pressed(GLFW_KEY_F12)) pendingScreenshot_ = fmt::format("lucent_{}.png", frame_);
+      if (pressed(GLFW_KEY_F)) frameScene();
       glm::vec3 d(0.0f);
       if (glfwGetKey(w, GLFW_KEY_W)) d.z += 1;
       if (glfwGetKey(w, GLFW_KEY_S)) d.z -= 1;
@@ -308,6 +312,8 @@ class Viewer {
         controller_.mode = mode == 0 ? CameraController::Mode::fly : CameraController::Mode::orbit;
       ImGui::SameLine();
       if (ImGui::Button("reset view")) adoptCamera();
+      ImGui::SameLine();
+      if (ImGui::Button("frame scene (F)")) frameScene();
       if (ImGui::Checkbox("vsync", &vsync_)) glfwSwapInterval(vsync_ ? 1 : 0);
     }
     if (settings_.render.debugView == DebugView::lightCount) drawLightCountLegend();
@@ -352,6 +358,13 @@ class Viewer {
     ImGui::Text("0%*d%*d", static_cast<int>(width / ImGui::CalcTextSize("0").x / 2), capacity / 2,
                 static_cast<int>(width / ImGui::CalcTextSize("0").x / 2) - 2, capacity);
     ImGui::TextDisabled("black: none; white: more than %d (tiled deferred: several culling rounds)", capacity);
+  }
+
+  // The free camera frames the whole scene as a file without a camera starts (framingCamera).
+  void frameScene() {
+    cameraIndex_ = -1;
+    controller_.fromView(framingCamera(*scene_, 1.0f), sceneRadius());
+    controller_.yfov = kFramingYfov;
   }
 
   // The free camera takes over the first scene camera's pose and field of view (or the framing camera's).

@@ -1,5 +1,6 @@
 #include "render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -33,23 +34,31 @@ glm::mat4 orthographicReversed(float halfWidth, float halfHeight, float znear, f
   return m;
 }
 
+CameraView framingCamera(const Scene& scene, float viewportAspect) {
+  CameraView out;
+  glm::vec3 center = scene.bounds.empty() ? glm::vec3(0.0f) : scene.bounds.center();
+  float radius = scene.bounds.empty() ? 1.0f : std::max(0.5f * glm::length(scene.bounds.extent()), 1e-4f);
+  // The sphere fits the narrower field of view: the vertical one, or the horizontal one of a portrait viewport.
+  float halfFit =
+      std::min(0.5f * kFramingYfov, std::atan(std::tan(0.5f * kFramingYfov) * std::max(viewportAspect, 1e-3f)));
+  float distance = radius / std::sin(halfFit) * 1.05f;
+  const float azimuth = glm::radians(45.0f), elevation = glm::radians(30.0f);
+  glm::vec3 towardsCamera(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
+                          std::cos(azimuth) * std::cos(elevation));
+  out.position = center + towardsCamera * distance;
+  out.forward = -towardsCamera;
+  out.view = glm::lookAt(out.position, center, glm::vec3(0, 1, 0));
+  out.projection =
+      perspectiveReversed(kFramingYfov, viewportAspect, std::max(distance - radius, radius * 1e-3f) * 0.5f, 0.0f);
+  return out;
+}
+
 CameraView sceneCamera(const Scene& scene, int index, float viewportAspect) {
   CameraView out;
   if (index >= static_cast<int>(scene.cameraNodes.size()))
     fail("{}: camera {} requested, but the scene has {} camera(s)", scene.source, index, scene.cameraNodes.size());
   if (index < 0 && !scene.cameraNodes.empty()) index = 0;
-  if (index < 0) {
-    // No camera in the file: look at the bounds' centre from +Z, far enough back to see the bounding sphere.
-    glm::vec3 center = scene.bounds.empty() ? glm::vec3(0.0f) : scene.bounds.center();
-    float radius = scene.bounds.empty() ? 1.0f : std::max(0.5f * glm::length(scene.bounds.extent()), 1e-4f);
-    float yfov = 0.8f;
-    float distance = radius / std::sin(0.5f * yfov) * 1.05f;
-    out.position = center + glm::vec3(0.0f, 0.0f, distance);
-    out.view = glm::lookAt(out.position, center, glm::vec3(0, 1, 0));
-    out.projection =
-        perspectiveReversed(yfov, viewportAspect, std::max(distance - radius, radius * 1e-3f) * 0.5f, 0.0f);
-    return out;
-  }
+  if (index < 0) return framingCamera(scene, viewportAspect);
   const Node& node = scene.nodes[static_cast<size_t>(scene.cameraNodes[static_cast<size_t>(index)])];
   const Camera& camera = scene.cameras[static_cast<size_t>(node.camera)];
   // glTF cameras look down their local -Z; remove any scale from the node's world matrix.

@@ -21,8 +21,14 @@ struct CameraView {
 glm::mat4 perspectiveReversed(float yfov, float aspect, float znear, float zfar);
 glm::mat4 orthographicReversed(float halfWidth, float halfHeight, float znear, float zfar);
 
-// The view through scene.cameraNodes[index], or a camera framing the scene's bounds when index < 0 and the scene
-// has no camera. Throws Error when index is out of range.
+// The view through scene.cameraNodes[index], or framingCamera when index < 0 and the scene has no camera. Throws
+// Error when index is out of range.
 CameraView sceneCamera(const Scene& scene, int index, float viewportAspect);
+
+// What glTF viewers show of a file without a camera: the scene's bounding sphere, whole, from a three-quarter view
+// above (45 degrees round from +Z towards +X, 30 degrees above the horizon, +Y up), so a model lying in the XZ plane
+// is not seen edge-on. The vertical field of view is kFramingYfov; the sphere fits the narrower of the two.
+constexpr float kFramingYfov = 0.8f;
+CameraView framingCamera(const Scene& scene, float viewportAspect);
 
 }  // namespace lucent

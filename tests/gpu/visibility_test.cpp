@@ -485,5 +485,27 @@ TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCov
   }
 }
 
+// A file without a camera is framed from a three-quarter view above (render/camera.h): a square lying in the XZ
+// plane, edge-on from the old framing along -Z (a line of pixels at most), covers a good part of the image. The
+// square's projection from 30 degrees above, fitted in the view, covers about a fifth of it.
+TEST_F(VisibilityTest, AModelLyingInTheXzPlaneIsFramedFromAbove) {
+  test::SceneBuilder b;
+  Material white;
+  b.addQuad({0, 0, 0}, {0, 0, 1}, {1, 0, 0}, b.addMaterial(white));  // faces +Y
+  Light sun;
+  sun.type = LightType::directional;
+  sun.intensity = 3.0f;
+  b.addLight(sun, {0, 2, 0}, {0, -1, 0});
+  Scene scene = b.build();
+  Settings settings;
+  applySetting(settings, "voxel.enabled=false");
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, -1, 1.0f), 48, 48);
+  ImageRGBA32F image = renderer.readHdr();
+  int lit = 0;
+  for (size_t i = 0; i < image.pixels.size(); i += 4) lit += image.pixels[i] > 0.1f ? 1 : 0;
+  EXPECT_GT(lit, 48 * 48 / 8) << "of " << 48 * 48 << " pixels";
+}
+
 }  // namespace
 }  // namespace lucent

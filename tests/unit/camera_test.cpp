@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -74,6 +77,30 @@ TEST(Camera, FramingCameraSeesTheWholeBounds) {
     EXPECT_LE(std::abs(clip.y / clip.w), 1.0f);
     EXPECT_GT(clip.z / clip.w, 0.0f);
     EXPECT_LE(clip.z / clip.w, 1.0f);
+  }
+}
+
+// A model lying in the XZ plane (the Khronos TwoSidedPlane) is seen from above, not edge-on, and still whole in a
+// portrait viewport.
+TEST(Camera, FramingCameraLooksDownAtAFlatModelFromAThreeQuarterView) {
+  Scene scene;
+  scene.bounds.extend(glm::vec3(-1, 0, -1));
+  scene.bounds.extend(glm::vec3(1, 0, 1));
+  for (float aspect : {1.0f, 0.5f, 2.0f}) {
+    CameraView view = sceneCamera(scene, -1, aspect);
+    EXPECT_NEAR(glm::degrees(std::asin(-view.forward.y)), 30.0f, 1e-3f);  // 30 degrees above the horizon
+    EXPECT_NEAR(view.forward.x, view.forward.z, 1e-5f);                   // halfway between +X and +Z
+    EXPECT_GT(view.position.x, 0.0f);
+    EXPECT_GT(view.position.z, 0.0f);
+    glm::mat4 vp = view.projection * view.view;
+    float largest = 0;
+    for (int corner = 0; corner < 4; ++corner) {
+      glm::vec4 clip = vp * glm::vec4((corner & 1) ? 1 : -1, 0, (corner & 2) ? 1 : -1, 1);
+      ASSERT_GT(clip.w, 0.0f);
+      largest = std::max({largest, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+    }
+    EXPECT_LE(largest, 1.0f) << "aspect " << aspect;
+    EXPECT_GT(largest, 0.5f) << "aspect " << aspect << ": framed, not lost in the distance";
   }
 }
 
