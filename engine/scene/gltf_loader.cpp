@@ -267,6 +267,7 @@ class Importer {
     for (size_t i = 0; i < model_.cameras.size(); ++i) scene_.cameras.push_back(convertCamera(i));
     for (size_t i = 0; i < model_.lights.size(); ++i) scene_.lights.push_back(convertLight(i));
     convertNodes();
+    addDefaultSunIfUnlit();
     return std::move(scene_);
   }
 
@@ -698,6 +699,38 @@ class Importer {
       for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
         pending.push_back({*child, node.world});
     }
+  }
+
+  // A file that brings no light (no punctual light, no emissive surface drawn) would render black; glTF viewers light
+  // such files with a default. Lucent's: one directional sun of 3 lux, white, from 50 degrees above the horizon and
+  // 15 degrees round from +Z towards +X (over the shoulder of the framing camera, render/camera.h), shadowed like any
+  // light. It is part of the scene, so `lucent reference` sees the same light; one line says so.
+  void addDefaultSunIfUnlit() {
+    if (!scene_.lightNodes.empty()) return;
+    for (int index : scene_.meshNodes)
+      for (const Primitive& primitive :
+           scene_.meshes[static_cast<size_t>(scene_.nodes[static_cast<size_t>(index)].mesh)].primitives)
+        if (primitive.material >= 0 && scene_.materials[static_cast<size_t>(primitive.material)].emits()) return;
+    if (scene_.meshNodes.empty()) return;
+    Light sun;
+    sun.name = "Lucent default sun";
+    sun.type = LightType::directional;
+    sun.intensity = 3.0f;
+    scene_.lights.push_back(sun);
+    const float azimuth = glm::radians(15.0f), elevation = glm::radians(50.0f);
+    glm::vec3 towardsSun(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
+                         std::cos(azimuth) * std::cos(elevation));
+    // A glTF light shines along its node's -Z: the node's Z axis points at the sun.
+    glm::vec3 z = towardsSun, x = glm::normalize(glm::cross(glm::vec3(0, 1, 0), z)), y = glm::cross(z, x);
+    Node node;
+    node.name = sun.name;
+    node.light = static_cast<int>(scene_.lights.size()) - 1;
+    node.local = node.world = glm::mat4(glm::vec4(x, 0), glm::vec4(y, 0), glm::vec4(z, 0), glm::vec4(0, 0, 0, 1));
+    scene_.nodes.push_back(node);
+    int index = static_cast<int>(scene_.nodes.size()) - 1;
+    scene_.roots.push_back(index);
+    scene_.lightNodes.push_back(index);
+    log(LogLevel::info, "{}: the file brings no light: lit by Lucent's default sun (3 lux from 50 degrees up)", file_);
   }
 
   const tinygltf::Model& model_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -255,6 +256,43 @@ TEST(GltfImport, GlbAndGeneratedAttributes) {
   }
   EXPECT_EQ(scene.materials.size(), 1u);  // the glTF default material
   EXPECT_EQ(scene.materials[0].metallic, 1.0f);
+}
+
+// A file that brings no light would render black: it gets Lucent's default sun (one directional light from 50
+// degrees up, over the framing camera's shoulder), and only then; a file with a light or an emissive surface is as
+// written.
+TEST(GltfImport, AFileWithoutLightGetsTheDefaultSunAndOnlyThen) {
+  auto dir = test::scratchDir("default_sun");
+  nlohmann::json doc = test::TriangleFile().json();
+  test::write(dir / "unlit.gltf", doc.dump());
+  Scene unlit = loadGltf(dir / "unlit.gltf");
+  ASSERT_EQ(unlit.lightNodes.size(), 1u);
+  const Node& node = unlit.nodes[static_cast<size_t>(unlit.lightNodes[0])];
+  const Light& sun = unlit.lights[static_cast<size_t>(node.light)];
+  EXPECT_EQ(sun.type, LightType::directional);
+  EXPECT_EQ(sun.intensity, 3.0f);
+  glm::vec3 travel = -glm::vec3(node.world[2]);  // a glTF light shines along its node's -Z
+  EXPECT_NEAR(glm::length(travel), 1.0f, 1e-5f);
+  EXPECT_NEAR(glm::degrees(std::asin(-travel.y)), 50.0f, 1e-3f);
+  EXPECT_LT(travel.z, 0.0f);  // from the +Z side, where the framing camera stands
+  // The triangle faces +Z: the sun lights its front.
+  EXPECT_GT(glm::dot(-travel, glm::vec3(0, 0, 1)), 0.5f);
+
+  nlohmann::json emissive = doc;
+  emissive["materials"] = {{{"emissiveFactor", {1.0, 1.0, 1.0}}}};
+  emissive["meshes"][0]["primitives"][0]["material"] = 0;
+  test::write(dir / "emissive.gltf", emissive.dump());
+  EXPECT_TRUE(loadGltf(dir / "emissive.gltf").lightNodes.empty());
+
+  nlohmann::json lit = doc;
+  lit["extensionsUsed"] = {"KHR_lights_punctual"};
+  lit["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 2.0}}};
+  lit["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  lit["scenes"][0]["nodes"].push_back(static_cast<int>(lit["nodes"].size()) - 1);
+  test::write(dir / "lit.gltf", lit.dump());
+  Scene withLight = loadGltf(dir / "lit.gltf");
+  ASSERT_EQ(withLight.lights.size(), 1u);
+  EXPECT_EQ(withLight.lights[0].type, LightType::point);
 }
 
 }  // namespace
