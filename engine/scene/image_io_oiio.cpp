@@ -95,7 +95,7 @@ Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
     capture.text();
     fail("{}: cannot decode image: {}", name, oneLine(input ? input->geterror() : OIIO::geterror()));
   }
-  const OIIO::ImageSpec& spec = input->spec();
+  const OIIO::ImageSpec spec = input->spec();  // a copy: the reader is closed before the texels are expanded
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 32768 || spec.height > 32768) {
     capture.text();
     fail("{}: image has unusable size {}x{} with {} channels", name, spec.width, spec.height, spec.nchannels);
@@ -138,7 +138,7 @@ std::vector<T> readImage(const std::filesystem::path& path, OIIO::TypeDesc type,
     capture.text();
     fail("{}: cannot read image: {}", path.string(), oneLine(OIIO::geterror()));
   }
-  const OIIO::ImageSpec& spec = input->spec();
+  const OIIO::ImageSpec spec = input->spec();  // a copy: the reader is closed before the texels are expanded
   width = spec.width;
   height = spec.height;
   std::vector<T> raw(static_cast<size_t>(width) * height * spec.nchannels);
