@@ -39,7 +39,8 @@ std::string shortened(const std::string& text) {
 }
 
 // Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
-const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
+                                                    "KHR_mesh_quantization"};
 
 struct ImageLoaderContext {
   std::string file;
@@ -267,6 +268,7 @@ class Importer {
     for (size_t i = 0; i < model_.cameras.size(); ++i) scene_.cameras.push_back(convertCamera(i));
     for (size_t i = 0; i < model_.lights.size(); ++i) scene_.lights.push_back(convertLight(i));
     convertNodes();
+    warnAboutWhatIsNotRead();
     addDefaultSunIfUnlit();
     return std::move(scene_);
   }
@@ -389,6 +391,11 @@ class Importer {
     return out;
   }
 
+  bool quantized() const {
+    return std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), "KHR_mesh_quantization") !=
+           model_.extensionsUsed.end();
+  }
+
   void appendPrimitive(Mesh& mesh, const tinygltf::Primitive& in, const std::string& where) {
     int mode = in.mode < 0 ? TINYGLTF_MODE_TRIANGLES : in.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -398,7 +405,11 @@ class Importer {
     auto position = in.attributes.find("POSITION");
     if (position == in.attributes.end()) error("{} has no POSITION attribute", where);
     AccessorView positions = view(position->second, where + " POSITION", TINYGLTF_TYPE_VEC3);
-    if (positions.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) error("{} POSITION is not float", where);
+    // KHR_mesh_quantization lets positions be 8- or 16-bit integers (normalized or not; the node's transform scales
+    // them); the core specification wants floats.
+    if (positions.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+        (!quantized() || positions.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+      error("{} POSITION is not float (8- and 16-bit integer positions need KHR_mesh_quantization)", where);
     size_t vertexCount = positions.count;
     if (vertexCount == 0) return;
     if (vertexCount > (1u << 31)) error("{} has too many vertices", where);
@@ -419,6 +430,8 @@ class Importer {
       auto it = in.attributes.find(name);
       if (it == in.attributes.end()) return false;
       AccessorView attribute = view(it->second, where + " " + name, type);
+      if (attribute.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        error("{} {} has 32-bit integer components, which no glTF attribute may have", where, name);
       if (attribute.count != vertexCount)
         error("{} {} has {} elements but POSITION has {}", where, name, attribute.count, vertexCount);
       for (size_t i = 0; i < vertexCount; ++i) {
@@ -699,6 +712,29 @@ class Importer {
       for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
         pending.push_back({*child, node.world});
     }
+  }
+
+  // What the file holds that Lucent does not read yet says so, once per kind (docs/GLTF.md): an extension it uses
+  // (a required one was refused before parsing), vertex colours, morph targets, skins, animations.
+  void warnAboutWhatIsNotRead() const {
+    for (const std::string& extension : model_.extensionsUsed)
+      if (!kSupportedExtensions.count(extension))
+        log(LogLevel::warning, "{}: uses extension {}, which Lucent does not read: ignored", file_,
+            shortened(extension));
+    bool colors = false, targets = false;
+    for (const tinygltf::Mesh& mesh : model_.meshes)
+      for (const tinygltf::Primitive& primitive : mesh.primitives) {
+        colors = colors || primitive.attributes.count("COLOR_0") > 0;
+        targets = targets || !primitive.targets.empty();
+      }
+    if (colors) log(LogLevel::warning, "{}: vertex colours (COLOR_0) are not read: ignored", file_);
+    if (targets) log(LogLevel::warning, "{}: morph targets are not read: the meshes keep their base shape", file_);
+    if (!model_.skins.empty())
+      log(LogLevel::warning, "{}: {} skin(s) are not read: the meshes keep their bind pose", file_,
+          model_.skins.size());
+    if (!model_.animations.empty())
+      log(LogLevel::warning, "{}: {} animation(s) are not played: the scene is shown as its nodes stand", file_,
+          model_.animations.size());
   }
 
   // A file that brings no light (no punctual light, no emissive surface drawn) would render black; glTF viewers light

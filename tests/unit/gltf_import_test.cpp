@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "core/file.h"
 #include "scene/gltf_loader.h"
 #include "test_files.h"
@@ -293,6 +294,76 @@ TEST(GltfImport, AFileWithoutLightGetsTheDefaultSunAndOnlyThen) {
   Scene withLight = loadGltf(dir / "lit.gltf");
   ASSERT_EQ(withLight.lights.size(), 1u);
   EXPECT_EQ(withLight.lights[0].type, LightType::point);
+}
+
+// KHR_mesh_quantization: 16-bit integer positions scaled by the node, 8-bit normalized normals; without the
+// extension integer positions are refused, naming it.
+TEST(GltfImport, QuantizedPositionsAndNormalsDecodeWithTheNodesScale) {
+  auto dir = test::scratchDir("quantized");
+  std::string bin;
+  auto put16 = [&](int16_t v) { bin.append(reinterpret_cast<const char*>(&v), 2); };
+  // Positions as the extension's files store them: three shorts padded to 8 bytes (strides are multiples of 4).
+  for (int vertex = 0; vertex < 3; ++vertex)
+    for (int c = 0; c < 4; ++c) put16(static_cast<int16_t>(c < 3 && c == vertex - 1 ? 1000 : 0));
+  for (int i = 0; i < 3; ++i) bin += std::string{0, 0, 127, 0};  // normals (0, 0, 1), 4-byte stride
+  nlohmann::json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"extensionsUsed", {"KHR_mesh_quantization"}},
+      {"extensionsRequired", {"KHR_mesh_quantization"}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}, {"scale", {0.001, 0.001, 0.001}}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}}}}}}},
+      {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(bin)}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 24}, {"byteStride", 8}},
+        {{"buffer", 0}, {"byteOffset", 24}, {"byteLength", 12}, {"byteStride", 4}}}},
+      {"accessors",
+       {{{"bufferView", 0},
+         {"componentType", 5122},
+         {"count", 3},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {1000, 1000, 0}}},
+        {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}}}},
+  };
+  test::write(dir / "quantized.gltf", doc.dump());
+  Scene scene = loadGltf(dir / "quantized.gltf");
+  ASSERT_EQ(scene.vertices.size(), 3u);
+  EXPECT_EQ(scene.vertices[1].position, glm::vec3(1000, 0, 0));
+  EXPECT_EQ(scene.vertices[2].normal, glm::vec3(0, 0, 1));
+  EXPECT_NEAR(scene.bounds.max.x, 1.0f, 1e-6f);  // the node's scale makes it a 1 m triangle
+  EXPECT_NEAR(scene.bounds.max.y, 1.0f, 1e-6f);
+
+  doc.erase("extensionsUsed");
+  doc.erase("extensionsRequired");
+  test::write(dir / "plain.gltf", doc.dump());
+  try {
+    loadGltf(dir / "plain.gltf");
+    ADD_FAILURE() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("POSITION is not float (8- and 16-bit integer positions need "
+                                         "KHR_mesh_quantization)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// What a file holds that Lucent does not read says so in a warning, once per kind (docs/GLTF.md).
+TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
+  auto dir = test::scratchDir("not_read");
+  nlohmann::json doc = test::TriangleFile().json();
+  doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_lights_punctual"};
+  doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 0;  // the positions, read as colours
+  test::write(dir / "not_read.gltf", doc.dump());
+  testing::internal::CaptureStderr();
+  loadGltf(dir / "not_read.gltf");
+  std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_NE(printed.find("uses extension KHR_texture_transform, which Lucent does not read: ignored"),
+            std::string::npos)
+      << printed;
+  EXPECT_EQ(printed.find("KHR_lights_punctual"), std::string::npos) << printed;  // read, so not named
+  EXPECT_NE(printed.find("vertex colours (COLOR_0) are not read"), std::string::npos) << printed;
 }
 
 }  // namespace
