@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -353,8 +354,13 @@ class Importer {
     if (accessorIndex < 0 || static_cast<size_t>(accessorIndex) >= model_.accessors.size())
       error("{} refers to accessor {}, but the file has {}", what, accessorIndex, model_.accessors.size());
     const tinygltf::Accessor& accessor = model_.accessors[static_cast<size_t>(accessorIndex)];
-    if (accessor.sparse.isSparse) error("{}: sparse accessors are not supported", what);
     if (accessor.type != expectedType) error("{}: accessor {} has the wrong type", what, accessorIndex);
+    return accessor.sparse.isSparse ? sparseView(accessorIndex, what) : plainView(accessorIndex, what);
+  }
+
+  // The elements of a plain accessor, in place in its bufferView (checked to lie inside it and its buffer).
+  AccessorView plainView(int accessorIndex, const std::string& what) const {
+    const tinygltf::Accessor& accessor = model_.accessors[static_cast<size_t>(accessorIndex)];
     if (accessor.bufferView < 0 || static_cast<size_t>(accessor.bufferView) >= model_.bufferViews.size())
       error("{}: accessor {} refers to bufferView {}, but the file has {}", what, accessorIndex, accessor.bufferView,
             model_.bufferViews.size());
@@ -384,6 +390,77 @@ class Importer {
     AccessorView out;
     out.data = buffer.data.data() + bufferView.byteOffset + accessor.byteOffset;
     out.stride = static_cast<size_t>(stride);
+    out.count = accessor.count;
+    out.componentType = accessor.componentType;
+    out.components = components;
+    out.normalized = accessor.normalized;
+    return out;
+  }
+
+  // Bytes [offset, offset + length) of bufferView `index`, checked to lie inside it and its buffer.
+  const uint8_t* bufferViewBytes(int index, size_t offset, size_t length, const std::string& what) const {
+    if (index < 0 || static_cast<size_t>(index) >= model_.bufferViews.size())
+      error("{} refer to bufferView {}, but the file has {}", what, index, model_.bufferViews.size());
+    const tinygltf::BufferView& bufferView = model_.bufferViews[static_cast<size_t>(index)];
+    if (bufferView.buffer < 0 || static_cast<size_t>(bufferView.buffer) >= model_.buffers.size())
+      error("bufferView {} refers to buffer {}, but the file has {}", index, bufferView.buffer, model_.buffers.size());
+    const tinygltf::Buffer& buffer = model_.buffers[static_cast<size_t>(bufferView.buffer)];
+    if (bufferView.byteOffset > buffer.data.size() ||
+        bufferView.byteLength > buffer.data.size() - bufferView.byteOffset)
+      error("bufferView {} (bytes {}..{}) lies outside buffer {} ({} bytes)", index, bufferView.byteOffset,
+            bufferView.byteOffset + bufferView.byteLength, bufferView.buffer, buffer.data.size());
+    if (offset > bufferView.byteLength || length > bufferView.byteLength - offset)
+      error("{} (bytes {}..{}) read past the end of bufferView {} ({} bytes)", what, offset, offset + length, index,
+            bufferView.byteLength);
+    return buffer.data.data() + bufferView.byteOffset + offset;
+  }
+
+  // A sparse accessor (glTF 2.0, 3.6.2.3): its bufferView's elements (zeros without one) with `sparse.count` of them
+  // replaced, copied once into a tightly packed array the importer keeps. Without a bufferView nothing in the file
+  // bounds the count, so a sparse accessor holds at most kMaxSparseElements.
+  static constexpr size_t kMaxSparseElements = size_t{1} << 24;
+  AccessorView sparseView(int accessorIndex, const std::string& what) const {
+    const tinygltf::Accessor& accessor = model_.accessors[static_cast<size_t>(accessorIndex)];
+    int componentSize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(accessor.componentType));
+    int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(accessor.type));
+    if (componentSize <= 0 || components <= 0)
+      error("{}: accessor {} has an invalid component type", what, accessorIndex);
+    if (accessor.count > kMaxSparseElements)
+      error("{}: sparse accessor {} has {} elements; Lucent reads at most {}", what, accessorIndex, accessor.count,
+            kMaxSparseElements);
+    const auto& sparse = accessor.sparse;
+    if (sparse.count <= 0 || static_cast<size_t>(sparse.count) > accessor.count)
+      error("{}: sparse accessor {} replaces {} of its {} elements", what, accessorIndex, sparse.count, accessor.count);
+    int indexBytes = sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                     : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                     : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                                              : 0;
+    if (indexBytes == 0 || sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+      error("{}: sparse accessor {} has an invalid index type or offset", what, accessorIndex);
+    size_t elementBytes = static_cast<size_t>(componentSize) * static_cast<size_t>(components);
+    size_t count = static_cast<size_t>(sparse.count);
+    const uint8_t* indices = bufferViewBytes(sparse.indices.bufferView, static_cast<size_t>(sparse.indices.byteOffset),
+                                             count * static_cast<size_t>(indexBytes),
+                                             fmt::format("{}: sparse accessor {} indices", what, accessorIndex));
+    const uint8_t* values =
+        bufferViewBytes(sparse.values.bufferView, static_cast<size_t>(sparse.values.byteOffset), count * elementBytes,
+                        fmt::format("{}: sparse accessor {} values", what, accessorIndex));
+    std::vector<uint8_t>& dense = dense_.emplace_back(accessor.count * elementBytes, uint8_t{0});
+    if (accessor.bufferView >= 0) {
+      AccessorView base = plainView(accessorIndex, what);
+      for (size_t i = 0; i < accessor.count; ++i)
+        std::memcpy(dense.data() + i * elementBytes, base.data + i * base.stride, elementBytes);
+    }
+    for (size_t k = 0; k < count; ++k) {
+      uint32_t index = 0;  // glTF is little-endian, as is every machine Lucent runs on
+      std::memcpy(&index, indices + k * static_cast<size_t>(indexBytes), static_cast<size_t>(indexBytes));
+      if (index >= accessor.count)
+        error("{}: sparse accessor {} replaces element {}, but it has {}", what, accessorIndex, index, accessor.count);
+      std::memcpy(dense.data() + static_cast<size_t>(index) * elementBytes, values + k * elementBytes, elementBytes);
+    }
+    AccessorView out;
+    out.data = dense.data();
+    out.stride = elementBytes;
     out.count = accessor.count;
     out.componentType = accessor.componentType;
     out.components = components;
@@ -773,6 +850,7 @@ class Importer {
   std::string file_;
   Scene scene_;
   int defaultMaterial_ = -1;
+  mutable std::deque<std::vector<uint8_t>> dense_;  // sparse accessors' elements (sparseView), kept while importing
 };
 
 // What can be refused before tinygltf parses the file: nesting too deep for it, extensions Lucent does not read.

@@ -366,5 +366,53 @@ TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
   EXPECT_NE(printed.find("vertex colours (COLOR_0) are not read"), std::string::npos) << printed;
 }
 
+// Sparse accessors (glTF 2.0 3.6.2.3): a base of zeros (no bufferView) with two of three positions replaced, and
+// replacements that name an element past the accessor are refused.
+TEST(GltfImport, SparseAccessorsReplaceTheirElements) {
+  auto dir = test::scratchDir("sparse");
+  std::string bin;
+  auto putFloat = [&](float v) { bin.append(reinterpret_cast<const char*>(&v), 4); };
+  for (uint16_t index : {uint16_t{1}, uint16_t{2}}) bin.append(reinterpret_cast<const char*>(&index), 2);  // 4 bytes
+  for (float v : {1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}) putFloat(v);  // values: 24 bytes
+  nlohmann::json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}}}}}}},
+      {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(bin)}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 4}}, {{"buffer", 0}, {"byteOffset", 4}, {"byteLength", 24}}}},
+      {"accessors",
+       {{{"componentType", 5126},
+         {"count", 3},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {1, 1, 0}},
+         {"sparse",
+          {{"count", 2},
+           {"indices", {{"bufferView", 0}, {"componentType", 5123}}},
+           {"values", {{"bufferView", 1}}}}}}}},
+  };
+  test::write(dir / "sparse.gltf", doc.dump());
+  Scene scene = loadGltf(dir / "sparse.gltf");
+  ASSERT_EQ(scene.vertices.size(), 3u);
+  EXPECT_EQ(scene.vertices[0].position, glm::vec3(0, 0, 0));
+  EXPECT_EQ(scene.vertices[1].position, glm::vec3(1, 0, 0));
+  EXPECT_EQ(scene.vertices[2].position, glm::vec3(0, 1, 0));
+  EXPECT_EQ(scene.triangleCount(), 1u);
+
+  doc["accessors"][0]["count"] = 2;  // element 2 no longer exists
+  doc["accessors"][0]["sparse"]["count"] = 2;
+  test::write(dir / "past.gltf", doc.dump());
+  try {
+    loadGltf(dir / "past.gltf");
+    ADD_FAILURE() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sparse accessor 0 replaces element 2, but it has 2"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace lucent
