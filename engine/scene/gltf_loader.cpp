@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <span>
 #include <sstream>
@@ -41,7 +42,7 @@ std::string shortened(const std::string& text) {
 
 // Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                                    "KHR_mesh_quantization"};
+                                                    "KHR_mesh_quantization", "EXT_mesh_gpu_instancing"};
 
 struct ImageLoaderContext {
   std::string file;
@@ -680,6 +681,63 @@ class Importer {
     return out;
   }
 
+  // EXT_mesh_gpu_instancing: a node's mesh drawn once per instance, at the instance's translation, rotation and scale
+  // within the node. Each instance becomes a child node holding the mesh (the node keeps none), so everything that
+  // walks nodes (bounds, draws, voxelization, the reference tracer) sees every instance.
+  static constexpr size_t kMaxInstances = 65536;
+  void expandInstances(size_t index) {
+    const tinygltf::Node& in = model_.nodes[index];
+    auto it = in.extensions.find("EXT_mesh_gpu_instancing");
+    if (it == in.extensions.end() || in.mesh < 0) return;
+    const std::string where = fmt::format("node '{}' EXT_mesh_gpu_instancing", scene_.nodes[index].name);
+    const tinygltf::Value& attributes = it->second.Get("attributes");
+    if (!attributes.IsObject()) error("{} has no attributes", where);
+    std::optional<AccessorView> translation, rotation, scale;
+    size_t instances = 0;
+    bool first = true;
+    auto read = [&](const char* name, int type, std::optional<AccessorView>& out) {
+      const tinygltf::Value& accessor = attributes.Get(name);
+      if (!accessor.IsNumber()) return;
+      out = view(accessor.GetNumberAsInt(), where + " " + name, type);
+      if (!first && out->count != instances)
+        error("{} {} has {} elements, the other attributes {}", where, name, out->count, instances);
+      instances = out->count;
+      first = false;
+    };
+    read("TRANSLATION", TINYGLTF_TYPE_VEC3, translation);
+    read("ROTATION", TINYGLTF_TYPE_VEC4, rotation);
+    read("SCALE", TINYGLTF_TYPE_VEC3, scale);
+    if (first) error("{} has none of TRANSLATION, ROTATION and SCALE", where);
+    if (instances > kMaxInstances)
+      error("{} has {} instances; Lucent reads at most {}", where, instances, kMaxInstances);
+    int mesh = scene_.nodes[index].mesh;
+    scene_.nodes[index].mesh = -1;
+    for (size_t k = 0; k < instances; ++k) {
+      auto vec3 = [&](const std::optional<AccessorView>& a, glm::vec3 fallback) {
+        return a ? glm::vec3(a->component(k, 0), a->component(k, 1), a->component(k, 2)) : fallback;
+      };
+      glm::mat4 t = glm::translate(glm::mat4(1.0f), vec3(translation, glm::vec3(0.0f)));
+      glm::mat4 r(1.0f);
+      if (rotation) {
+        glm::quat q(rotation->component(k, 3), rotation->component(k, 0), rotation->component(k, 1),
+                    rotation->component(k, 2));
+        if (!(glm::length(q) > 0.0f)) error("{} ROTATION {} is not a rotation", where, k);
+        r = glm::mat4_cast(glm::normalize(q));
+      }
+      glm::mat4 local = t * r * glm::scale(glm::mat4(1.0f), vec3(scale, glm::vec3(1.0f)));
+      for (float v : std::span<const float>(glm::value_ptr(local), 16))
+        if (!std::isfinite(v)) error("{} instance {} has a non-finite transform", where, k);
+      Node instance;
+      instance.name = fmt::format("{} instance {}", scene_.nodes[index].name, k);
+      instance.parent = static_cast<int>(index);
+      instance.local = local;
+      instance.mesh = mesh;
+      instance.dynamic = scene_.nodes[index].dynamic;
+      scene_.nodes.push_back(instance);
+      scene_.nodes[index].children.push_back(static_cast<int>(scene_.nodes.size()) - 1);
+    }
+  }
+
   static glm::mat4 localTransform(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) {
       glm::dmat4 m = glm::make_mat4(node.matrix.data());
@@ -737,6 +795,7 @@ class Importer {
       for (const tinygltf::AnimationChannel& channel : animation.channels)
         if (channel.target_node >= 0 && static_cast<size_t>(channel.target_node) < count)
           scene_.nodes[static_cast<size_t>(channel.target_node)].dynamic = true;
+    for (size_t i = 0; i < count; ++i) expandInstances(i);  // after the flags: instances move with their node
     // The displayed scene: `scene`, else scene 0, else every parentless node.
     if (!model_.scenes.empty()) {
       int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
@@ -756,7 +815,7 @@ class Importer {
     }
     if (scene_.roots.empty()) log(LogLevel::warning, "{}: the scene has no nodes: nothing to draw", file_);
     // Depth first, in the file's order, without recursion: a chain of nodes may be as long as the file.
-    std::vector<bool> visited(count, false);
+    std::vector<bool> visited(scene_.nodes.size(), false);  // the file's nodes and the instances added to them
     std::vector<std::pair<int, glm::mat4>> pending;
     for (auto root = scene_.roots.rbegin(); root != scene_.roots.rend(); ++root)
       pending.push_back({*root, glm::mat4(1.0f)});

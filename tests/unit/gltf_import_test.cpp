@@ -414,5 +414,34 @@ TEST(GltfImport, SparseAccessorsReplaceTheirElements) {
   }
 }
 
+// EXT_mesh_gpu_instancing: a node's mesh once per instance, at the instance's transform within the node (the
+// Khronos SimpleInstancing draws 125 cubes so).
+TEST(GltfImport, GpuInstancingDrawsTheMeshOncePerInstance) {
+  auto dir = test::scratchDir("instancing");
+  test::TriangleFile triangle;
+  nlohmann::json doc = triangle.json();
+  std::string extra;
+  auto putFloat = [&](float v) { extra.append(reinterpret_cast<const char*>(&v), 4); };
+  for (float v : {0.0f, 0.0f, 0.0f, 2.0f, 0.0f, 0.0f, 0.0f, 3.0f, 0.0f}) putFloat(v);  // translations
+  for (float v : {1.0f, 1.0f, 1.0f, 2.0f, 2.0f, 2.0f, 1.0f, 1.0f, 1.0f}) putFloat(v);  // scales
+  doc["buffers"].push_back(
+      {{"byteLength", extra.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(extra)}});
+  doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", 36}});
+  doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 36}, {"byteLength", 36}});
+  size_t views = doc["bufferViews"].size(), accessors = doc["accessors"].size();
+  doc["accessors"].push_back({{"bufferView", views - 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+  doc["accessors"].push_back({{"bufferView", views - 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+  doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+  doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
+  doc["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {{"TRANSLATION", accessors},
+                                                                            {"SCALE", accessors + 1}};
+  test::write(dir / "instanced.gltf", doc.dump());
+  Scene scene = loadGltf(dir / "instanced.gltf");
+  EXPECT_EQ(scene.meshNodes.size(), 3u);
+  EXPECT_EQ(scene.triangleCount(), 3u);
+  EXPECT_EQ(scene.bounds.min, glm::vec3(0, 0, 0));
+  EXPECT_EQ(scene.bounds.max, glm::vec3(4, 4, 0));  // the scaled instance at x = 2 reaches 4, the raised one y = 4
+}
+
 }  // namespace
 }  // namespace lucent
