@@ -200,8 +200,9 @@ struct PathTracer::Impl {
 
   // Bilinear (or nearest, by the sampler's magnification filter) lookup without mipmaps: the tracer's pixel samples
   // integrate the texture over each pixel's footprint themselves. sRGB textures decode before filtering, as on the GPU.
-  glm::vec4 sampleTexture(const TextureRef& ref, glm::vec2 uv, bool srgb) const {
+  glm::vec4 sampleTexture(const TextureRef& ref, glm::vec2 meshUv, bool srgb) const {
     if (!ref.valid() || static_cast<size_t>(ref.image) >= scene.images.size()) return glm::vec4(1.0f);
+    glm::vec2 uv = ref.transformUv(meshUv);  // KHR_texture_transform
     const Image& image = scene.images[static_cast<size_t>(ref.image)];
     if (image.width <= 0 || image.height <= 0 ||
         image.rgba.size() < static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4)

@@ -125,12 +125,19 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       }
       bound.samplers[slot] =
           ref.sampler >= 0 ? samplers_[static_cast<size_t>(ref.sampler)].get() : defaultSampler_.get();
+      g.uvTransform[2 * slot] = glm::vec4(ref.uvRow0, 0.0f);
+      g.uvTransform[2 * slot + 1] = glm::vec4(ref.uvRow1, 0.0f);
     }
     g.flags = glm::uvec4(static_cast<uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, mask, 0u);
     materials.push_back(g);
     materialTextures_.push_back(bound);
   }
-  if (materials.empty()) materials.push_back(gpu::GpuMaterial{});
+  if (materials.empty()) {
+    gpu::GpuMaterial identity{};
+    for (int slot = 0; slot < 5; ++slot)
+      identity.uvTransform[2 * slot] = glm::vec4(1, 0, 0, 0), identity.uvTransform[2 * slot + 1] = glm::vec4(0, 1, 0, 0);
+    materials.push_back(identity);
+  }
   materialBuffer_ = gl::Buffer("materials", materials.size() * sizeof(gpu::GpuMaterial), materials.data(), 0);
 
   // Draws: one per (mesh node, primitive), sorted by material so texture bindings change least.

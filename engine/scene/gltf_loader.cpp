@@ -42,7 +42,8 @@ std::string shortened(const std::string& text) {
 
 // Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                                    "KHR_mesh_quantization", "EXT_mesh_gpu_instancing"};
+                                                    "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
+                                                    "KHR_texture_transform"};
 
 struct ImageLoaderContext {
   std::string file;
@@ -301,7 +302,9 @@ class Importer {
     return out;
   }
 
-  TextureRef convertTexture(int textureIndex, int texCoord, const std::string& material, const char* slot) const {
+  template <class Info>
+  TextureRef convertTexture(const Info& info, const std::string& material, const char* slot) const {
+    int textureIndex = info.index, texCoord = info.texCoord;
     if (textureIndex < 0) return {};
     if (static_cast<size_t>(textureIndex) >= model_.textures.size())
       error("material '{}' {} refers to texture {}, but the file has {}", material, slot, textureIndex,
@@ -312,10 +315,39 @@ class Importer {
     if (texture.sampler >= 0 && static_cast<size_t>(texture.sampler) >= model_.samplers.size())
       error("texture {} refers to sampler {}, but the file has {}", textureIndex, texture.sampler,
             model_.samplers.size());
+    TextureRef out{texture.source, texture.sampler};
+    if (auto it = info.extensions.find("KHR_texture_transform"); it != info.extensions.end())
+      readTextureTransform(it->second, out, texCoord, fmt::format("material '{}' {}", material, slot));
     if (texCoord != 0)
       log(LogLevel::warning, "{}: material '{}' {} uses TEXCOORD_{}; Lucent reads TEXCOORD_0", file_, material, slot,
           texCoord);
-    return TextureRef{texture.source, texture.sampler};
+    return out;
+  }
+
+  // KHR_texture_transform: offset, rotation (radians, counter-clockwise in the image) and scale of the texture
+  // coordinates, applied as translation * rotation * scale; a texCoord in the extension replaces the texture info's.
+  void readTextureTransform(const tinygltf::Value& value, TextureRef& out, int& texCoord,
+                            const std::string& where) const {
+    if (!value.IsObject()) error("{} KHR_texture_transform is not an object", where);
+    auto number = [&](const tinygltf::Value& v, const char* name) {
+      if (!v.IsNumber()) error("{} KHR_texture_transform {} is not a number", where, name);
+      double d = v.GetNumberAsDouble();
+      if (!std::isfinite(d)) error("{} KHR_texture_transform {} is not finite", where, name);
+      return static_cast<float>(d);
+    };
+    auto pair = [&](const char* name, glm::vec2 fallback) {
+      if (!value.Has(name)) return fallback;
+      const tinygltf::Value& v = value.Get(name);
+      if (!v.IsArray() || v.ArrayLen() != 2) error("{} KHR_texture_transform {} is not two numbers", where, name);
+      return glm::vec2(number(v.Get(0), name), number(v.Get(1), name));
+    };
+    glm::vec2 offset = pair("offset", glm::vec2(0.0f)), scale = pair("scale", glm::vec2(1.0f));
+    float rotation = value.Has("rotation") ? number(value.Get("rotation"), "rotation") : 0.0f;
+    if (value.Has("texCoord")) texCoord = static_cast<int>(number(value.Get("texCoord"), "texCoord"));
+    float c = std::cos(rotation), s = std::sin(rotation);
+    // The extension's matrix [[c, s, x], [-s, c, y]] times diag(scale, 1).
+    out.uvRow0 = glm::vec3(c * scale.x, s * scale.y, offset.x);
+    out.uvRow1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
   }
 
   Material convertMaterial(size_t index) const {
@@ -340,14 +372,11 @@ class Importer {
                                               : AlphaMode::opaque;
     out.alphaCutoff = static_cast<float>(in.alphaCutoff);
     out.doubleSided = in.doubleSided;
-    out.baseColor =
-        convertTexture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, out.name, "baseColorTexture");
-    out.metallicRoughness = convertTexture(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                                           out.name, "metallicRoughnessTexture");
-    out.normal = convertTexture(in.normalTexture.index, in.normalTexture.texCoord, out.name, "normalTexture");
-    out.occlusion =
-        convertTexture(in.occlusionTexture.index, in.occlusionTexture.texCoord, out.name, "occlusionTexture");
-    out.emissive = convertTexture(in.emissiveTexture.index, in.emissiveTexture.texCoord, out.name, "emissiveTexture");
+    out.baseColor = convertTexture(pbr.baseColorTexture, out.name, "baseColorTexture");
+    out.metallicRoughness = convertTexture(pbr.metallicRoughnessTexture, out.name, "metallicRoughnessTexture");
+    out.normal = convertTexture(in.normalTexture, out.name, "normalTexture");
+    out.occlusion = convertTexture(in.occlusionTexture, out.name, "occlusionTexture");
+    out.emissive = convertTexture(in.emissiveTexture, out.name, "emissiveTexture");
     return out;
   }
 

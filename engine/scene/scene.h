@@ -53,7 +53,13 @@ struct SamplerDesc {
 struct TextureRef {
   int image = -1;    // index into Scene::images, -1 = none
   int sampler = -1;  // index into Scene::samplers, -1 = default (linear, mipmapped, repeat)
+  // KHR_texture_transform: the texture is read at (dot(uvRow0, (u, v, 1)), dot(uvRow1, (u, v, 1))), the rows of
+  // translation * rotation * scale; the identity without the extension.
+  glm::vec3 uvRow0{1.0f, 0.0f, 0.0f}, uvRow1{0.0f, 1.0f, 0.0f};
   bool valid() const { return image >= 0; }
+  glm::vec2 transformUv(glm::vec2 uv) const {
+    return {glm::dot(uvRow0, glm::vec3(uv, 1.0f)), glm::dot(uvRow1, glm::vec3(uv, 1.0f))};
+  }
 };
 
 enum class AlphaMode { opaque, mask, blend };

@@ -16,7 +16,7 @@ in vec2 texcoord;
 void main() {
 #ifdef LUCENT_ALPHA_MASKED
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  float alpha = material.baseColorFactor.a * texture(baseColorTexture, texcoord).a;
+  float alpha = material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord)).a;
   if (alpha < material.emissive.w) discard;
 #endif
 }

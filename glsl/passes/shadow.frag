@@ -10,7 +10,7 @@ in vec2 texcoord;
 void main() {
   GpuMaterial material = materials[draws[drawIndex].indices.x];
   if (material.flags.x == LUCENT_ALPHA_MASK) {
-    float alpha = material.baseColorFactor.a * texture(baseColorTexture, texcoord).a;
+    float alpha = material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord)).a;
     if (alpha < material.emissive.w) discard;
   }
 }

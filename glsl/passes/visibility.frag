@@ -21,7 +21,7 @@ layout(location = LUCENT_OUT_COLOR) out uvec2 outVisibility;
 void main() {
 #ifdef LUCENT_ALPHA_MASKED
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  float alpha = material.baseColorFactor.a * texture(baseColorTexture, texcoord).a;
+  float alpha = material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord)).a;
   if (alpha < material.emissive.w) discard;
 #endif
   outVisibility = encodeVisibility(drawIndex, triangleOffset + uint(gl_PrimitiveID));  // an R32UI target keeps x only

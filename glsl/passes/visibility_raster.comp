@@ -119,7 +119,10 @@ bool alphaPasses(Window w, vec2 p) {
   GpuMaterial material = materials[draws[drawIndex].indices.x];
   vec2 uv = texcoordAt(w, p);
   vec2 dx = texcoordAt(w, p + vec2(1.0, 0.0)) - uv, dy = texcoordAt(w, p + vec2(0.0, 1.0)) - uv;
-  float alpha = material.baseColorFactor.a * textureGrad(baseColorTexture, uv, dx, dy).a;
+  const uint slot = LUCENT_TEX_BASE_COLOR;
+  float alpha = material.baseColorFactor.a * textureGrad(baseColorTexture, materialUv(material, slot, uv),
+                                                         materialUvDelta(material, slot, dx),
+                                                         materialUvDelta(material, slot, dy)).a;
   return alpha >= material.emissive.w;
 #else
   return true;

@@ -37,10 +37,10 @@ void main() {
     discard;
 
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  vec4 baseColor = material.baseColorFactor * texture(baseColorTexture, fin.texcoord);
+  vec4 baseColor = material.baseColorFactor * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, fin.texcoord));
   if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) discard;
   vec3 N = normalize(fin.normal);
-  vec3 emission = material.emissive.rgb * texture(emissiveTexture, fin.texcoord).rgb;
+  vec3 emission = material.emissive.rgb * texture(emissiveTexture, materialUv(material, LUCENT_TEX_EMISSIVE, fin.texcoord)).rgb;
 
   // Depth layers the triangle reaches inside this pixel column: its plane's depth at the centre +- the change over
   // half a pixel, limited to the triangle's own depth extent.

@@ -94,8 +94,12 @@ uint setupTriangle(uint t, out Triangle tri) {
   tri.s2 = vec4(s2, float(axis));
   tri.columns = uvec4(first, last - first + 1);
   tri.uv01 = vec4(uv[0], uv[1]);
-  tri.uv2 = vec4(uv[2], textureLevel(vec2(textureSize(baseColorTexture, 0)), uvArea, worldArea),
-                 textureLevel(vec2(textureSize(emissiveTexture, 0)), uvArea, worldArea));
+  GpuMaterial material = materials[draw.indices.x];  // each slot's texture transform scales its texel area
+  tri.uv2 = vec4(uv[2],
+                 textureLevel(vec2(textureSize(baseColorTexture, 0)),
+                              uvArea * materialUvScale(material, LUCENT_TEX_BASE_COLOR), worldArea),
+                 textureLevel(vec2(textureSize(emissiveTexture, 0)),
+                              uvArea * materialUvScale(material, LUCENT_TEX_EMISSIVE), worldArea));
   tri.n0 = vec4(n[0], 0.0);
   tri.n1 = vec4(n[1], 0.0);
   tri.n2 = vec4(n[2], 0.0);
@@ -205,11 +209,11 @@ void voxelizeColumn(Triangle tri, uint local) {
     if (any(lessThan(v, regionMin)) || any(greaterThanEqual(v, regionMax))) continue;
     vec3 w = nearestBarycentrics(vec3(swizzled) + 0.5, s0, s1, s2);
     vec2 uv = w.x * tri.uv01.xy + w.y * tri.uv01.zw + w.z * tri.uv2.xy;
-    vec4 baseColor = material.baseColorFactor * textureLod(baseColorTexture, uv, tri.uv2.z);
+    vec4 baseColor = material.baseColorFactor * textureLod(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, uv), tri.uv2.z);
     if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) continue;
     vec3 N = normalize(w.x * tri.n0.xyz + w.y * tri.n1.xyz + w.z * tri.n2.xyz);
     vec3 emission = vec3(0.0);
-    if (voxel.modes.z != 0u) emission = material.emissive.rgb * textureLod(emissiveTexture, uv, tri.uv2.w).rgb;
+    if (voxel.modes.z != 0u) emission = material.emissive.rgb * textureLod(emissiveTexture, materialUv(material, LUCENT_TEX_EMISSIVE, uv), tri.uv2.w).rgb;
     writeVoxel(v, baseColor.rgb, N * 0.5 + 0.5, emission / voxel.emission.x);
   }
 }

@@ -18,7 +18,7 @@ void main() {
   GpuShadowView v = shadowViews[gl_GlobalInvocationID.x];
   s += v.viewProjection[0] + v.params;
   GpuMaterial m = materials[gl_GlobalInvocationID.x];
-  s += m.baseColorFactor + m.emissive + m.params + vec4(m.flags);
+  s += m.baseColorFactor + m.emissive + m.params + vec4(m.flags) + m.uvTransform[gl_GlobalInvocationID.x % 10u];
   GpuDraw d = draws[gl_GlobalInvocationID.x];
   s += d.model[0] + d.normalMatrix[0] + vec4(d.indices);
   s += voxel.volumeMin + voxel.volume + vec4(voxel.modes) + voxel.emission + voxel.cone + voxel.coneShape +

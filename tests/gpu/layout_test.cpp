@@ -96,7 +96,8 @@ TEST_F(LayoutTest, DriverOffsetsMatchOffsetof) {
                {{"baseColorFactor", offsetof(GpuMaterial, baseColorFactor)},
                 {"emissive", offsetof(GpuMaterial, emissive)},
                 {"params", offsetof(GpuMaterial, params)},
-                {"flags", offsetof(GpuMaterial, flags)}},
+                {"flags", offsetof(GpuMaterial, flags)},
+                {"uvTransform[0]", offsetof(GpuMaterial, uvTransform)}},
                sizeof(GpuMaterial), true);
   expectLayout(program.get(), GL_BUFFER_VARIABLE, "draws[0].",
                {{"model", offsetof(GpuDraw, model)},

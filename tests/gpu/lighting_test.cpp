@@ -228,6 +228,35 @@ TEST_F(LightingTest, ATextureLargerThanTheDriverAllowsIsHalvedUntilItFits) {
   EXPECT_NEAR(albedo.pixels[centre + 1], 1.0f, 1e-3f);
 }
 
+// KHR_texture_transform, on the GPU: a 2x1 texture (red, green) rotated a quarter turn (u' = v, v' = -u) lies across
+// the plane's height, red above and green below; the opposite rotation would put green above. lib/common.glsl's
+// materialUv applies the same rows that TextureRef::transformUv gives the reference tracer.
+TEST_F(LightingTest, ATextureTransformMovesWhereTheTextureIsRead) {
+  test::SceneBuilder b = planeScene(1.0f);
+  Image stripes{"stripes", 2, 1, {255, 0, 0, 255, 0, 255, 0, 255}};
+  b.scene.images.push_back(stripes);
+  SamplerDesc nearest;
+  nearest.magFilter = Filter::nearest;
+  nearest.minFilter = Filter::nearest;
+  nearest.mipmaps = false;
+  nearest.maxAnisotropy = 1.0f;
+  b.scene.samplers.push_back(nearest);
+  TextureRef ref{0, 0};
+  ref.uvRow0 = glm::vec3(0, 1, 0);  // rotation pi/2: [[cos, sin, 0], [-sin, cos, 0]]
+  ref.uvRow1 = glm::vec3(-1, 0, 0);
+  b.scene.materials[0].baseColor = ref;
+  Settings settings;
+  settings.render.debugView = DebugView::albedo;
+  ImageRGBA32F albedo = render(b.build(), settings);
+  auto at = [&](int x, int y) { return &albedo.pixels[(static_cast<size_t>(y) * kSize + static_cast<size_t>(x)) * 4]; };
+  for (int x : {kSize / 4, kSize / 2, 3 * kSize / 4}) {
+    EXPECT_NEAR(at(x, kSize / 4)[0], 1.0f, 1e-3f) << x;  // top: red
+    EXPECT_NEAR(at(x, kSize / 4)[1], 0.0f, 1e-3f) << x;
+    EXPECT_NEAR(at(x, 3 * kSize / 4)[0], 0.0f, 1e-3f) << x;  // bottom: green
+    EXPECT_NEAR(at(x, 3 * kSize / 4)[1], 1.0f, 1e-3f) << x;
+  }
+}
+
 TEST_F(LightingTest, HugeIntensityStaysFiniteAndEmptyScenesRender) {
   test::SceneBuilder b = planeScene(1.0f);
   Light point;

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/file.h"
 #include "scene/gltf_loader.h"
+#include "scene/image_io.h"
 #include "test_files.h"
 
 namespace lucent {
@@ -353,13 +354,13 @@ TEST(GltfImport, QuantizedPositionsAndNormalsDecodeWithTheNodesScale) {
 TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
   auto dir = test::scratchDir("not_read");
   nlohmann::json doc = test::TriangleFile().json();
-  doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_lights_punctual"};
+  doc["extensionsUsed"] = {"KHR_materials_unlit", "KHR_lights_punctual"};
   doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 0;  // the positions, read as colours
   test::write(dir / "not_read.gltf", doc.dump());
   testing::internal::CaptureStderr();
   loadGltf(dir / "not_read.gltf");
   std::string printed = testing::internal::GetCapturedStderr();
-  EXPECT_NE(printed.find("uses extension KHR_texture_transform, which Lucent does not read: ignored"),
+  EXPECT_NE(printed.find("uses extension KHR_materials_unlit, which Lucent does not read: ignored"),
             std::string::npos)
       << printed;
   EXPECT_EQ(printed.find("KHR_lights_punctual"), std::string::npos) << printed;  // read, so not named
@@ -441,6 +442,34 @@ TEST(GltfImport, GpuInstancingDrawsTheMeshOncePerInstance) {
   EXPECT_EQ(scene.triangleCount(), 3u);
   EXPECT_EQ(scene.bounds.min, glm::vec3(0, 0, 0));
   EXPECT_EQ(scene.bounds.max, glm::vec3(4, 4, 0));  // the scaled instance at x = 2 reaches 4, the raised one y = 4
+}
+
+// KHR_texture_transform: offset, rotation and scale become the rows of translation * rotation * scale (the
+// extension's matrix), which TextureRef::transformUv applies; a texCoord in the extension replaces the info's.
+TEST(GltfImport, TextureTransformsBecomeTheExtensionsMatrix) {
+  auto dir = test::scratchDir("texture_transform");
+  nlohmann::json doc = test::TriangleFile().json();
+  doc["extensionsUsed"] = {"KHR_texture_transform"};
+  doc["images"] = {{{"uri", "t.png"}}};
+  doc["textures"] = {{{"source", 0}}};
+  const double quarter = 1.5707963267948966;
+  doc["materials"] = {
+      {{"pbrMetallicRoughness",
+        {{"baseColorTexture",
+          {{"index", 0},
+           {"extensions",
+            {{"KHR_texture_transform", {{"offset", {0.5, 0.25}}, {"rotation", quarter}, {"scale", {2.0, 3.0}}}}}}}}}}}};
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  ImageRGBA8 pixel{1, 1, {255, 255, 255, 255}};
+  writePng(dir / "t.png", pixel);
+  test::write(dir / "transformed.gltf", doc.dump());
+  Scene scene = loadGltf(dir / "transformed.gltf");
+  const TextureRef& ref = scene.materials[0].baseColor;
+  // u' = cos sx u + sin sy v + ox, v' = -sin sx u + cos sy v + oy, at a quarter turn: u' = 3 v + 0.5, v' = -2 u + 0.25.
+  glm::vec2 uv = ref.transformUv({0.25f, 0.5f});
+  EXPECT_NEAR(uv.x, 3 * 0.5f + 0.5f, 1e-5f);
+  EXPECT_NEAR(uv.y, -2 * 0.25f + 0.25f, 1e-5f);
+  EXPECT_EQ(scene.materials[0].metallicRoughness.transformUv({0.25f, 0.5f}), glm::vec2(0.25f, 0.5f));  // none
 }
 
 }  // namespace
