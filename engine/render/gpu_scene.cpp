@@ -114,7 +114,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
     const TextureRef* refs[5] = {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive};
     const bool srgb[5] = {true, false, false, false, true};
     MaterialTextures bound{};
-    uint32_t mask = 0;
+    uint32_t mask = 0, transformed = 0;
     for (int slot = 0; slot < 5; ++slot) {
       const TextureRef& ref = *refs[slot];
       if (ref.valid()) {
@@ -127,15 +127,17 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
           ref.sampler >= 0 ? samplers_[static_cast<size_t>(ref.sampler)].get() : defaultSampler_.get();
       g.uvTransform[2 * slot] = glm::vec4(ref.uvRow0, 0.0f);
       g.uvTransform[2 * slot + 1] = glm::vec4(ref.uvRow1, 0.0f);
+      if (ref.uvRow0 != glm::vec3(1, 0, 0) || ref.uvRow1 != glm::vec3(0, 1, 0)) transformed |= 1u << slot;
     }
-    g.flags = glm::uvec4(static_cast<uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, mask, 0u);
+    g.flags = glm::uvec4(static_cast<uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, mask, transformed);
     materials.push_back(g);
     materialTextures_.push_back(bound);
   }
   if (materials.empty()) {
     gpu::GpuMaterial identity{};
     for (int slot = 0; slot < 5; ++slot)
-      identity.uvTransform[2 * slot] = glm::vec4(1, 0, 0, 0), identity.uvTransform[2 * slot + 1] = glm::vec4(0, 1, 0, 0);
+      identity.uvTransform[2 * slot] = glm::vec4(1, 0, 0, 0),
+                               identity.uvTransform[2 * slot + 1] = glm::vec4(0, 1, 0, 0);
     materials.push_back(identity);
   }
   materialBuffer_ = gl::Buffer("materials", materials.size() * sizeof(gpu::GpuMaterial), materials.data(), 0);

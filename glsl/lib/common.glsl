@@ -12,11 +12,17 @@ layout(std430, binding = LUCENT_SSBO_SHADOW_VIEWS) readonly buffer ShadowViewBlo
 
 // KHR_texture_transform (GpuMaterial.uvTransform): where material slot `slot` (a LUCENT_TEX_* unit, 0..4) reads its
 // texture for the mesh's texcoord `uv`; materialUvDelta maps a change of texcoord (a derivative), materialUvScale is
-// the factor by which the map scales areas.
+// the factor by which the map scales areas. A slot without a transform (flags.w) reads `uv` itself: on llvmpipe the
+// implicit derivatives of even an identity-mapped coordinate differ from the varying's, and the raster G-buffer then
+// leaves the visibility resolve's level of detail (VisibilityTest.TextureLevelOfDetailFollowsTheRasterizer: max
+// 0.47 against 0.15).
+bool materialUvTransformed(GpuMaterial m, uint slot) { return (m.flags.w & (1u << slot)) != 0u; }
 vec2 materialUv(GpuMaterial m, uint slot, vec2 uv) {
+  if (!materialUvTransformed(m, slot)) return uv;
   return vec2(dot(m.uvTransform[2u * slot].xyz, vec3(uv, 1.0)), dot(m.uvTransform[2u * slot + 1u].xyz, vec3(uv, 1.0)));
 }
 vec2 materialUvDelta(GpuMaterial m, uint slot, vec2 d) {
+  if (!materialUvTransformed(m, slot)) return d;
   return vec2(dot(m.uvTransform[2u * slot].xy, d), dot(m.uvTransform[2u * slot + 1u].xy, d));
 }
 float materialUvScale(GpuMaterial m, uint slot) {
