@@ -52,4 +52,44 @@ void checkPngStructure(const uint8_t* bytes, size_t size, const std::string& nam
          height, scanlines, compressed);
 }
 
+// A JPEG's frame header (SOF) declares its size before any decoder allocates it; a 1,061-byte file found by the image
+// fuzz target declared 16220 x 23644 pixels, which OpenImageIO allocated (1.1 GB, then out of memory). Entropy-coded
+// data spends at least one bit on every 8x8 block of the most densely sampled component (its DC coefficient's code, in
+// baseline and progressive scans alike), so the bytes after the header hold at most 8 x 64 = 512 pixels each; twice
+// that is allowed. Segments are walked from the start as a decoder does (fill bytes and stray bytes before a marker
+// skipped).
+void checkJpegStructure(const uint8_t* bytes, size_t size, const std::string& name) {
+  size_t at = 2;  // after SOI
+  while (at + 1 < size) {
+    if (bytes[at] != 0xff) {
+      ++at;  // stray byte (libjpeg warns and skips them too)
+      continue;
+    }
+    uint8_t marker = bytes[at + 1];
+    if (marker == 0xff) {  // fill byte
+      ++at;
+      continue;
+    }
+    if (marker == 0x00 || marker == 0x01 || (marker >= 0xd0 && marker <= 0xd8)) {  // no length
+      at += 2;
+      continue;
+    }
+    if (marker == 0xd9 || marker == 0xda) break;  // end of image, or scan data before any frame header
+    if (size - at < 4) break;
+    size_t length = (size_t{bytes[at + 2]} << 8) | bytes[at + 3];
+    bool frame = marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
+    if (frame) {
+      if (length < 8 || size - at < 2 + length) fail("{}: JPEG frame header at byte {} is cut short", name, at);
+      uint64_t height = (uint64_t{bytes[at + 5]} << 8) | bytes[at + 6];
+      uint64_t width = (uint64_t{bytes[at + 7]} << 8) | bytes[at + 8];
+      uint64_t after = size - at - 2 - length;
+      if (width * height > 1024 * after + 4096)
+        fail("{}: JPEG of {}x{} cannot be held by the {} bytes that follow its header", name, width, height, after);
+      return;
+    }
+    at += 2 + length;
+  }
+  fail("{}: JPEG has no frame header", name);
+}
+
 }  // namespace lucent

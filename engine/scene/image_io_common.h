@@ -20,6 +20,8 @@ inline const char* sniffImageExtension(const uint8_t* bytes, size_t size) {
 // A PNG's chunks lie inside its `size` bytes and its image fits what its compressed data can hold; else an Error
 // naming `name` and the chunk or size at fault. Before any decoder allocates what the file declares.
 void checkPngStructure(const uint8_t* bytes, size_t size, const std::string& name);
+// A JPEG's frame header declares no more pixels than the data after it can code; else an Error naming `name`.
+void checkJpegStructure(const uint8_t* bytes, size_t size, const std::string& name);
 
 // Grey, grey+alpha, RGB or RGBA 8-bit texels to RGBA.
 inline std::vector<uint8_t> expandToRgba(const uint8_t* raw, int width, int height, int channels) {

@@ -79,6 +79,7 @@ Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
   const char* extension = sniffImageExtension(bytes, size);
   if (!extension) fail("{}: not a PNG or JPEG image", name);
   if (std::strcmp(extension, ".png") == 0) checkPngStructure(bytes, size, name);
+  if (std::strcmp(extension, ".jpg") == 0) checkJpegStructure(bytes, size, name);
   OIIO::Filesystem::IOMemReader reader(const_cast<uint8_t*>(bytes), size);
   // glTF textures carry straight (unassociated) alpha: keep it so, OIIO would otherwise premultiply.
   OIIO::ImageSpec config;

@@ -29,6 +29,7 @@ Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
   const char* extension = sniffImageExtension(bytes, size);
   if (!extension) fail("{}: not a PNG or JPEG image", name);
   if (std::strcmp(extension, ".png") == 0) checkPngStructure(bytes, size, name);
+  if (std::strcmp(extension, ".jpg") == 0) checkJpegStructure(bytes, size, name);
   int width = 0, height = 0, channels = 0;
   std::unique_ptr<uint8_t, void (*)(void*)> data(
       stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4), stbi_image_free);

@@ -248,6 +248,19 @@ TEST(HostileInput, APngChunkOrImageLargerThanTheFileIsRefusedBeforeDecoding) {
   EXPECT_NE(decodeError(cut, "c.png").find("c.png: PNG chunk IDAT at byte 33 declares 12 bytes"), std::string::npos);
 }
 
+// Found by the image fuzz target: a 1,061-byte JPEG whose frame header declared 16220 x 23644 pixels, which the
+// decoder allocated (1.1 GB, out of memory). A real JPEG of the repository passes the same check.
+TEST(HostileInput, AJpegLargerThanItsDataCanCodeIsRefusedBeforeDecoding) {
+  std::string frame = std::string("\xff\xd8\xff\xc0\x00\x11\x08", 7) + std::string("\x5c\x5c\x3f\x5c", 4) +
+                      std::string("\x03\x01\x22\x00\x02\x11\x01\x03\x11\x01", 10) + std::string(400, '\x55');
+  EXPECT_EQ(decodeError(frame, "j.jpg"),
+            "j.jpg: JPEG of 16220x23644 cannot be held by the 400 bytes that follow its header");
+  std::string real = readFile(std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/fuzz/corpus/image/8x8_rgb.jpg");
+  Image image = decodeImage(reinterpret_cast<const uint8_t*>(real.data()), real.size(), "8x8_rgb.jpg");
+  EXPECT_EQ(image.width, 8);
+  EXPECT_EQ(image.height, 8);
+}
+
 TEST(HostileInput, AnImageThatItsFormatRefusesIsNotHandedToOtherDecoders) {
   // A PNG whose chunks fit the file but whose header's CRC is wrong: OpenImageIO's ImageInput::open, once the PNG
   // reader refused it, tried every other reader, and the DPX reader read 2 KiB past the end of the memory buffer
