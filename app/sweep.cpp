@@ -44,8 +44,8 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
   json document = json::parse(text, nullptr, false);
   if (document.is_discarded()) fail("{}: not valid JSON", origin);
   if (!document.is_object()) fail("{}: the top level must be an object", origin);
-  static const std::set<std::string> known = {"name",   "warmup",      "warmup_ms", "frames", "save_images",
-                                              "settle", "scenes",      "resolutions", "base",   "grid", "points"};
+  static const std::set<std::string> known = {"name",   "warmup",      "warmup_ms", "frames", "save_images", "settle",
+                                              "scenes", "resolutions", "base",      "grid",   "points"};
   for (const auto& [key, value] : document.items())
     if (!known.count(key)) fail("{}: unknown member \"{}\"", origin, key);
   sweep.name = stringMember(document, "name", origin, "the top-level");

@@ -146,7 +146,8 @@ TEST(BenchCommand, SettleFalseTimesTheFramesThatConvergeTheFeedback) {
   for (bool settle : {true, false}) {
     std::filesystem::remove_all(dir / "out");
     writeFile(dir / "sweep.json", std::string(R"({"name": "settle", "warmup": 1, "warmup_ms": 0, "frames": 3,
-      "settle": )") + (settle ? "true" : "false") + R"(, "scenes": [{"path": "default"}], "resolutions": [[16, 16]],
+      "settle": )") + (settle ? "true" : "false") +
+                                      R"(, "scenes": [{"path": "default"}], "resolutions": [[16, 16]],
       "base": {)" + kBase + "}}");
     std::string command = "cd " + dir.string() + " && " + kBench + "sweep.json -o out --quiet > stdout.txt 2>&1";
     ASSERT_EQ(run(command), 0) << readFile(dir / "stdout.txt");

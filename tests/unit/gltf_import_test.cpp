@@ -360,8 +360,7 @@ TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
   testing::internal::CaptureStderr();
   loadGltf(dir / "not_read.gltf");
   std::string printed = testing::internal::GetCapturedStderr();
-  EXPECT_NE(printed.find("uses extension KHR_materials_unlit, which Lucent does not read: ignored"),
-            std::string::npos)
+  EXPECT_NE(printed.find("uses extension KHR_materials_unlit, which Lucent does not read: ignored"), std::string::npos)
       << printed;
   EXPECT_EQ(printed.find("KHR_lights_punctual"), std::string::npos) << printed;  // read, so not named
   EXPECT_NE(printed.find("vertex colours (COLOR_0) are not read"), std::string::npos) << printed;
