@@ -324,8 +324,9 @@ class Importer {
     return out;
   }
 
-  // KHR_texture_transform: offset, rotation (radians, counter-clockwise in the image) and scale of the texture
-  // coordinates, applied as translation * rotation * scale; a texCoord in the extension replaces the texture info's.
+  // KHR_texture_transform: offset, rotation (radians: the coordinates turn counter-clockwise, the image clockwise) and
+  // scale of the texture coordinates, applied as translation * rotation * scale; a texCoord in the extension replaces
+  // the texture info's.
   void readTextureTransform(const tinygltf::Value& value, TextureRef& out, int& texCoord,
                             const std::string& where) const {
     if (!value.IsObject()) error("{} KHR_texture_transform is not an object", where);
@@ -343,7 +344,12 @@ class Importer {
     };
     glm::vec2 offset = pair("offset", glm::vec2(0.0f)), scale = pair("scale", glm::vec2(1.0f));
     float rotation = value.Has("rotation") ? number(value.Get("rotation"), "rotation") : 0.0f;
-    if (value.Has("texCoord")) texCoord = static_cast<int>(number(value.Get("texCoord"), "texCoord"));
+    if (value.Has("texCoord")) {
+      float set = number(value.Get("texCoord"), "texCoord");
+      if (!(set >= 0.0f && set <= 255.0f && set == std::floor(set)))
+        error("{} KHR_texture_transform texCoord {} is not a texture coordinate set", where, set);
+      texCoord = static_cast<int>(set);
+    }
     float c = std::cos(rotation), s = std::sin(rotation);
     // The extension's matrix [[c, s, x], [-s, c, y]] times diag(scale, 1).
     out.uvRow0 = glm::vec3(c * scale.x, s * scale.y, offset.x);
