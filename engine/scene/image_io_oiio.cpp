@@ -75,11 +75,46 @@ class StderrCapture {
 };
 }  // namespace
 
-Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name) {
+namespace {
+// A JPEG as OpenImageIO gets it: without its metadata segments (APP1..APP13, APP15: Exif, XMP, ICC, IPTC, ...; and
+// comments). Only the pixels are used, and OpenImageIO's IPTC decoder copied past the end of a crafted APP13 segment
+// (ASan, found by the image fuzz target). APP0 (JFIF) and APP14 (Adobe: the colour transform) stay; from the first
+// scan on everything is copied as it is. checkJpegStructure has walked the same segments.
+std::vector<uint8_t> withoutJpegMetadata(const uint8_t* bytes, size_t size) {
+  std::vector<uint8_t> out(bytes, bytes + std::min<size_t>(size, 2));
+  size_t at = 2;
+  while (at + 3 < size) {
+    if (bytes[at] != 0xff || bytes[at + 1] == 0xff) {  // a stray or fill byte before a marker: dropped, as decoders do
+      ++at;
+      continue;
+    }
+    uint8_t marker = bytes[at + 1];
+    if (marker == 0xda || marker == 0xd9 || marker == 0x00 || marker == 0x01 || (marker >= 0xd0 && marker <= 0xd8))
+      break;  // scan data, the end, or markers without a length: copied as they are
+    size_t length = (size_t{bytes[at + 2]} << 8) | bytes[at + 3];
+    if (length < 2 || size - at < 2 + length) break;
+    bool metadata = (marker >= 0xe1 && marker <= 0xed) || marker == 0xef || marker == 0xfe;
+    if (!metadata) out.insert(out.end(), bytes + at, bytes + at + 2 + length);
+    at += 2 + length;
+  }
+  out.insert(out.end(), bytes + std::min(at, size), bytes + size);
+  return out;
+}
+}  // namespace
+
+Image decodeImage(const uint8_t* original, size_t originalSize, const std::string& name) {
+  const uint8_t* bytes = original;
+  size_t size = originalSize;
   const char* extension = sniffImageExtension(bytes, size);
   if (!extension) fail("{}: not a PNG or JPEG image", name);
   if (std::strcmp(extension, ".png") == 0) checkPngStructure(bytes, size, name);
-  if (std::strcmp(extension, ".jpg") == 0) checkJpegStructure(bytes, size, name);
+  std::vector<uint8_t> stripped;
+  if (std::strcmp(extension, ".jpg") == 0) {
+    checkJpegStructure(bytes, size, name);
+    stripped = withoutJpegMetadata(bytes, size);
+    bytes = stripped.data();
+    size = stripped.size();
+  }
   OIIO::Filesystem::IOMemReader reader(const_cast<uint8_t*>(bytes), size);
   // glTF textures carry straight (unassociated) alpha: keep it so, OIIO would otherwise premultiply.
   OIIO::ImageSpec config;

@@ -261,6 +261,20 @@ TEST(HostileInput, AJpegLargerThanItsDataCanCodeIsRefusedBeforeDecoding) {
   EXPECT_EQ(image.height, 8);
 }
 
+// Only a JPEG's pixels are used: its metadata segments never reach the decoder (OpenImageIO's IPTC decoder copied
+// past the end of a crafted APP13 segment; tests/fuzz/corpus/image/regression_iptc_app13_overread.jpg, run under
+// ASan by scripts/test). A real JPEG with a comment and a broken APP13 segment in front decodes to the same pixels.
+TEST(HostileInput, AJpegsMetadataDoesNotReachTheDecoder) {
+  std::string real = readFile(std::filesystem::path(LUCENT_SOURCE_DIR) / "tests/fuzz/corpus/image/8x8_rgb.jpg");
+  std::string comment = std::string("\xff\xfe\x00\x07", 4) + "hello";
+  std::string iptc = std::string("\xff\xed\x00\x10", 4) + "Photoshop 3.0" + std::string("\x00", 1);
+  std::string padded = real.substr(0, 2) + comment + iptc + real.substr(2);
+  Image a = decodeImage(reinterpret_cast<const uint8_t*>(real.data()), real.size(), "a.jpg");
+  Image b = decodeImage(reinterpret_cast<const uint8_t*>(padded.data()), padded.size(), "b.jpg");
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.rgba, b.rgba);
+}
+
 TEST(HostileInput, AnImageThatItsFormatRefusesIsNotHandedToOtherDecoders) {
   // A PNG whose chunks fit the file but whose header's CRC is wrong: OpenImageIO's ImageInput::open, once the PNG
   // reader refused it, tried every other reader, and the DPX reader read 2 KiB past the end of the memory buffer
