@@ -5,6 +5,7 @@ lucent_embed_files(LUCENT_EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_file
 add_library(lucent_engine STATIC
   core/file.cpp
   core/log.cpp
+  core/stderr_capture.cpp
   gl/debug.cpp
   gl/resources.cpp
   gl/timer.cpp

@@ -14,6 +14,7 @@ add_executable(lucent_unit_tests
   unit/hostile_input_test.cpp
   unit/bad_input_test.cpp
   unit/image_io_test.cpp
+  unit/stderr_capture_test.cpp
   unit/metrics_test.cpp
   unit/preprocessor_test.cpp
   unit/reference_test.cpp

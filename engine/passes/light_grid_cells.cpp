@@ -40,6 +40,9 @@ void LightGridCellsPass::declare(PassBuilder& b, const Frame& frame) const {
   uint64_t pool = LightGrid::pool(frame.settings, cellCount, frame.lightCount);
   b.read(Res::camera);
   b.read(sceneDepth(frame));
+  // What sizes the buffers below (and what a size past the driver's limits names).
+  const LightSettings& l = frame.settings.lights;
+  for (const int* field : {&l.tileSize, &l.clusterTileSize, &l.clusterSlices, &l.listCapacity}) b.setting(*field);
   b.create(Res::gridCells, buffer("light grid cells", cellCount * sizeof(gpu::LightGridCell)));
   b.create(Res::gridHeaders, buffer("light grid headers", cellCount * sizeof(glm::uvec4)));
   b.create(Res::gridBlocks, buffer("light grid scan blocks", 2 * ((cellCount + 1023) / 1024) * sizeof(uint32_t)));

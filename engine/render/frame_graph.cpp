@@ -116,11 +116,18 @@ GLint glLimit(GLenum name) {
   return value;
 }
 
-// What in `desc` this GL cannot hold, or "": texture sizes against GL_MAX_*_TEXTURE_SIZE, layers and samples.
-// Buffers are not held to GL_MAX_SHADER_STORAGE_BLOCK_SIZE: it bounds what a shader may assume of one binding, and
-// the light grid's cell lists pass llvmpipe's 128 MiB (146 MB at 2560x1024 with 128 slices) and render correctly
-// there (LightCullingTest.ClustersPastAMillionCellsScanInChunks).
+// What in `desc` this GL cannot hold, or "": texture sizes against GL_MAX_*_TEXTURE_SIZE, layers and samples;
+// buffers (every one is bound whole as a shader storage block) against GL_MAX_SHADER_STORAGE_BLOCK_SIZE, past which
+// the GL promises nothing of what a shader reads or writes (llvmpipe's is 128 MiB; NVIDIA's 2 GiB).
 std::string pastDriverLimit(const ResourceDesc& desc) {
+  if (desc.kind == ResourceDesc::Kind::buffer) {
+    GLint64 limit = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
+    if (limit > 0 && desc.bytes > static_cast<uint64_t>(limit))
+      return fmt::format("{} MiB, more than this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE ({} MiB)", desc.bytes >> 20,
+                         limit >> 20);
+    return "";
+  }
   if (desc.kind != ResourceDesc::Kind::texture) return "";
   const gl::TextureDesc& t = desc.texture;
   GLenum sizeLimit = t.target == GL_TEXTURE_3D ? GL_MAX_3D_TEXTURE_SIZE : GL_MAX_TEXTURE_SIZE;

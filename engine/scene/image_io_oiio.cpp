@@ -2,78 +2,18 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <cstring>
 
 #include "core/error.h"
 #include "core/file.h"
 #include "core/log.h"
+#include "core/stderr_capture.h"
 #include "scene/image_io.h"
 #include "scene/image_io_common.h"
 
 namespace lucent {
 
 const char* imageBackendName() { return "OpenImageIO " OIIO_VERSION_STRING; }
-
-namespace {
-// Lines joined by "; ", at most 300 characters: what a library wrote, for one line of Lucent's.
-std::string oneLine(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '\n' || c == '\r') {
-      if (!out.empty() && out.back() != ' ') out += "; ";
-    } else {
-      out += c;
-    }
-  }
-  while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
-  return out.size() > 300 ? out.substr(0, 300) + "..." : out;
-}
-
-// OpenImageIO's PNG reader leaves libpng's default handlers in place on some paths, and those print "libpng error:"
-// and "libpng warning:" lines to stderr themselves, before Lucent's own line. While a decoder runs, stderr goes to an
-// anonymous file instead; what it wrote is given back as one line, for an error or a warning that names the image.
-// (Scene loading decodes on one thread, so nothing else writes to stderr meanwhile.)
-class StderrCapture {
- public:
-  StderrCapture() {
-    std::fflush(stderr);
-    file_ = std::tmpfile();
-    saved_ = file_ ? dup(STDERR_FILENO) : -1;
-    if (saved_ >= 0) {
-      dup2(fileno(file_), STDERR_FILENO);
-    } else if (file_) {
-      std::fclose(file_);  // no capture: stderr stays as it is
-      file_ = nullptr;
-    }
-  }
-  StderrCapture(const StderrCapture&) = delete;
-  StderrCapture& operator=(const StderrCapture&) = delete;
-  ~StderrCapture() { text(); }
-  // What was written since the capture began, its lines joined by "; " (at most 300 characters); restores stderr.
-  std::string text() {
-    if (saved_ < 0) return captured_;
-    std::fflush(stderr);
-    dup2(saved_, STDERR_FILENO);
-    close(saved_);
-    saved_ = -1;
-    std::rewind(file_);
-    char buffer[512];
-    size_t n = std::fread(buffer, 1, sizeof(buffer), file_);
-    std::fclose(file_);
-    file_ = nullptr;
-    captured_ = oneLine(std::string(buffer, n));
-    return captured_;
-  }
-
- private:
-  FILE* file_ = nullptr;
-  int saved_ = -1;
-  std::string captured_;
-};
-}  // namespace
 
 namespace {
 // A JPEG as OpenImageIO gets it: without its metadata segments (APP1..APP13, APP15: Exif, XMP, ICC, IPTC, ...; and

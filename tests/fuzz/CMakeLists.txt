@@ -6,6 +6,7 @@ lucent_embed_files(LUCENT_FUZZ_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_fil
 add_library(lucent_fuzz_inputs STATIC
   ${PROJECT_SOURCE_DIR}/engine/core/file.cpp
   ${PROJECT_SOURCE_DIR}/engine/core/log.cpp
+  ${PROJECT_SOURCE_DIR}/engine/core/stderr_capture.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_loader.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_schema.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/image_io_common.cpp

@@ -197,6 +197,18 @@ TEST_F(FrameGraphTest, AResourcePastTheDriversLimitsIsRefusedBeforeAnythingIsAll
     b.create(Res::voxelAlbedo, texture3D("albedo", GL_RGBA8, size3D + 1));
   });
   EXPECT_NE(messageOf(deep).find("GL_MAX_3D_TEXTURE_SIZE"), std::string::npos);
+  // A storage buffer one byte past what one shader storage block may hold (llvmpipe: 128 MiB). Nothing is allocated:
+  // the check comes first, so the size costs nothing here.
+  GLint64 block = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
+  Harness large;
+  large.add("large", [&](PassBuilder& b, const Frame&) {
+    b.create(Res::gridList, buffer("lists", static_cast<size_t>(block) + 1));
+  });
+  EXPECT_NE(messageOf(large).find("GL_MAX_SHADER_STORAGE_BLOCK_SIZE"), std::string::npos);
+  Harness fits;
+  fits.add("fits", [&](PassBuilder& b, const Frame&) { b.create(Res::gridList, buffer("lists", 1 << 20)); });
+  EXPECT_EQ(messageOf(fits), "");
 }
 
 TEST_F(FrameGraphTest, RendererRefusesSettingsOutsideTheTable) {

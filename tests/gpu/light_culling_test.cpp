@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/error.h"
 #include "glsl/shared/light_grid.h"
 #include "gpu_test.h"
 #include "passes/lighting.h"
@@ -564,20 +565,43 @@ TEST_F(LightCullingTest, GridHeatMapHasNoBlackSurfaceWhereLightsAreEverywhere) {
 }
 
 TEST_F(LightCullingTest, ClustersPastAMillionCellsScanInChunks) {
-  // 16 px clusters x 128 slices at 2560x1024: 160 x 64 x 128 = 1.3M cells, 1280 blocks of the prefix sum, more than
-  // its block-offset phase takes in one step (1024): the chunked carry must be right, or lists land on each other.
+  // 16 px clusters x 128 slices at 2560x832: 160 x 52 x 128 = 1,064,960 cells, 1040 blocks of the prefix sum, more
+  // than its block-offset phase takes in one step (1024): the chunked carry must be right, or lists land on each
+  // other. (Their bounds, 112 B a cell, stay inside llvmpipe's 128 MiB storage block.)
   Scene scene = loadDefaultScene();
   Settings base = manyLights(200, 0.3f, "clustered");
   applySetting(base, "lights.clusterTileSize=16");
   applySetting(base, "lights.clusterSlices=128");
   applySetting(base, "lights.clusterOccupancy=false");  // every cluster takes lights: the offsets span the pool
   Renderer renderer(scene, base);
-  renderer.render(sceneCamera(scene, 0, 2.5f), 2560, 1024);
+  renderer.render(sceneCamera(scene, 0, 2560.0f / 832.0f), 2560, 832);
   EXPECT_GT(renderer.lightGrid().cellCount(), 1024u * 1024u);
   EXPECT_EQ(renderer.lightCullStats().counters.x, 0u);  // nothing overflowed: the lists below are all real
   ImageRGBA32F clustered = renderer.readHdr();
   applySetting(base, "lights.culling=brute-force");
-  expectSameImage(clustered, render(scene, base, 2560, 1024));
+  expectSameImage(clustered, render(scene, base, 2560, 832));
+}
+
+// The light lists' pool at a capacity the settings allow (up to 1 GiB) but past what one shader storage block may
+// hold (llvmpipe: 128 MiB): refused before allocating, naming the setting. 4200 lights x 8 x 8 x 128 clusters ask
+// for 34 M entries.
+TEST_F(LightCullingTest, AListPoolPastTheStorageBlockLimitIsRefusedNamingItsSetting) {
+  GLint64 block = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
+  ASSERT_LT(block, GLint64{4200} * 8 * 8 * 128 * 4) << "this GL's storage blocks hold the pool asked for";
+  Scene scene = loadDefaultScene();
+  Settings settings = manyLights(4200, 0.2f, "clustered");
+  applySetting(settings, "lights.clusterTileSize=16");
+  applySetting(settings, "lights.clusterSlices=128");
+  applySetting(settings, "lights.listCapacity=" + std::to_string(block / 4 + 1024));
+  try {
+    render(scene, settings, 128, 128);
+    ADD_FAILURE() << "a pool past the limit was allocated";
+  } catch (const Error& error) {
+    std::string message = error.what();
+    EXPECT_NE(message.find("GL_MAX_SHADER_STORAGE_BLOCK_SIZE"), std::string::npos) << message;
+    EXPECT_NE(message.find("lights.listCapacity"), std::string::npos) << message;
+  }
 }
 
 }  // namespace
