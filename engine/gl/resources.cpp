@@ -94,6 +94,12 @@ Texture::Texture(std::string_view label, const TextureDesc& desc) : desc_(desc) 
   liveBytes += static_cast<int64_t>(bytes_);
 }
 
+uint64_t storageBlockLimit() {
+  GLint64 limit = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
+  return limit > 0 ? static_cast<uint64_t>(limit) : UINT64_MAX;
+}
+
 size_t storageBytes(const TextureDesc& desc) {
   size_t texelBytes = bytesPerTexel(desc.format), bytes = 0;
   for (int level = 0; level < desc.levels; ++level) {

@@ -56,6 +56,9 @@ struct TextureDesc {
 int mipLevelCount(int width, int height, int depth = 1);
 size_t bytesPerTexel(GLenum format);
 size_t storageBytes(const TextureDesc& desc);  // every level and sample
+// GL_MAX_SHADER_STORAGE_BLOCK_SIZE: past it the GL promises nothing of what a shader reads or writes in one binding
+// (llvmpipe: 128 MiB; NVIDIA: 2 GiB). Every buffer Lucent binds, it binds whole as a shader storage block.
+uint64_t storageBlockLimit();
 
 class Texture {
  public:

@@ -117,13 +117,10 @@ GLint glLimit(GLenum name) {
 }
 
 // What in `desc` this GL cannot hold, or "": texture sizes against GL_MAX_*_TEXTURE_SIZE, layers and samples;
-// buffers (every one is bound whole as a shader storage block) against GL_MAX_SHADER_STORAGE_BLOCK_SIZE, past which
-// the GL promises nothing of what a shader reads or writes (llvmpipe's is 128 MiB; NVIDIA's 2 GiB).
+// buffers against GL_MAX_SHADER_STORAGE_BLOCK_SIZE (gl::storageBlockLimit).
 std::string pastDriverLimit(const ResourceDesc& desc) {
   if (desc.kind == ResourceDesc::Kind::buffer) {
-    GLint64 limit = 0;
-    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
-    if (limit > 0 && desc.bytes > static_cast<uint64_t>(limit))
+    if (uint64_t limit = gl::storageBlockLimit(); desc.bytes > limit)
       return fmt::format("{} MiB, more than this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE ({} MiB)", desc.bytes >> 20,
                          limit >> 20);
     return "";

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <tuple>
 
+#include "core/error.h"
 #include "core/log.h"
 #include "glsl/shared/bindings.h"
 #include "render/draw_chunks.h"
@@ -77,6 +79,16 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       meshChunks[m].push_back(chunkPrimitive(scene.vertices, indices, primitive));
   static const Vertex noVertex{};
   static const uint32_t noIndex = 0;
+  // The visibility, material and voxelization passes read both as storage blocks.
+  const uint64_t limit = gl::storageBlockLimit();
+  for (auto [what, count, bytes] :
+       {std::tuple{"vertices", scene.vertices.size(), scene.vertices.size() * sizeof(Vertex)},
+        std::tuple{"indices", indices.size(), indices.size() * sizeof(uint32_t)}})
+    if (bytes > limit)
+      fail(
+          "{}: {} {} take {} MiB, more than this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE ({} MiB) that the passes read "
+          "them through",
+          scene.name, count, what, bytes >> 20, limit >> 20);
   vertexBuffer_ = gl::Buffer("scene vertices", std::max<size_t>(scene.vertices.size(), 1) * sizeof(Vertex),
                              scene.vertices.empty() ? &noVertex : scene.vertices.data(), 0);
   indexBuffer_ = gl::Buffer("scene indices", std::max<size_t>(indices.size(), 1) * sizeof(uint32_t),

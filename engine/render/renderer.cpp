@@ -42,6 +42,9 @@ void Renderer::invalidateLighting() {
   lights_ = buildLights(scene_, settings_);
   static const gpu::GpuLight noLight{};
   const std::vector<gpu::GpuLight>& l = lights_.lights;
+  if (uint64_t limit = gl::storageBlockLimit(); l.size() * sizeof(gpu::GpuLight) > limit)
+    fail("{}: {} lights take {} MiB, more than this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE ({} MiB)", scene_.name,
+         l.size(), (l.size() * sizeof(gpu::GpuLight)) >> 20, limit >> 20);
   lightBuffer_ =
       gl::Buffer("lights", std::max<size_t>(l.size(), 1) * sizeof(gpu::GpuLight), l.empty() ? &noLight : l.data(), 0);
   changed_.push_back(Res::lights);

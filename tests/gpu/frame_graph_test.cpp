@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "gpu_test.h"
 #include "render/frame_graph.h"
+#include "render/gpu_scene.h"
 #include "render/lights.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
@@ -206,6 +207,18 @@ TEST_F(FrameGraphTest, AResourcePastTheDriversLimitsIsRefusedBeforeAnythingIsAll
     b.create(Res::gridList, buffer("lists", static_cast<size_t>(block) + 1));
   });
   EXPECT_NE(messageOf(large).find("GL_MAX_SHADER_STORAGE_BLOCK_SIZE"), std::string::npos);
+  // The scene's own buffers, read by the visibility and voxelization passes as storage blocks: checked before upload.
+  Scene huge;
+  huge.name = "huge";
+  huge.vertices.resize(static_cast<size_t>(block) / sizeof(Vertex) + 1);
+  try {
+    GpuScene gpuScene(huge);
+    ADD_FAILURE() << "vertices past the limit were uploaded";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("huge: " + std::to_string(huge.vertices.size()) + " vertices"),
+              std::string::npos)
+        << error.what();
+  }
   Harness fits;
   fits.add("fits", [&](PassBuilder& b, const Frame&) { b.create(Res::gridList, buffer("lists", 1 << 20)); });
   EXPECT_EQ(messageOf(fits), "");
