@@ -3,6 +3,7 @@ lucent_embed_files(LUCENT_EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_file
                    ${LUCENT_GLSL_FILES} ${PROJECT_SOURCE_DIR}/assets/cornell_box.gltf)
 
 add_library(lucent_engine STATIC
+  api/lucent.cpp
   core/file.cpp
   core/log.cpp
   core/stderr_capture.cpp
@@ -76,8 +77,40 @@ else()
 endif()
 
 # "glsl/shared/x.h" from C++ and "shared/x.h" from inside glsl/ both resolve.
-target_include_directories(lucent_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
-                                                ${PROJECT_SOURCE_DIR}/glsl)
+# Installed, the public headers keep these paths under include/lucent (below).
+target_include_directories(lucent_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/glsl> $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/lucent>
+  $<INSTALL_INTERFACE:include/lucent/glsl>)
 target_link_libraries(lucent_engine PUBLIC PkgConfig::EPOXY PkgConfig::GLFW glm::glm fmt::fmt
                                      PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json lucent_warnings)
 target_compile_definitions(lucent_engine PUBLIC GLM_FORCE_XYZW_ONLY)
+if(LUCENT_SANITIZE)  # a program linking the sanitized library links the sanitizers' runtimes too
+  target_link_options(lucent_engine INTERFACE -fsanitize=address,undefined)
+endif()
+
+# `cmake --install`: the engine library, the public headers (api/lucent.h as <lucent/lucent.h> and the few it
+# includes: context, scene, glTF loading, camera, settings, image I/O, errors), the shaders (embedded in the library;
+# LUCENT_GLSL_DIR may point at the copy) and a CMake package: find_package(Lucent) gives Lucent::engine
+# (examples/embed).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(lucent_engine PROPERTIES EXPORT_NAME engine)
+install(TARGETS lucent_engine lucent_warnings EXPORT LucentTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES api/lucent.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lucent)
+foreach(header core/error.h platform/gl_context.h render/camera.h render/settings.h scene/scene.h
+               scene/gltf_loader.h scene/image_io.h)
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lucent/${folder})
+endforeach()
+install(FILES ${PROJECT_SOURCE_DIR}/glsl/shared/types.h ${PROJECT_SOURCE_DIR}/glsl/shared/lang.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lucent/glsl/shared)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/glsl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lucent/glsl)
+install(EXPORT LucentTargets NAMESPACE Lucent:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Lucent)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/LucentConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/LucentConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Lucent)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/LucentConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/LucentConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/LucentConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Lucent)
