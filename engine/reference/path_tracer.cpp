@@ -38,6 +38,7 @@ struct WorldVertex {
   glm::vec3 position, normal;
   glm::vec4 tangent;
   glm::vec2 texcoord;
+  glm::vec4 color{1.0f};  // COLOR_0, which multiplies the base colour
 };
 
 struct Triangle {
@@ -239,13 +240,21 @@ struct PathTracer::Impl {
     return (1.0f - u - v) * a.texcoord + u * b.texcoord + v * c.texcoord;
   }
 
+  glm::vec4 colorAt(const Triangle& tri, float u, float v) const {
+    const WorldVertex& a = vertices[tri.vertices[0]];
+    const WorldVertex& b = vertices[tri.vertices[1]];
+    const WorldVertex& c = vertices[tri.vertices[2]];
+    return (1.0f - u - v) * a.color + u * b.color + v * c.color;
+  }
+
   // Whether a ray stops at barycentric (u, v): alpha-masked materials cut out where alpha < cutoff; blended ones
   // stop a ray with probability alpha (stochastic transparency, `random` uniform in [0, 1)), which on average
   // composites them over what lies behind as alpha blending does.
   bool opaqueAt(const Triangle& tri, float u, float v, float random) const {
     const Material& m = *tri.material;
     if (m.alphaMode == AlphaMode::opaque) return true;
-    float alpha = m.baseColorFactor.w * sampleTexture(m.baseColor, texcoordAt(tri, u, v), true).w;
+    float alpha =
+        colorAt(tri, u, v).w * m.baseColorFactor.w * sampleTexture(m.baseColor, texcoordAt(tri, u, v), true).w;
     return m.alphaMode == AlphaMode::mask ? alpha >= m.alphaCutoff : random < alpha;
   }
 
@@ -340,7 +349,7 @@ struct PathTracer::Impl {
     s.geometricNormal = front ? ng : -ng;
     s.shadingNormal = front ? N : -N;
 
-    glm::vec4 base = m.baseColorFactor * sampleTexture(m.baseColor, uv, true);
+    glm::vec4 base = colorAt(tri, hit.u, hit.v) * m.baseColorFactor * sampleTexture(m.baseColor, uv, true);
     s.baseColor = glm::vec3(base);
     glm::vec4 mr = sampleTexture(m.metallicRoughness, uv, false);  // glTF: roughness in G, metallic in B
     s.roughness = std::clamp(m.roughness * mr.y, 0.0f, 1.0f);
@@ -501,6 +510,8 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
       if (static_cast<size_t>(primitive.firstVertex) + primitive.vertexCount > scene.vertices.size() ||
           static_cast<size_t>(primitive.firstIndex) + primitive.indexCount > scene.indices.size())
         fail("{}: a primitive of mesh {} lies outside the scene's vertex or index arrays", scene.source, node.mesh);
+      if (!scene.colors.empty() && scene.colors.size() != scene.vertices.size())
+        fail("{}: {} vertex colours for {} vertices", scene.source, scene.colors.size(), scene.vertices.size());
       uint32_t base = static_cast<uint32_t>(vertices.size());
       for (uint32_t i = 0; i < primitive.vertexCount; ++i) {
         const Vertex& v = scene.vertices[primitive.firstVertex + i];
@@ -509,6 +520,11 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
         out.normal = normalMatrix * v.normal;
         out.tangent = glm::vec4(linear * glm::vec3(v.tangent), v.tangent.w);
         out.texcoord = v.texcoord;
+        if (!scene.colors.empty()) {
+          // Decoded as the GPU's normalized RGBA8 attribute is: byte / 255.
+          uint32_t packed = scene.colors[primitive.firstVertex + i];
+          for (int c = 0; c < 4; ++c) out.color[c] = static_cast<float>((packed >> (8 * c)) & 0xffu) / 255.0f;
+        }
         vertices.push_back(out);
       }
       const Material* material = &materialOf(primitive.material);

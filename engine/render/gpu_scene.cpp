@@ -79,8 +79,11 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       meshChunks[m].push_back(chunkPrimitive(scene.vertices, indices, primitive));
   static const Vertex noVertex{};
   static const uint32_t noIndex = 0;
-  // The visibility, material and voxelization passes read both as storage blocks.
+  // The visibility, material and voxelization passes read both as storage blocks (and the vertex colours, a twelfth
+  // of the vertices' bytes).
   const uint64_t limit = gl::storageBlockLimit();
+  if (!scene.colors.empty() && scene.colors.size() != scene.vertices.size())
+    fail("{}: {} vertex colours for {} vertices", scene.name, scene.colors.size(), scene.vertices.size());
   for (auto [what, count, bytes] :
        {std::tuple{"vertices", scene.vertices.size(), scene.vertices.size() * sizeof(Vertex)},
         std::tuple{"indices", indices.size(), indices.size() * sizeof(uint32_t)}})
@@ -93,6 +96,10 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
                              scene.vertices.empty() ? &noVertex : scene.vertices.data(), 0);
   indexBuffer_ = gl::Buffer("scene indices", std::max<size_t>(indices.size(), 1) * sizeof(uint32_t),
                             indices.empty() ? &noIndex : indices.data(), 0);
+  // Vertex colours: one per vertex, or where the scene has none one white read by every vertex (stride 0).
+  static const uint32_t white = 0xffffffffu;
+  colorBuffer_ = gl::Buffer("scene vertex colours", std::max<size_t>(scene.colors.size(), 1) * sizeof(uint32_t),
+                            scene.colors.empty() ? &white : scene.colors.data(), 0);
   vertexArray_ = gl::VertexArray("scene vertex array");
   GLuint vao = vertexArray_.get();
   glVertexArrayVertexBuffer(vao, 0, vertexBuffer_.get(), 0, sizeof(Vertex));
@@ -106,6 +113,10 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   attribute(LUCENT_ATTR_NORMAL, 3, offsetof(Vertex, normal));
   attribute(LUCENT_ATTR_TANGENT, 4, offsetof(Vertex, tangent));
   attribute(LUCENT_ATTR_TEXCOORD, 2, offsetof(Vertex, texcoord));
+  glVertexArrayVertexBuffer(vao, 1, colorBuffer_.get(), 0, scene.colors.empty() ? 0 : sizeof(uint32_t));
+  glEnableVertexArrayAttrib(vao, LUCENT_ATTR_COLOR);
+  glVertexArrayAttribFormat(vao, LUCENT_ATTR_COLOR, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0);
+  glVertexArrayAttribBinding(vao, LUCENT_ATTR_COLOR, 1);
 
   // Samplers and textures (only images some material uses, in the colour space that use needs).
   defaultSampler_ = gl::Sampler("default sampler");

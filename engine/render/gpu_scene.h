@@ -62,6 +62,7 @@ class GpuScene {
   size_t materialCount() const { return materialTextures_.size(); }  // GpuMaterial entries (at least 1)
   const gl::Buffer& vertexBuffer() const { return vertexBuffer_; }   // Vertex array (the compute voxelizer reads it)
   const gl::Buffer& indexBuffer() const { return indexBuffer_; }
+  const gl::Buffer& colorBuffer() const { return colorBuffer_; }  // Scene::colors, or one white (lib/vertex_color.glsl)
 
   size_t geometryBytes() const { return vertexBuffer_.bytes() + indexBuffer_.bytes(); }
   size_t textureBytes() const;
@@ -86,7 +87,7 @@ class GpuScene {
   GLuint texture(int image, bool srgb);
 
   const Scene& scene_;
-  gl::Buffer vertexBuffer_, indexBuffer_, drawBuffer_, materialBuffer_;
+  gl::Buffer vertexBuffer_, indexBuffer_, colorBuffer_, drawBuffer_, materialBuffer_;
   gl::VertexArray vertexArray_;
   std::map<std::pair<int, bool>, gl::Texture> textures_;
   gl::Texture white_, flatNormal_;

@@ -34,6 +34,7 @@ constexpr float kMinMagnification = 1e-6f;
 
 // Quoted input in a message is cut to this many characters (a data uri can be hundreds of megabytes).
 constexpr size_t kQuotedLength = 80;
+constexpr uint32_t kOpaqueWhite = 0xffffffffu;  // a vertex colour that changes nothing
 
 std::string shortened(const std::string& text) {
   if (text.size() <= kQuotedLength) return text;
@@ -569,6 +570,22 @@ class Importer {
     });
     bool hasTexcoords = readAttribute("TEXCOORD_0", TINYGLTF_TYPE_VEC2, 2,
                                       [](Vertex& vertex, const float* v) { vertex.texcoord = glm::vec2(v[0], v[1]); });
+    std::vector<uint32_t> colors;
+    if (auto color = in.attributes.find("COLOR_0"); color != in.attributes.end()) {
+      bool known = color->second >= 0 && static_cast<size_t>(color->second) < model_.accessors.size();
+      int type = known ? model_.accessors[static_cast<size_t>(color->second)].type : TINYGLTF_TYPE_VEC4;
+      if (type != TINYGLTF_TYPE_VEC3 && type != TINYGLTF_TYPE_VEC4) error("{} COLOR_0 must be VEC3 or VEC4", where);
+      colors.assign(vertexCount, kOpaqueWhite);
+      // Colours lie in [0, 1] (float, or normalized 8- and 16-bit integers): other values are clamped to it.
+      readAttribute("COLOR_0", type, type == TINYGLTF_TYPE_VEC3 ? 3 : 4, [&](Vertex& vertex, const float* v) {
+        uint32_t packed = 0;
+        for (int c = 0; c < 4; ++c) {
+          float value = c == 3 && type == TINYGLTF_TYPE_VEC3 ? 1.0f : std::clamp(v[c], 0.0f, 1.0f);
+          packed |= static_cast<uint32_t>(std::lround(value * 255.0f)) << (8 * c);
+        }
+        colors[static_cast<size_t>(&vertex - vertices.data())] = packed;
+      });
+    }
 
     std::vector<uint32_t> indices;
     if (in.indices >= 0) {
@@ -626,6 +643,12 @@ class Importer {
     }
     out.firstIndex = static_cast<uint32_t>(scene_.indices.size());
     out.indexCount = static_cast<uint32_t>(indices.size());
+    // Vertex colours for every vertex once any primitive has them (white for the others), none otherwise.
+    if (!colors.empty() || !scene_.colors.empty()) {
+      scene_.colors.resize(scene_.vertices.size(), kOpaqueWhite);  // the vertices before the first coloured one
+      if (colors.empty()) colors.assign(vertexCount, kOpaqueWhite);
+      scene_.colors.insert(scene_.colors.end(), colors.begin(), colors.end());
+    }
     scene_.vertices.insert(scene_.vertices.end(), vertices.begin(), vertices.end());
     scene_.indices.insert(scene_.indices.end(), indices.begin(), indices.end());
     mesh.primitives.push_back(out);
@@ -886,19 +909,15 @@ class Importer {
   }
 
   // What the file holds that Lucent does not read yet says so, once per kind (docs/GLTF.md): an extension it uses
-  // (a required one was refused before parsing), vertex colours, morph targets, skins, animations.
+  // (a required one was refused before parsing), morph targets, skins, animations.
   void warnAboutWhatIsNotRead() const {
     for (const std::string& extension : model_.extensionsUsed)
       if (!kSupportedExtensions.count(extension))
         log(LogLevel::warning, "{}: uses extension {}, which Lucent does not read: ignored", file_,
             shortened(extension));
-    bool colors = false, targets = false;
+    bool targets = false;
     for (const tinygltf::Mesh& mesh : model_.meshes)
-      for (const tinygltf::Primitive& primitive : mesh.primitives) {
-        colors = colors || primitive.attributes.count("COLOR_0") > 0;
-        targets = targets || !primitive.targets.empty();
-      }
-    if (colors) log(LogLevel::warning, "{}: vertex colours (COLOR_0) are not read: ignored", file_);
+      for (const tinygltf::Primitive& primitive : mesh.primitives) targets = targets || !primitive.targets.empty();
     if (targets) log(LogLevel::warning, "{}: morph targets are not read: the meshes keep their base shape", file_);
     if (!model_.skins.empty())
       log(LogLevel::warning, "{}: {} skin(s) are not read: the meshes keep their bind pose", file_,

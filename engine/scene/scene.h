@@ -126,6 +126,9 @@ struct Scene {
   std::string name;    // file stem, used for output names
   std::string source;  // the file it came from ("<built-in>" for the default scene)
   std::vector<Vertex> vertices;
+  // COLOR_0 per vertex (linear RGBA8, red in the low byte; white where a primitive has none), which multiplies the
+  // material's base colour; empty when no primitive has vertex colours (then nothing is stored or uploaded).
+  std::vector<uint32_t> colors;
   std::vector<uint32_t> indices;
   std::vector<Mesh> meshes;
   std::vector<Material> materials;

@@ -27,9 +27,11 @@ struct MaterialSample {
   vec3 emissive;   // emitted radiance
 };
 
-MaterialSample sampleMaterial(GpuMaterial material, vec3 normal, vec4 tangent, vec2 texcoord, bool frontFacing) {
+// vertexColor: COLOR_0 (white where the mesh has none), which multiplies the base colour as glTF defines it.
+MaterialSample sampleMaterial(GpuMaterial material, vec3 normal, vec4 tangent, vec2 texcoord, vec4 vertexColor,
+                              bool frontFacing) {
   MaterialSample m;
-  m.baseColor = material.baseColorFactor * LUCENT_MATERIAL_TEXTURE(baseColorTexture, LUCENT_TEX_BASE_COLOR, texcoord);
+  m.baseColor = vertexColor * material.baseColorFactor * LUCENT_MATERIAL_TEXTURE(baseColorTexture, LUCENT_TEX_BASE_COLOR, texcoord);
   vec3 N = normalize(normal);
   // Normal mapping only where the material has a normal texture: 8-bit "flat" (128, 128, 255) is not exactly flat.
   if ((material.flags.z & (1u << 2)) != 0u) {

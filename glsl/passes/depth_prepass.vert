@@ -5,12 +5,15 @@
 
 layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
 layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
+layout(location = LUCENT_ATTR_COLOR) in vec4 inColor;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
 out vec2 texcoord;
+out float oneMinusAlpha;  // 1 - COLOR_0's alpha, which multiplies the base colour's (lib/vertex_color.glsl)
 invariant gl_Position;
 
 void main() {
   texcoord = inTexcoord;
+  oneMinusAlpha = 1.0 - inColor.a;
   gl_Position = frame.viewProjection * (draws[drawIndex].model * vec4(inPosition, 1.0));
 }

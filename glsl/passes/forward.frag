@@ -36,13 +36,14 @@ in VertexOut {
   centroid vec4 tangent;
   centroid vec2 texcoord;
   centroid vec3 position;
+  centroid vec4 oneMinusColor;
 } vin;
 
 layout(location = LUCENT_OUT_COLOR) out vec4 outColor;  // premultiplied linear radiance, alpha
 
 void main() {
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  MaterialSample m = sampleMaterial(material, vin.normal, vin.tangent, vin.texcoord, gl_FrontFacing);
+  MaterialSample m = sampleMaterial(material, vin.normal, vin.tangent, vin.texcoord, 1.0 - vin.oneMinusColor, gl_FrontFacing);
   if (material.flags.x == LUCENT_ALPHA_MASK && m.baseColor.a < material.emissive.w) discard;
   vec3 position = vin.position;
   vec3 V = frame.cameraPosition.w > 0.0 ? -frame.cameraPosition.xyz : normalize(frame.cameraPosition.xyz - position);

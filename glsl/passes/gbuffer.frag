@@ -12,6 +12,7 @@ in VertexOut {
   vec4 tangent;
   vec2 texcoord;
   vec3 position;
+  vec4 oneMinusColor;
 } vin;
 
 layout(location = LUCENT_OUT_GBUFFER_ALBEDO) out vec4 outAlbedo;    // rgb base colour (sRGB-encoded storage), a occlusion
@@ -26,7 +27,7 @@ layout(location = LUCENT_OUT_FRAGMENT_DEPTH) out float outFragmentDepth;
 
 void main() {
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  MaterialSample m = sampleMaterial(material, vin.normal, vin.tangent, vin.texcoord, gl_FrontFacing);
+  MaterialSample m = sampleMaterial(material, vin.normal, vin.tangent, vin.texcoord, 1.0 - vin.oneMinusColor, gl_FrontFacing);
   if (material.flags.x == LUCENT_ALPHA_MASK && m.baseColor.a < material.emissive.w) discard;
   outAlbedo = vec4(m.baseColor.rgb, m.occlusion);
   outNormal = vec4(encodeOctahedral(m.N), m.roughness, m.metallic);

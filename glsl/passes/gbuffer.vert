@@ -8,6 +8,7 @@ layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
 layout(location = LUCENT_ATTR_NORMAL) in vec3 inNormal;
 layout(location = LUCENT_ATTR_TANGENT) in vec4 inTangent;
 layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
+layout(location = LUCENT_ATTR_COLOR) in vec4 inColor;
 
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
@@ -23,6 +24,7 @@ out VertexOut {
   LUCENT_INTERPOLATION vec4 tangent;
   LUCENT_INTERPOLATION vec2 texcoord;
   LUCENT_INTERPOLATION vec3 position;
+  LUCENT_INTERPOLATION vec4 oneMinusColor;  // COLOR_0, as 1 - colour (lib/vertex_color.glsl)
 } vout;
 
 void main() {
@@ -32,5 +34,6 @@ void main() {
   vout.tangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
   vout.texcoord = inTexcoord;
   vout.position = world.xyz / world.w;
+  vout.oneMinusColor = 1.0 - inColor;
   gl_Position = frame.viewProjection * world;
 }

@@ -11,6 +11,7 @@
 #include "lib/packing.glsl"
 #include "lib/material.glsl"
 #include "lib/visibility.glsl"
+#include "lib/vertex_color.glsl"
 
 layout(local_size_x = LUCENT_BIN_GROUP, local_size_y = LUCENT_BIN_GROUP) in;
 
@@ -72,13 +73,17 @@ void main() {
   materialUvDx = materialUvDy = vec2(0.0);
   vec3 N = vec3(0.0, 0.0, 1.0);
   vec4 T = vec4(1.0, 0.0, 0.0, 1.0);
+  vec4 color = vec4(1.0);
   bool frontFacing = true;
   if (surface) {
     vec3 world[3], normal[3];
     vec4 tangent[3];
     vec2 uv[3];
+    vec4 colors[3];
     for (int k = 0; k < 3; ++k) {
-      uint base = (indexData[draw.indices.y + 3u * vis.y + uint(k)] + draw.indices.z) * 12u;
+      uint vertex = indexData[draw.indices.y + 3u * vis.y + uint(k)] + draw.indices.z;
+      uint base = vertex * 12u;
+      colors[k] = 1.0 - vertexColor(vertex);  // lib/vertex_color.glsl: interpolated as 1 - colour
       vec4 w = draw.model * vec4(vertexVec3(base, 0u), 1.0);  // gbuffer.vert's expressions
       world[k] = w.xyz / w.w;
       normal[k] = mat3(draw.normalMatrix) * vertexVec3(base, 3u);
@@ -97,12 +102,13 @@ void main() {
     materialUvDy = (uv[1] - uv[0]) * (by.x - b.x) + (uv[2] - uv[0]) * (by.y - b.y);
     N = normal[0] * weights.x + normal[1] * weights.y + normal[2] * weights.z;
     T = tangent[0] * weights.x + tangent[1] * weights.y + tangent[2] * weights.z;
+    color = 1.0 - (colors[0] * weights.x + colors[1] * weights.y + colors[2] * weights.z);
     // The rasterizer's gl_FrontFacing: counter-clockwise in window space, i.e. the winding's normal facing the eye.
     vec3 toEye = frame.cameraPosition.w > 0.0 ? -frame.cameraPosition.xyz : frame.cameraPosition.xyz - world[0];
     frontFacing = dot(n, toEye) > 0.0;
   }
 
-  MaterialSample m = sampleMaterial(material, N, T, texcoord, frontFacing);
+  MaterialSample m = sampleMaterial(material, N, T, texcoord, color, frontFacing);
   if (!mine) return;
   vec3 srgb = mix(12.92 * m.baseColor.rgb, 1.055 * pow(m.baseColor.rgb, vec3(1.0 / 2.4)) - 0.055,
                   greaterThan(m.baseColor.rgb, vec3(0.0031308)));

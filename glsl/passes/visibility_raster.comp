@@ -43,6 +43,7 @@
 // up (what gbuffer_resolve.comp uses for the G-buffer).
 #include "lib/common.glsl"
 #include "lib/visibility.glsl"
+#include "lib/vertex_color.glsl"
 
 #if defined(LUCENT_RASTER_TILES) || defined(LUCENT_RASTER_RESOLVE) || defined(LUCENT_RASTER_EXPAND)
 layout(local_size_x = 16, local_size_y = 16) in;
@@ -93,7 +94,7 @@ bool covers(float e, vec2 a, vec2 b) {
 
 struct Window {
   vec4 v[3];  // window x, y, reversed depth, 1/w
-  vec2 uv[3];
+  vec3 uv[3];  // texcoord (xy) and 1 - COLOR_0's alpha (z; lib/vertex_color.glsl), both for the alpha test
   uint id;
 };
 
@@ -106,8 +107,8 @@ ivec4 pixelBox(Window w) {
   return ivec4(first, last);
 }
 
-// The texcoord at a window point (perspective-correct) from its edge values.
-vec2 texcoordAt(Window w, vec2 p) {
+// The texcoord and 1 - vertex alpha at a window point (perspective-correct) from its edge values.
+vec3 texcoordAt(Window w, vec2 p) {
   vec3 e = vec3(edge(w.v[1].xy, w.v[2].xy, p), edge(w.v[2].xy, w.v[0].xy, p), edge(w.v[0].xy, w.v[1].xy, p));
   vec3 q = e * vec3(w.v[0].w, w.v[1].w, w.v[2].w);
   q /= q.x + q.y + q.z;
@@ -117,10 +118,11 @@ vec2 texcoordAt(Window w, vec2 p) {
 bool alphaPasses(Window w, vec2 p) {
 #ifdef LUCENT_ALPHA_MASKED
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  vec2 uv = texcoordAt(w, p);
-  vec2 dx = texcoordAt(w, p + vec2(1.0, 0.0)) - uv, dy = texcoordAt(w, p + vec2(0.0, 1.0)) - uv;
+  vec3 at = texcoordAt(w, p);
+  vec2 uv = at.xy;
+  vec2 dx = texcoordAt(w, p + vec2(1.0, 0.0)).xy - uv, dy = texcoordAt(w, p + vec2(0.0, 1.0)).xy - uv;
   const uint slot = LUCENT_TEX_BASE_COLOR;
-  float alpha = material.baseColorFactor.a * textureGrad(baseColorTexture, materialUv(material, slot, uv),
+  float alpha = (1.0 - at.z) * material.baseColorFactor.a * textureGrad(baseColorTexture, materialUv(material, slot, uv),
                                                          materialUvDelta(material, slot, dx),
                                                          materialUvDelta(material, slot, dy)).a;
   return alpha >= material.emissive.w;
@@ -169,7 +171,8 @@ Window loadListed(uint record) {
   RasterTriangle t = listed[record];
   Window w;
   w.v = vec4[3](t.v0, t.v1, t.v2);
-  w.uv = vec2[3](t.uv01.xy, t.uv01.zw, uintBitsToFloat(t.extra.xy));
+  vec3 z = unpackUnorm4x8(t.extra.w).xyz;
+  w.uv = vec3[3](vec3(t.uv01.xy, z.x), vec3(t.uv01.zw, z.y), vec3(uintBitsToFloat(t.extra.xy), z.z));
   w.id = t.extra.z;
   return w;
 }
@@ -266,7 +269,7 @@ void rasterize(Window w, bool cullBack) {
     vec4 v = w.v[1];  // double-sided: the back face, counter-clockwise (each edge exactly reversed)
     w.v[1] = w.v[2];
     w.v[2] = v;
-    vec2 uv = w.uv[1];
+    vec3 uv = w.uv[1];
     w.uv[1] = w.uv[2];
     w.uv[2] = uv;
     area = edge(w.v[0].xy, w.v[1].xy, w.v[2].xy);
@@ -276,8 +279,10 @@ void rasterize(Window w, bool cullBack) {
   uint pixels = uint(box.z - box.x + 1) * uint(box.w - box.y + 1);
   uint record = pixels <= uint(LUCENT_RASTER_SMALL) ? NONE : atomicAdd(counters[rasterPass.y].counts.x, 1u);
   if (record < rasterPass.z) {
-    listed[record] = RasterTriangle(w.v[0], w.v[1], w.v[2], vec4(w.uv[0], w.uv[1]),
-                                    uvec4(floatBitsToUint(w.uv[2]), w.id, 0u));
+    // 1 - the vertex alphas in 8 bits, as the scene stores them.
+    listed[record] = RasterTriangle(w.v[0], w.v[1], w.v[2], vec4(w.uv[0].xy, w.uv[1].xy),
+                                    uvec4(floatBitsToUint(w.uv[2].xy), w.id,
+                                          packUnorm4x8(vec4(w.uv[0].z, w.uv[1].z, w.uv[2].z, 0.0))));
     return;
   }
   if (record != NONE) atomicAdd(counters[rasterPass.y].counts.z, 1u);
@@ -287,7 +292,7 @@ void rasterize(Window w, bool cullBack) {
   for (int k = 0; k < size.x * size.y; ++k) fragment(w, area, box.xy + ivec2(k % size.x, k / size.x));
 }
 
-Window toWindow(vec4 c0, vec4 c1, vec4 c2, vec2 uv[3], uint id) {
+Window toWindow(vec4 c0, vec4 c1, vec4 c2, vec3 uv[3], uint id) {
   vec4 c[3] = vec4[3](c0, c1, c2);
   Window w;
   for (int k = 0; k < 3; ++k) {
@@ -312,19 +317,20 @@ vec4 clipPlane(int i) {
   return vec4(0.0, 1.0, 0.0, guard.y);
 }
 
-// A triangle's corners in clip space (depth_prepass.vert's expression) and texcoords; false for a corner that is
-// not finite (such a triangle draws nothing, as on the rasterizer).
-bool fetchTriangle(uint drawIndex, uint firstIndex, uint baseVertex, out vec4 c[3], out vec2 uv[3]) {
+// A triangle's corners in clip space (depth_prepass.vert's expression), texcoords and 1 - vertex alphas; false for a
+// corner that is not finite (such a triangle draws nothing, as on the rasterizer).
+bool fetchTriangle(uint drawIndex, uint firstIndex, uint baseVertex, out vec4 c[3], out vec3 uv[3]) {
   mat4 model = draws[drawIndex].model;
   bool finite = true;
   for (int k = 0; k < 3; ++k) {
-    uint base = (indexData[firstIndex + uint(k)] + baseVertex) * 12u;
+    uint vertex = indexData[firstIndex + uint(k)] + baseVertex;
+    uint base = vertex * 12u;
     vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
     c[k] = frame.viewProjection * (model * vec4(position, 1.0));
 #ifdef LUCENT_ALPHA_MASKED
-    uv[k] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
+    uv[k] = vec3(vertexData[base + 10u], vertexData[base + 11u], 1.0 - vertexColor(vertex).a);
 #else
-    uv[k] = vec2(0.0);  // only the alpha test reads texcoords
+    uv[k] = vec3(0.0);  // only the alpha test reads texcoords
 #endif
     finite = finite && !any(isnan(c[k])) && !any(isinf(c[k]));
   }
@@ -348,11 +354,11 @@ void main() {
   for (uint e = gl_GlobalInvocationID.x; e < count; e += gl_NumWorkGroups.x * LUCENT_RASTER_GROUP) {
     uvec4 item = clipped[e];  // x draw (bit 31: cull back faces), y first index, z base vertex, w id
     vec4 c[3];
-    vec2 uv[3];
+    vec3 uv[3];
     fetchTriangle(item.x & 0x7fffffffu, item.y, item.z, c, uv);
     uint outside = outsidePlanes(c);
     vec4 poly[8], next[8];
-    vec2 polyUv[8], nextUv[8];
+    vec3 polyUv[8], nextUv[8];
     for (int k = 0; k < 3; ++k) {
       poly[k] = c[k];
       polyUv[k] = uv[k];
@@ -382,7 +388,7 @@ void main() {
       }
     }
     for (int k = 1; k + 1 < n; ++k)
-      rasterize(toWindow(poly[0], poly[k], poly[k + 1], vec2[3](polyUv[0], polyUv[k], polyUv[k + 1]), item.w),
+      rasterize(toWindow(poly[0], poly[k], poly[k + 1], vec3[3](polyUv[0], polyUv[k], polyUv[k + 1]), item.w),
                 (item.x >> 31u) != 0u);
   }
 }
@@ -393,7 +399,7 @@ void main() {
   uint t = gl_GlobalInvocationID.y * (gl_NumWorkGroups.x * LUCENT_RASTER_GROUP) + gl_GlobalInvocationID.x;
   if (t >= triangles.y) return;
   vec4 c[3];
-  vec2 uv[3];
+  vec3 uv[3];
   if (!fetchTriangle(drawIndex, triangles.x + 3u * t, triangles.z, c, uv)) return;
   // Outside the frustum: all three corners beyond one of its planes (the far plane only where finite, z < 0).
   for (int axis = 0; axis < 2; ++axis) {

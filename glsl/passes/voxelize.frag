@@ -17,6 +17,7 @@ layout(location = LUCENT_LOC_VOXEL_REGION_MAX) uniform ivec3 regionMax;
 in GeometryOut {
   vec3 normal;
   vec2 texcoord;
+  vec4 oneMinusColor;
   float depth;
   flat vec4 boundsXY;
   flat vec3 depthRange;
@@ -37,7 +38,7 @@ void main() {
     discard;
 
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  vec4 baseColor = material.baseColorFactor * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, fin.texcoord));
+  vec4 baseColor = (1.0 - fin.oneMinusColor) * material.baseColorFactor * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, fin.texcoord));
   if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) discard;
   vec3 N = normalize(fin.normal);
   vec3 emission = material.emissive.rgb * texture(emissiveTexture, materialUv(material, LUCENT_TEX_EMISSIVE, fin.texcoord)).rgb;

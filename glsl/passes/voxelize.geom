@@ -15,11 +15,13 @@ in VertexOut {
   vec3 world;
   vec3 normal;
   vec2 texcoord;
+  vec4 oneMinusColor;
 } gin[];
 
 out GeometryOut {
   vec3 normal;
   vec2 texcoord;
+  vec4 oneMinusColor;
   float depth;                // voxel units along the dominant axis
   flat vec4 boundsXY;         // triangle's 2D bounding box in pixels, grown by half a pixel (xy min, zw max)
   flat vec3 depthRange;       // x min, y max depth of the triangle; z half-extent of its depth over one pixel
@@ -66,6 +68,7 @@ void main() {
   for (int i = 0; i < 3; ++i) {
     gout.normal = gin[i].normal;
     gout.texcoord = gin[i].texcoord;
+    gout.oneMinusColor = gin[i].oneMinusColor;
     gout.depth = s[0].z + gx * (outQ[i].x - s[0].x) + gy * (outQ[i].y - s[0].y);
     gout.boundsXY = vec4(lo, hi);
     gout.depthRange = range;

@@ -5,12 +5,14 @@
 layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
 layout(location = LUCENT_ATTR_NORMAL) in vec3 inNormal;
 layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
+layout(location = LUCENT_ATTR_COLOR) in vec4 inColor;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
 out VertexOut {
   vec3 world;
   vec3 normal;
   vec2 texcoord;
+  vec4 oneMinusColor;  // lib/vertex_color.glsl
 } vout;
 
 void main() {
@@ -18,5 +20,6 @@ void main() {
   vout.world = (draw.model * vec4(inPosition, 1.0)).xyz;
   vout.normal = mat3(draw.normalMatrix) * inNormal;
   vout.texcoord = inTexcoord;
+  vout.oneMinusColor = 1.0 - inColor;
   gl_Position = vec4(0.0);
 }

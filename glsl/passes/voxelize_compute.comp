@@ -16,6 +16,7 @@
 #include "lib/common.glsl"
 #include "lib/voxel_atomics.glsl"
 #include "lib/voxel_coverage.glsl"
+#include "lib/vertex_color.glsl"
 
 #ifdef LUCENT_VOXELIZE_LARGE
 layout(local_size_x = LUCENT_VOXELIZE_LARGE_GROUP) in;
@@ -53,7 +54,7 @@ struct Triangle {
   uvec4 columns;    // first candidate column (x, y), columns across, columns down
   vec4 uv01;        // texcoords of corners 0 and 1
   vec4 uv2;         // texcoord of corner 2, texture levels of the base colour and emissive textures
-  vec4 n0, n1, n2;  // world normals
+  vec4 n0, n1, n2;  // world normals; w: the corner's 1 - COLOR_0 (RGBA8 bits; lib/vertex_color.glsl)
 };
 
 float textureLevel(vec2 size, float uvArea, float worldArea) {
@@ -68,8 +69,11 @@ uint setupTriangle(uint t, out Triangle tri) {
   GpuDraw draw = draws[drawIndex];
   vec3 world[3], v[3], n[3];
   vec2 uv[3];
+  uint colors[3];
   for (int i = 0; i < 3; ++i) {
-    uint base = (indexData[triangles.x + 3u * t + uint(i)] + triangles.z) * 12u;
+    uint vertex = indexData[triangles.x + 3u * t + uint(i)] + triangles.z;
+    uint base = vertex * 12u;
+    colors[i] = packUnorm4x8(1.0 - vertexColor(vertex));
     vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
     n[i] = mat3(draw.normalMatrix) * vec3(vertexData[base + 3u], vertexData[base + 4u], vertexData[base + 5u]);
     uv[i] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
@@ -100,9 +104,9 @@ uint setupTriangle(uint t, out Triangle tri) {
                               uvArea * materialUvScale(material, LUCENT_TEX_BASE_COLOR), worldArea),
                  textureLevel(vec2(textureSize(emissiveTexture, 0)),
                               uvArea * materialUvScale(material, LUCENT_TEX_EMISSIVE), worldArea));
-  tri.n0 = vec4(n[0], 0.0);
-  tri.n1 = vec4(n[1], 0.0);
-  tri.n2 = vec4(n[2], 0.0);
+  tri.n0 = vec4(n[0], uintBitsToFloat(colors[0]));
+  tri.n1 = vec4(n[1], uintBitsToFloat(colors[1]));
+  tri.n2 = vec4(n[2], uintBitsToFloat(colors[2]));
   return tri.columns.z * tri.columns.w;
 }
 
@@ -209,7 +213,9 @@ void voxelizeColumn(Triangle tri, uint local) {
     if (any(lessThan(v, regionMin)) || any(greaterThanEqual(v, regionMax))) continue;
     vec3 w = nearestBarycentrics(vec3(swizzled) + 0.5, s0, s1, s2);
     vec2 uv = w.x * tri.uv01.xy + w.y * tri.uv01.zw + w.z * tri.uv2.xy;
-    vec4 baseColor = material.baseColorFactor * textureLod(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, uv), tri.uv2.z);
+    vec4 color = 1.0 - (w.x * unpackUnorm4x8(floatBitsToUint(tri.n0.w)) + w.y * unpackUnorm4x8(floatBitsToUint(tri.n1.w)) +
+                        w.z * unpackUnorm4x8(floatBitsToUint(tri.n2.w)));
+    vec4 baseColor = color * material.baseColorFactor * textureLod(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, uv), tri.uv2.z);
     if (material.flags.x == LUCENT_ALPHA_MASK && baseColor.a < material.emissive.w) continue;
     vec3 N = normalize(w.x * tri.n0.xyz + w.y * tri.n1.xyz + w.z * tri.n2.xyz);
     vec3 emission = vec3(0.0);

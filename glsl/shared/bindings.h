@@ -32,6 +32,8 @@
 #define LUCENT_SSBO_RASTER_CLIPPED 22    // compute rasterizer: triangles to clip (draw, first index, base vertex, id)
 // voxel bounce: convergence statistics (float bits, LUCENT_BOUNCE_STAT_SLOTS pairs)
 #define LUCENT_SSBO_BOUNCE_STATS 23
+// the scene's vertex colours (Scene::colors: RGBA8 per vertex, or one white where it has none), for compute passes
+#define LUCENT_SSBO_SCENE_COLORS 24
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -126,6 +128,7 @@
 #define LUCENT_ATTR_NORMAL 1
 #define LUCENT_ATTR_TANGENT 2
 #define LUCENT_ATTR_TEXCOORD 3
+#define LUCENT_ATTR_COLOR 4  // COLOR_0, normalized RGBA8 (one white for every vertex where the scene has none)
 
 // Compute work-group sizes
 #define LUCENT_LIGHTING_GROUP 8

@@ -138,7 +138,7 @@ LUCENT_SIZE_CHECK(MaterialBin, 2 * 16);
 LUCENT_STRUCT(RasterTriangle) {
   vec4 v0, v1, v2;  // window x, y, reversed depth, 1/w; counter-clockwise
   vec4 uv01;        // texcoords of corners 0 and 1 (alpha-masked draws)
-  uvec4 extra;      // xy corner 2's texcoord (float bits), z the packed visibility id, w unused
+  uvec4 extra;  // xy corner 2's texcoord (float bits), z the packed visibility id, w 1 - the corners' alphas (RGBA8)
 };
 LUCENT_SIZE_CHECK(RasterTriangle, 5 * 16);
 

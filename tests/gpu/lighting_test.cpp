@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "gpu_test.h"
+#include "reference/path_tracer.h"
 #include "render/renderer.h"
 
 namespace lucent {
@@ -255,6 +256,69 @@ TEST_F(LightingTest, ATextureTransformMovesWhereTheTextureIsRead) {
     EXPECT_NEAR(at(x, 3 * kSize / 4)[0], 0.0f, 1e-3f) << x;  // bottom: green
     EXPECT_NEAR(at(x, 3 * kSize / 4)[1], 1.0f, 1e-3f) << x;
   }
+}
+
+// COLOR_0 multiplies the base colour in every path that reads a material. The colour is an affine function of the
+// position (red rising along x, green along y), so any triangulation interpolates it to the same function at every
+// pixel: the G-buffer's albedo there is that function times the base colour, from the visibility buffer (compute
+// and hardware rasterizers), the raster G-buffer and forward shading. Lit by an overhead sun, the image matches the
+// reference tracer's, which reads the same colours (RGBA8, as the GPU does).
+TEST_F(LightingTest, VertexColoursMultiplyTheBaseColourInEveryPathAndInTheReference) {
+  test::SceneBuilder b = planeScene(1.0f);
+  b.scene.materials[0].baseColorFactor = glm::vec4(1.0f, 1.0f, 0.5f, 1.0f);
+  Light sun;
+  sun.type = LightType::directional;
+  sun.intensity = 2.0f;
+  b.addLight(sun, {0, 0, 1}, {0, 0, -1});
+  Scene scene = b.build();
+  auto colorAt = [](glm::dvec3 p) { return glm::dvec3(0.5 + 0.5 * p.x, 0.5 + 0.5 * p.y, 0.8); };
+  for (const Vertex& v : scene.vertices) {
+    glm::dvec3 c = colorAt(glm::dvec3(v.position));
+    uint32_t packed = 0xff000000u;
+    for (int k = 0; k < 3; ++k) packed |= static_cast<uint32_t>(std::lround(c[k] * 255.0)) << (8 * k);
+    scene.colors.push_back(packed);
+  }
+  for (const char* path :
+       {"render.gbuffer=visibility", "render.rasterizer=hardware", "render.gbuffer=raster", "render.shading=forward"}) {
+    SCOPED_TRACE(path);
+    Settings settings;
+    applySetting(settings, path);
+    settings.render.debugView = DebugView::albedo;
+    ImageRGBA32F albedo = render(scene, settings);
+    for (int row : {kSize / 8, kSize / 2, 7 * kSize / 8})
+      for (int x : {kSize / 8, kSize / 2, 7 * kSize / 8}) {
+        glm::dvec3 want = colorAt(pixelPosition(x, row)) * glm::dvec3(1.0, 1.0, 0.5);
+        const float* got = &albedo.pixels[(static_cast<size_t>(row) * kSize + x) * 4];
+        // 8-bit vertex colours and the G-buffer's 8-bit sRGB albedo: within 1 % of full scale.
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 0.01) << x << ", " << row << " channel " << c;
+      }
+  }
+  ImageRGBA32F lit = render(scene);
+  PathTracer tracer(scene);
+  ReferenceOptions o;
+  o.width = o.height = kSize;
+  o.samplesPerPixel = 1;
+  o.bounces = 0;
+  o.jitter = false;  // direct sunlight through pixel centres: no noise
+  ReferenceResult reference = tracer.render(sceneCamera(scene, 0, 1.0f), o);
+  // The G-buffer keeps the albedo as 8-bit sRGB: one step of it (the GL's sRGB encoding need not round to nearest:
+  // llvmpipe's is off by more than half a step), in linear terms at that albedo (the slope of the sRGB decoding
+  // there), bounds the GPU's difference, plus the HDR target's half-float rounding.
+  auto step = [](double linear) {
+    double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+    double slope = s <= 0.04045 ? 1.0 / 12.92 : 2.4 / 1.055 * std::pow((s + 0.055) / 1.055, 1.4);
+    return slope / 255.0;
+  };
+  for (int row = 0; row < kSize; ++row)
+    for (int x = 0; x < kSize; ++x) {
+      glm::dvec3 albedo = colorAt(pixelPosition(x, row)) * glm::dvec3(1.0, 1.0, 0.5);
+      size_t i = (static_cast<size_t>(row) * kSize + x) * 4;
+      for (int c = 0; c < 3; ++c) {
+        double want = reference.image.pixels[i + c];
+        EXPECT_NEAR(lit.pixels[i + c], want, want * (step(albedo[c]) / albedo[c] + 1e-3) + 1e-5)
+            << x << ", " << row << " channel " << c;
+      }
+    }
 }
 
 TEST_F(LightingTest, HugeIntensityStaysFiniteAndEmptyScenesRender) {

@@ -355,7 +355,6 @@ TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
   auto dir = test::scratchDir("not_read");
   nlohmann::json doc = test::TriangleFile().json();
   doc["extensionsUsed"] = {"KHR_materials_unlit", "KHR_lights_punctual"};
-  doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 0;  // the positions, read as colours
   test::write(dir / "not_read.gltf", doc.dump());
   testing::internal::CaptureStderr();
   loadGltf(dir / "not_read.gltf");
@@ -363,7 +362,26 @@ TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
   EXPECT_NE(printed.find("uses extension KHR_materials_unlit, which Lucent does not read: ignored"), std::string::npos)
       << printed;
   EXPECT_EQ(printed.find("KHR_lights_punctual"), std::string::npos) << printed;  // read, so not named
-  EXPECT_NE(printed.find("vertex colours (COLOR_0) are not read"), std::string::npos) << printed;
+}
+
+// COLOR_0 (VEC3 here: alpha 1) becomes one RGBA8 per vertex, red in the low byte; a second primitive without colours
+// gets white; a file without COLOR_0 stores none. The positions (0,0,0), (1,0,0), (0,1,0) read as colours.
+TEST(GltfImport, VertexColoursAreReadAndPrimitivesWithoutThemAreWhite) {
+  auto dir = test::scratchDir("colors");
+  nlohmann::json doc = test::TriangleFile().json();
+  nlohmann::json plain = doc["meshes"][0]["primitives"][0];
+  doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 0;
+  doc["meshes"][0]["primitives"].push_back(plain);
+  test::write(dir / "colors.gltf", doc.dump());
+  Scene scene = loadGltf(dir / "colors.gltf");
+  ASSERT_EQ(scene.vertices.size(), 6u);
+  EXPECT_EQ(scene.colors,
+            (std::vector<uint32_t>{0xff000000u, 0xff0000ffu, 0xff00ff00u, 0xffffffffu, 0xffffffffu, 0xffffffffu}));
+  test::write(dir / "plain.gltf", test::TriangleFile().json().dump());
+  EXPECT_TRUE(loadGltf(dir / "plain.gltf").colors.empty());
+  doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = doc["meshes"][0]["primitives"][0]["indices"];
+  test::write(dir / "scalar.gltf", doc.dump());
+  EXPECT_THROW(loadGltf(dir / "scalar.gltf"), Error);  // a SCALAR accessor: COLOR_0 must be VEC3 or VEC4
 }
 
 // Sparse accessors (glTF 2.0 3.6.2.3): a base of zeros (no bufferView) with two of three positions replaced, and
