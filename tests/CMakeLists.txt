@@ -1,7 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# LUCENT_COMMAND: the lucent executable as tests run it in a shell, a child process. Under the asan preset its leak
+# check at exit is off: LeakSanitizer's stop-the-world tracer crashed there (signal 11 in the tracer, a `lucent
+# render` child in one CI run of two) while llvmpipe's threads wound down. The engine's allocations are leak-checked
+# in the test processes themselves, which run the same code; AddressSanitizer and UBSan stay on in the children.
 set(LUCENT_TEST_DEFINITIONS LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_EXECUTABLE="$<TARGET_FILE:lucent>"
+                            LUCENT_COMMAND="ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:lucent>"
                             LUCENT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 
 # Unit tests: no GL context.

@@ -47,13 +47,13 @@ bool isNumber(const std::string& text) {
   return !text.empty() && end == text.c_str() + text.size();
 }
 
-const std::string kBench = std::string(LUCENT_EXECUTABLE) + " bench ";
+const std::string kBench = std::string(LUCENT_COMMAND) + " bench ";
 
 TEST(BenchCommand, SmallSweepWritesDocumentedCsvAndJson) {
   auto dir = test::outputDir("bench_cli");
   std::filesystem::remove_all(dir / "out");
   // The reference: the first point's settings, as many frames as the bench draws (warm-up + measured).
-  std::string render = "cd " + dir.string() + " && " + LUCENT_EXECUTABLE +
+  std::string render = "cd " + dir.string() + " && " + LUCENT_COMMAND +
                        " render --width 64 --height 48 --frames 4 --set voxel.resolution=32"
                        " --set shadow.resolution=256 -o ref.exr > render.txt 2>&1";
   ASSERT_EQ(run(render), 0) << readFile(dir / "render.txt");

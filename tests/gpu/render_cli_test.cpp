@@ -16,7 +16,7 @@ namespace {
 TEST(RenderCommand, DefaultSceneWritesPngAndExrAndReportsTimesAndMemory) {
   auto dir = test::outputDir("render_cli");
   std::filesystem::remove_all(dir / "out");
-  std::string command = "cd " + dir.string() + " && " + LUCENT_EXECUTABLE +
+  std::string command = "cd " + dir.string() + " && " + LUCENT_COMMAND +
                         " render --width 96 --height 64 --frames 3 > stdout.txt 2> stderr.txt";
   auto start = std::chrono::steady_clock::now();
   int status = std::system(command.c_str());

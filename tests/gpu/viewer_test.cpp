@@ -34,7 +34,7 @@ std::string runViewer(const std::filesystem::path& dir, const std::string& argum
 }
 
 ImageRGBA8 renderHeadless(const std::filesystem::path& dir, const std::string& arguments) {
-  std::string command = "cd " + dir.string() + " && " + LUCENT_EXECUTABLE + " render --quiet --width " +
+  std::string command = "cd " + dir.string() + " && " + LUCENT_COMMAND + " render --quiet --width " +
                         std::to_string(kWidth) + " --height " + std::to_string(kHeight) + " " + arguments +
                         " -o headless.png > /dev/null 2> render.err";
   EXPECT_EQ(shell(command), 0) << readFile(dir / "render.err");

@@ -197,7 +197,7 @@ TEST(BadInput, RandomCorruptionsOfTheCornellBoxLoadOrFailCleanly) {
 
 // Runs `lucent render FILE` and returns (exit status, stderr).
 std::pair<int, std::string> runLucent(const std::string& arguments, const std::filesystem::path& stderrFile) {
-  std::string command = std::string(LUCENT_EXECUTABLE) + " " + arguments + " >/dev/null 2>" + stderrFile.string();
+  std::string command = std::string(LUCENT_COMMAND) + " " + arguments + " >/dev/null 2>" + stderrFile.string();
   int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(stderrFile)};
 }

@@ -447,7 +447,7 @@ TEST(HostileInput, FilesWithoutASceneOrNodesOrNormalsLoadWithAStatedRepair) {
 TEST(HostileInput, AnOutputPathUnderAFileIsAOneLineError) {
   auto dir = test::scratchDir("output_under_file");
   test::write(dir / "file.txt", "a file, not a folder");
-  std::string command = std::string(LUCENT_EXECUTABLE) + " render --width 8 --height 8 -o " +
+  std::string command = std::string(LUCENT_COMMAND) + " render --width 8 --height 8 -o " +
                         (dir / "file.txt" / "out.png").string() + " >/dev/null 2>" + (dir / "err.txt").string();
   int status = std::system(command.c_str());
   std::string err = readFile(dir / "err.txt");

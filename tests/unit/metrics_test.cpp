@@ -317,8 +317,8 @@ struct CommandResult {
   std::string out, err;
 };
 CommandResult runLucent(const std::string& arguments, const std::filesystem::path& dir) {
-  std::string command = std::string(LUCENT_EXECUTABLE) + " " + arguments + " >" + (dir / "stdout.txt").string() +
-                        " 2>" + (dir / "stderr.txt").string();
+  std::string command = std::string(LUCENT_COMMAND) + " " + arguments + " >" + (dir / "stdout.txt").string() + " 2>" +
+                        (dir / "stderr.txt").string();
   int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir / "stdout.txt"), readFile(dir / "stderr.txt")};
 }

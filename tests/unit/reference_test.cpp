@@ -712,7 +712,7 @@ TEST(ReferenceDeterminism, SeedsAgreeWithinNoiseAndThreadsDoNotChangeABit) {
 std::pair<int, std::string> runLucent(const std::string& arguments, const std::filesystem::path& dir) {
   std::filesystem::path errors = dir / "stderr.txt";
   std::string command =
-      std::string(LUCENT_EXECUTABLE) + " " + arguments + " >" + (dir / "stdout.txt").string() + " 2>" + errors.string();
+      std::string(LUCENT_COMMAND) + " " + arguments + " >" + (dir / "stdout.txt").string() + " 2>" + errors.string();
   int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(errors)};
 }
