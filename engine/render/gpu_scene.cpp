@@ -96,7 +96,8 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
                              scene.vertices.empty() ? &noVertex : scene.vertices.data(), 0);
   indexBuffer_ = gl::Buffer("scene indices", std::max<size_t>(indices.size(), 1) * sizeof(uint32_t),
                             indices.empty() ? &noIndex : indices.data(), 0);
-  // Vertex colours: one per vertex, or where the scene has none one white read by every vertex (stride 0).
+  // Vertex colours: one per vertex, or where the scene has none one white (for the passes that read them from a
+  // storage buffer, lib/vertex_color.glsl).
   static const uint32_t white = 0xffffffffu;
   colorBuffer_ = gl::Buffer("scene vertex colours", std::max<size_t>(scene.colors.size(), 1) * sizeof(uint32_t),
                             scene.colors.empty() ? &white : scene.colors.data(), 0);
@@ -113,10 +114,16 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   attribute(LUCENT_ATTR_NORMAL, 3, offsetof(Vertex, normal));
   attribute(LUCENT_ATTR_TANGENT, 4, offsetof(Vertex, tangent));
   attribute(LUCENT_ATTR_TEXCOORD, 2, offsetof(Vertex, texcoord));
-  glVertexArrayVertexBuffer(vao, 1, colorBuffer_.get(), 0, scene.colors.empty() ? 0 : sizeof(uint32_t));
-  glEnableVertexArrayAttrib(vao, LUCENT_ATTR_COLOR);
-  glVertexArrayAttribFormat(vao, LUCENT_ATTR_COLOR, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0);
-  glVertexArrayAttribBinding(vao, LUCENT_ATTR_COLOR, 1);
+  // Without vertex colours the attribute reads the generic value white (context state; nothing else sets it), with
+  // no per-vertex fetch.
+  if (scene.colors.empty()) {
+    glVertexAttrib4f(LUCENT_ATTR_COLOR, 1.0f, 1.0f, 1.0f, 1.0f);
+  } else {
+    glVertexArrayVertexBuffer(vao, 1, colorBuffer_.get(), 0, sizeof(uint32_t));
+    glEnableVertexArrayAttrib(vao, LUCENT_ATTR_COLOR);
+    glVertexArrayAttribFormat(vao, LUCENT_ATTR_COLOR, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0);
+    glVertexArrayAttribBinding(vao, LUCENT_ATTR_COLOR, 1);
+  }
 
   // Samplers and textures (only images some material uses, in the colour space that use needs).
   defaultSampler_ = gl::Sampler("default sampler");

@@ -8,4 +8,7 @@
 
 layout(std430, binding = LUCENT_SSBO_SCENE_COLORS) readonly buffer SceneColorBlock { uint sceneColors[]; };
 
-vec4 vertexColor(uint vertex) { return unpackUnorm4x8(sceneColors[sceneColors.length() > 1 ? vertex : 0u]); }
+// Whether the scene has vertex colours: uniform over a dispatch, so a pass branches around its reads when not.
+bool sceneHasColors() { return sceneColors.length() > 1; }
+
+vec4 vertexColor(uint vertex) { return unpackUnorm4x8(sceneColors[sceneHasColors() ? vertex : 0u]); }

@@ -83,7 +83,7 @@ void main() {
     for (int k = 0; k < 3; ++k) {
       uint vertex = indexData[draw.indices.y + 3u * vis.y + uint(k)] + draw.indices.z;
       uint base = vertex * 12u;
-      colors[k] = 1.0 - vertexColor(vertex);  // lib/vertex_color.glsl: interpolated as 1 - colour
+      colors[k] = sceneHasColors() ? 1.0 - vertexColor(vertex) : vec4(0.0);  // lib/vertex_color.glsl: 1 - colour
       vec4 w = draw.model * vec4(vertexVec3(base, 0u), 1.0);  // gbuffer.vert's expressions
       world[k] = w.xyz / w.w;
       normal[k] = mat3(draw.normalMatrix) * vertexVec3(base, 3u);

@@ -328,7 +328,7 @@ bool fetchTriangle(uint drawIndex, uint firstIndex, uint baseVertex, out vec4 c[
     vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
     c[k] = frame.viewProjection * (model * vec4(position, 1.0));
 #ifdef LUCENT_ALPHA_MASKED
-    uv[k] = vec3(vertexData[base + 10u], vertexData[base + 11u], 1.0 - vertexColor(vertex).a);
+    uv[k] = vec3(vertexData[base + 10u], vertexData[base + 11u], sceneHasColors() ? 1.0 - vertexColor(vertex).a : 0.0);
 #else
     uv[k] = vec3(0.0);  // only the alpha test reads texcoords
 #endif

@@ -73,7 +73,7 @@ uint setupTriangle(uint t, out Triangle tri) {
   for (int i = 0; i < 3; ++i) {
     uint vertex = indexData[triangles.x + 3u * t + uint(i)] + triangles.z;
     uint base = vertex * 12u;
-    colors[i] = packUnorm4x8(1.0 - vertexColor(vertex));
+    colors[i] = sceneHasColors() ? packUnorm4x8(1.0 - vertexColor(vertex)) : 0u;
     vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
     n[i] = mat3(draw.normalMatrix) * vec3(vertexData[base + 3u], vertexData[base + 4u], vertexData[base + 5u]);
     uv[i] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
