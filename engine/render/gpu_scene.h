@@ -64,7 +64,7 @@ class GpuScene {
   const gl::Buffer& indexBuffer() const { return indexBuffer_; }
   const gl::Buffer& colorBuffer() const { return colorBuffer_; }  // Scene::colors, or one white (lib/vertex_color.glsl)
 
-  size_t geometryBytes() const { return vertexBuffer_.bytes() + indexBuffer_.bytes(); }
+  size_t geometryBytes() const { return vertexBuffer_.bytes() + indexBuffer_.bytes() + colorBuffer_.bytes(); }
   size_t textureBytes() const;
   size_t bufferBytes() const { return drawBuffer_.bytes() + materialBuffer_.bytes(); }
 
