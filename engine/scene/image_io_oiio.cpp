@@ -19,20 +19,28 @@ namespace {
 // A JPEG as OpenImageIO gets it: without its metadata segments (APP1..APP13, APP15: Exif, XMP, ICC, IPTC, ...; and
 // comments). Only the pixels are used, and OpenImageIO's IPTC decoder copied past the end of a crafted APP13 segment
 // (ASan, found by the image fuzz target). APP0 (JFIF) and APP14 (Adobe: the colour transform) stay; from the first
-// scan on everything is copied as it is. checkJpegStructure has walked the same segments.
-std::vector<uint8_t> withoutJpegMetadata(const uint8_t* bytes, size_t size) {
+// scan on everything is copied as it is. A segment before it whose length is impossible (under its own two bytes, or
+// past the end) is refused: libjpeg reads on from there and finds the segments after it (a fuzzed APP0 of length 0
+// hid an APP13 that reached the IPTC decoder), so nothing after it can be told apart.
+std::vector<uint8_t> withoutJpegMetadata(const uint8_t* bytes, size_t size, const std::string& name) {
   std::vector<uint8_t> out(bytes, bytes + std::min<size_t>(size, 2));
   size_t at = 2;
-  while (at + 3 < size) {
+  while (at + 1 < size) {
     if (bytes[at] != 0xff || bytes[at + 1] == 0xff) {  // a stray or fill byte before a marker: dropped, as decoders do
       ++at;
       continue;
     }
     uint8_t marker = bytes[at + 1];
-    if (marker == 0xda || marker == 0xd9 || marker == 0x00 || marker == 0x01 || (marker >= 0xd0 && marker <= 0xd8))
-      break;  // scan data, the end, or markers without a length: copied as they are
-    size_t length = (size_t{bytes[at + 2]} << 8) | bytes[at + 3];
-    if (length < 2 || size - at < 2 + length) break;
+    if (marker == 0xda || marker == 0xd9) break;  // the first scan, or the end: copied as they are
+    if (marker == 0x00 || marker == 0x01 || (marker >= 0xd0 && marker <= 0xd8)) {  // markers without a length
+      out.insert(out.end(), bytes + at, bytes + at + 2);
+      at += 2;
+      continue;
+    }
+    size_t length = size - at >= 4 ? (size_t{bytes[at + 2]} << 8) | bytes[at + 3] : 0;
+    if (length < 2 || size - at < 2 + length)
+      fail("{}: JPEG segment 0x{:02x} at byte {} has length {} with {} bytes left: not a JPEG's structure", name,
+           marker, at, length, size - at - 2);
     bool metadata = (marker >= 0xe1 && marker <= 0xed) || marker == 0xef || marker == 0xfe;
     if (!metadata) out.insert(out.end(), bytes + at, bytes + at + 2 + length);
     at += 2 + length;
@@ -51,7 +59,7 @@ Image decodeImage(const uint8_t* original, size_t originalSize, const std::strin
   std::vector<uint8_t> stripped;
   if (std::strcmp(extension, ".jpg") == 0) {
     checkJpegStructure(bytes, size, name);
-    stripped = withoutJpegMetadata(bytes, size);
+    stripped = withoutJpegMetadata(bytes, size, name);
     bytes = stripped.data();
     size = stripped.size();
   }

@@ -273,6 +273,13 @@ TEST(HostileInput, AJpegsMetadataDoesNotReachTheDecoder) {
   Image b = decodeImage(reinterpret_cast<const uint8_t*>(padded.data()), padded.size(), "b.jpg");
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.rgba, b.rgba);
+  // An impossible segment length before the first scan hides what follows it from the walk but not from libjpeg,
+  // which reads on: the image fuzz target's APP0 of length 0 before an APP13 reached OpenImageIO's IPTC decoder,
+  // which read past the end (ASan). Refused, naming the segment.
+  std::string hidden = real.substr(0, 2) + std::string("\xff\xe0\x00\x00", 4) + iptc + real.substr(2);
+  EXPECT_EQ(decodeError(hidden, "c.jpg"), "c.jpg: JPEG segment 0xe0 at byte 2 has length 0 with " +
+                                              std::to_string(hidden.size() - 4) +
+                                              " bytes left: not a JPEG's structure");
 }
 
 TEST(HostileInput, AnImageThatItsFormatRefusesIsNotHandedToOtherDecoders) {
