@@ -1,10 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# LUCENT_COMMAND: the lucent executable as tests run it in a shell, a child process. Under the asan preset its leak
-# check at exit is off: LeakSanitizer's stop-the-world tracer crashed there (signal 11 in the tracer, a `lucent
-# render` child in one CI run of two) while llvmpipe's threads wound down. The engine's allocations are leak-checked
-# in the test processes themselves, which run the same code; AddressSanitizer and UBSan stay on in the children.
+# LUCENT_COMMAND: the lucent executable as tests run it in a shell, a child process, with LeakSanitizer's check at
+# exit off, as the asan test preset has it for the test processes too (CMakePresets.json): its stop-the-world tracer
+# crashes (signal 11 in the tracer) at the exit of processes whose llvmpipe threads are winding down, a test process
+# or a `lucent render` child, in two CI runs of three. AddressSanitizer and UBSan stay on everywhere.
 set(LUCENT_TEST_DEFINITIONS LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_EXECUTABLE="$<TARGET_FILE:lucent>"
                             LUCENT_COMMAND="ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:lucent>"
                             LUCENT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
