@@ -18,6 +18,7 @@
 #include "glsl/shared/lights.h"
 #include "reference/sampling.h"
 #include "render/gpu_light.h"
+#include "scene/image_io.h"
 
 namespace lucent {
 
@@ -45,19 +46,6 @@ struct Triangle {
   std::array<uint32_t, 3> vertices;  // into Impl::vertices, in the order that makes the winding normal the front
   const Material* material;
 };
-
-// The 256 sRGB-encoded byte values, decoded (IEC 61966-2-1), as the GPU's sRGB texture formats decode them.
-const std::array<float, 256>& srgbToLinear() {
-  static const std::array<float, 256> table = [] {
-    std::array<float, 256> t{};
-    for (int i = 0; i < 256; ++i) {
-      double c = i / 255.0;
-      t[static_cast<size_t>(i)] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-    }
-    return t;
-  }();
-  return table;
-}
 
 int wrapTexel(int i, int n, Wrap wrap) {
   switch (wrap) {
@@ -211,7 +199,7 @@ struct PathTracer::Impl {
     SamplerDesc sampler = ref.sampler >= 0 && static_cast<size_t>(ref.sampler) < scene.samplers.size()
                               ? scene.samplers[static_cast<size_t>(ref.sampler)]
                               : SamplerDesc{};
-    const std::array<float, 256>& decode = srgbToLinear();
+    const std::array<float, 256>& decode = srgbByteToLinear();
     auto texel = [&](int x, int y) {
       const uint8_t* p =
           &image.rgba[(static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4];

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -927,25 +928,78 @@ class Importer {
           model_.animations.size());
   }
 
-  // A file that brings no light (no punctual light, no emissive surface drawn) would render black; glTF viewers light
-  // such files with a default. Lucent's: one directional sun of 3 lux, white, from 50 degrees above the horizon and
-  // 15 degrees round from +Z towards +X (over the shoulder of the framing camera, render/camera.h), shadowed like any
-  // light. It is part of the scene, so `lucent reference` sees the same light; one line says so.
+  // The default sun's illuminance (lux) and the share of the light it would bring that a file's emitters must give
+  // off for the file to count as lit by them (addDefaultSunIfUnlit).
+  static constexpr float kDefaultSunLux = 3.0f;
+  static constexpr double kEmittersLightTheScene = 0.1;
+
+  // The mean linear colour of an emissive texture (sRGB-encoded, glTF 2.0 3.9.3) over its texels: the surface's mean
+  // emission where its texcoords cover the texture evenly. At most about a million texels are read.
+  glm::dvec3 meanEmissiveTexel(const TextureRef& texture) const {
+    if (!texture.valid() || static_cast<size_t>(texture.image) >= scene_.images.size()) return glm::dvec3(1.0);
+    const Image& image = scene_.images[static_cast<size_t>(texture.image)];
+    size_t texels = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
+    if (texels == 0 || image.rgba.size() < 4 * texels) return glm::dvec3(1.0);
+    size_t stride = std::max<size_t>(1, texels / (1u << 20));
+    const std::array<float, 256>& decode = srgbByteToLinear();
+    glm::dvec3 sum(0.0);
+    size_t read = 0;
+    for (size_t i = 0; i < texels; i += stride, ++read)
+      for (int c = 0; c < 3; ++c) sum[c] += decode[image.rgba[4 * i + static_cast<size_t>(c)]];
+    return sum / static_cast<double>(read);
+  }
+
+  // The luminous power the drawn emissive surfaces give off (lumens in the engine's units: pi x the mean emitted
+  // luminance x world-space area, one-sided Lambertian emitters).
+  double emittedPower() const {
+    double power = 0.0;
+    for (int index : scene_.meshNodes) {
+      const Node& node = scene_.nodes[static_cast<size_t>(index)];
+      for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives) {
+        if (primitive.material < 0) continue;
+        const Material& material = scene_.materials[static_cast<size_t>(primitive.material)];
+        if (!material.emits()) continue;
+        glm::dvec3 emitted = glm::dvec3(material.emissiveFactor) * static_cast<double>(material.emissiveStrength) *
+                             meanEmissiveTexel(material.emissive);
+        double luminance = 0.2126 * emitted.x + 0.7152 * emitted.y + 0.0722 * emitted.z;
+        double area = 0.0;
+        for (uint32_t i = 0; i + 2 < primitive.indexCount; i += 3) {
+          glm::dvec3 p[3];
+          for (uint32_t k = 0; k < 3; ++k) {
+            uint32_t vertex = primitive.firstVertex + scene_.indices[primitive.firstIndex + i + k];
+            p[k] = glm::dvec3(node.world * glm::vec4(scene_.vertices[vertex].position, 1.0f));
+          }
+          area += 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+        }
+        power += glm::pi<double>() * luminance * area;
+      }
+    }
+    return power;
+  }
+
+  // A file that brings no light would render black; glTF viewers light such files with a default. Lucent's: one
+  // directional sun of 3 lux, white, from 50 degrees above the horizon and 15 degrees round from +Z towards +X (over
+  // the shoulder of the framing camera, render/camera.h), shadowed like any light. A file brings light when it has a
+  // punctual light, or when its emissive surfaces give off at least a tenth of what the sun would bring onto the
+  // scene's bounds (its illuminance times the bounds' area seen from the sun): emitters that give less leave the image
+  // more than 3.3 stops darker than the sun would (DamagedHelmet's glowing details: 0.61 %). The sun is part of
+  // the scene, so `lucent reference` sees the same light; one line says so, with the emitters' share.
   void addDefaultSunIfUnlit() {
     if (!scene_.lightNodes.empty()) return;
-    for (int index : scene_.meshNodes)
-      for (const Primitive& primitive :
-           scene_.meshes[static_cast<size_t>(scene_.nodes[static_cast<size_t>(index)].mesh)].primitives)
-        if (primitive.material >= 0 && scene_.materials[static_cast<size_t>(primitive.material)].emits()) return;
     if (scene_.meshNodes.empty()) return;
-    Light sun;
-    sun.name = "Lucent default sun";
-    sun.type = LightType::directional;
-    sun.intensity = 3.0f;
-    scene_.lights.push_back(sun);
     const float azimuth = glm::radians(15.0f), elevation = glm::radians(50.0f);
     glm::vec3 towardsSun(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
                          std::cos(azimuth) * std::cos(elevation));
+    glm::dvec3 extent = glm::dvec3(scene_.bounds.max - scene_.bounds.min);
+    double seenArea = std::abs(towardsSun.x) * extent.y * extent.z + std::abs(towardsSun.y) * extent.x * extent.z +
+                      std::abs(towardsSun.z) * extent.x * extent.y;
+    double emitted = emittedPower(), sunPower = kDefaultSunLux * seenArea;
+    if (emitted > 0.0 && emitted >= kEmittersLightTheScene * sunPower) return;
+    Light sun;
+    sun.name = "Lucent default sun";
+    sun.type = LightType::directional;
+    sun.intensity = kDefaultSunLux;
+    scene_.lights.push_back(sun);
     // A glTF light shines along its node's -Z: the node's Z axis points at the sun.
     glm::vec3 z = towardsSun, x = glm::normalize(glm::cross(glm::vec3(0, 1, 0), z)), y = glm::cross(z, x);
     Node node;
@@ -956,7 +1010,14 @@ class Importer {
     int index = static_cast<int>(scene_.nodes.size()) - 1;
     scene_.roots.push_back(index);
     scene_.lightNodes.push_back(index);
-    log(LogLevel::info, "{}: the file brings no light: lit by Lucent's default sun (3 lux from 50 degrees up)", file_);
+    if (emitted > 0.0)
+      log(LogLevel::info,
+          "{}: its emissive surfaces give off {:.2g} % of the light a sun would bring: lit by Lucent's default sun too "
+          "(3 lux from 50 degrees up)",
+          file_, 100.0 * emitted / sunPower);
+    else
+      log(LogLevel::info, "{}: the file brings no light: lit by Lucent's default sun (3 lux from 50 degrees up)",
+          file_);
   }
 
   const tinygltf::Model& model_;

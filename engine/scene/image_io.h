@@ -2,6 +2,7 @@
 // (the GPU-machine bundle, where OIIO's ~340 MB of libraries do not fit the 64 MiB transfer limit).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -10,6 +11,9 @@
 #include "scene/scene.h"
 
 namespace lucent {
+
+// The 256 sRGB-encoded byte values, decoded (IEC 61966-2-1), as the GPU's sRGB texture formats decode them.
+const std::array<float, 256>& srgbByteToLinear();
 
 // Decodes an encoded image (PNG, JPEG, ...) from memory into 8-bit RGBA. Throws Error naming `name`.
 Image decodeImage(const uint8_t* bytes, size_t size, const std::string& name);

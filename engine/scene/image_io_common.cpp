@@ -1,6 +1,9 @@
 #include "scene/image_io_common.h"
 
+#include <cmath>
+
 #include "core/error.h"
+#include "scene/image_io.h"
 
 namespace lucent {
 
@@ -9,6 +12,18 @@ uint32_t bigEndian32(const uint8_t* p) {
   return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
 }
 }  // namespace
+
+const std::array<float, 256>& srgbByteToLinear() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) {
+      double c = i / 255.0;
+      t[static_cast<size_t>(i)] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+    }
+    return t;
+  }();
+  return table;
+}
 
 // The decoders allocate what a chunk or the header declares before reading it: libpng took 1.9 GB and seconds for a
 // 189-byte file whose tEXt chunk declared 1,936,523,374 bytes. The buffer's size bounds both: every chunk must lie

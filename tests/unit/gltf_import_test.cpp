@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "core/error.h"
 #include "core/file.h"
@@ -261,8 +262,8 @@ TEST(GltfImport, GlbAndGeneratedAttributes) {
 }
 
 // A file that brings no light would render black: it gets Lucent's default sun (one directional light from 50
-// degrees up, over the framing camera's shoulder), and only then; a file with a light or an emissive surface is as
-// written.
+// degrees up, over the framing camera's shoulder), and only then; a file with a light, or with emissive surfaces that
+// give off a tenth of the sun's light or more, is as written.
 TEST(GltfImport, AFileWithoutLightGetsTheDefaultSunAndOnlyThen) {
   auto dir = test::scratchDir("default_sun");
   nlohmann::json doc = test::TriangleFile().json();
@@ -285,6 +286,35 @@ TEST(GltfImport, AFileWithoutLightGetsTheDefaultSunAndOnlyThen) {
   emissive["meshes"][0]["primitives"][0]["material"] = 0;
   test::write(dir / "emissive.gltf", emissive.dump());
   EXPECT_TRUE(loadGltf(dir / "emissive.gltf").lightNodes.empty());
+
+  // Emitters count as the scene's light when they give off at least a tenth of what the sun would bring onto the
+  // bounds. The unit right triangle in XY: area 1/2, bounds 1 x 1 seen from the sun at |z| = cos 50 cos 15; the sun
+  // brings 3 lux x 0.621 m^2 = 1.86, an emitter of luminance L gives off pi L / 2.
+  double seen = std::cos(50.0 * std::numbers::pi / 180.0) * std::cos(15.0 * std::numbers::pi / 180.0);
+  double sunPower = 3.0 * seen;
+  auto lightsWith = [&](const nlohmann::json& file, const char* name) {
+    test::write(dir / name, file.dump());
+    return loadGltf(dir / name).lightNodes.size();
+  };
+  nlohmann::json faint = emissive;
+  double faintLuminance = 0.9 * 0.1 * sunPower / (std::numbers::pi / 2.0);  // 90 % of the threshold
+  faint["materials"][0]["emissiveFactor"] = {faintLuminance, faintLuminance, faintLuminance};
+  EXPECT_EQ(lightsWith(faint, "faint.gltf"), 1u);
+  double enough = 1.1 * 0.1 * sunPower / (std::numbers::pi / 2.0);
+  faint["materials"][0]["emissiveFactor"] = {enough, enough, enough};
+  EXPECT_EQ(lightsWith(faint, "enough.gltf"), 0u);
+
+  // An emissive texture scales the factor by its mean linear colour: one white texel of four is a quarter.
+  ImageRGBA8 quarter{2, 2, {255, 255, 255, 255, 0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255}};
+  writePng(dir / "quarter.png", quarter);
+  nlohmann::json textured = emissive;
+  textured["images"] = {{{"uri", "quarter.png"}}};
+  textured["textures"] = {{{"source", 0}}};
+  textured["materials"][0]["emissiveTexture"] = {{"index", 0}};
+  textured["materials"][0]["emissiveFactor"] = {4.0 * enough, 4.0 * enough, 4.0 * enough};
+  EXPECT_EQ(lightsWith(textured, "textured_enough.gltf"), 0u);
+  textured["materials"][0]["emissiveFactor"] = {2.0 * enough, 2.0 * enough, 2.0 * enough};
+  EXPECT_EQ(lightsWith(textured, "textured_faint.gltf"), 1u);
 
   nlohmann::json lit = doc;
   lit["extensionsUsed"] = {"KHR_lights_punctual"};
