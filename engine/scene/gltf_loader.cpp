@@ -43,9 +43,9 @@ std::string shortened(const std::string& text) {
 }
 
 // Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
-const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                                    "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
-                                                    "KHR_texture_transform"};
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual",     "KHR_materials_emissive_strength",
+                                                    "KHR_materials_unlit",     "KHR_mesh_quantization",
+                                                    "EXT_mesh_gpu_instancing", "KHR_texture_transform"};
 
 struct ImageLoaderContext {
   std::string file;
@@ -385,7 +385,23 @@ class Importer {
     out.normal = convertTexture(in.normalTexture, out.name, "normalTexture");
     out.occlusion = convertTexture(in.occlusionTexture, out.name, "occlusionTexture");
     out.emissive = convertTexture(in.emissiveTexture, out.name, "emissiveTexture");
+    if (in.extensions.count("KHR_materials_unlit") != 0) makeUnlit(out);
     return out;
+  }
+
+  // KHR_materials_unlit: the surface shows its base colour whatever light falls on it. Lucent makes it an emitter of
+  // that colour (the base colour factor and texture become the emission's) that reflects nothing (black, metallic:
+  // no diffuse, no specular but Schlick's grazing term), keeping the base colour's alpha for MASK and BLEND. So every
+  // pass and the reference tracer show it unlit, and its light reaches the rest of the scene as what it looks like (an
+  // unlit sky dome lights the scene). Vertex colours, which multiply the base colour, do not reach the emission.
+  static void makeUnlit(Material& m) {
+    m.emissiveFactor = glm::vec3(m.baseColorFactor);
+    m.emissiveStrength = 1.0f;
+    m.emissive = m.baseColor;
+    m.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, m.baseColorFactor.w);
+    m.metallic = 1.0f;
+    m.roughness = 1.0f;
+    m.metallicRoughness = m.normal = m.occlusion = TextureRef{};
   }
 
   AccessorView view(int accessorIndex, const std::string& what, int expectedType) const {

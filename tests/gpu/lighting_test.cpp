@@ -2,11 +2,14 @@
 // seen through an orthographic camera, compared pixel by pixel with an independent CPU evaluation of the glTF BRDF
 // and KHR_lights_punctual falloffs written here in double precision.
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <numbers>
 
 #include "gpu_test.h"
 #include "reference/path_tracer.h"
 #include "render/renderer.h"
+#include "scene/gltf_loader.h"
 
 namespace lucent {
 namespace {
@@ -319,6 +322,60 @@ TEST_F(LightingTest, VertexColoursMultiplyTheBaseColourInEveryPathAndInTheRefere
             << x << ", " << row << " channel " << c;
       }
     }
+}
+
+// KHR_materials_unlit, through the loader: the plane z = 0 over [-1, 1]^2 (unlit, base colour (0.2, 0.5, 0.8)) under
+// a 5-lux sun along -Z, seen by an orthographic camera from +Z that it fills. Every pixel is the base colour: the
+// surface reflects nothing (black and metallic; at normal incidence Schlick's Fresnel term is exactly 0), with GI on
+// or off, in the deferred and the forward path and in the reference tracer. Tolerances: the HDR target's half-float
+// rounding (2^-11 relative); the deferred path keeps emission in the G-buffer's R11F_G11F_B10F, whose 6-bit (red,
+// green) and 5-bit (blue) mantissas are one step of 2^-6 and 2^-5 relative where the conversion truncates.
+TEST_F(LightingTest, AnUnlitSurfaceShowsItsBaseColourUnderAnyLightAndInTheReference) {
+  auto dir = test::outputDir("unlit");
+  const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+  const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+  std::string bin(sizeof positions + sizeof indices, '\0');
+  std::memcpy(bin.data(), positions, sizeof positions);
+  std::memcpy(bin.data() + sizeof positions, indices, sizeof indices);
+  std::ofstream(dir / "quad.bin", std::ios::binary) << bin;
+  std::ofstream(dir / "unlit.gltf") << R"({"asset": {"version": "2.0"},
+    "extensionsUsed": ["KHR_materials_unlit", "KHR_lights_punctual"], "extensionsRequired": ["KHR_materials_unlit"],
+    "buffers": [{"uri": "quad.bin", "byteLength": 60}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+    "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.5, 0.8, 1.0], "metallicFactor": 0.0,
+                   "roughnessFactor": 0.3}, "extensions": {"KHR_materials_unlit": {}}}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+    "cameras": [{"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 1, "znear": 0.1, "zfar": 10}}],
+    "extensions": {"KHR_lights_punctual": {"lights": [{"type": "directional", "intensity": 5.0}]}},
+    "nodes": [{"mesh": 0}, {"camera": 0, "translation": [0, 0, 5]},
+              {"translation": [0, 0, 2], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+    "scenes": [{"nodes": [0, 1, 2]}], "scene": 0})";
+  Scene scene = loadGltf(dir / "unlit.gltf");
+  const double want[3] = {0.2, 0.5, 0.8};
+  const double halfFloat[3] = {1.0 / 2048, 1.0 / 2048, 1.0 / 2048}, gbuffer[3] = {1.0 / 64, 1.0 / 64, 1.0 / 32};
+  auto check = [&](const ImageRGBA32F& image, const char* what, const double* relative) {
+    int bad = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 4)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(image.pixels[i + c] - want[c]) > want[c] * (relative[c] + 1.0 / 2048) + 1e-6 && bad++ < 5)
+          ADD_FAILURE() << what << ": pixel " << i / 4 << " channel " << c << " is " << image.pixels[i + c];
+  };
+  check(render(scene), "deferred, no GI", gbuffer);
+  for (const char* path : {"render.shading=deferred", "render.shading=forward"}) {
+    Settings settings;  // the defaults: GI on
+    applySetting(settings, path);
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
+    check(renderer.readHdr(), path, settings.render.shading == ShadingPath::forward ? halfFloat : gbuffer);
+  }
+  PathTracer tracer(scene);
+  ReferenceOptions o;
+  o.width = o.height = kSize;
+  o.samplesPerPixel = 4;
+  o.bounces = 4;
+  check(tracer.render(sceneCamera(scene, 0, 1.0f), o).image, "reference", halfFloat);
 }
 
 TEST_F(LightingTest, HugeIntensityStaysFiniteAndEmptyScenesRender) {

@@ -261,6 +261,39 @@ TEST(GltfImport, GlbAndGeneratedAttributes) {
   EXPECT_EQ(scene.materials[0].metallic, 1.0f);
 }
 
+// KHR_materials_unlit (glTF's extension text): the material shows its base colour. The loader makes it an emitter of
+// the base colour factor and texture that reflects nothing (black, metallic), keeping the alpha; required or used.
+TEST(GltfImport, AnUnlitMaterialBecomesAnEmitterOfItsBaseColourThatReflectsNothing) {
+  auto dir = test::scratchDir("unlit");
+  nlohmann::json doc = test::TriangleFile().json();
+  doc["extensionsUsed"] = {"KHR_materials_unlit"};
+  doc["extensionsRequired"] = {"KHR_materials_unlit"};
+  doc["images"] = {{{"uri", "quarter.png"}}};
+  writePng(dir / "quarter.png", ImageRGBA8{1, 1, {255, 255, 255, 255}});
+  doc["textures"] = {{{"source", 0}}};
+  doc["materials"] = {{{"pbrMetallicRoughness",
+                        {{"baseColorFactor", {0.2, 0.5, 0.8, 0.6}},
+                         {"baseColorTexture", {{"index", 0}}},
+                         {"metallicFactor", 0.0},
+                         {"roughnessFactor", 0.3}}},
+                       {"emissiveFactor", {1.0, 0.0, 0.0}},
+                       {"alphaMode", "BLEND"},
+                       {"extensions", {{"KHR_materials_unlit", nlohmann::json::object()}}}}};
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  test::write(dir / "unlit.gltf", doc.dump());
+  Scene scene = loadGltf(dir / "unlit.gltf");
+  ASSERT_EQ(scene.materials.size(), 1u);
+  const Material& m = scene.materials[0];
+  EXPECT_EQ(m.emissiveFactor, glm::vec3(0.2f, 0.5f, 0.8f));  // the base colour, not the file's emissive factor
+  EXPECT_EQ(m.emissiveStrength, 1.0f);
+  EXPECT_EQ(m.emissive.image, 0);   // the base colour texture
+  EXPECT_EQ(m.baseColor.image, 0);  // still read, for its alpha
+  EXPECT_EQ(m.baseColorFactor, glm::vec4(0.0f, 0.0f, 0.0f, 0.6f));
+  EXPECT_EQ(m.metallic, 1.0f);
+  EXPECT_EQ(m.alphaMode, AlphaMode::blend);
+  EXPECT_TRUE(scene.lightNodes.empty());  // its emission is the scene's light (a tenth of the sun's or more)
+}
+
 // A file that brings no light would render black: it gets Lucent's default sun (one directional light from 50
 // degrees up, over the framing camera's shoulder), and only then; a file with a light, or with emissive surfaces that
 // give off a tenth of the sun's light or more, is as written.
@@ -384,12 +417,13 @@ TEST(GltfImport, QuantizedPositionsAndNormalsDecodeWithTheNodesScale) {
 TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
   auto dir = test::scratchDir("not_read");
   nlohmann::json doc = test::TriangleFile().json();
-  doc["extensionsUsed"] = {"KHR_materials_unlit", "KHR_lights_punctual"};
+  doc["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness", "KHR_lights_punctual"};
   test::write(dir / "not_read.gltf", doc.dump());
   testing::internal::CaptureStderr();
   loadGltf(dir / "not_read.gltf");
   std::string printed = testing::internal::GetCapturedStderr();
-  EXPECT_NE(printed.find("uses extension KHR_materials_unlit, which Lucent does not read: ignored"), std::string::npos)
+  EXPECT_NE(printed.find("uses extension KHR_materials_pbrSpecularGlossiness, which Lucent does not read: ignored"),
+            std::string::npos)
       << printed;
   EXPECT_EQ(printed.find("KHR_lights_punctual"), std::string::npos) << printed;  // read, so not named
 }
