@@ -22,6 +22,7 @@
 #include "core/file.h"
 #include "core/log.h"
 #include "embedded/embedded.h"
+#include "metrics/image_metrics.h"
 #include "scene/gltf_schema.h"
 #include "scene/image_io.h"
 
@@ -43,9 +44,36 @@ std::string shortened(const std::string& text) {
 }
 
 // Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
-const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual",     "KHR_materials_emissive_strength",
-                                                    "KHR_materials_unlit",     "KHR_mesh_quantization",
-                                                    "EXT_mesh_gpu_instancing", "KHR_texture_transform"};
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual",   "KHR_materials_emissive_strength",
+                                                    "KHR_materials_unlit",   "KHR_materials_pbrSpecularGlossiness",
+                                                    "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
+                                                    "KHR_texture_transform"};
+
+// KHR_materials_pbrSpecularGlossiness's diffuse colour, specular F0 and glossiness as the metallic-roughness model's
+// base colour, metallic and roughness (glTF 2.0 Appendix B): that model's diffuse colour is b (1 - m) and its F0 is
+// 0.04 (1 - m) + b m. One metallic per texel matches both in brightness D (diffuse) and S (specular, their largest
+// channels): D / (1 - m) m + 0.04 (1 - m) = S, i.e. 0.04 m^2 + (D + S - 0.08) m + 0.04 - S = 0, whose root in [0, 1]
+// is exact at both ends (S <= 0.04: a dielectric, m = 0; D = 0: a metal, m = 1). The base colour is the diffuse
+// match diffuse / (1 - m) and the specular match (F0 - 0.04 (1 - m)) / m, weighted by each lobe's share, 1 - m and
+// m. Roughness is 1 - glossiness.
+struct MetalRough {
+  glm::vec3 baseColor;
+  float metallic, roughness;
+};
+MetalRough fromSpecularGlossiness(glm::vec3 diffuse, glm::vec3 specular, float glossiness) {
+  const float dielectric = 0.04f;
+  float d = glm::max(diffuse.x, glm::max(diffuse.y, diffuse.z));
+  float sMax = glm::max(specular.x, glm::max(specular.y, specular.z));
+  float m = 0.0f;
+  if (sMax > dielectric) {
+    float b = d + sMax - 2.0f * dielectric, c = dielectric - sMax;
+    m = glm::clamp((-b + std::sqrt(glm::max(b * b - 4.0f * dielectric * c, 0.0f))) / (2.0f * dielectric), 0.0f, 1.0f);
+  }
+  glm::vec3 fromDiffuse = m < 1.0f ? diffuse / (1.0f - m) : glm::vec3(0.0f);
+  glm::vec3 fromSpecular = m > 0.0f ? (specular - dielectric * (1.0f - m)) / m : glm::vec3(0.0f);
+  glm::vec3 base = glm::clamp((1.0f - m) * fromDiffuse + m * fromSpecular, glm::vec3(0.0f), glm::vec3(1.0f));
+  return {base, m, glm::clamp(1.0f - glossiness, 0.0f, 1.0f)};
+}
 
 struct ImageLoaderContext {
   std::string file;
@@ -358,7 +386,7 @@ class Importer {
     out.uvRow1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
   }
 
-  Material convertMaterial(size_t index) const {
+  Material convertMaterial(size_t index) {
     const tinygltf::Material& in = model_.materials[index];
     Material out;
     out.name = in.name.empty() ? fmt::format("material{}", index) : in.name;
@@ -385,8 +413,134 @@ class Importer {
     out.normal = convertTexture(in.normalTexture, out.name, "normalTexture");
     out.occlusion = convertTexture(in.occlusionTexture, out.name, "occlusionTexture");
     out.emissive = convertTexture(in.emissiveTexture, out.name, "emissiveTexture");
+    if (auto it = in.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != in.extensions.end())
+      convertSpecularGlossiness(it->second, out);
     if (in.extensions.count("KHR_materials_unlit") != 0) makeUnlit(out);
     return out;
+  }
+
+  // A textureInfo object read from an extension's JSON (tinygltf parses only the core ones).
+  tinygltf::TextureInfo textureInfo(const tinygltf::Value& value, const std::string& where) const {
+    tinygltf::TextureInfo info;
+    if (!value.IsObject() || !value.Has("index") || !value.Get("index").IsInt())
+      error("{} is not a texture reference", where);
+    info.index = value.Get("index").GetNumberAsInt();
+    if (value.Has("texCoord")) {
+      if (!value.Get("texCoord").IsInt()) error("{} texCoord is not an integer", where);
+      info.texCoord = value.Get("texCoord").GetNumberAsInt();
+    }
+    if (value.Has("extensions") && value.Get("extensions").IsObject())
+      for (const std::string& key : value.Get("extensions").Keys())
+        info.extensions[key] = value.Get("extensions").Get(key);
+    return info;
+  }
+
+  // KHR_materials_pbrSpecularGlossiness (legacy, still written by some exporters) converted to metallic-roughness
+  // (fromSpecularGlossiness): factors alone become factors; with a diffuse or specular-glossiness texture, both are
+  // converted texel by texel into a new base colour image (sRGB, the diffuse alpha kept) and metallic-roughness image
+  // at the larger one's size (the other read at the nearest texel), read through the diffuse texture's reference
+  // (sampler, transform) when there is one.
+  void convertSpecularGlossiness(const tinygltf::Value& ext, Material& out) {
+    std::string where = fmt::format("material '{}' KHR_materials_pbrSpecularGlossiness", out.name);
+    auto numbers = [&](const char* name, int count, std::vector<float> fallback) {
+      if (!ext.Has(name)) return fallback;
+      const tinygltf::Value& v = ext.Get(name);
+      std::vector<float> result;
+      if (count == 1) {
+        if (!v.IsNumber() || !std::isfinite(v.GetNumberAsDouble())) error("{} {} is not a number", where, name);
+        return std::vector<float>{static_cast<float>(v.GetNumberAsDouble())};
+      }
+      if (!v.IsArray() || static_cast<int>(v.ArrayLen()) != count) error("{} {} is not {} numbers", where, name, count);
+      for (int i = 0; i < count; ++i) {
+        const tinygltf::Value& e = v.Get(i);
+        if (!e.IsNumber() || !std::isfinite(e.GetNumberAsDouble()))
+          error("{} {} is not {} numbers", where, name, count);
+        result.push_back(static_cast<float>(e.GetNumberAsDouble()));
+      }
+      return result;
+    };
+    std::vector<float> df = numbers("diffuseFactor", 4, {1, 1, 1, 1}), sf = numbers("specularFactor", 3, {1, 1, 1});
+    glm::vec4 diffuseFactor(df[0], df[1], df[2], df[3]);
+    glm::vec3 specularFactor(sf[0], sf[1], sf[2]);
+    float glossinessFactor = numbers("glossinessFactor", 1, {1})[0];
+    TextureRef diffuseTexture, specularTexture;
+    if (ext.Has("diffuseTexture"))
+      diffuseTexture =
+          convertTexture(textureInfo(ext.Get("diffuseTexture"), where + " diffuseTexture"), out.name, "diffuseTexture");
+    if (ext.Has("specularGlossinessTexture"))
+      specularTexture =
+          convertTexture(textureInfo(ext.Get("specularGlossinessTexture"), where + " specularGlossinessTexture"),
+                         out.name, "specularGlossinessTexture");
+    out.metallicRoughness = TextureRef{};
+    if (!diffuseTexture.valid() && !specularTexture.valid()) {
+      MetalRough m = fromSpecularGlossiness(glm::vec3(diffuseFactor), specularFactor, glossinessFactor);
+      out.baseColorFactor = glm::vec4(m.baseColor, diffuseFactor.w);
+      out.metallic = m.metallic;
+      out.roughness = m.roughness;
+      out.baseColor = TextureRef{};
+      return;
+    }
+    const Image* diffuseImage =
+        diffuseTexture.valid() ? &scene_.images[static_cast<size_t>(diffuseTexture.image)] : nullptr;
+    const Image* specularImage =
+        specularTexture.valid() ? &scene_.images[static_cast<size_t>(specularTexture.image)] : nullptr;
+    auto texels = [](const Image* image) { return image ? static_cast<size_t>(image->width) * image->height : 0u; };
+    const Image& size = !specularImage || (diffuseImage && texels(diffuseImage) >= texels(specularImage))
+                            ? *diffuseImage
+                            : *specularImage;
+    int w = size.width, h = size.height;
+    const std::array<float, 256>& decode = srgbByteToLinear();
+    auto texel = [&](const Image* image, int x, int y) -> const uint8_t* {
+      int ix = static_cast<int>(static_cast<int64_t>(x) * image->width / w);
+      int iy = static_cast<int>(static_cast<int64_t>(y) * image->height / h);
+      return &image->rgba[(static_cast<size_t>(iy) * static_cast<size_t>(image->width) + static_cast<size_t>(ix)) * 4];
+    };
+    Image base{out.name + " base colour (from specular-glossiness)", w, h,
+               std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
+    Image metalRough{out.name + " metallic-roughness (from specular-glossiness)", w, h,
+                     std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
+    auto byte = [](float v) { return static_cast<uint8_t>(std::lround(glm::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        glm::vec3 diffuse = glm::vec3(diffuseFactor);
+        float alpha = diffuseFactor.w;
+        if (diffuseImage) {
+          const uint8_t* t = texel(diffuseImage, x, y);
+          diffuse *= glm::vec3(decode[t[0]], decode[t[1]], decode[t[2]]);
+          alpha *= static_cast<float>(t[3]) / 255.0f;
+        }
+        glm::vec3 specular = specularFactor;
+        float glossiness = glossinessFactor;
+        if (specularImage) {
+          const uint8_t* t = texel(specularImage, x, y);
+          specular *= glm::vec3(decode[t[0]], decode[t[1]], decode[t[2]]);
+          glossiness *= static_cast<float>(t[3]) / 255.0f;  // linear (the extension's alpha channel)
+        }
+        MetalRough m = fromSpecularGlossiness(diffuse, specular, glossiness);
+        size_t i = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 4;
+        for (int c = 0; c < 3; ++c) base.rgba[i + static_cast<size_t>(c)] = byte(srgbEncode(m.baseColor[c]));
+        base.rgba[i + 3] = byte(alpha);
+        metalRough.rgba[i + 0] = 0;
+        metalRough.rgba[i + 1] = byte(m.roughness);
+        metalRough.rgba[i + 2] = byte(m.metallic);
+        metalRough.rgba[i + 3] = 255;
+      }
+    TextureRef ref = diffuseTexture.valid() ? diffuseTexture : specularTexture;
+    if (diffuseTexture.valid() && specularTexture.valid() &&
+        (diffuseTexture.sampler != specularTexture.sampler || diffuseTexture.uvRow0 != specularTexture.uvRow0 ||
+         diffuseTexture.uvRow1 != specularTexture.uvRow1))
+      log(LogLevel::warning,
+          "{}: material '{}' KHR_materials_pbrSpecularGlossiness: its specular-glossiness texture is read through the "
+          "diffuse texture's sampler and transform",
+          file_, out.name);
+    scene_.images.push_back(std::move(base));
+    out.baseColor = ref;
+    out.baseColor.image = static_cast<int>(scene_.images.size()) - 1;
+    scene_.images.push_back(std::move(metalRough));
+    out.metallicRoughness = ref;
+    out.metallicRoughness.image = static_cast<int>(scene_.images.size()) - 1;
+    out.baseColorFactor = glm::vec4(1.0f);
+    out.metallic = out.roughness = 1.0f;
   }
 
   // KHR_materials_unlit: the surface shows its base colour whatever light falls on it. Lucent makes it an emitter of

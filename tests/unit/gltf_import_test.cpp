@@ -294,6 +294,74 @@ TEST(GltfImport, AnUnlitMaterialBecomesAnEmitterOfItsBaseColourThatReflectsNothi
   EXPECT_TRUE(scene.lightNodes.empty());  // its emission is the scene's light (a tenth of the sun's or more)
 }
 
+// KHR_materials_pbrSpecularGlossiness becomes metallic-roughness, checked against that model's own definitions
+// (glTF 2.0 Appendix B): its diffuse colour b (1 - m) and F0 0.04 (1 - m) + b m reproduce the file's diffuse colour
+// and specular, and roughness is 1 - glossiness. Factors alone stay factors; textures become new images.
+TEST(GltfImport, SpecularGlossinessBecomesMetallicRoughnessWithTheSameDiffuseAndF0) {
+  auto dir = test::scratchDir("spec_gloss");
+  nlohmann::json doc = test::TriangleFile().json();
+  doc["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness"};
+  doc["extensionsRequired"] = {"KHR_materials_pbrSpecularGlossiness"};
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  auto convert = [&](const nlohmann::json& ext, const char* name) {
+    nlohmann::json file = doc;
+    file["materials"] = {{{"extensions", {{"KHR_materials_pbrSpecularGlossiness", ext}}}}};
+    test::write(dir / name, file.dump());
+    Scene scene = loadGltf(dir / name);
+    return std::pair<Material, Scene>(scene.materials.at(0), scene);
+  };
+  struct Case {
+    glm::vec3 diffuse, specular;
+    float glossiness;
+  };
+  for (const Case& c : {Case{{0.5f, 0.25f, 0.1f}, glm::vec3(0.04f), 0.7f},   // a dielectric: metallic 0
+                        Case{{0.0f, 0.0f, 0.0f}, {0.9f, 0.6f, 0.3f}, 1.0f},  // a metal: metallic 1
+                        Case{glm::vec3(0.3f), glm::vec3(0.5f), 0.4f}}) {     // between: grey, so exact
+    nlohmann::json ext = {{"diffuseFactor", {c.diffuse.x, c.diffuse.y, c.diffuse.z, 0.8}},
+                          {"specularFactor", {c.specular.x, c.specular.y, c.specular.z}},
+                          {"glossinessFactor", c.glossiness}};
+    Material m = convert(ext, "factors.gltf").first;
+    glm::vec3 b = glm::vec3(m.baseColorFactor);
+    glm::vec3 diffuse = b * (1.0f - m.metallic), f0 = 0.04f * (1.0f - m.metallic) + b * m.metallic;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(diffuse[k], c.diffuse[k], 1e-5f) << k;
+      EXPECT_NEAR(f0[k], c.specular[k], 1e-5f) << k;
+    }
+    EXPECT_NEAR(m.roughness, 1.0f - c.glossiness, 1e-6f);
+    EXPECT_EQ(m.baseColorFactor.w, 0.8f);
+    EXPECT_FALSE(m.baseColor.valid());
+  }
+
+  // Textures: a 2x1 diffuse (white, black) and a 1x1 specular-glossiness (F0 0.04 in sRGB, glossiness 0.6 in alpha)
+  // become a 2x1 base colour (white, black: dielectrics keep their diffuse colour) and a 2x1 metallic-roughness image
+  // (metallic 0, roughness 0.4 in G).
+  writePng(dir / "diffuse.png", ImageRGBA8{2, 1, {255, 255, 255, 255, 0, 0, 0, 128}});
+  uint8_t f0 = static_cast<uint8_t>(std::lround(255.0 * (1.055 * std::pow(0.04, 1.0 / 2.4) - 0.055)));
+  uint8_t gloss = static_cast<uint8_t>(std::lround(255.0 * 0.6));
+  writePng(dir / "specular.png", ImageRGBA8{1, 1, {f0, f0, f0, gloss}});
+  doc["images"] = {{{"uri", "diffuse.png"}}, {{"uri", "specular.png"}}};
+  doc["textures"] = {{{"source", 0}}, {{"source", 1}}};
+  auto [m, scene] = convert({{"diffuseTexture", {{"index", 0}}},
+                             {"specularGlossinessTexture", {{"index", 1}}},
+                             {"specularFactor", {1, 1, 1}}},
+                            "textures.gltf");
+  ASSERT_TRUE(m.baseColor.valid());
+  ASSERT_TRUE(m.metallicRoughness.valid());
+  const Image& base = scene.images.at(static_cast<size_t>(m.baseColor.image));
+  const Image& mr = scene.images.at(static_cast<size_t>(m.metallicRoughness.image));
+  ASSERT_EQ(base.width, 2);
+  ASSERT_EQ(mr.width, 2);
+  const uint8_t wantBase[8] = {255, 255, 255, 255, 0, 0, 0, 128};
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(base.rgba[static_cast<size_t>(i)], wantBase[i], 1) << i;
+  for (int x = 0; x < 2; ++x) {
+    EXPECT_NEAR(mr.rgba[static_cast<size_t>(4 * x + 1)], std::lround(255.0 * 0.4), 1) << x;  // roughness
+    EXPECT_EQ(mr.rgba[static_cast<size_t>(4 * x + 2)], 0) << x;                              // metallic
+  }
+  EXPECT_EQ(m.baseColorFactor, glm::vec4(1.0f));
+  EXPECT_EQ(m.metallic, 1.0f);
+  EXPECT_EQ(m.roughness, 1.0f);
+}
+
 // A file that brings no light would render black: it gets Lucent's default sun (one directional light from 50
 // degrees up, over the framing camera's shoulder), and only then; a file with a light, or with emissive surfaces that
 // give off a tenth of the sun's light or more, is as written.
@@ -417,12 +485,12 @@ TEST(GltfImport, QuantizedPositionsAndNormalsDecodeWithTheNodesScale) {
 TEST(GltfImport, WhatIsNotReadIsNamedInAWarning) {
   auto dir = test::scratchDir("not_read");
   nlohmann::json doc = test::TriangleFile().json();
-  doc["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness", "KHR_lights_punctual"};
+  doc["extensionsUsed"] = {"KHR_materials_transmission", "KHR_lights_punctual"};
   test::write(dir / "not_read.gltf", doc.dump());
   testing::internal::CaptureStderr();
   loadGltf(dir / "not_read.gltf");
   std::string printed = testing::internal::GetCapturedStderr();
-  EXPECT_NE(printed.find("uses extension KHR_materials_pbrSpecularGlossiness, which Lucent does not read: ignored"),
+  EXPECT_NE(printed.find("uses extension KHR_materials_transmission, which Lucent does not read: ignored"),
             std::string::npos)
       << printed;
   EXPECT_EQ(printed.find("KHR_lights_punctual"), std::string::npos) << printed;  // read, so not named
