@@ -71,13 +71,15 @@ TEST(HostileInput, JsonNestedDeeperThanTheLimitIsRefusedBeforeParsing) {
   }
 }
 
+// A scene folder and a folder beside it, under a scratch directory of the test's own (`name`): ctest runs each test
+// in a process of its own, in parallel, and a shared directory is emptied by one test while another reads it.
 struct OutsideFixture {
-  std::filesystem::path dir = test::scratchDir("outside");
+  std::filesystem::path dir;
   std::filesystem::path scene = dir / "scene";
   std::filesystem::path secret = dir / "secret";
   test::TriangleFile triangle;
 
-  OutsideFixture() {
+  explicit OutsideFixture(const std::string& name) : dir(test::scratchDir("outside_" + name)) {
     std::filesystem::create_directories(scene / "data");
     std::filesystem::create_directories(secret);
     test::write(secret / "x.bin", triangle.binary());
@@ -94,7 +96,7 @@ struct OutsideFixture {
 };
 
 TEST(HostileInput, ASceneReadsOnlyFilesInsideItsOwnFolder) {
-  OutsideFixture f;
+  OutsideFixture f("inside_only");
   EXPECT_EQ(loadError(f.withBuffer("data/x.bin")), "");
   EXPECT_EQ(loadError(f.withBuffer("data/../data/x.bin")), "");
   EXPECT_EQ(loadError(f.withBuffer("data%2Fx.bin")), "");
@@ -127,7 +129,7 @@ TEST(HostileInput, ASceneReadsOnlyFilesInsideItsOwnFolder) {
 }
 
 TEST(HostileInput, AUriMissingFromTheSceneFolderIsNotLookedUpInTheWorkingDirectory) {
-  OutsideFixture f;
+  OutsideFixture f("working_directory");
   std::filesystem::path work = f.dir / "work";
   std::filesystem::create_directories(work);
   test::write(work / "only_here.bin", f.triangle.binary());
