@@ -331,7 +331,7 @@ TEST_F(LightingTest, VertexColoursMultiplyTheBaseColourInEveryPathAndInTheRefere
 // rounding (2^-11 relative); the deferred path keeps emission in the G-buffer's R11F_G11F_B10F, whose 6-bit (red,
 // green) and 5-bit (blue) mantissas are one step of 2^-6 and 2^-5 relative where the conversion truncates.
 TEST_F(LightingTest, AnUnlitSurfaceShowsItsBaseColourUnderAnyLightAndInTheReference) {
-  auto dir = test::outputDir("unlit");
+  auto dir = test::outputDir("unlit_plane");
   const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
   const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
   std::string bin(sizeof positions + sizeof indices, '\0');
