@@ -356,16 +356,6 @@ float acesInputFor(float target) {
 // ---- Public
 // -----------------------------------------------------------------------------------------------------------
 
-float srgbEncode(float linear) {
-  float x = std::clamp(sane(linear), 0.0f, 1.0f);
-  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
-}
-
-float srgbDecode(float encoded) {
-  float x = std::clamp(sane(encoded), 0.0f, 1.0f);
-  return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
-}
-
 float acesToneMap(float x) {
   x = std::max(sane(x), 0.0f) * 0.6f;
   float y = (x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f);

@@ -29,8 +29,6 @@ struct ErrorMap {
 // The LDR operator: display = srgbEncode(clamp(2^exposureEV * linear, 0, 1)) per channel. A PNG read and linearised
 // comes back unchanged (at exposure 0), so LDR-FLIP of two PNGs is the paper's LDR-FLIP of those PNGs.
 ImageRGBA32F toneMapClampSrgb(const ImageRGBA32F& linear, float exposureEV);
-float srgbEncode(float linear);  // IEC 61966-2-1, input clamped to [0, 1]
-float srgbDecode(float encoded);
 // The tone mapper HDR-FLIP uses: Narkowicz's ACES fit applied to 0.6 x, clamped to [0, 1] (linear output).
 float acesToneMap(float x);
 

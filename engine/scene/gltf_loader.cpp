@@ -22,7 +22,6 @@
 #include "core/file.h"
 #include "core/log.h"
 #include "embedded/embedded.h"
-#include "metrics/image_metrics.h"
 #include "scene/gltf_schema.h"
 #include "scene/image_io.h"
 

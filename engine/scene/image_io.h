@@ -12,7 +12,10 @@
 
 namespace lucent {
 
-// The 256 sRGB-encoded byte values, decoded (IEC 61966-2-1), as the GPU's sRGB texture formats decode them.
+// The sRGB transfer function (IEC 61966-2-1) and its inverse; inputs clamped to [0, 1], NaN read as 0.
+float srgbEncode(float linear);
+float srgbDecode(float encoded);
+// The 256 sRGB-encoded byte values, decoded, as the GPU's sRGB texture formats decode them.
 const std::array<float, 256>& srgbByteToLinear();
 
 // Decodes an encoded image (PNG, JPEG, ...) from memory into 8-bit RGBA. Throws Error naming `name`.

@@ -1,5 +1,6 @@
 #include "scene/image_io_common.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -12,6 +13,16 @@ uint32_t bigEndian32(const uint8_t* p) {
   return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
 }
 }  // namespace
+
+float srgbEncode(float linear) {
+  float x = std::isnan(linear) ? 0.0f : std::clamp(linear, 0.0f, 1.0f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgbDecode(float encoded) {
+  float x = std::isnan(encoded) ? 0.0f : std::clamp(encoded, 0.0f, 1.0f);
+  return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+}
 
 const std::array<float, 256>& srgbByteToLinear() {
   static const std::array<float, 256> table = [] {
