@@ -1,4 +1,5 @@
-// lucent info: the GL device and the optional extensions Lucent uses on it.
+// lucent info: the GL device and the optional extensions Lucent uses on it; given a scene, what its voxel volume
+// would allocate in each storage.
 #include <epoxy/gl.h>
 
 #include <cstdio>
@@ -6,19 +7,56 @@
 #include "cli.h"
 #include "platform/gl_context.h"
 #include "platform/gl_info.h"
+#include "render/gpu_scene.h"
+#include "scene/gltf_loader.h"
 #include "scene/image_io.h"
+#include "voxel/voxel_volume.h"
 
 namespace lucent::app {
+
+namespace {
+
+double mib(size_t bytes) { return static_cast<double>(bytes) / (1 << 20); }
+
+// What the attribute volumes (albedo, normal, emission when the scene emits, visibility with scatter injection) take
+// dense and in bricks, from the brick map the renderer would build (voxel/bricks.h).
+void printVoxelStorage(const Scene& scene, Settings settings) {
+  settings.voxel.storage = VoxelStorage::bricks;
+  GpuScene gpu(scene);
+  VoxelVolume v = createVoxelVolume(scene, settings);
+  updateVoxelBricks(v, gpu, settings);
+  int volumes = 2 + (v.hasEmission ? 1 : 0) + (settings.voxel.injection == InjectionMethod::shadowMapScatter ? 1 : 0);
+  size_t voxels = static_cast<size_t>(v.resolution) * v.resolution * v.resolution;
+  size_t dense = voxels * 4 * static_cast<size_t>(volumes);
+  size_t pool = static_cast<size_t>(v.bricks.capacity()) * LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE *
+                4 * static_cast<size_t>(volumes);
+  size_t table = v.bricks.brickCount() * 4;
+  std::printf("\nscene      %s: %zu triangles\n", scene.source.c_str(), scene.triangleCount());
+  std::printf("voxels     %d^3 of %.4g m (a side of %.4g m)\n", v.resolution, static_cast<double>(v.voxelSize),
+              static_cast<double>(v.size));
+  std::printf("attribute volumes (%d, r32ui):\n", volumes);
+  std::printf("  dense    %10.3f MiB\n", mib(dense));
+  std::printf("  bricks   %10.3f MiB  (%u of %zu bricks of %d^3 occupied, %.1f %%; pool of %u, page table %.3f MiB)\n",
+              mib(pool + table), v.bricks.count, v.bricks.brickCount(), LUCENT_BRICK_SIZE,
+              100.0 * v.bricks.count / static_cast<double>(v.bricks.brickCount()), v.bricks.capacity(), mib(table));
+}
+
+}  // namespace
 
 int runInfo(int argc, char** argv) {
   Args args(argc, argv, 2);
   if (args.flag("--help") || args.flag("-h")) {
     std::puts(
-        "usage: lucent info\n\nCreates a headless OpenGL 4.5 core context (EGL device platform, else Mesa\n"
-        "surfaceless) and prints vendor, renderer, version and the optional extensions Lucent will use.");
+        "usage: lucent info [SCENE.gltf|.glb] [--preset NAME] [--settings FILE] [--set KEY=VALUE]...\n\n"
+        "Creates a headless OpenGL 4.5 core context (EGL device platform, else Mesa\n"
+        "surfaceless) and prints vendor, renderer, version and the optional extensions Lucent will use.\n"
+        "With a scene: its voxel volume at these settings and what its attribute volumes take in each\n"
+        "voxel.storage (dense, bricks: the bricks its geometry occupies).");
     return 0;
   }
-  args.positional();  // rejects unknown options
+  Settings settings = settingsFromArgs(args);
+  std::vector<std::string> scenes = args.positional();  // rejects unknown options
+  if (scenes.size() > 1) throw UsageError{"expected at most one scene file"};
   HeadlessContext context;
   GlInfo info = queryGlInfo();
   std::printf("commit     %s\n", buildCommit());
@@ -46,6 +84,7 @@ int runInfo(int argc, char** argv) {
                 : feature.usedNow ? "used"
                                   : " -- ",
                 feature.extension.c_str(), feature.use.c_str());
+  if (!scenes.empty()) printVoxelStorage(loadGltf(scenes[0]), settings);
   return 0;
 }
 

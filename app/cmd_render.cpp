@@ -162,8 +162,8 @@ int runRender(int argc, char** argv) {
           "voxel stats: %u fragment writes dropped (compare-and-swap retries exhausted), %u scatter texels hit "
           "a voxel",
           v.counters.x, v.counters.z);
-      if (v.counters.y != 0 || v.counters.w != 0)
-        std::printf(", instrumentation y %u w %u", v.counters.y, v.counters.w);
+      if (v.counters.y != 0) std::printf(", %u voxel writes found no brick", v.counters.y);
+      if (v.counters.w != 0) std::printf(", instrumentation w %u", v.counters.w);
       std::printf("\n\n");
     }
     std::printf("GPU memory (MiB)\n");

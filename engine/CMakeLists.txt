@@ -55,6 +55,7 @@ add_library(lucent_engine STATIC
   ui/camera_controller.cpp
   ui/performance_panel.cpp
   ui/settings_panel.cpp
+  voxel/bricks.cpp
   voxel/cone_sets.cpp
   voxel/voxel_volume.cpp
   ${LUCENT_EMBEDDED_CPP})

@@ -14,6 +14,7 @@ add_executable(lucent_unit_tests
   unit/camera_controller_test.cpp
   unit/camera_test.cpp
   unit/draw_chunks_test.cpp
+  unit/voxel_bricks_test.cpp
   unit/geometry_test.cpp
   unit/gltf_import_test.cpp
   unit/hostile_input_test.cpp
@@ -40,6 +41,7 @@ add_executable(lucent_gpu_tests
   gpu/lighting_test.cpp
   gpu/golden_test.cpp
   gpu/voxel_test.cpp
+  gpu/voxel_bricks_test.cpp
   gpu/render_cli_test.cpp
   gpu/viewer_test.cpp
   gpu/light_culling_test.cpp

@@ -23,7 +23,7 @@ void InjectPass::declare(PassBuilder& b, const Frame& frame) const {
   if (hasShadowMaps(frame)) b.read(Res::shadowMaps);
   b.read(Res::lights);
   b.create(Res::voxelRadiance, texture3D(fmt::format("voxel radiance {}^3 (RGBA16F)", r), GL_RGBA16F, r));
-  if (scatter) b.create(Res::voxelVisibility, texture3D(fmt::format("voxel visibility {}^3 (r32ui)", r), GL_R32UI, r));
+  if (scatter) b.create(Res::voxelVisibility, attributeVolume(v, "visibility"));
   // With feedback the stored bounce light goes back in (the bounce pass keeps it; it runs after, so this reads
   // what it kept last frame).
   if (frame.settings.voxel.feedback) b.read(Res::voxelBounce);
@@ -48,6 +48,7 @@ void InjectPass::execute(Frame& frame) {
   GLuint bounce = frame.settings.voxel.feedback ? r.texture(Res::voxelBounce).get() : v.dummy.get();
   glBindImageTexture(LUCENT_IMG_VOXEL_BOUNCE, bounce, 0, GL_TRUE, 0, GL_READ_ONLY, GL_R11F_G11F_B10F);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
+  bindVoxelBricks(frame);
   bindShadowMaps(frame);
   const ShadowViews& shadows = frame.shadows;
   bool haveShadows = frame.settings.shadow.enabled && r.has(Res::shadowMaps);

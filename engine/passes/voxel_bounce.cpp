@@ -81,6 +81,7 @@ void VoxelBouncePass::gather(Frame& frame, GLuint mask, GLuint phase, bool first
   const FrameResources& r = frame.resources;
   bindVoxelTextures(frame);
   glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, r.texture(Res::voxelAlbedo).get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
+  bindVoxelBricks(frame);
   glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, r.texture(Res::voxelNormal).get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
   glBindImageTexture(LUCENT_IMG_VOXEL_RADIANCE, r.texture(Res::voxelRadiance).get(), 0, GL_TRUE, 0, GL_READ_WRITE,
                      GL_RGBA16F);

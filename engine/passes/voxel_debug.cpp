@@ -28,6 +28,7 @@ void VoxelDebugPass::execute(Frame& frame) {
   const FrameResources& r = frame.resources;
   bindVoxelTextures(frame);
   glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, r.texture(Res::voxelAlbedo).get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
+  bindVoxelBricks(frame);
   glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, r.texture(Res::voxelNormal).get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
   glBindImageTexture(LUCENT_IMG_VOXEL_EMISSION,
                      r.has(Res::voxelEmission) ? r.texture(Res::voxelEmission).get() : v.dummy.get(), 0, GL_TRUE, 0,

@@ -25,6 +25,7 @@ void VoxelMipBuilder::buildFromEmission(Frame& frame) const {
   glBindTextureUnit(LUCENT_TEX_VOXEL_ALBEDO_SOURCE, r.texture(Res::voxelAlbedo).get());
   glBindSampler(LUCENT_TEX_VOXEL_EMISSION_SOURCE, 0);
   glBindSampler(LUCENT_TEX_VOXEL_ALBEDO_SOURCE, 0);
+  bindVoxelBricks(frame);
   GLuint directional[6];
   for (int d = 0; d < 6; ++d) {
     directional[d] = r.texture(Res::voxelDirectional, d).get();

@@ -32,6 +32,7 @@ void VoxelWallPass::execute(Frame& frame) {
   const FrameResources& r = frame.resources;
   const gl::Texture &walls = r.texture(Res::voxelWalls), &flags = r.texture(Res::voxelWallFlags);
   glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, r.texture(Res::voxelAlbedo).get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
+  bindVoxelBricks(frame);
   glBindImageTexture(LUCENT_IMG_VOXEL_NORMAL, r.texture(Res::voxelNormal).get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
   glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, walls.get());
   glBindSampler(LUCENT_TEX_VOXEL_SOURCE, v.nearest.get());

@@ -48,10 +48,13 @@ VoxelizePass::VoxelizePass()
 void VoxelizePass::declare(PassBuilder& b, const Frame& frame) const {
   const VoxelVolume& v = *frame.voxels;
   int r = v.resolution;
-  b.create(Res::voxelAlbedo, texture3D(fmt::format("voxel albedo {}^3 (r32ui)", r), GL_R32UI, r));
-  b.create(Res::voxelNormal, texture3D(fmt::format("voxel normal {}^3 (r32ui)", r), GL_R32UI, r));
-  if (v.hasEmission)
-    b.create(Res::voxelEmission, texture3D(fmt::format("voxel emission {}^3 (r32ui)", r), GL_R32UI, r));
+  b.create(Res::voxelAlbedo, attributeVolume(v, "albedo"));
+  b.create(Res::voxelNormal, attributeVolume(v, "normal"));
+  if (v.hasEmission) b.create(Res::voxelEmission, attributeVolume(v, "emission"));
+  if (v.storage == LUCENT_STORAGE_BRICKS) {
+    int n = r / LUCENT_BRICK_SIZE;
+    b.create(Res::voxelBricks, texture3D(fmt::format("voxel page table {}^3 bricks (r32ui)", n), GL_R32UI, n));
+  }
   if (frame.settings.voxel.voxelizer == Voxelizer::compute) {
     // Per draw a header (the indirect dispatch and count of its large triangles) and room for all its triangles.
     size_t words = 0;
@@ -110,6 +113,16 @@ void VoxelizePass::execute(Frame& frame) {
                      r.has(Res::voxelEmission) ? r.texture(Res::voxelEmission).get() : v.dummy.get(), 0, GL_TRUE, 0,
                      GL_READ_WRITE, GL_R32UI);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, v.stats.get());
+  if (r.has(Res::voxelBricks)) {
+    const gl::Texture& table = r.texture(Res::voxelBricks);
+    if (table.get() != uploadedTable_ || v.bricks.version != uploadedVersion_) {
+      int n = v.bricks.bricksPerSide;
+      glTextureSubImage3D(table.get(), 0, 0, 0, 0, n, n, n, GL_RED_INTEGER, GL_UNSIGNED_INT, v.bricks.pages.data());
+      uploadedTable_ = table.get();
+      uploadedVersion_ = v.bricks.version;
+    }
+  }
+  bindVoxelBricks(frame);
   // Clear the region in compute (voxel_clear.comp says why), then voxelize into it.
   glProgramUniform3i(clear_.get(), LUCENT_LOC_VOXEL_REGION_MIN, lo.x, lo.y, lo.z);
   glProgramUniform3i(clear_.get(), LUCENT_LOC_VOXEL_REGION_MAX, hi.x, hi.y, hi.z);

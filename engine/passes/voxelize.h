@@ -28,6 +28,8 @@ class VoxelizePass final : public Pass {
   int computeSlots_ = 0;                // the voxel.groupAverageSlots compute_ was built with
   gl::Program clear_;                   // clears the region to voxelize (voxel_clear.comp)
   gl::Framebuffer framebuffer_;         // no attachments: the fragment shader writes images only
+  GLuint uploadedTable_ = 0;            // the page table (voxel.storage = bricks) and the map version it holds
+  uint64_t uploadedVersion_ = 0;
 };
 
 }  // namespace lucent

@@ -226,14 +226,16 @@ void FrameGraph::allocate(const Settings& settings, const std::vector<PassBuilde
         for (int t = 0; t < desc->count; ++t) {
           slot.textures.emplace_back(desc->count > 1 ? fmt::format("{} [{}]", desc->label, t) : desc->label,
                                      desc->texture);
+          GLenum f = desc->texture.format;
+          bool integer = f == GL_R32UI || f == GL_RG32UI || f == GL_RGBA32UI;
           if (desc->clear) {
-            const float zero[4] = {0, 0, 0, 0};
+            const uint32_t zero[4] = {0, 0, 0, 0};  // as floats too: 0.0f is all zero bits
             for (int level = 0; level < desc->texture.levels; ++level)
-              glClearTexImage(slot.textures.back().get(), level, GL_RGBA, GL_FLOAT, zero);
+              glClearTexImage(slot.textures.back().get(), level, integer ? GL_RGBA_INTEGER : GL_RGBA,
+                              integer ? GL_UNSIGNED_INT : GL_FLOAT, zero);
           }
           // An integer texture is incomplete (texelFetch returns 0) unless both its filters are GL_NEAREST.
-          GLenum f = desc->texture.format;
-          if (f == GL_R32UI || f == GL_RG32UI || f == GL_RGBA32UI) {
+          if (integer) {
             glTextureParameteri(slot.textures.back().get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
             glTextureParameteri(slot.textures.back().get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
           }

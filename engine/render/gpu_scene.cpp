@@ -189,7 +189,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       draws_.push_back(DrawItem{static_cast<uint32_t>(draws.size()), primitive.firstIndex, primitive.indexCount,
                                 primitive.firstVertex, primitive.material,
                                 scene.materials[static_cast<size_t>(primitive.material)].doubleSided, nodeIndex,
-                                primitive.bounds, transformBounds(primitive.bounds, node.world)});
+                                primitive.bounds, transformBounds(primitive.bounds, node.world), node.world});
       draws.push_back(d);
     }
   }
@@ -243,6 +243,7 @@ Bounds GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     if (draw.node != node) continue;
     moved.extend(draw.worldBounds);
     draw.worldBounds = transformBounds(draw.localBounds, world);
+    draw.world = world;
     moved.extend(draw.worldBounds);
     for (uint32_t c = draw.firstChunk; c < draw.firstChunk + draw.chunkCount; ++c)
       chunks_[c].worldBounds = transformBounds(chunks_[c].localBounds, world);

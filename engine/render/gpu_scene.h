@@ -20,6 +20,7 @@ struct DrawItem {
   int node;                                 // the scene node that draws it
   Bounds localBounds;                       // object space
   Bounds worldBounds;                       // at the node's current transform
+  glm::mat4 world{1.0f};                    // the node's current transform
   uint32_t firstChunk = 0, chunkCount = 0;  // its chunks in GpuScene::chunks() (render/draw_chunks.h)
 };
 

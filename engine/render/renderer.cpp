@@ -55,6 +55,7 @@ void Renderer::setNodeWorld(int node, const glm::mat4& world) {
   changed_.push_back(Res::geometry);
   if (!voxels_ || moved.empty()) return;
   VoxelVolume& v = *voxels_;
+  markMovedBricks(v, gpuScene_, node);  // a pool that grows is made again, and everything voxelized
   // Grow by a voxel: conservative voxelization reaches into the neighbours of the voxels a triangle touches.
   glm::ivec3 lo = glm::clamp(glm::ivec3(glm::floor((moved.min - v.min) / v.voxelSize)) - 1, 0, v.resolution);
   glm::ivec3 hi = glm::clamp(glm::ivec3(glm::floor((moved.max - v.min) / v.voxelSize)) + 2, 0, v.resolution);
@@ -129,6 +130,7 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SHADOW_VIEWS, shadows.viewBuffer.get());
   if (voxels_) {
     placeVoxelVolume(*voxels_, scene_, settings_);
+    updateVoxelBricks(*voxels_, gpuScene_, settings_);
     updateVoxelUniforms(*voxels_, settings_, gpuScene_, lightCount);
   }
   uint32_t bounded = 0;

@@ -98,6 +98,9 @@ std::vector<SettingEntry> settingsTable(Settings& s) {
       oneOf("voxel.groupAverageSlots", &v.groupAverageSlots, {-1, 0, 64, 128, 256, 512},
             "compute voxelizer: shared-memory slots a work group sums its voxel writes in before merging them (0: "
             "off, -1: automatic)"),
+      choice("voxel.storage", &v.storage, {"dense", "bricks"},
+             "attribute volumes (albedo, normal, emission, visibility): every voxel, or only the 8^3 bricks that "
+             "geometry touches (a pool and a page table; same image, less memory)"),
       flag("voxel.exactCoverage", &v.exactCoverage,
            "write only the voxels a triangle overlaps (exact test per conservative candidate)"),
       choice("voxel.injection", &v.injection, {"shadow-map-scatter", "voxel-gather"},

@@ -64,6 +64,7 @@ enum class Voxelizer { rasterizer, compute };
 enum class ConservativeMode { automatic, hardware, geometryShader, off };
 enum class InjectionMethod { shadowMapScatter, voxelGather };
 enum class MipFilter { none, box, gaussian };
+enum class VoxelStorage { dense = LUCENT_STORAGE_DENSE, bricks = LUCENT_STORAGE_BRICKS };
 enum class ConeSet { four, six, nine, sixteen };
 
 // Voxel cone traced global illumination (engine/voxel).
@@ -83,6 +84,10 @@ struct VoxelSettings {
   // memory OpenGL guarantees a work group); -1 (automatic): 64 below 512^3, 0 at 512^3, the fastest on an H100
   // (64^3 1.65 -> 0.49 ms, 256^3 1.61 -> 1.40; at 512^3 a table costs 0.2 ms: docs/HISTORY.md)
   int groupAverageSlots = -1;
+  // How the attribute volumes (albedo, normal, emission, scatter visibility) are stored: dense, every voxel; bricks,
+  // only the 8^3-voxel bricks geometry touches, in a pool found through a page table (voxel/bricks.h). The same
+  // values either way: the image does not change, the memory follows what the scene holds.
+  VoxelStorage storage = VoxelStorage::dense;
   bool exactCoverage = true;  // with conservative rasterization, write only voxels the triangle overlaps (a
                               // triangle/box test per candidate voxel) instead of every candidate's neighbours too
   InjectionMethod injection = InjectionMethod::voxelGather;

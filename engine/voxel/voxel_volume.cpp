@@ -54,6 +54,7 @@ void placeVoxelVolume(VoxelVolume& v, const Scene& scene, const Settings& settin
     center = bounds.center();
   }
   v.voxelSize = v.size / static_cast<float>(v.resolution);
+  v.storage = static_cast<int>(s.storage);
   v.min = center - glm::vec3(0.5f * v.size);
   v.directionalLevels = gl::mipLevelCount(v.resolution / 2, v.resolution / 2, v.resolution / 2);
   bool hardware = hasExtension("GL_NV_conservative_raster");
@@ -95,7 +96,8 @@ void updateVoxelUniforms(VoxelVolume& v, const Settings& settings, const GpuScen
       glm::uvec4(c.diffuse ? 1u : 0u, c.specular ? 1u : 0u, static_cast<uint32_t>(settings.render.voxelViewLevel),
                  static_cast<uint32_t>(settings.render.voxelViewDirection));
   u.sky = glm::vec4(settings.render.background, c.surfaceLift);
-  u.voxelization = glm::uvec4(settings.voxel.exactCoverage ? 1u : 0u, settings.voxel.feedback ? 1u : 0u, 0u, 0u);
+  u.voxelization = glm::uvec4(settings.voxel.exactCoverage ? 1u : 0u, settings.voxel.feedback ? 1u : 0u,
+                              static_cast<uint32_t>(v.storage), 0u);
   // Beyond this box cone samples bring no light (cone.sceneBounds): the draws' current bounds grown by a voxel
   // (conservative voxelization reaches one past a triangle) and the start offset (a surface on the bounds starts its
   // cones inside), in volume coordinates; the whole volume without cone.sceneBounds or geometry.
@@ -114,6 +116,76 @@ void updateVoxelUniforms(VoxelVolume& v, const Settings& settings, const GpuScen
   for (size_t i = 0; i < cones.axes.size(); ++i) u.coneDirections[i] = glm::vec4(cones.axes[i], cones.weights[i]);
   v.uniforms.update(&u, sizeof(u));
   glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_VOXEL, v.uniforms.get());
+}
+
+namespace {
+// How far past a triangle the voxelizer writes, in voxels: the candidate's neighbours without exact coverage (with
+// conservative rasterization), else only voxels the triangle overlaps; a twentieth of a voxel more for rounding.
+float brickMargin(const VoxelVolume& v, const Settings& settings) {
+  const VoxelSettings& s = settings.voxel;
+  bool neighbours =
+      s.voxelizer == Voxelizer::rasterizer && v.conservativeMode != LUCENT_CONSERVATIVE_OFF && !s.exactCoverage;
+  return (neighbours ? 1.0f : 0.0f) + 0.05f;
+}
+
+uint32_t markDraw(BrickMap& map, const GpuScene& scene, const DrawItem& draw) {
+  const Scene& s = scene.scene();
+  uint32_t added = 0;
+  for (uint32_t i = 0; i + 2 < draw.indexCount; i += 3) {
+    glm::vec3 p[3];
+    for (uint32_t k = 0; k < 3; ++k) {
+      uint32_t index = draw.baseVertex + s.indices[draw.firstIndex + i + k];
+      p[k] = glm::vec3(draw.world * glm::vec4(s.vertices[index].position, 1.0f));
+    }
+    added += markTriangle(map, p[0], p[1], p[2]);
+  }
+  return added;
+}
+}  // namespace
+
+void updateVoxelBricks(VoxelVolume& v, const GpuScene& scene, const Settings& settings) {
+  if (v.storage != LUCENT_STORAGE_BRICKS) {
+    v.bricks = BrickMap{};
+    return;
+  }
+  BrickMap& map = v.bricks;
+  float margin = brickMargin(v, settings);
+  if (map.bricksPerSide == v.resolution / LUCENT_BRICK_SIZE && map.volumeMin == v.min && map.voxelSize == v.voxelSize &&
+      map.margin == margin)
+    return;
+  uint64_t version = map.version;
+  map = makeBrickMap(v.resolution, v.min, v.voxelSize, margin);
+  for (const DrawItem& draw : scene.draws()) markDraw(map, scene, draw);
+  // Nodes that move take bricks they did not have: a quarter more room spares most moves the pool's rebuilding.
+  const std::vector<Node>& nodes = scene.scene().nodes;
+  bool moving = std::any_of(nodes.begin(), nodes.end(), [](const Node& n) { return n.dynamic && n.mesh >= 0; });
+  layoutBricks(map, map.count + (moving ? map.count / 4 : 0));
+  map.version = version + 1;
+}
+
+bool markMovedBricks(VoxelVolume& v, const GpuScene& scene, int node) {
+  if (v.storage != LUCENT_STORAGE_BRICKS || v.bricks.bricksPerSide == 0) return false;  // laid out at the next frame
+  uint32_t added = 0;
+  for (const DrawItem& draw : scene.draws())
+    if (draw.node == node) added += markDraw(v.bricks, scene, draw);
+  return added != 0 && appendBricks(v.bricks);
+}
+
+ResourceDesc attributeVolume(const VoxelVolume& v, const char* what) {
+  if (v.storage != LUCENT_STORAGE_BRICKS)
+    return texture3D(fmt::format("voxel {} {}^3 (r32ui)", what, v.resolution), GL_R32UI, v.resolution);
+  glm::ivec3 extent = v.bricks.poolBricks * LUCENT_BRICK_SIZE;
+  ResourceDesc d = texture3D(fmt::format("voxel {} pool {} bricks (r32ui)", what, v.bricks.capacity()), GL_R32UI, 1);
+  d.texture.width = extent.x, d.texture.height = extent.y, d.texture.depth = extent.z;
+  d.clear = true;  // bricks placed later (a node moved into them) read as empty until voxelized
+  return d;
+}
+
+void bindVoxelBricks(const Frame& frame) {
+  const FrameResources& r = frame.resources;
+  bool bricks = r.has(Res::voxelBricks);
+  glBindTextureUnit(LUCENT_TEX_VOXEL_BRICKS, bricks ? r.texture(Res::voxelBricks).get() : frame.voxels->dummy.get());
+  glBindSampler(LUCENT_TEX_VOXEL_BRICKS, frame.voxels->nearest.get());
 }
 
 Res traceRadiance(const Settings& settings) {

@@ -4,6 +4,7 @@
 // used, no filtered copy without a mip filter, no walls without voxel.thinWalls.
 //   albedo, normal, emission  r32ui (RGBA8 + count)   4 B/voxel each, full resolution      (voxelize.h)
 //   visibility                r32ui (a bit per light) 4 B/voxel, full resolution           (inject.h)
+//     (voxel.storage = bricks: these four hold only the occupied bricks, plus a page table of 4 B per brick)
 //   radiance (+ filtered)     RGBA16F                 8 B/voxel, full resolution           (inject.h, voxel_mip.h)
 //   directional x 6           RGBA16F                 8 B/voxel at half resolution + mips  (voxel_mip.h)
 //   walls, wall flags         RG32UI x 2              8 + 8 B/voxel at half resolution + mips (voxel_walls.h)
@@ -18,6 +19,7 @@
 #include "passes/resources.h"
 #include "render/gpu_scene.h"
 #include "render/settings.h"
+#include "voxel/bricks.h"
 
 namespace lucent {
 
@@ -39,6 +41,8 @@ struct VoxelVolume {
   int conservativeMode = LUCENT_CONSERVATIVE_GEOMETRY_SHADER;
   float emissionScale = 1.0f;  // the emission volume stores radiance / emissionScale
   bool hasEmission = false;
+  int storage = LUCENT_STORAGE_DENSE;
+  BrickMap bricks;  // storage = bricks: which bricks hold geometry, and where in the pool (updateVoxelBricks)
 
   gl::Texture dummy;               // 1^3 r32ui bound where an optional volume is absent
   gl::Sampler trilinear, nearest;  // nearest: integer volumes (a linear filter leaves them incomplete)
@@ -61,6 +65,15 @@ VoxelVolume createVoxelVolume(const Scene& scene, const Settings& settings);
 // conservative mode; throws Error when the settings ask for what this GL cannot do (hardware conservative
 // rasterization without GL_NV_conservative_raster).
 void placeVoxelVolume(VoxelVolume& volume, const Scene& scene, const Settings& settings);
+// storage = bricks: finds the bricks the scene's draws (at their current transforms) occupy, when the placement or
+// the voxelizer's settings changed since it last did.
+void updateVoxelBricks(VoxelVolume& volume, const GpuScene& scene, const Settings& settings);
+// storage = bricks: marks the bricks a moved node's draws now occupy; true when the pool must grow.
+bool markMovedBricks(VoxelVolume& volume, const GpuScene& scene, int node);
+// An attribute volume (r32ui): the whole volume, or the brick pool.
+ResourceDesc attributeVolume(const VoxelVolume& volume, const char* what);
+// Binds the page table (bricks storage) or the dummy volume on LUCENT_TEX_VOXEL_BRICKS.
+void bindVoxelBricks(const Frame& frame);
 // Uploads VoxelUniforms for this frame and binds them.
 void updateVoxelUniforms(VoxelVolume& volume, const Settings& settings, const GpuScene& scene, uint32_t lightCount);
 

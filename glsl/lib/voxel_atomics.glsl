@@ -10,7 +10,7 @@
 // - images are declared globally and the function is stamped out per image by a macro: GLSL cannot pass images by
 //   reference, and the seed design deadlocked when it tried to average into several textures at once.
 #pragma once
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 
 layout(std430, binding = LUCENT_SSBO_VOXEL_STATS) buffer VoxelStatsBlock { VoxelStats voxelStats; };
 
@@ -26,10 +26,16 @@ uint foldVoxelValue(uint previous, vec3 mean255, uint n) {
 // NAME(coord, value) folds one value in [0, 1] into IMAGE's voxel; MERGE(coord, mean255, n) folds n values of mean
 // mean255 at once: the compute voxelizer's work groups sum their writes to one voxel in shared memory first
 // (passes/voxelize_compute.comp) and merge each sum with one such loop. The first swap assumes an empty voxel; its
-// result is the stored value. (Starting from an imageLoad of the coherent image instead measured 5.8x slower on an
-// H100: docs/HISTORY.md.)
+// result is the stored value. Coordinates are voxels, addressed through voxelAddress (lib/voxel_bricks.glsl); a voxel
+// of the volume in no brick is counted (VoxelStats) and not written. (Starting from an imageLoad of the coherent
+// image instead measured 5.8x slower on an H100: docs/HISTORY.md.)
 #define LUCENT_DEFINE_VOXEL_AVERAGE(NAME, MERGE, IMAGE)                                   \
-  void MERGE(ivec3 coord, vec3 mean255, uint n) {                                        \
+  void MERGE(ivec3 voxelCoord, vec3 mean255, uint n) {                                   \
+    ivec3 coord = voxelAddress(voxelCoord);                                              \
+    if (coord.x < 0) {                                                                   \
+      if (voxelInside(voxelCoord)) atomicAdd(voxelStats.counters.y, 1u);                 \
+      return;                                                                            \
+    }                                                                                    \
     uint expected = 0u;                                                                  \
     uint desired = packVoxelValue(mean255, n);                                           \
     for (int i = 0; i < LUCENT_VOXEL_MAX_CAS_ITERATIONS; ++i) {                          \
@@ -46,7 +52,12 @@ uint foldVoxelValue(uint previous, vec3 mean255, uint n) {
 // its own average and its own compare-and-swap; the two loops run interleaved, so both swaps of a round are in
 // flight together and their round trips overlap instead of adding up (a swap's result is needed before the next).
 #define LUCENT_DEFINE_VOXEL_AVERAGE_PAIR(MERGE2, IMAGE_A, IMAGE_B)                              \
-  void MERGE2(ivec3 coord, vec3 meanA, vec3 meanB, uint n) {                                  \
+  void MERGE2(ivec3 voxelCoord, vec3 meanA, vec3 meanB, uint n) {                             \
+    ivec3 coord = voxelAddress(voxelCoord);                                                    \
+    if (coord.x < 0) {                                                                         \
+      if (voxelInside(voxelCoord)) atomicAdd(voxelStats.counters.y, 2u);                       \
+      return;                                                                                  \
+    }                                                                                          \
     uint expectedA = 0u, expectedB = 0u;                                                       \
     uint desiredA = packVoxelValue(meanA, n), desiredB = packVoxelValue(meanB, n);             \
     bool pendingA = true, pendingB = true;                                                     \

@@ -4,7 +4,7 @@
 // pass (inject_shade.comp) then lights marked voxels. Voxels that no texel lands on stay dark: the shadow map must
 // out-resolve the volume as seen from the light.
 #include "lib/common.glsl"
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 
 layout(local_size_x = LUCENT_SCATTER_GROUP, local_size_y = LUCENT_SCATTER_GROUP) in;
 
@@ -35,8 +35,9 @@ void main() {
   for (int i = 0; i < 2; ++i) {
     ivec3 v = ivec3(floor(p + towardLight * 0.5 * float(i)));
     if (any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, ivec3(resolution)))) continue;
-    if (voxelOccupied(imageLoad(voxelAlbedo, v).r)) {
-      imageAtomicOr(voxelVisibility, v, 1u << lightBit);
+    ivec3 at = voxelAddress(v);
+    if (voxelOccupied(imageLoad(voxelAlbedo, at).r)) {
+      imageAtomicOr(voxelVisibility, at, 1u << lightBit);
       return;
     }
   }

@@ -5,7 +5,7 @@
 // voxel.feedback it adds the voxel's stored bounce light (voxel_bounce.comp), which the gathers keep up to date.
 // Output: RGBA16F radiance (rgb, premultiplied by opacity) and opacity (a) at full resolution.
 #include "lib/common.glsl"
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 #include "lib/lights.glsl"
 #include "lib/shadows.glsl"
 
@@ -21,19 +21,20 @@ layout(binding = LUCENT_IMG_VOXEL_BOUNCE, r11f_g11f_b10f) uniform readonly image
 void main() {
   ivec3 v = ivec3(gl_GlobalInvocationID);
   if (any(greaterThanEqual(v, ivec3(voxelResolution())))) return;
-  uint albedoPacked = imageLoad(voxelAlbedo, v).r;
+  ivec3 at = voxelAddress(v);
+  uint albedoPacked = imageLoad(voxelAlbedo, at).r;
   if (!voxelOccupied(albedoPacked)) {
     imageStore(voxelRadiance, v, vec4(0.0));
     return;
   }
   vec3 albedo = voxelColor(albedoPacked);
-  vec3 n = voxelColor(imageLoad(voxelNormal, v).r) * 2.0 - 1.0;
+  vec3 n = voxelColor(imageLoad(voxelNormal, at).r) * 2.0 - 1.0;
   float nLength = length(n);
   // Opposite faces averaged into one voxel cancel: such a voxel is lit from both sides.
   bool twoSided = nLength < 0.25;
   vec3 N = twoSided ? vec3(0.0) : n / nLength;
   vec3 position = voxelCenterWorld(v);
-  uint visibility = voxel.modes.y == LUCENT_INJECT_SCATTER ? imageLoad(voxelVisibility, v).r : 0u;
+  uint visibility = voxel.modes.y == LUCENT_INJECT_SCATTER ? imageLoad(voxelVisibility, at).r : 0u;
 
   vec3 radiance = vec3(0.0);
   uint shadowedIndex = 0u;
@@ -55,7 +56,7 @@ void main() {
     }
     if (cosine > 0.0) radiance += albedo / PI * s.irradiance * cosine * visible;
   }
-  if (voxel.modes.z != 0u) radiance += voxelColor(imageLoad(voxelEmission, v).r) * voxel.emission.x;
+  if (voxel.modes.z != 0u) radiance += voxelColor(imageLoad(voxelEmission, at).r) * voxel.emission.x;
   if (voxel.voxelization.y != 0u) radiance += imageLoad(voxelBounce, v).rgb;
   imageStore(voxelRadiance, v, vec4(min(radiance, vec3(65504.0)), 1.0));
 }

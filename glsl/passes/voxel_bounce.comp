@@ -9,6 +9,7 @@
 // its voxels' luminance change and new bounce light to a slot of the convergence statistics.
 #include "lib/common.glsl"
 #include "lib/cone_trace.glsl"
+#include "lib/voxel_bricks.glsl"
 
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
 
@@ -40,8 +41,9 @@ void main() {
   float change = 0.0, total = 0.0;
   bool inside = all(lessThan(v, ivec3(voxelResolution())));
   if (inside && (voxelClass(v) & subset.x) == subset.y) {
-    uint albedoBits = imageLoad(voxelAlbedo, v).r;
-    vec3 n = voxelColor(imageLoad(voxelNormal, v).r) * 2.0 - 1.0;
+    ivec3 at = voxelAddress(v);
+    uint albedoBits = imageLoad(voxelAlbedo, at).r;
+    vec3 n = voxelColor(imageLoad(voxelNormal, at).r) * 2.0 - 1.0;
     if (voxelOccupied(albedoBits) && length(n) >= 0.25) {
       vec3 N = normalize(n);
       vec3 bounce = voxelColor(albedoBits) * gatherDiffuse(voxelCenterWorld(v), N).rgb;

@@ -3,7 +3,7 @@
 // voxel a pixel's ray meets; radiance composites the chosen volume (isotropic base, or one directional volume at the
 // chosen mip level) front to back along the ray. Replaces the HDR image.
 #include "lib/common.glsl"
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 
 layout(local_size_x = LUCENT_CONE_GROUP, local_size_y = LUCENT_CONE_GROUP) in;
 
@@ -55,11 +55,12 @@ void main() {
       continue;
     }
     ivec3 v = clamp(ivec3(floor(worldToVoxel(p))), ivec3(0), ivec3(resolution - 1));
-    uint albedo = imageLoad(voxelAlbedo, v).r;
+    ivec3 at = voxelAddress(v);
+    uint albedo = imageLoad(voxelAlbedo, at).r;
     if (!voxelOccupied(albedo)) continue;
     if (view == LUCENT_VIEW_VOXEL_ALBEDO) result = vec4(voxelColor(albedo), 1.0);
-    else if (view == LUCENT_VIEW_VOXEL_NORMAL) result = vec4(voxelColor(imageLoad(voxelNormal, v).r), 1.0);
-    else result = vec4(voxelColor(imageLoad(voxelEmission, v).r) * voxel.emission.x * float(voxel.modes.z), 1.0);
+    else if (view == LUCENT_VIEW_VOXEL_NORMAL) result = vec4(voxelColor(imageLoad(voxelNormal, at).r), 1.0);
+    else result = vec4(voxelColor(imageLoad(voxelEmission, at).r) * voxel.emission.x * float(voxel.modes.z), 1.0);
     break;
   }
   imageStore(hdrImage, pixel, vec4(result.rgb, 1.0));

@@ -3,7 +3,7 @@
 // children of the (isotropic) full-resolution radiance volume along its direction. One dispatch writes all six.
 // LUCENT_MIP_EMISSION: the children are the voxels' emission alone (opaque where occupied), for the fixed-bounce
 // mode's first gather, which gives emitted light its bounce off the first surface (passes/voxel_bounce.h).
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 #include "lib/voxel_mip.glsl"
 
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
@@ -12,8 +12,10 @@ layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, loc
 layout(binding = LUCENT_TEX_VOXEL_EMISSION_SOURCE) uniform usampler3D emissionSource;
 layout(binding = LUCENT_TEX_VOXEL_ALBEDO_SOURCE) uniform usampler3D albedoSource;
 vec4 child(ivec3 v) {
-  bool occupied = voxelOccupied(texelFetch(albedoSource, v, 0).r);
-  return occupied ? vec4(voxelColor(texelFetch(emissionSource, v, 0).r) * voxel.emission.x, 1.0) : vec4(0.0);
+  ivec3 at = voxelAddress(v);
+  if (at.x < 0) return vec4(0.0);  // texelFetch outside a texture is undefined
+  bool occupied = voxelOccupied(texelFetch(albedoSource, at, 0).r);
+  return occupied ? vec4(voxelColor(texelFetch(emissionSource, at, 0).r) * voxel.emission.x, 1.0) : vec4(0.0);
 }
 #else
 layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform sampler3D source;

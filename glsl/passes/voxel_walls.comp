@@ -3,7 +3,7 @@
 //   LUCENT_WALLS_BASE   walls volume level 0 from the full-resolution albedo (occupancy) and normal volumes
 //   (default)           walls volume level L from its level L-1
 //   LUCENT_WALLS_FLAGS  wall flags of level L from the walls volume's level L: the texel's 3x3x3 neighbourhood
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 #include "lib/voxel_walls.glsl"
 
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
@@ -97,11 +97,12 @@ void main() {
   for (int i = 0; i < 8; ++i) {
     ivec3 c = 2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2);
 #ifdef LUCENT_WALLS_BASE
-    uint albedo = imageLoad(voxelAlbedo, c).r;
+    ivec3 at = voxelAddress(c);
+    uint albedo = imageLoad(voxelAlbedo, at).r;
     // A plane with normal n through a voxel blocks about |n_x| / (|n_y| + |n_z|) of its rays along x (all of them
     // from 45 degrees on); a voxel where a wall meets a floor blocks both. The averaged normal is ~0 where opposite
     // faces share the voxel: no wall there (a wall one voxel thick leaks at the base level, which nothing here fixes).
-    vec3 n = voxelColor(imageLoad(voxelNormal, c).r) * 2.0 - 1.0, a = abs(n);
+    vec3 n = voxelColor(imageLoad(voxelNormal, at).r) * 2.0 - 1.0, a = abs(n);
     bool surface = voxelOccupied(albedo) && length(n) >= 0.25;
     vec3 w = surface ? a / max(vec3(a.y + a.z, a.x + a.z, a.x + a.y), vec3(1e-4)) : vec3(0.0);
     voxelWalls[i] = 0u;

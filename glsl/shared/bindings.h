@@ -60,6 +60,7 @@
 #define LUCENT_TEX_VOXEL_WALLS 25            // cone tracing: the wall flags volume (RG32UI, glsl/lib/voxel_walls.glsl)
 #define LUCENT_TEX_VOXEL_EMISSION_SOURCE 26  // emission-only mips: the emission and albedo volumes (r32ui)
 #define LUCENT_TEX_VOXEL_ALBEDO_SOURCE 27
+#define LUCENT_TEX_VOXEL_BRICKS 28  // voxel.storage = bricks: the page table (r32ui, shared/voxel.h says what it holds)
 
 // Image units
 #define LUCENT_IMG_HDR 0

@@ -13,6 +13,10 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_ALPHA_MASK 1
 #define LUCENT_ALPHA_BLEND 2
 
+// voxel.storage (glsl/shared/voxel.h says what bricks are)
+#define LUCENT_STORAGE_DENSE 0
+#define LUCENT_STORAGE_BRICKS 1
+
 #define LUCENT_TONEMAP_NONE 0
 #define LUCENT_TONEMAP_KHRONOS_PBR_NEUTRAL 1
 #define LUCENT_TONEMAP_ACES 2

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "shared/lang.h"
+#include "shared/types.h"
 
 LUCENT_BEGIN_SHARED
 
@@ -23,6 +24,16 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_WALL_THRESHOLD 0.5
 #define LUCENT_WALL_PLANE_STEPS 256  // a straddled texel's wall plane: (q + 0.5) / 256 of the texel, q in 8 bits
 
+// Voxel storage (voxel.storage, LUCENT_STORAGE_* in shared/types.h). dense: every voxel of the attribute volumes is
+// stored. bricks: the volume is cut into bricks of LUCENT_BRICK_SIZE^3 voxels and only the bricks geometry touches
+// are stored, in a pool texture; a page table (r32ui, one texel per brick) holds 0 for an empty brick, else
+// LUCENT_BRICK_PRESENT | x | y << 10 | z << 20, the brick's place in the pool in bricks (voxel/bricks.h). An empty
+// brick reads as empty voxels.
+#define LUCENT_BRICK_SHIFT 3
+#define LUCENT_BRICK_SIZE 8
+#define LUCENT_BRICK_PRESENT 0x80000000u
+#define LUCENT_BRICK_COORD_BITS 10  // pool bricks per side: at most 1024
+
 #define LUCENT_VOXEL_GROUP 4     // 4x4x4 threads per group in voxel compute passes
 #define LUCENT_SCATTER_GROUP 16  // 16x16 shadow-map texels per group
 #define LUCENT_CONE_GROUP 8      // 8x8 pixels per group in cone tracing
@@ -42,7 +53,8 @@ LUCENT_STRUCT(VoxelUniforms) {
   uvec4 toggles;   // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
   vec4 sky;        // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
   uvec4 voxelization;  // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage); y 1: injection
-                       // adds each voxel's stored bounce light (voxel.feedback); zw unused
+                       // adds each voxel's stored bounce light (voxel.feedback); z storage (LUCENT_STORAGE_*);
+                       // w unused
   vec4 sceneMin;       // xyz volume coordinates ([0, 1]) of the box beyond which cone samples bring no light
                        // (cone.sceneBounds: the scene's bounds; else the volume), w unused
   vec4 sceneMax;       // xyz its max corner, w unused
@@ -51,8 +63,9 @@ LUCENT_STRUCT(VoxelUniforms) {
 LUCENT_SIZE_CHECK(VoxelUniforms, 11 * 16 + LUCENT_MAX_DIFFUSE_CONES * 16);
 
 LUCENT_STRUCT(VoxelStats) {
-  uvec4 counters;  // x dropped fragments (CAS retries exhausted), z scatter texels that hit a voxel; y, w unused
-                   // (free for instrumenting a shader: `lucent render` prints them when non-zero)
+  uvec4 counters;  // x dropped fragments (CAS retries exhausted), y voxel writes that found no brick (bricks
+                   // storage: the page table misses a voxel geometry reaches, a bug), z scatter texels that hit a
+                   // voxel; w unused (free for instrumenting a shader: `lucent render` prints them when non-zero)
 };
 LUCENT_SIZE_CHECK(VoxelStats, 16);
 

@@ -17,31 +17,14 @@
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 #include "shader/program.h"
+#include "voxel/bricks.h"
 
 namespace lucent {
 namespace {
 
 class VoxelTest : public test::GpuTest {};
 
-// ---- CPU reference voxelizer: triangle / box overlap by the separating axis theorem (Akenine-Moller 2001) ----
-
-bool triangleOverlapsBox(glm::dvec3 center, glm::dvec3 half, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
-  glm::dvec3 v[3] = {a - center, b - center, c - center};
-  glm::dvec3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
-  auto separated = [&](glm::dvec3 axis) {
-    double p0 = glm::dot(v[0], axis), p1 = glm::dot(v[1], axis), p2 = glm::dot(v[2], axis);
-    double r = half.x * std::abs(axis.x) + half.y * std::abs(axis.y) + half.z * std::abs(axis.z);
-    return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
-  };
-  const glm::dvec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  for (const auto& box : axes)
-    for (const auto& edge : e)
-      if (glm::length(glm::cross(box, edge)) > 1e-15 && separated(glm::cross(box, edge))) return false;
-  for (const auto& box : axes)
-    if (separated(box)) return false;
-  glm::dvec3 n = glm::cross(e[0], e[1]);
-  return glm::length(n) <= 1e-300 || !separated(n);
-}
+// ---- CPU reference voxelizer: every voxel a triangle overlaps (triangleOverlapsBox, voxel/bricks.h) ----
 
 using VoxelSet = std::set<std::array<int, 3>>;
 
@@ -194,6 +177,10 @@ TEST_F(VoxelTest, AtomicAverageOfNFragmentsStaysNearTheirMean) {
   gpu::VoxelStats zero{};
   gl::Buffer stats("stats", sizeof(zero), &zero);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_STATS, stats.get());
+  gpu::VoxelUniforms uniforms{};
+  uniforms.volume = glm::vec4(1.0f);  // a volume of one voxel, stored densely: voxel (0, 0, 0) is texel (0, 0, 0)
+  gl::Buffer voxelBlock("voxel uniforms", sizeof(uniforms), &uniforms);
+  glBindBufferBase(GL_UNIFORM_BUFFER, LUCENT_UBO_VOXEL, voxelBlock.get());
   // Bound, in 8-bit steps, on |stored - mean| per channel. Each update rounds to the nearest step (error <= 0.5), and
   // the running mean weights earlier rounding errors by k/n, so the error stays a few steps for N <= 255. Past 255
   // the count saturates and the value becomes an exponential moving average over ~the last 255 writes, whose

@@ -1,0 +1,155 @@
+// voxel.storage = bricks against dense storage: the same voxels, so the same image, in every pass that reads or
+// writes the attribute volumes (both voxelizers, with and without exact coverage, gather and scatter injection,
+// emission, bounces, thin walls, the voxel debug view), and after a node moves into bricks it did not occupy; with
+// no voxel write that finds no brick, in less memory.
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "gpu_test.h"
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "scene/gltf_loader.h"
+#include "voxel/voxel_volume.h"
+
+namespace lucent {
+namespace {
+
+class VoxelBricksTest : public test::GpuTest {};
+
+struct Rendered {
+  ImageRGBA32F image;
+  size_t attributeBytes = 0;  // the attribute volumes and the page table
+  uint32_t unbricked = 0;     // voxel writes that found no brick
+};
+
+size_t attributeBytes(const Renderer& renderer) {
+  size_t bytes = 0;
+  for (const MemoryEntry& e : renderer.memory())
+    for (const char* what : {"voxel albedo", "voxel normal", "voxel emission", "voxel visibility", "voxel page table"})
+      if (e.resource.rfind(what, 0) == 0) bytes += e.bytes;
+  return bytes;
+}
+
+Rendered finish(Renderer& renderer) {
+  Rendered out{renderer.readHdr(), attributeBytes(renderer), 0};
+  gpu::VoxelStats stats{};
+  glGetNamedBufferSubData(renderer.voxels()->stats.get(), 0, sizeof(stats), &stats);
+  out.unbricked = stats.counters.y;
+  return out;
+}
+
+Rendered render(const Scene& scene, Settings settings, const char* storage) {
+  applySetting(settings, std::string("voxel.storage=") + storage);
+  Renderer renderer(scene, settings);
+  CameraView view = sceneCamera(scene, scene.cameraNodes.empty() ? -1 : 0, 1.0f);
+  renderer.render(view, 48, 48);
+  return finish(renderer);
+}
+
+TEST_F(VoxelBricksTest, BrickStorageRendersTheDenseImageInEveryPassThatUsesTheVolumes) {
+  // The image must be the same bit for bit: the voxels hold the same values, only where they lie changes. (Two dense
+  // renders agree bit for bit on llvmpipe, so the moving averages' order does not differ between runs here.)
+  struct Case {
+    const char* asset;
+    std::vector<const char*> settings;
+  };
+  const std::vector<Case> cases = {
+      {"cornell_box", {}},
+      {"cornell_box", {"voxel.voxelizer=compute"}},
+      {"cornell_box", {"voxel.exactCoverage=false"}},
+      {"cornell_box", {"voxel.conservative=off"}},
+      {"cornell_box", {"render.debugView=voxel-albedo"}},
+      {"furnace_box", {}},
+      {"glossy_floor_cubes", {}},
+      {"open_plane_dome", {}},
+      {"sunlit_courtyard", {"voxel.injection=shadow-map-scatter"}},
+      {"two_room_leak_2vox", {"voxel.thinWalls=true"}},
+  };
+  for (const Case& c : cases) {
+    std::string trace = c.asset;
+    for (const char* s : c.settings) trace += std::string(" ") + s;
+    SCOPED_TRACE(trace);
+    Scene scene = loadGltf(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets" / (std::string(c.asset) + ".gltf"));
+    Settings settings;
+    // One frame of every volume pass: fixed bounces (the second gathers through the attribute volumes) instead of
+    // the feedback's frames.
+    for (const char* s : {"voxel.resolution=32", "voxel.feedback=false", "voxel.bounces=2"}) applySetting(settings, s);
+    for (const char* s : c.settings) applySetting(settings, s);
+    Rendered dense = render(scene, settings, "dense"), bricks = render(scene, settings, "bricks");
+    EXPECT_EQ(bricks.unbricked, 0u);
+    EXPECT_EQ(dense.unbricked, 0u);
+    ASSERT_EQ(bricks.image.pixels.size(), dense.image.pixels.size());
+    size_t differ = 0;
+    for (size_t i = 0; i < dense.image.pixels.size(); ++i) differ += bricks.image.pixels[i] != dense.image.pixels[i];
+    EXPECT_EQ(differ, 0u) << "of " << dense.image.pixels.size() << " channel values";
+    EXPECT_LT(bricks.attributeBytes, dense.attributeBytes);
+    std::printf("%-50s attribute volumes %8.3f MiB dense, %8.3f MiB bricks (%.1f %%)\n", trace.c_str(),
+                static_cast<double>(dense.attributeBytes) / (1 << 20),
+                static_cast<double>(bricks.attributeBytes) / (1 << 20),
+                100.0 * static_cast<double>(bricks.attributeBytes) / static_cast<double>(dense.attributeBytes));
+  }
+}
+
+TEST_F(VoxelBricksTest, ANodeMovingIntoEmptyBricksGetsThemAndTheImageFollowsTheDenseOne) {
+  // A room with a dynamic block in one corner. The block moves into bricks nothing occupied: a small move that fits
+  // the room a scene with dynamic nodes gets in its pool (a quarter more: bricks appended, a partial voxelization),
+  // then grows to 1.4 m across in the room's middle, which outgrows it (the pool laid out again, a full
+  // voxelization). After each, the image equals a dense renderer's that saw the same moves.
+  test::SceneBuilder b;
+  Material grey, red;
+  grey.metallic = red.metallic = 0.0f;
+  red.baseColorFactor = glm::vec4(0.9f, 0.1f, 0.1f, 1.0f);
+  Light sun;
+  sun.type = LightType::directional;
+  sun.intensity = 3.0f;
+  b.addLight(sun, glm::vec3(0.0f), glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f)));
+  b.addBox(glm::vec3(-1.0f), glm::vec3(1.0f), true, b.addMaterial(grey));
+  size_t first = b.scene.nodes.size();
+  b.addBox(glm::vec3(-0.9f), glm::vec3(-0.7f), false, b.addMaterial(red));
+  std::vector<int> dynamic;
+  for (size_t i = first; i < b.scene.nodes.size(); ++i) {
+    b.scene.nodes[i].dynamic = true;
+    dynamic.push_back(static_cast<int>(i));
+  }
+  b.addCamera(Camera{}, glm::vec3(0.2f, 0.1f, 0.95f), glm::vec3(0.0f));
+  Scene scene = b.build();
+  Settings settings;
+  for (const char* s : {"voxel.resolution=64", "voxel.feedback=false", "voxel.bounces=2"}) applySetting(settings, s);
+  Settings denseSettings = settings, brickSettings = settings;
+  applySetting(brickSettings, "voxel.storage=bricks");
+  Renderer dense(scene, denseSettings), bricks(scene, brickSettings);
+  CameraView view = sceneCamera(scene, 0, 1.0f);
+  dense.render(view, 48, 48);
+  bricks.render(view, 48, 48);
+  uint32_t roomBricks = bricks.voxels()->bricks.count;
+  const glm::mat4 moves[2] = {
+      glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, 0.0f, 0.0f)),
+      glm::scale(glm::mat4(1.0f), glm::vec3(7.0f)) * glm::translate(glm::mat4(1.0f), glm::vec3(0.8f))};
+  for (int move = 0; move < 2; ++move) {
+    SCOPED_TRACE(move);
+    uint64_t growths = bricks.voxels()->bricks.growths;
+    uint64_t full = bricks.voxels()->counters.voxelizations;
+    for (int node : dynamic) {
+      dense.setNodeWorld(node, moves[move]);
+      bricks.setNodeWorld(node, moves[move]);
+    }
+    dense.render(view, 48, 48);
+    bricks.render(view, 48, 48);
+    const VoxelVolume& v = *bricks.voxels();
+    EXPECT_GT(v.bricks.count, roomBricks);
+    if (move == 0) {
+      EXPECT_EQ(v.bricks.growths, growths) << "a few bricks fit the pool's room";
+      EXPECT_EQ(v.counters.voxelizations, full) << "and only the moved block's box is voxelized";
+    } else {
+      EXPECT_EQ(v.bricks.growths, growths + 1) << "the far corner's bricks outgrow the pool";
+      EXPECT_EQ(v.counters.voxelizations, full + 1) << "which is made again, with everything in it";
+    }
+    Rendered a = finish(dense), c = finish(bricks);
+    EXPECT_EQ(c.unbricked, 0u);
+    size_t differ = 0;
+    for (size_t i = 0; i < a.image.pixels.size(); ++i) differ += a.image.pixels[i] != c.image.pixels[i];
+    EXPECT_EQ(differ, 0u);
+  }
+}
+
+}  // namespace
+}  // namespace lucent
