@@ -18,27 +18,37 @@ namespace {
 
 double mib(size_t bytes) { return static_cast<double>(bytes) / (1 << 20); }
 
-// What the attribute volumes (albedo, normal, emission when the scene emits, visibility with scatter injection) take
-// dense and in bricks, from the brick map the renderer would build (voxel/bricks.h).
+// What the voxel volumes take dense and in bricks, from the brick map the renderer would build (voxel/bricks.h):
+// the full-resolution volumes (albedo, normal, emission when the scene emits, visibility with scatter injection,
+// radiance, the bounce light with feedback) follow the bricks; the filtered radiance copy and the directional mips
+// stay dense.
 void printVoxelStorage(const Scene& scene, Settings settings) {
   settings.voxel.storage = VoxelStorage::bricks;
   GpuScene gpu(scene);
   VoxelVolume v = createVoxelVolume(scene, settings);
   updateVoxelBricks(v, gpu, settings);
-  int volumes = 2 + (v.hasEmission ? 1 : 0) + (settings.voxel.injection == InjectionMethod::shadowMapScatter ? 1 : 0);
+  const VoxelSettings& s = settings.voxel;
+  size_t perVoxel = 4 + 4 + (v.hasEmission ? 4 : 0) + (s.injection == InjectionMethod::shadowMapScatter ? 4 : 0) + 8 +
+                    (s.feedback ? 4 : 0);
   size_t voxels = static_cast<size_t>(v.resolution) * v.resolution * v.resolution;
-  size_t dense = voxels * 4 * static_cast<size_t>(volumes);
-  size_t pool = static_cast<size_t>(v.bricks.capacity()) * LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE *
-                4 * static_cast<size_t>(volumes);
+  size_t brickVoxels = LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE;
+  size_t pool = static_cast<size_t>(v.bricks.capacity()) * brickVoxels * perVoxel;
   size_t table = v.bricks.brickCount() * 4;
+  int half = v.resolution / 2;
+  size_t directional = 6 * gl::storageBytes({GL_TEXTURE_3D, GL_RGBA16F, half, half, half, v.directionalLevels});
+  size_t dense = (s.mipFilter != MipFilter::none ? voxels * 8 : 0) + directional;
   std::printf("\nscene      %s: %zu triangles\n", scene.source.c_str(), scene.triangleCount());
   std::printf("voxels     %d^3 of %.4g m (a side of %.4g m)\n", v.resolution, static_cast<double>(v.voxelSize),
               static_cast<double>(v.size));
-  std::printf("attribute volumes (%d, r32ui):\n", volumes);
-  std::printf("  dense    %10.3f MiB\n", mib(dense));
-  std::printf("  bricks   %10.3f MiB  (%u of %zu bricks of %d^3 occupied, %.1f %%; pool of %u, page table %.3f MiB)\n",
-              mib(pool + table), v.bricks.count, v.bricks.brickCount(), LUCENT_BRICK_SIZE,
-              100.0 * v.bricks.count / static_cast<double>(v.bricks.brickCount()), v.bricks.capacity(), mib(table));
+  std::printf("voxel memory (MiB; %zu B per voxel at full resolution, then the directional mips%s):\n", perVoxel,
+              s.mipFilter != MipFilter::none ? " and the filtered copy" : "");
+  std::printf("  dense    %10.3f = %.3f + %.3f\n", mib(voxels * perVoxel + dense), mib(voxels * perVoxel), mib(dense));
+  std::printf(
+      "  bricks   %10.3f = %.3f + %.3f  (%u of %zu bricks of %d^3 occupied, %.1f %%; a pool of %u and a "
+      "page table of %.3f)\n",
+      mib(pool + table + dense), mib(pool + table), mib(dense), v.bricks.count, v.bricks.brickCount(),
+      LUCENT_BRICK_SIZE, 100.0 * v.bricks.count / static_cast<double>(v.bricks.brickCount()), v.bricks.capacity(),
+      mib(table));
 }
 
 }  // namespace
@@ -50,8 +60,8 @@ int runInfo(int argc, char** argv) {
         "usage: lucent info [SCENE.gltf|.glb] [--preset NAME] [--settings FILE] [--set KEY=VALUE]...\n\n"
         "Creates a headless OpenGL 4.5 core context (EGL device platform, else Mesa\n"
         "surfaceless) and prints vendor, renderer, version and the optional extensions Lucent will use.\n"
-        "With a scene: its voxel volume at these settings and what its attribute volumes take in each\n"
-        "voxel.storage (dense, bricks: the bricks its geometry occupies).");
+        "With a scene: its voxel volume at these settings and what the voxel volumes take in each\n"
+        "voxel.storage (dense; bricks: the bricks its geometry occupies).");
     return 0;
   }
   Settings settings = settingsFromArgs(args);

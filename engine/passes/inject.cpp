@@ -15,15 +15,14 @@ InjectPass::InjectPass() : scatter_(programs()[0]), shade_(programs()[1]) {}
 
 void InjectPass::declare(PassBuilder& b, const Frame& frame) const {
   const VoxelVolume& v = *frame.voxels;
-  int r = v.resolution;
   bool scatter = frame.settings.voxel.injection == InjectionMethod::shadowMapScatter;
   b.read(Res::voxelAlbedo);
   b.read(Res::voxelNormal);
   if (v.hasEmission) b.read(Res::voxelEmission);
   if (hasShadowMaps(frame)) b.read(Res::shadowMaps);
   b.read(Res::lights);
-  b.create(Res::voxelRadiance, texture3D(fmt::format("voxel radiance {}^3 (RGBA16F)", r), GL_RGBA16F, r));
-  if (scatter) b.create(Res::voxelVisibility, attributeVolume(v, "visibility"));
+  b.create(Res::voxelRadiance, voxelVolumeDesc(v, "radiance", GL_RGBA16F, "RGBA16F"));
+  if (scatter) b.create(Res::voxelVisibility, voxelVolumeDesc(v, "visibility", GL_R32UI, "r32ui"));
   // With feedback the stored bounce light goes back in (the bounce pass keeps it; it runs after, so this reads
   // what it kept last frame).
   if (frame.settings.voxel.feedback) b.read(Res::voxelBounce);

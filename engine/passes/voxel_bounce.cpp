@@ -40,12 +40,11 @@ std::vector<MemoryEntry> VoxelBouncePass::memory() const {
 
 void VoxelBouncePass::declare(PassBuilder& b, const Frame& frame) const {
   const VoxelSettings& v = frame.settings.voxel;
-  int r = frame.voxels->resolution;
   b.read(Res::voxelAlbedo);
   b.read(Res::voxelNormal);
   b.read(Res::voxelDirectional);
   if (v.thinWalls) b.read(Res::voxelWallFlags);
-  ResourceDesc light = texture3D(fmt::format("voxel bounce light {}^3 (R11F_G11F_B10F)", r), GL_R11F_G11F_B10F, r);
+  ResourceDesc light = voxelVolumeDesc(*frame.voxels, "bounce light", GL_R11F_G11F_B10F, "R11F_G11F_B10F");
   light.clear = true;  // no bounce light yet: what injection adds and a gather swaps out
   b.create(Res::voxelBounce, light);
   if (v.feedback) {

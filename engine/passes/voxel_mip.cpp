@@ -43,6 +43,7 @@ void VoxelMipBuilder::build(Frame& frame) const {
   const VoxelVolume& v = *frame.voxels;
   const FrameResources& r = frame.resources;
   glBindSampler(LUCENT_TEX_VOXEL_SOURCE, 0);
+  bindVoxelBricks(frame);  // the filter and the base level read the radiance through the page table
   MipFilter filter = frame.settings.voxel.mipFilter;
   if (filter != MipFilter::none) {
     glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, r.texture(Res::voxelRadiance).get());

@@ -48,9 +48,9 @@ VoxelizePass::VoxelizePass()
 void VoxelizePass::declare(PassBuilder& b, const Frame& frame) const {
   const VoxelVolume& v = *frame.voxels;
   int r = v.resolution;
-  b.create(Res::voxelAlbedo, attributeVolume(v, "albedo"));
-  b.create(Res::voxelNormal, attributeVolume(v, "normal"));
-  if (v.hasEmission) b.create(Res::voxelEmission, attributeVolume(v, "emission"));
+  b.create(Res::voxelAlbedo, voxelVolumeDesc(v, "albedo", GL_R32UI, "r32ui"));
+  b.create(Res::voxelNormal, voxelVolumeDesc(v, "normal", GL_R32UI, "r32ui"));
+  if (v.hasEmission) b.create(Res::voxelEmission, voxelVolumeDesc(v, "emission", GL_R32UI, "r32ui"));
   if (v.storage == LUCENT_STORAGE_BRICKS) {
     int n = r / LUCENT_BRICK_SIZE;
     b.create(Res::voxelBricks, texture3D(fmt::format("voxel page table {}^3 bricks (r32ui)", n), GL_R32UI, n));

@@ -97,7 +97,7 @@ void updateVoxelUniforms(VoxelVolume& v, const Settings& settings, const GpuScen
                  static_cast<uint32_t>(settings.render.voxelViewDirection));
   u.sky = glm::vec4(settings.render.background, c.surfaceLift);
   u.voxelization = glm::uvec4(settings.voxel.exactCoverage ? 1u : 0u, settings.voxel.feedback ? 1u : 0u,
-                              static_cast<uint32_t>(v.storage), 0u);
+                              static_cast<uint32_t>(v.storage), tracedRadianceInBricks(v, settings) ? 1u : 0u);
   // Beyond this box cone samples bring no light (cone.sceneBounds): the draws' current bounds grown by a voxel
   // (conservative voxelization reaches one past a triangle) and the start offset (a surface on the bounds starts its
   // cones inside), in volume coordinates; the whole volume without cone.sceneBounds or geometry.
@@ -171,11 +171,12 @@ bool markMovedBricks(VoxelVolume& v, const GpuScene& scene, int node) {
   return added != 0 && appendBricks(v.bricks);
 }
 
-ResourceDesc attributeVolume(const VoxelVolume& v, const char* what) {
+ResourceDesc voxelVolumeDesc(const VoxelVolume& v, const char* what, GLenum format, const char* formatName) {
   if (v.storage != LUCENT_STORAGE_BRICKS)
-    return texture3D(fmt::format("voxel {} {}^3 (r32ui)", what, v.resolution), GL_R32UI, v.resolution);
+    return texture3D(fmt::format("voxel {} {}^3 ({})", what, v.resolution, formatName), format, v.resolution);
   glm::ivec3 extent = v.bricks.poolBricks * LUCENT_BRICK_SIZE;
-  ResourceDesc d = texture3D(fmt::format("voxel {} pool {} bricks (r32ui)", what, v.bricks.capacity()), GL_R32UI, 1);
+  ResourceDesc d =
+      texture3D(fmt::format("voxel {} pool {} bricks ({})", what, v.bricks.capacity(), formatName), format, 1);
   d.texture.width = extent.x, d.texture.height = extent.y, d.texture.depth = extent.z;
   d.clear = true;  // bricks placed later (a node moved into them) read as empty until voxelized
   return d;
@@ -192,9 +193,14 @@ Res traceRadiance(const Settings& settings) {
   return settings.voxel.mipFilter != MipFilter::none ? Res::voxelFiltered : Res::voxelRadiance;
 }
 
+bool tracedRadianceInBricks(const VoxelVolume& v, const Settings& settings) {
+  return v.storage == LUCENT_STORAGE_BRICKS && settings.voxel.mipFilter == MipFilter::none;
+}
+
 void bindVoxelTextures(const Frame& frame) {
   const VoxelVolume& v = *frame.voxels;
   const FrameResources& r = frame.resources;
+  bindVoxelBricks(frame);
   glBindTextureUnit(LUCENT_TEX_VOXEL_RADIANCE, r.texture(traceRadiance(frame.settings)).get());
   glBindSampler(LUCENT_TEX_VOXEL_RADIANCE, v.trilinear.get());
   GLuint textures[6], samplers[6];

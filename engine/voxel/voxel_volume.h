@@ -4,7 +4,8 @@
 // used, no filtered copy without a mip filter, no walls without voxel.thinWalls.
 //   albedo, normal, emission  r32ui (RGBA8 + count)   4 B/voxel each, full resolution      (voxelize.h)
 //   visibility                r32ui (a bit per light) 4 B/voxel, full resolution           (inject.h)
-//     (voxel.storage = bricks: these four hold only the occupied bricks, plus a page table of 4 B per brick)
+//     (voxel.storage = bricks: these, the radiance and the bounce light hold only the occupied bricks, plus a page
+//      table of 4 B per brick; voxel/bricks.h)
 //   radiance (+ filtered)     RGBA16F                 8 B/voxel, full resolution           (inject.h, voxel_mip.h)
 //   directional x 6           RGBA16F                 8 B/voxel at half resolution + mips  (voxel_mip.h)
 //   walls, wall flags         RG32UI x 2              8 + 8 B/voxel at half resolution + mips (voxel_walls.h)
@@ -70,8 +71,11 @@ void placeVoxelVolume(VoxelVolume& volume, const Scene& scene, const Settings& s
 void updateVoxelBricks(VoxelVolume& volume, const GpuScene& scene, const Settings& settings);
 // storage = bricks: marks the bricks a moved node's draws now occupy; true when the pool must grow.
 bool markMovedBricks(VoxelVolume& volume, const GpuScene& scene, int node);
-// An attribute volume (r32ui): the whole volume, or the brick pool.
-ResourceDesc attributeVolume(const VoxelVolume& volume, const char* what);
+// A full-resolution volume of `format` (its name for the label): the whole volume, or a brick pool. Every one but the
+// filtered radiance copy (which stays dense: its blur reaches bricks no geometry occupies).
+ResourceDesc voxelVolumeDesc(const VoxelVolume& volume, const char* what, GLenum format, const char* formatName);
+// Whether cone tracing and the mipmaps read the radiance volume from a brick pool (bricks storage, no mip filter).
+bool tracedRadianceInBricks(const VoxelVolume& volume, const Settings& settings);
 // Binds the page table (bricks storage) or the dummy volume on LUCENT_TEX_VOXEL_BRICKS.
 void bindVoxelBricks(const Frame& frame);
 // Uploads VoxelUniforms for this frame and binds them.
@@ -84,8 +88,8 @@ inline GLuint voxelGroups(int size) {
 
 // The radiance volume cone tracing reads: the filtered copy when voxel.mipFilter makes one.
 Res traceRadiance(const Settings& settings);
-// Binds the traced radiance volume and the six directional volumes with the trilinear sampler, and the wall flags
-// (or the dummy volume) with the nearest one.
+// Binds the traced radiance volume and the six directional volumes with the trilinear sampler, the wall flags (or
+// the dummy volume) with the nearest one, and the page table (bindVoxelBricks).
 void bindVoxelTextures(const Frame& frame);
 
 }  // namespace lucent

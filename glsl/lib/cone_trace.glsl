@@ -8,7 +8,7 @@
 // unoccluded remainder sees the sky radiance. With LUCENT_THIN_WALLS (voxel.thinWalls: a variant of every program
 // that traces cones) samples keep to their side of walls thinner than their footprint (glsl/lib/voxel_walls.glsl).
 #pragma once
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 #include "lib/voxel_walls.glsl"
 
 layout(binding = LUCENT_TEX_VOXEL_RADIANCE) uniform sampler3D voxelRadianceTexture;
@@ -252,12 +252,12 @@ vec4 sampleVoxels(vec3 uvw, ConePath path, vec3 direction, float diameterVoxels)
     bool fromHigh;
     int crossed = baseWallCrossing(uvw, path, fromHigh);
     if (crossed >= 0) return wallFace(uvw, uvw, ivec4(-1, 0, -1, 0), path, 0.0, crossed, fromHigh);
-    return textureLod(voxelRadianceTexture, keepBaseToWallSide(uvw), 0.0);
+    return sampleTracedRadiance(voxelRadianceTexture, keepBaseToWallSide(uvw));
   }
   if (diameterVoxels < 2.0) {
     vec4 directional = sampleDirectionalThinWalls(uvw, path, direction, 0.0, hitWall);
     if (hitWall) return directional;
-    return mix(textureLod(voxelRadianceTexture, keepBaseToWallSide(uvw), 0.0), directional, diameterVoxels - 1.0);
+    return mix(sampleTracedRadiance(voxelRadianceTexture, keepBaseToWallSide(uvw)), directional, diameterVoxels - 1.0);
   }
   return sampleDirectionalThinWalls(uvw, path, direction, log2(diameterVoxels * 0.5), hitWall);
 #else
@@ -265,9 +265,9 @@ vec4 sampleVoxels(vec3 uvw, ConePath path, vec3 direction, float diameterVoxels)
   // The second-bounce pass writes the base radiance volume while tracing: read only the directional mips.
   return sampleDirectional(uvw, direction, max(log2(diameterVoxels * 0.5), 0.0));
 #endif
-  if (diameterVoxels <= 1.0) return textureLod(voxelRadianceTexture, uvw, 0.0);
+  if (diameterVoxels <= 1.0) return sampleTracedRadiance(voxelRadianceTexture, uvw);
   if (diameterVoxels < 2.0)
-    return mix(textureLod(voxelRadianceTexture, uvw, 0.0), sampleDirectional(uvw, direction, 0.0), diameterVoxels - 1.0);
+    return mix(sampleTracedRadiance(voxelRadianceTexture, uvw), sampleDirectional(uvw, direction, 0.0), diameterVoxels - 1.0);
   return sampleDirectional(uvw, direction, log2(diameterVoxels * 0.5));
 #endif
 }

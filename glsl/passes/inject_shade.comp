@@ -24,7 +24,7 @@ void main() {
   ivec3 at = voxelAddress(v);
   uint albedoPacked = imageLoad(voxelAlbedo, at).r;
   if (!voxelOccupied(albedoPacked)) {
-    imageStore(voxelRadiance, v, vec4(0.0));
+    imageStore(voxelRadiance, at, vec4(0.0));
     return;
   }
   vec3 albedo = voxelColor(albedoPacked);
@@ -57,6 +57,6 @@ void main() {
     if (cosine > 0.0) radiance += albedo / PI * s.irradiance * cosine * visible;
   }
   if (voxel.modes.z != 0u) radiance += voxelColor(imageLoad(voxelEmission, at).r) * voxel.emission.x;
-  if (voxel.voxelization.y != 0u) radiance += imageLoad(voxelBounce, v).rgb;
-  imageStore(voxelRadiance, v, vec4(min(radiance, vec3(65504.0)), 1.0));
+  if (voxel.voxelization.y != 0u) radiance += imageLoad(voxelBounce, at).rgb;
+  imageStore(voxelRadiance, at, vec4(min(radiance, vec3(65504.0)), 1.0));
 }

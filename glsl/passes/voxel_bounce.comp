@@ -47,16 +47,16 @@ void main() {
     if (voxelOccupied(albedoBits) && length(n) >= 0.25) {
       vec3 N = normalize(n);
       vec3 bounce = voxelColor(albedoBits) * gatherDiffuse(voxelCenterWorld(v), N).rgb;
-      vec3 old = subset.z != 0u ? vec3(0.0) : imageLoad(voxelBounce, v).rgb;
+      vec3 old = subset.z != 0u ? vec3(0.0) : imageLoad(voxelBounce, at).rgb;
       bounce = min(bounce, vec3(65000.0));
-      imageStore(voxelBounce, v, vec4(bounce, 0.0));
+      imageStore(voxelBounce, at, vec4(bounce, 0.0));
       // What was stored, rounded to the bounce volume's precision, is what injection will add back: the radiance
       // swaps exactly that (swapping the unrounded value leaves a different rounding error in it every gather, and
       // the feedback then never settles).
-      vec3 stored = imageLoad(voxelBounce, v).rgb;
-      vec4 radiance = imageLoad(voxelRadiance, v);
+      vec3 stored = imageLoad(voxelBounce, at).rgb;
+      vec4 radiance = imageLoad(voxelRadiance, at);
       radiance.rgb = clamp(radiance.rgb + stored - old, vec3(0.0), vec3(65504.0));
-      imageStore(voxelRadiance, v, radiance);
+      imageStore(voxelRadiance, at, radiance);
       const vec3 luma = vec3(0.2126, 0.7152, 0.0722);
       change = abs(dot(stored - old, luma));
       total = dot(stored, luma);

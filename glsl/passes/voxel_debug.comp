@@ -22,7 +22,7 @@ vec4 sampleRadiance(vec3 uvw, uint direction, float level) {
     case 4u: return textureLod(voxelDirectional[3], uvw, level);
     case 5u: return textureLod(voxelDirectional[4], uvw, level);
     case 6u: return textureLod(voxelDirectional[5], uvw, level);
-    default: return textureLod(voxelRadianceTexture, uvw, 0.0);
+    default: return sampleTracedRadiance(voxelRadianceTexture, uvw);
   }
 }
 

@@ -2,7 +2,7 @@
 // Optional pre-filter of the full-resolution radiance volume before mipmapping, the fix the seed design names for
 // the banding of anisotropic voxels: a 3x3x3 box or a 3x3x3 binomial (1-2-1, a discrete Gaussian with sigma ~0.7
 // voxels) over premultiplied radiance and opacity. It blurs opacity too, so thin walls leak more: measure both.
-#include "lib/voxel.glsl"
+#include "lib/voxel_bricks.glsl"
 
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
 
@@ -22,7 +22,8 @@ void main() {
         ivec3 q = p + ivec3(x, y, z);
         if (any(lessThan(q, ivec3(0))) || any(greaterThanEqual(q, size))) continue;
         float w = gaussian != 0 ? float((2 - abs(x)) * (2 - abs(y)) * (2 - abs(z))) : 1.0;
-        sum += w * texelFetch(source, q, 0);
+        ivec3 at = voxelAddress(q);  // the radiance volume: bricks or dense (the filtered copy is always dense)
+        sum += w * (at.x < 0 ? vec4(0.0) : texelFetch(source, at, 0));
         weightSum += w;
       }
   imageStore(filtered, p, sum / weightSum);

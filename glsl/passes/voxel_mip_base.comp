@@ -19,7 +19,7 @@ vec4 child(ivec3 v) {
 }
 #else
 layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform sampler3D source;
-vec4 child(ivec3 v) { return texelFetch(source, v, 0); }
+vec4 child(ivec3 v) { return fetchTracedRadiance(source, v); }
 #endif
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 0, rgba16f) uniform writeonly image3D outPX;
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 1, rgba16f) uniform writeonly image3D outNX;

@@ -1,7 +1,7 @@
 // voxel.storage = bricks against dense storage: the same voxels, so the same image, in every pass that reads or
-// writes the attribute volumes (both voxelizers, with and without exact coverage, gather and scatter injection,
-// emission, bounces, thin walls, the voxel debug view), and after a node moves into bricks it did not occupy; with
-// no voxel write that finds no brick, in less memory.
+// writes the full-resolution volumes (both voxelizers, with and without exact coverage, gather and scatter
+// injection, emission, fixed bounces and feedback, the mip filter, thin walls, the voxel debug views), and after a
+// node moves into bricks it did not occupy; with no voxel write that finds no brick, in less memory.
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gpu_test.h"
@@ -17,20 +17,21 @@ class VoxelBricksTest : public test::GpuTest {};
 
 struct Rendered {
   ImageRGBA32F image;
-  size_t attributeBytes = 0;  // the attribute volumes and the page table
-  uint32_t unbricked = 0;     // voxel writes that found no brick
+  size_t volumeBytes = 0;  // the full-resolution volumes and the page table
+  uint32_t unbricked = 0;  // voxel writes that found no brick
 };
 
-size_t attributeBytes(const Renderer& renderer) {
+size_t volumeBytes(const Renderer& renderer) {
   size_t bytes = 0;
   for (const MemoryEntry& e : renderer.memory())
-    for (const char* what : {"voxel albedo", "voxel normal", "voxel emission", "voxel visibility", "voxel page table"})
+    for (const char* what : {"voxel albedo", "voxel normal", "voxel emission", "voxel visibility", "voxel radiance",
+                             "voxel bounce light", "voxel page table"})
       if (e.resource.rfind(what, 0) == 0) bytes += e.bytes;
   return bytes;
 }
 
 Rendered finish(Renderer& renderer) {
-  Rendered out{renderer.readHdr(), attributeBytes(renderer), 0};
+  Rendered out{renderer.readHdr(), volumeBytes(renderer), 0};
   gpu::VoxelStats stats{};
   glGetNamedBufferSubData(renderer.voxels()->stats.get(), 0, sizeof(stats), &stats);
   out.unbricked = stats.counters.y;
@@ -46,18 +47,25 @@ Rendered render(const Scene& scene, Settings settings, const char* storage) {
 }
 
 TEST_F(VoxelBricksTest, BrickStorageRendersTheDenseImageInEveryPassThatUsesTheVolumes) {
-  // The image must be the same bit for bit: the voxels hold the same values, only where they lie changes. (Two dense
-  // renders agree bit for bit on llvmpipe, so the moving averages' order does not differ between runs here.)
+  // The image must be the same bit for bit: the voxels hold the same values, only where they lie changes. Two dense
+  // renders agree bit for bit on llvmpipe with the rasterizer. The compute voxelizer's do not: which voxels a work
+  // group's shared slots hold depends on its threads' order, and a write that finds no free slot merges on its own,
+  // so the moving averages round differently from run to run (two dense renders differ in up to ~1 % of the channel
+  // values, by at most 1.5e-5 of the brightest); there the bound is ten times that.
   struct Case {
     const char* asset;
     std::vector<const char*> settings;
+    double tolerance = 0.0;  // of the brightest channel value
   };
   const std::vector<Case> cases = {
       {"cornell_box", {}},
-      {"cornell_box", {"voxel.voxelizer=compute"}},
+      {"cornell_box", {"voxel.voxelizer=compute"}, 1.5e-4},
       {"cornell_box", {"voxel.exactCoverage=false"}},
       {"cornell_box", {"voxel.conservative=off"}},
       {"cornell_box", {"render.debugView=voxel-albedo"}},
+      {"cornell_box", {"render.debugView=voxel-radiance"}},
+      {"cornell_box", {"voxel.feedback=true"}},
+      {"cornell_box", {"voxel.mipFilter=gaussian"}},
       {"furnace_box", {}},
       {"glossy_floor_cubes", {}},
       {"open_plane_dome", {}},
@@ -79,13 +87,21 @@ TEST_F(VoxelBricksTest, BrickStorageRendersTheDenseImageInEveryPassThatUsesTheVo
     EXPECT_EQ(dense.unbricked, 0u);
     ASSERT_EQ(bricks.image.pixels.size(), dense.image.pixels.size());
     size_t differ = 0;
-    for (size_t i = 0; i < dense.image.pixels.size(); ++i) differ += bricks.image.pixels[i] != dense.image.pixels[i];
-    EXPECT_EQ(differ, 0u) << "of " << dense.image.pixels.size() << " channel values";
-    EXPECT_LT(bricks.attributeBytes, dense.attributeBytes);
-    std::printf("%-50s attribute volumes %8.3f MiB dense, %8.3f MiB bricks (%.1f %%)\n", trace.c_str(),
-                static_cast<double>(dense.attributeBytes) / (1 << 20),
-                static_cast<double>(bricks.attributeBytes) / (1 << 20),
-                100.0 * static_cast<double>(bricks.attributeBytes) / static_cast<double>(dense.attributeBytes));
+    double sumDiff = 0, sum = 0, maxDiff = 0, maxValue = 0;
+    for (size_t i = 0; i < dense.image.pixels.size(); ++i) {
+      double d = std::abs(static_cast<double>(bricks.image.pixels[i]) - dense.image.pixels[i]);
+      differ += d != 0.0;
+      sumDiff += d, sum += std::abs(dense.image.pixels[i]);
+      maxDiff = std::max(maxDiff, d), maxValue = std::max(maxValue, static_cast<double>(dense.image.pixels[i]));
+    }
+    if (c.tolerance == 0.0)
+      EXPECT_EQ(differ, 0u) << "of " << dense.image.pixels.size() << " channel values";
+    else
+      EXPECT_LE(maxDiff, c.tolerance * maxValue) << differ << " channel values differ, mean " << sumDiff / sum;
+    EXPECT_LT(bricks.volumeBytes, dense.volumeBytes);
+    std::printf("%-50s full-resolution volumes %8.3f MiB dense, %8.3f MiB bricks (%.1f %%)\n", trace.c_str(),
+                static_cast<double>(dense.volumeBytes) / (1 << 20), static_cast<double>(bricks.volumeBytes) / (1 << 20),
+                100.0 * static_cast<double>(bricks.volumeBytes) / static_cast<double>(dense.volumeBytes));
   }
 }
 
