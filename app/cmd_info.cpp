@@ -2,6 +2,8 @@
 // would allocate in each storage.
 #include <epoxy/gl.h>
 
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "cli.h"
@@ -18,10 +20,10 @@ namespace {
 
 double mib(size_t bytes) { return static_cast<double>(bytes) / (1 << 20); }
 
-// What the voxel volumes take dense and in bricks, from the brick map the renderer would build (voxel/bricks.h):
+// What the voxel volumes take dense and in bricks, from the brick maps the renderer would build (voxel/bricks.h):
 // the full-resolution volumes (albedo, normal, emission when the scene emits, visibility with scatter injection,
-// radiance, the bounce light with feedback) follow the bricks; the filtered radiance copy and the directional mips
-// stay dense.
+// radiance, the bounce light with feedback) and the directional volumes' level 0 follow the bricks; their levels
+// above and the filtered radiance copy of a mip filter stay dense.
 void printVoxelStorage(const Scene& scene, Settings settings) {
   settings.voxel.storage = VoxelStorage::bricks;
   GpuScene gpu(scene);
@@ -32,23 +34,32 @@ void printVoxelStorage(const Scene& scene, Settings settings) {
                     (s.feedback ? 4 : 0);
   size_t voxels = static_cast<size_t>(v.resolution) * v.resolution * v.resolution;
   size_t brickVoxels = LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE * LUCENT_BRICK_SIZE;
-  size_t pool = static_cast<size_t>(v.bricks.capacity()) * brickVoxels * perVoxel;
-  size_t table = v.bricks.brickCount() * 4;
+  size_t fullDense = voxels * perVoxel;
+  size_t fullBricks = static_cast<size_t>(v.bricks.capacity()) * brickVoxels * perVoxel + v.bricks.brickCount() * 4;
   int half = v.resolution / 2;
-  size_t directional = 6 * gl::storageBytes({GL_TEXTURE_3D, GL_RGBA16F, half, half, half, v.directionalLevels});
-  size_t dense = (s.mipFilter != MipFilter::none ? voxels * 8 : 0) + directional;
+  size_t directionalDense = 6 * gl::storageBytes({GL_TEXTURE_3D, GL_RGBA16F, half, half, half, v.directionalLevels});
+  const BrickMap& d = v.directionalBricks;
+  size_t cell = LUCENT_DIRECTIONAL_CELL * LUCENT_DIRECTIONAL_CELL * LUCENT_DIRECTIONAL_CELL;
+  size_t directionalBricks =
+      6 * static_cast<size_t>(d.capacity()) * cell * 8 + d.brickCount() * 4 +
+      6 * gl::storageBytes({GL_TEXTURE_3D, GL_RGBA16F, half / 2, half / 2, half / 2, v.directionalLevels - 1});
+  size_t filtered = s.mipFilter != MipFilter::none ? voxels * 8 : 0;
   std::printf("\nscene      %s: %zu triangles\n", scene.source.c_str(), scene.triangleCount());
   std::printf("voxels     %d^3 of %.4g m (a side of %.4g m)\n", v.resolution, static_cast<double>(v.voxelSize),
               static_cast<double>(v.size));
-  std::printf("voxel memory (MiB; %zu B per voxel at full resolution, then the directional mips%s):\n", perVoxel,
-              s.mipFilter != MipFilter::none ? " and the filtered copy" : "");
-  std::printf("  dense    %10.3f = %.3f + %.3f\n", mib(voxels * perVoxel + dense), mib(voxels * perVoxel), mib(dense));
   std::printf(
-      "  bricks   %10.3f = %.3f + %.3f  (%u of %zu bricks of %d^3 occupied, %.1f %%; a pool of %u and a "
-      "page table of %.3f)\n",
-      mib(pool + table + dense), mib(pool + table), mib(dense), v.bricks.count, v.bricks.brickCount(),
-      LUCENT_BRICK_SIZE, 100.0 * v.bricks.count / static_cast<double>(v.bricks.brickCount()), v.bricks.capacity(),
-      mib(table));
+      "voxel memory (MiB: the %zu B a voxel of the full-resolution volumes take, + the directional mipmaps%s)\n",
+      perVoxel, filtered ? " + the filtered copy" : "");
+  std::printf("  dense    %10.3f = %.3f + %.3f%s\n", mib(fullDense + directionalDense + filtered), mib(fullDense),
+              mib(directionalDense), filtered ? fmt::format(" + {:.3f}", mib(filtered)).c_str() : "");
+  std::printf("  bricks   %10.3f = %.3f + %.3f%s\n", mib(fullBricks + directionalBricks + filtered), mib(fullBricks),
+              mib(directionalBricks), filtered ? fmt::format(" + {:.3f}", mib(filtered)).c_str() : "");
+  std::printf(
+      "  bricks of %d^3 voxels occupied: %u of %zu (%.1f %%); of the directional level 0's, %d^3 voxels: %u of "
+      "%zu (%.1f %%)\n",
+      LUCENT_BRICK_SIZE, v.bricks.count, v.bricks.brickCount(),
+      100.0 * v.bricks.count / static_cast<double>(v.bricks.brickCount()), 2 * LUCENT_DIRECTIONAL_BRICK, d.count,
+      d.brickCount(), 100.0 * d.count / static_cast<double>(d.brickCount()));
 }
 
 }  // namespace

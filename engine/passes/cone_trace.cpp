@@ -3,6 +3,7 @@
 #include "glsl/shared/bindings.h"
 #include "glsl/shared/voxel.h"
 #include "passes/targets.h"
+#include "passes/voxel_mip.h"
 #include "render/frame_graph.h"
 #include "voxel/voxel_volume.h"
 
@@ -19,7 +20,7 @@ gl::ProgramDesc coneProgram(bool thinWalls) {
 
 void readVoxelVolumes(PassBuilder& b, const Frame& frame) {
   b.read(traceRadiance(frame.settings));
-  b.read(Res::voxelDirectional);
+  readVoxelDirectional(b, frame);
   if (frame.settings.voxel.thinWalls) b.read(Res::voxelWallFlags);
 }
 

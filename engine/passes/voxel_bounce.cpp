@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "glsl/shared/bindings.h"
+#include "passes/voxel_mip.h"
 #include "render/frame_graph.h"
 #include "voxel/voxel_volume.h"
 
@@ -42,7 +43,7 @@ void VoxelBouncePass::declare(PassBuilder& b, const Frame& frame) const {
   const VoxelSettings& v = frame.settings.voxel;
   b.read(Res::voxelAlbedo);
   b.read(Res::voxelNormal);
-  b.read(Res::voxelDirectional);
+  readVoxelDirectional(b, frame);
   if (v.thinWalls) b.read(Res::voxelWallFlags);
   ResourceDesc light = voxelVolumeDesc(*frame.voxels, "bounce light", GL_R11F_G11F_B10F, "R11F_G11F_B10F");
   light.clear = true;  // no bounce light yet: what injection adds and a gather swaps out

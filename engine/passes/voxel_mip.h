@@ -18,8 +18,11 @@ class VoxelMipBuilder {
   void buildFromEmission(Frame& frame) const;
 
  private:
-  void buildLevels(Frame& frame, const GLuint* directional) const;
-  gl::Program filter_, base_, level_, emissionBase_;
+  void buildBase(Frame& frame, const gl::Program& base) const;
+  void buildLevels(Frame& frame) const;
+  gl::Program filter_, base_, level_, emissionBase_, fromPool_;
+  mutable GLuint uploadedTable_ = 0;  // the directional page table (voxel.storage = bricks) and the version it holds
+  mutable uint64_t uploadedVersion_ = 0;
 };
 
 class VoxelMipPass final : public Pass {
@@ -36,5 +39,7 @@ class VoxelMipPass final : public Pass {
 
 // The volumes the mip pass creates, and writes again after the second bounce.
 void declareVoxelMipOutputs(PassBuilder& b, const Frame& frame, bool create);
+// What a cone tracer reads of the mipmaps: the directional volumes, and with voxel.storage = bricks level 0's pools.
+void readVoxelDirectional(PassBuilder& b, const Frame& frame);
 
 }  // namespace lucent

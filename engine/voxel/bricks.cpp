@@ -93,6 +93,25 @@ void layoutBricks(BrickMap& map, uint32_t room) {
   ++map.version;
 }
 
+BrickMap coarserBricks(const BrickMap& finer, uint32_t room) {
+  BrickMap map;
+  map.bricksPerSide = std::max(finer.bricksPerSide / 2, 1);
+  map.volumeMin = finer.volumeMin;
+  map.voxelSize = finer.voxelSize;
+  map.margin = finer.margin;
+  map.pages.assign(static_cast<size_t>(map.bricksPerSide) * map.bricksPerSide * map.bricksPerSide, 0u);
+  auto n = static_cast<size_t>(finer.bricksPerSide), m = static_cast<size_t>(map.bricksPerSide);
+  for (size_t z = 0; z < n; ++z)
+    for (size_t y = 0; y < n; ++y)
+      for (size_t x = 0; x < n; ++x) {
+        if (finer.pages[x + n * (y + n * z)] == 0u) continue;
+        uint32_t& page = map.pages[x / 2 + m * (y / 2 + m * (z / 2))];
+        if (page == 0u) page = unplaced, ++map.count;
+      }
+  layoutBricks(map, room);
+  return map;
+}
+
 bool appendBricks(BrickMap& map) {
   if (map.count > map.capacity()) {
     layoutBricks(map, map.count + map.count / 4);

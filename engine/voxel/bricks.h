@@ -43,6 +43,11 @@ void layoutBricks(BrickMap& map, uint32_t room);
 // more room when they do not fit. Returns true when it did that (the pool and its contents must be made again).
 bool appendBricks(BrickMap& map);
 
+// The bricks of a coarser level (voxel.storage = bricks keeps the directional volumes' level 0 in bricks of 8^3
+// texels, 16^3 voxels): one for every 2^3 of `finer`, occupied when any of them is, laid out with room for at least
+// `room`.
+BrickMap coarserBricks(const BrickMap& finer, uint32_t room);
+
 // Triangle / axis-aligned box overlap by the separating axis theorem (Akenine-Moller, "Fast 3D Triangle-Box
 // Overlap Testing", 2001): the box's 3 normals, the triangle's normal and the 9 cross products of their edges.
 bool triangleOverlapsBox(glm::dvec3 center, glm::dvec3 half, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c);

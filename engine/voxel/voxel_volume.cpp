@@ -141,26 +141,46 @@ uint32_t markDraw(BrickMap& map, const GpuScene& scene, const DrawItem& draw) {
   }
   return added;
 }
+bool hasMovingNodes(const GpuScene& scene) {
+  const std::vector<Node>& nodes = scene.scene().nodes;
+  return std::any_of(nodes.begin(), nodes.end(), [](const Node& n) { return n.dynamic && n.mesh >= 0; });
+}
+
+// The directional level 0's bricks, again when the voxels' bricks changed; its pool keeps its size while they fit
+// (its contents are made again with every mipmap build).
+void updateDirectionalBricks(VoxelVolume& v, const GpuScene& scene) {
+  if (v.directionalBricks.bricksPerSide != 0 && v.directionalFrom == v.bricks.version) return;
+  const BrickMap& previous = v.directionalBricks;
+  BrickMap next = coarserBricks(v.bricks, 0);
+  uint32_t room = next.count + (hasMovingNodes(scene) ? next.count / 4 : 0);
+  if (previous.bricksPerSide == next.bricksPerSide && previous.capacity() >= next.count) room = previous.capacity();
+  layoutBricks(next, room);
+  next.version = previous.version + 1;
+  v.directionalBricks = std::move(next);
+  v.directionalFrom = v.bricks.version;
+}
 }  // namespace
 
 void updateVoxelBricks(VoxelVolume& v, const GpuScene& scene, const Settings& settings) {
   if (v.storage != LUCENT_STORAGE_BRICKS) {
     v.bricks = BrickMap{};
+    v.directionalBricks = BrickMap{};
     return;
   }
   BrickMap& map = v.bricks;
   float margin = brickMargin(v, settings);
   if (map.bricksPerSide == v.resolution / LUCENT_BRICK_SIZE && map.volumeMin == v.min && map.voxelSize == v.voxelSize &&
-      map.margin == margin)
+      map.margin == margin) {
+    updateDirectionalBricks(v, scene);
     return;
+  }
   uint64_t version = map.version;
   map = makeBrickMap(v.resolution, v.min, v.voxelSize, margin);
   for (const DrawItem& draw : scene.draws()) markDraw(map, scene, draw);
   // Nodes that move take bricks they did not have: a quarter more room spares most moves the pool's rebuilding.
-  const std::vector<Node>& nodes = scene.scene().nodes;
-  bool moving = std::any_of(nodes.begin(), nodes.end(), [](const Node& n) { return n.dynamic && n.mesh >= 0; });
-  layoutBricks(map, map.count + (moving ? map.count / 4 : 0));
+  layoutBricks(map, map.count + (hasMovingNodes(scene) ? map.count / 4 : 0));
   map.version = version + 1;
+  updateDirectionalBricks(v, scene);
 }
 
 bool markMovedBricks(VoxelVolume& v, const GpuScene& scene, int node) {
@@ -168,7 +188,9 @@ bool markMovedBricks(VoxelVolume& v, const GpuScene& scene, int node) {
   uint32_t added = 0;
   for (const DrawItem& draw : scene.draws())
     if (draw.node == node) added += markDraw(v.bricks, scene, draw);
-  return added != 0 && appendBricks(v.bricks);
+  bool grew = added != 0 && appendBricks(v.bricks);
+  updateDirectionalBricks(v, scene);
+  return grew;
 }
 
 ResourceDesc voxelVolumeDesc(const VoxelVolume& v, const char* what, GLenum format, const char* formatName) {
@@ -201,6 +223,18 @@ void bindVoxelTextures(const Frame& frame) {
   const VoxelVolume& v = *frame.voxels;
   const FrameResources& r = frame.resources;
   bindVoxelBricks(frame);
+  // Level 0's pools and their page table (bricks), or the dense volumes again and the dummy (unread).
+  bool pools = r.has(Res::voxelDirectionalPool);
+  GLuint poolTextures[6], poolSamplers[6];
+  for (int d = 0; d < 6; ++d) {
+    poolTextures[d] = r.texture(pools ? Res::voxelDirectionalPool : Res::voxelDirectional, d).get();
+    poolSamplers[d] = v.trilinear.get();
+  }
+  glBindTextures(LUCENT_TEX_VOXEL_DIRECTIONAL_POOL, 6, poolTextures);
+  glBindSamplers(LUCENT_TEX_VOXEL_DIRECTIONAL_POOL, 6, poolSamplers);
+  glBindTextureUnit(LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS,
+                    pools ? r.texture(Res::voxelDirectionalBricks).get() : v.dummy.get());
+  glBindSampler(LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS, v.nearest.get());
   glBindTextureUnit(LUCENT_TEX_VOXEL_RADIANCE, r.texture(traceRadiance(frame.settings)).get());
   glBindSampler(LUCENT_TEX_VOXEL_RADIANCE, v.trilinear.get());
   GLuint textures[6], samplers[6];

@@ -44,6 +44,8 @@ struct VoxelVolume {
   bool hasEmission = false;
   int storage = LUCENT_STORAGE_DENSE;
   BrickMap bricks;  // storage = bricks: which bricks hold geometry, and where in the pool (updateVoxelBricks)
+  BrickMap directionalBricks;    // the directional volumes' level 0 in bricks of 16^3 voxels, from `bricks`
+  uint64_t directionalFrom = 0;  // the version of `bricks` it was made from
 
   gl::Texture dummy;               // 1^3 r32ui bound where an optional volume is absent
   gl::Sampler trilinear, nearest;  // nearest: integer volumes (a linear filter leaves them incomplete)

@@ -9,10 +9,10 @@
 // that traces cones) samples keep to their side of walls thinner than their footprint (glsl/lib/voxel_walls.glsl).
 #pragma once
 #include "lib/voxel_bricks.glsl"
+#include "lib/voxel_directional.glsl"
 #include "lib/voxel_walls.glsl"
 
 layout(binding = LUCENT_TEX_VOXEL_RADIANCE) uniform sampler3D voxelRadianceTexture;
-layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D voxelDirectional[6];
 #ifdef LUCENT_THIN_WALLS
 layout(binding = LUCENT_TEX_VOXEL_WALLS) uniform usampler3D voxelWallFlags;
 #endif
@@ -25,14 +25,6 @@ struct ConePath {
   int testedLevel;
 };
 
-vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
-  vec3 w = direction * direction;
-  vec4 x = direction.x >= 0.0 ? textureLod(voxelDirectional[0], uvw, level) : textureLod(voxelDirectional[1], uvw, level);
-  vec4 y = direction.y >= 0.0 ? textureLod(voxelDirectional[2], uvw, level) : textureLod(voxelDirectional[3], uvw, level);
-  vec4 z = direction.z >= 0.0 ? textureLod(voxelDirectional[4], uvw, level) : textureLod(voxelDirectional[5], uvw, level);
-  return w.x * x + w.y * y + w.z * z;
-}
-
 #ifdef LUCENT_THIN_WALLS
 // Where a crossing test on level l starts: the previous sample, or, on levels 0 and 1, the apex where no earlier
 // sample tested level l. A wall's plane is not at the same place on every level (a two-voxel wall with faces in
@@ -42,16 +34,6 @@ vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
 // on the apex is a texel away and that first test ends cones at walls they pass beside: the sunlit courtyard came
 // out 4 % brighter (relMSE 0.68 -> 2.08 against its reference), so coarser levels start at the previous sample.
 vec3 crossingStart(ConePath path, int l) { return l > path.testedLevel && l <= 1 ? path.apex : path.previous; }
-
-// One directional volume by index (a sampler array takes only dynamically uniform indices).
-vec4 sampleDirectionalVolume(int index, vec3 uvw, float level) {
-  if (index == 0) return textureLod(voxelDirectional[0], uvw, level);
-  if (index == 1) return textureLod(voxelDirectional[1], uvw, level);
-  if (index == 2) return textureLod(voxelDirectional[2], uvw, level);
-  if (index == 3) return textureLod(voxelDirectional[3], uvw, level);
-  if (index == 4) return textureLod(voxelDirectional[4], uvw, level);
-  return textureLod(voxelDirectional[5], uvw, level);
-}
 
 // The axis of a wall that the cone's axis crossed between `tp` and `t` (texel coordinates of one level; k and kp
 // their texels, flags and previousFlags their wall flags), or -1; fromHigh: the side it came from.

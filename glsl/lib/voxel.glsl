@@ -11,6 +11,12 @@ vec3 worldToVoxel(vec3 world) { return (world - voxel.volumeMin.xyz) / voxel.vol
 vec3 voxelCenterWorld(ivec3 v) { return voxel.volumeMin.xyz + (vec3(v) + 0.5) * voxel.volumeMin.w; }
 vec3 worldToVolumeUvw(vec3 world) { return (world - voxel.volumeMin.xyz) / voxel.volume.z; }  // [0, 1]
 
+// A present page-table entry's place in its pool, in bricks (shared/voxel.h: voxel.storage = bricks).
+ivec3 brickPlace(uint page) {
+  uint mask = (1u << LUCENT_BRICK_COORD_BITS) - 1u;
+  return ivec3(page & mask, (page >> LUCENT_BRICK_COORD_BITS) & mask, (page >> (2 * LUCENT_BRICK_COORD_BITS)) & mask);
+}
+
 // RGBA8 packed in one uint: rgb in [0, 255] (8 bits each, bits 0..23), fragment count in alpha (bits 24..31).
 uint packVoxelValue(vec3 rgb255, uint count) {
   uvec3 c = uvec3(clamp(rgb255, 0.0, 255.0) + 0.5);

@@ -18,8 +18,7 @@ ivec3 voxelAddress(ivec3 v) {
   if (!voxelInside(v)) return ivec3(-1);
   uint page = texelFetch(voxelBricks, v >> LUCENT_BRICK_SHIFT, 0).r;
   if ((page & LUCENT_BRICK_PRESENT) == 0u) return ivec3(-1);
-  uint mask = (1u << LUCENT_BRICK_COORD_BITS) - 1u;
-  ivec3 brick = ivec3(page & mask, (page >> LUCENT_BRICK_COORD_BITS) & mask, (page >> (2 * LUCENT_BRICK_COORD_BITS)) & mask);
+  ivec3 brick = brickPlace(page);
   return brick * LUCENT_BRICK_SIZE + (v & (LUCENT_BRICK_SIZE - 1));
 }
 

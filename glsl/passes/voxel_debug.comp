@@ -4,6 +4,7 @@
 // chosen mip level) front to back along the ray. Replaces the HDR image.
 #include "lib/common.glsl"
 #include "lib/voxel_bricks.glsl"
+#include "lib/voxel_directional.glsl"
 
 layout(local_size_x = LUCENT_CONE_GROUP, local_size_y = LUCENT_CONE_GROUP) in;
 
@@ -11,19 +12,11 @@ layout(binding = LUCENT_IMG_VOXEL_ALBEDO, r32ui) uniform readonly uimage3D voxel
 layout(binding = LUCENT_IMG_VOXEL_NORMAL, r32ui) uniform readonly uimage3D voxelNormal;
 layout(binding = LUCENT_IMG_VOXEL_EMISSION, r32ui) uniform readonly uimage3D voxelEmission;
 layout(binding = LUCENT_TEX_VOXEL_RADIANCE) uniform sampler3D voxelRadianceTexture;
-layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D voxelDirectional[6];
 layout(binding = LUCENT_IMG_VOXEL_DEBUG_OUT, rgba16f) uniform writeonly image2D hdrImage;
 
 vec4 sampleRadiance(vec3 uvw, uint direction, float level) {
-  switch (direction) {
-    case 1u: return textureLod(voxelDirectional[0], uvw, level);
-    case 2u: return textureLod(voxelDirectional[1], uvw, level);
-    case 3u: return textureLod(voxelDirectional[2], uvw, level);
-    case 4u: return textureLod(voxelDirectional[3], uvw, level);
-    case 5u: return textureLod(voxelDirectional[4], uvw, level);
-    case 6u: return textureLod(voxelDirectional[5], uvw, level);
-    default: return sampleTracedRadiance(voxelRadianceTexture, uvw);
-  }
+  if (direction == 0u) return sampleTracedRadiance(voxelRadianceTexture, uvw);
+  return sampleDirectionalVolume(int(direction) - 1, uvw, level);
 }
 
 void main() {

@@ -15,10 +15,23 @@ layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 4, rgba16f) uniform writeonly image3
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 5, rgba16f) uniform writeonly image3D outNZ;
 layout(location = LUCENT_LOC_SOURCE_LEVEL) uniform int sourceLevel;
 
+#ifdef LUCENT_MIP_FROM_POOL
+// voxel.storage = bricks, the first level of the mipmapped textures: the children are level 0's texels in the brick
+// pools bound as `directional` (zero in an empty brick).
+layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS) uniform usampler3D directionalBricks;
+vec4 fetchChild(int direction, ivec3 t) {
+  uint page = texelFetch(directionalBricks, t / LUCENT_DIRECTIONAL_BRICK, 0).r;
+  if ((page & LUCENT_BRICK_PRESENT) == 0u) return vec4(0.0);
+  ivec3 place = brickPlace(page);
+  return texelFetch(directional[direction], place * LUCENT_DIRECTIONAL_CELL + 1 + t % LUCENT_DIRECTIONAL_BRICK, 0);
+}
+#else
+vec4 fetchChild(int direction, ivec3 t) { return texelFetch(directional[direction], t, sourceLevel); }
+#endif
+
 vec4 integrate(int direction, ivec3 p) {
   vec4 children[8];
-  for (int i = 0; i < 8; ++i)
-    children[i] = texelFetch(directional[direction], 2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2), sourceLevel);
+  for (int i = 0; i < 8; ++i) children[i] = fetchChild(direction, 2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2));
   return integrateChildren(children, direction);
 }
 

@@ -1,6 +1,7 @@
 #version 450 core
 // Anisotropic mipmaps, first level: each texel of the six half-resolution directional volumes integrates its 2x2x2
-// children of the (isotropic) full-resolution radiance volume along its direction. One dispatch writes all six.
+// children of the (isotropic) full-resolution radiance volume along its direction. One dispatch writes all six:
+// the whole volumes, or with voxel.storage = bricks the cells of level 0's brick pools (lib/voxel_directional.glsl).
 // LUCENT_MIP_EMISSION: the children are the voxels' emission alone (opaque where occupied), for the fixed-bounce
 // mode's first gather, which gives emitted light its bounce off the first surface (passes/voxel_bounce.h).
 #include "lib/voxel_bricks.glsl"
@@ -28,15 +29,29 @@ layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 3, rgba16f) uniform writeonly image3
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 4, rgba16f) uniform writeonly image3D outPZ;
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 5, rgba16f) uniform writeonly image3D outNZ;
 
+layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS) uniform usampler3D directionalBricks;
+
 void main() {
-  ivec3 p = ivec3(gl_GlobalInvocationID);
-  if (any(greaterThanEqual(p, imageSize(outPX)))) return;
+  ivec3 g = ivec3(gl_GlobalInvocationID), p = g, at = g;
+  if (voxel.voxelization.z == LUCENT_STORAGE_BRICKS) {
+    // Over the cells of level 0's bricks (voxel/bricks.h): each texel of a present brick's cell, apron included
+    // (the texel beside the brick, or the volume's edge texel again), written to the brick's cell in the pools.
+    ivec3 b = g / LUCENT_DIRECTIONAL_CELL, j = g - b * LUCENT_DIRECTIONAL_CELL;
+    if (any(greaterThanEqual(b, textureSize(directionalBricks, 0)))) return;
+    uint page = texelFetch(directionalBricks, b, 0).r;
+    if ((page & LUCENT_BRICK_PRESENT) == 0u) return;
+    ivec3 place = brickPlace(page);
+    p = clamp(b * LUCENT_DIRECTIONAL_BRICK + j - 1, ivec3(0), ivec3(max(voxelResolution() / 2, 1) - 1));
+    at = place * LUCENT_DIRECTIONAL_CELL + j;
+  } else if (any(greaterThanEqual(p, imageSize(outPX)))) {
+    return;
+  }
   vec4 children[8];
   for (int i = 0; i < 8; ++i) children[i] = child(2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2));
-  imageStore(outPX, p, integrateChildren(children, 0));
-  imageStore(outNX, p, integrateChildren(children, 1));
-  imageStore(outPY, p, integrateChildren(children, 2));
-  imageStore(outNY, p, integrateChildren(children, 3));
-  imageStore(outPZ, p, integrateChildren(children, 4));
-  imageStore(outNZ, p, integrateChildren(children, 5));
+  imageStore(outPX, at, integrateChildren(children, 0));
+  imageStore(outNX, at, integrateChildren(children, 1));
+  imageStore(outPY, at, integrateChildren(children, 2));
+  imageStore(outNY, at, integrateChildren(children, 3));
+  imageStore(outPZ, at, integrateChildren(children, 4));
+  imageStore(outNZ, at, integrateChildren(children, 5));
 }

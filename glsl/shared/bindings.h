@@ -61,6 +61,10 @@
 #define LUCENT_TEX_VOXEL_EMISSION_SOURCE 26  // emission-only mips: the emission and albedo volumes (r32ui)
 #define LUCENT_TEX_VOXEL_ALBEDO_SOURCE 27
 #define LUCENT_TEX_VOXEL_BRICKS 28  // voxel.storage = bricks: the page table (r32ui, shared/voxel.h says what it holds)
+// voxel.storage = bricks: the directional volumes' level 0 as six brick pools (29..34) and their page table; the
+// units of LUCENT_TEX_VOXEL_DIRECTIONAL then hold levels 1.. (glsl/lib/voxel_directional.glsl)
+#define LUCENT_TEX_VOXEL_DIRECTIONAL_POOL 29
+#define LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS 35
 
 // Image units
 #define LUCENT_IMG_HDR 0

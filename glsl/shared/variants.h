@@ -39,6 +39,7 @@ inline constexpr Flag rasterExpand{"LUCENT_RASTER_EXPAND"};
 inline constexpr Flag rasterTiles{"LUCENT_RASTER_TILES"};
 inline constexpr Flag rasterResolve{"LUCENT_RASTER_RESOLVE"};
 inline constexpr Flag mipEmission{"LUCENT_MIP_EMISSION"};      // mip base: from the voxels' emission alone
+inline constexpr Flag mipFromPool{"LUCENT_MIP_FROM_POOL"};     // mip levels: the first, from level 0's brick pools
 inline constexpr Flag wallsBase{"LUCENT_WALLS_BASE"};          // walls pass: level 0 from the voxels
 inline constexpr Flag wallsFlags{"LUCENT_WALLS_FLAGS"};        // walls pass: the flags of a level
 inline constexpr Flag voxelizeLarge{"LUCENT_VOXELIZE_LARGE"};  // compute voxelizer: a work group per large triangle

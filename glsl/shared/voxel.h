@@ -33,6 +33,11 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_BRICK_SIZE 8
 #define LUCENT_BRICK_PRESENT 0x80000000u
 #define LUCENT_BRICK_COORD_BITS 10  // pool bricks per side: at most 1024
+// The directional volumes' level 0 in bricks: a brick of 8^3 texels (16^3 voxels: 2^3 voxel bricks) is stored in a
+// cell of 10^3, its texels and a one-texel apron of its neighbours' (the volume's edge texels repeated at its edge),
+// so the hardware filters trilinearly inside one cell; the page table has the same encoding, one texel per brick.
+#define LUCENT_DIRECTIONAL_BRICK 8
+#define LUCENT_DIRECTIONAL_CELL 10
 
 #define LUCENT_VOXEL_GROUP 4     // 4x4x4 threads per group in voxel compute passes
 #define LUCENT_SCATTER_GROUP 16  // 16x16 shadow-map texels per group
