@@ -34,7 +34,6 @@ void InjectPass::declare(PassBuilder& b, const Frame& frame) const {
 void InjectPass::execute(Frame& frame) {
   VoxelVolume& v = *frame.voxels;
   const FrameResources& r = frame.resources;
-  GLuint groups = voxelGroups(v.resolution);
   bool scatter = frame.settings.voxel.injection == InjectionMethod::shadowMapScatter;
   GLuint visibility = scatter ? r.texture(Res::voxelVisibility).get() : v.dummy.get();
   glBindImageTexture(LUCENT_IMG_VOXEL_ALBEDO, r.texture(Res::voxelAlbedo).get(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
@@ -77,7 +76,7 @@ void InjectPass::execute(Frame& frame) {
   glBindImageTexture(LUCENT_IMG_VOXEL_RADIANCE, r.texture(Res::voxelRadiance).get(), 0, GL_TRUE, 0, GL_WRITE_ONLY,
                      GL_RGBA16F);
   shade_.use();
-  glDispatchCompute(groups, groups, groups);
+  dispatchVoxels(v);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   ++v.counters.injections;
 }

@@ -28,7 +28,7 @@ namespace lucent {
   /* Shadow maps (shadow.h) and the voxel volumes (voxel/voxel_volume.h documents the formats) */                 \
   X(shadowMaps) X(voxelAlbedo) X(voxelNormal) X(voxelEmission) X(voxelVisibility) X(voxelRadiance)                \
   X(voxelFiltered) X(voxelDirectional) X(voxelWalls) X(voxelWallFlags) X(voxelBounce) X(voxelLargeTriangles)     \
-  X(voxelBricks) X(voxelDirectionalPool) X(voxelDirectionalBricks)                                                \
+  X(voxelBricks) X(voxelBrickList) X(voxelDirectionalPool) X(voxelDirectionalBricks) X(voxelDirectionalBrickList) \
   /* The light grid (render/light_grid.h) */                                                                       \
   X(gridCells) X(gridHeaders) X(gridList) X(gridBlocks) X(gridLargeLights) X(gridStats)
 

@@ -94,8 +94,7 @@ void VoxelBouncePass::gather(Frame& frame, GLuint mask, GLuint phase, bool first
   const gl::Program& program = thinWalls ? *thinWalls_ : bounce_;
   glProgramUniform4ui(program.get(), LUCENT_LOC_BOUNCE_SUBSET, mask, phase, first ? 1u : 0u, stats ? 1u : 0u);
   program.use();
-  int resolution = frame.voxels->resolution;
-  glDispatchCompute(voxelGroups(resolution), voxelGroups(resolution), voxelGroups(resolution));
+  dispatchVoxels(*frame.voxels);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 

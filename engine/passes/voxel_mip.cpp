@@ -1,6 +1,7 @@
 #include "passes/voxel_mip.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "glsl/shared/bindings.h"
 #include "render/frame_graph.h"
@@ -38,19 +39,32 @@ void VoxelMipBuilder::buildBase(Frame& frame, const gl::Program& base) const {
       int n = v.directionalBricks.bricksPerSide;
       glTextureSubImage3D(table.get(), 0, 0, 0, 0, n, n, n, GL_RED_INTEGER, GL_UNSIGNED_INT,
                           v.directionalBricks.pages.data());
+      std::vector<uint32_t> list = brickList(v.directionalBricks);
+      glNamedBufferSubData(r.buffer(Res::voxelDirectionalBrickList).get(), 0, static_cast<GLsizeiptr>(list.size() * 4),
+                           list.data());
       uploadedTable_ = table.get();
       uploadedVersion_ = v.directionalBricks.version;
     }
     glBindTextureUnit(LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS, table.get());
     glBindSampler(LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_DIRECTIONAL_BRICK_LIST,
+                     r.buffer(Res::voxelDirectionalBrickList).get());
+  } else {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_DIRECTIONAL_BRICK_LIST, v.noBrickList.get());
   }
   Res level0 = bricks ? Res::voxelDirectionalPool : Res::voxelDirectional;
   for (int d = 0; d < 6; ++d)
     glBindImageTexture(static_cast<GLuint>(LUCENT_IMG_VOXEL_MIP_OUT + d), r.texture(level0, d).get(), 0, GL_TRUE, 0,
                        GL_WRITE_ONLY, GL_RGBA16F);
   base.use();
-  int side = bricks ? v.directionalBricks.bricksPerSide * LUCENT_DIRECTIONAL_CELL : v.resolution / 2;
-  glDispatchCompute(voxelGroups(side), voxelGroups(side), voxelGroups(side));
+  if (bricks) {
+    uint64_t groups = static_cast<uint64_t>(v.directionalBricks.capacity()) * LUCENT_CELL_GROUPS;
+    auto x = static_cast<GLuint>(std::min<uint64_t>(groups, 65535u));
+    glDispatchCompute(x, static_cast<GLuint>((groups + x - 1) / x), 1);
+  } else {
+    GLuint g = voxelGroups(v.resolution / 2);
+    glDispatchCompute(g, g, g);
+  }
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   buildLevels(frame);
 }
@@ -150,6 +164,8 @@ void declareVoxelMipOutputs(PassBuilder& b, const Frame& frame, bool create) {
   b.create(Res::voxelDirectionalBricks,
            texture3D(fmt::format("voxel directional page table {}^3 bricks (r32ui)", map.bricksPerSide), GL_R32UI,
                      map.bricksPerSide));
+  b.create(Res::voxelDirectionalBrickList,
+           buffer("voxel directional brick list", static_cast<size_t>(map.capacity()) * 4));
 }
 
 void readVoxelDirectional(PassBuilder& b, const Frame& frame) {

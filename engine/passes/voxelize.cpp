@@ -54,6 +54,7 @@ void VoxelizePass::declare(PassBuilder& b, const Frame& frame) const {
   if (v.storage == LUCENT_STORAGE_BRICKS) {
     int n = r / LUCENT_BRICK_SIZE;
     b.create(Res::voxelBricks, texture3D(fmt::format("voxel page table {}^3 bricks (r32ui)", n), GL_R32UI, n));
+    b.create(Res::voxelBrickList, buffer("voxel brick list", static_cast<size_t>(v.bricks.capacity()) * 4));
   }
   if (frame.settings.voxel.voxelizer == Voxelizer::compute) {
     // Per draw a header (the indirect dispatch and count of its large triangles) and room for all its triangles.
@@ -118,6 +119,9 @@ void VoxelizePass::execute(Frame& frame) {
     if (table.get() != uploadedTable_ || v.bricks.version != uploadedVersion_) {
       int n = v.bricks.bricksPerSide;
       glTextureSubImage3D(table.get(), 0, 0, 0, 0, n, n, n, GL_RED_INTEGER, GL_UNSIGNED_INT, v.bricks.pages.data());
+      std::vector<uint32_t> list = brickList(v.bricks);
+      glNamedBufferSubData(r.buffer(Res::voxelBrickList).get(), 0, static_cast<GLsizeiptr>(list.size() * 4),
+                           list.data());
       uploadedTable_ = table.get();
       uploadedVersion_ = v.bricks.version;
     }
@@ -128,9 +132,12 @@ void VoxelizePass::execute(Frame& frame) {
   glProgramUniform3i(clear_.get(), LUCENT_LOC_VOXEL_REGION_MAX, hi.x, hi.y, hi.z);
   clear_.use();
   glm::uvec3 extent = glm::uvec3(hi - lo);
-  glDispatchCompute((extent.x + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP,
-                    (extent.y + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP,
-                    (extent.z + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP);
+  if (!partial && v.storage == LUCENT_STORAGE_BRICKS)
+    dispatchVoxels(v);  // the whole volume: only its bricks (voxel_clear.comp)
+  else
+    glDispatchCompute((extent.x + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP,
+                      (extent.y + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP,
+                      (extent.z + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   if (useCompute)
     compute(frame, partial, region);

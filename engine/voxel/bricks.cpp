@@ -93,6 +93,22 @@ void layoutBricks(BrickMap& map, uint32_t room) {
   ++map.version;
 }
 
+std::vector<uint32_t> brickList(const BrickMap& map) {
+  std::vector<uint32_t> list(map.capacity(), LUCENT_BRICK_UNUSED);
+  auto n = static_cast<uint32_t>(map.bricksPerSide);
+  uint32_t mask = (1u << LUCENT_BRICK_COORD_BITS) - 1u;
+  for (uint32_t i = 0; i < map.pages.size(); ++i) {
+    uint32_t page = map.pages[i];
+    if (page == 0u || page == unplaced) continue;
+    uint32_t x = page & mask, y = (page >> LUCENT_BRICK_COORD_BITS) & mask,
+             z = (page >> (2 * LUCENT_BRICK_COORD_BITS)) & mask;
+    uint32_t place = x + static_cast<uint32_t>(map.poolBricks.x) * (y + static_cast<uint32_t>(map.poolBricks.y) * z);
+    list[place] =
+        (i % n) | (((i / n) % n) << LUCENT_BRICK_COORD_BITS) | ((i / (n * n)) << (2 * LUCENT_BRICK_COORD_BITS));
+  }
+  return list;
+}
+
 BrickMap coarserBricks(const BrickMap& finer, uint32_t room) {
   BrickMap map;
   map.bricksPerSide = std::max(finer.bricksPerSide / 2, 1);

@@ -43,6 +43,10 @@ void layoutBricks(BrickMap& map, uint32_t room);
 // more room when they do not fit. Returns true when it did that (the pool and its contents must be made again).
 bool appendBricks(BrickMap& map);
 
+// Per pool place, the brick it holds (x | y << 10 | z << 20, in bricks), or LUCENT_BRICK_UNUSED: what passes over
+// every voxel run over (voxelOfInvocation, glsl/lib/voxel_bricks.glsl).
+std::vector<uint32_t> brickList(const BrickMap& map);
+
 // The bricks of a coarser level (voxel.storage = bricks keeps the directional volumes' level 0 in bricks of 8^3
 // texels, 16^3 voxels): one for every 2^3 of `finer`, occupied when any of them is, laid out with room for at least
 // `room`.

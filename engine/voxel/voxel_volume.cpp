@@ -34,6 +34,8 @@ VoxelVolume createVoxelVolume(const Scene& scene, const Settings& settings) {
   v.uniforms = gl::Buffer("voxel uniforms", sizeof(gpu::VoxelUniforms));
   gpu::VoxelStats zero{};
   v.stats = gl::Buffer("voxel stats", sizeof(zero), &zero, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+  const uint32_t unused = LUCENT_BRICK_UNUSED;
+  v.noBrickList = gl::Buffer("voxel brick list (dense: none)", sizeof(unused), &unused, 0);
   placeVoxelVolume(v, scene, settings);
   return v;
 }
@@ -209,6 +211,19 @@ void bindVoxelBricks(const Frame& frame) {
   bool bricks = r.has(Res::voxelBricks);
   glBindTextureUnit(LUCENT_TEX_VOXEL_BRICKS, bricks ? r.texture(Res::voxelBricks).get() : frame.voxels->dummy.get());
   glBindSampler(LUCENT_TEX_VOXEL_BRICKS, frame.voxels->nearest.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_VOXEL_BRICK_LIST,
+                   bricks ? r.buffer(Res::voxelBrickList).get() : frame.voxels->noBrickList.get());
+}
+
+void dispatchVoxels(const VoxelVolume& v) {
+  if (v.storage != LUCENT_STORAGE_BRICKS) {
+    GLuint g = voxelGroups(v.resolution);
+    glDispatchCompute(g, g, g);
+    return;
+  }
+  uint64_t groups = static_cast<uint64_t>(v.bricks.capacity()) * LUCENT_BRICK_GROUPS;
+  auto x = static_cast<GLuint>(std::min<uint64_t>(groups, 65535u));
+  glDispatchCompute(x, static_cast<GLuint>((groups + x - 1) / x), 1);
 }
 
 Res traceRadiance(const Settings& settings) {

@@ -50,6 +50,7 @@ struct VoxelVolume {
   gl::Texture dummy;               // 1^3 r32ui bound where an optional volume is absent
   gl::Sampler trilinear, nearest;  // nearest: integer volumes (a linear filter leaves them incomplete)
   gl::Buffer uniforms, stats;
+  gl::Buffer noBrickList;  // bound for the brick list in dense storage (never read there)
 
   // Dynamic nodes moved: clear these voxels (inclusive min, exclusive max) and voxelize again only what overlaps them.
   bool regionPending = false;
@@ -78,7 +79,11 @@ bool markMovedBricks(VoxelVolume& volume, const GpuScene& scene, int node);
 ResourceDesc voxelVolumeDesc(const VoxelVolume& volume, const char* what, GLenum format, const char* formatName);
 // Whether cone tracing and the mipmaps read the radiance volume from a brick pool (bricks storage, no mip filter).
 bool tracedRadianceInBricks(const VoxelVolume& volume, const Settings& settings);
-// Binds the page table (bricks storage) or the dummy volume on LUCENT_TEX_VOXEL_BRICKS.
+// Dispatches a pass over every voxel (voxelOfInvocation, glsl/lib/voxel_bricks.glsl): the whole volume in groups of
+// LUCENT_VOXEL_GROUP^3, or with bricks LUCENT_BRICK_GROUPS groups for each place of the pool (a 2D grid of groups).
+void dispatchVoxels(const VoxelVolume& volume);
+// Binds the page table and brick list (bricks storage) or stand-ins (LUCENT_TEX_VOXEL_BRICKS,
+// LUCENT_SSBO_VOXEL_BRICK_LIST).
 void bindVoxelBricks(const Frame& frame);
 // Uploads VoxelUniforms for this frame and binds them.
 void updateVoxelUniforms(VoxelVolume& volume, const Settings& settings, const GpuScene& scene, uint32_t lightCount);

@@ -55,12 +55,14 @@ vec4 samplePool(int index, vec4 at) {
   return textureLod(voxelDirectionalPool[5], at.xyz, 0.0);
 }
 
-// Directional volume `index` at mip `level` (>= 0).
+// Directional volume `index` at mip `level` (>= 0). Each texture is read at one place in the code: a copy of the
+// sampling per call site costs llvmpipe's compiler and the GPU's instruction cache.
 vec4 sampleDirectionalVolume(int index, vec3 uvw, float level) {
-  if (!directionalInBricks()) return sampleDirectionalTexture(index, uvw, level);
-  if (level >= 1.0) return sampleDirectionalTexture(index, uvw, level - 1.0);
-  vec4 fine = samplePool(index, directionalPoolCoordinate(uvw));
-  return level <= 0.0 ? fine : mix(fine, sampleDirectionalTexture(index, uvw, 0.0), level);
+  bool pools = directionalInBricks() && level < 1.0;
+  vec4 fine = pools ? samplePool(index, directionalPoolCoordinate(uvw)) : vec4(0.0);
+  if (pools && level <= 0.0) return fine;
+  vec4 coarse = sampleDirectionalTexture(index, uvw, directionalInBricks() ? max(level - 1.0, 0.0) : level);
+  return pools ? mix(fine, coarse, level) : coarse;
 }
 
 // The three volumes a cone travelling along `direction` faces, blended by its squared components: of the dense
@@ -82,8 +84,9 @@ vec4 samplePoolsFacing(vec4 at, vec3 direction) {
 }
 
 vec4 sampleDirectional(vec3 uvw, vec3 direction, float level) {
-  if (!directionalInBricks()) return sampleFacing(uvw, direction, level);
-  if (level >= 1.0) return sampleFacing(uvw, direction, level - 1.0);
-  vec4 fine = samplePoolsFacing(directionalPoolCoordinate(uvw), direction);  // one lookup for all three
-  return level <= 0.0 ? fine : mix(fine, sampleFacing(uvw, direction, 0.0), level);
+  bool pools = directionalInBricks() && level < 1.0;
+  vec4 fine = pools ? samplePoolsFacing(directionalPoolCoordinate(uvw), direction) : vec4(0.0);  // one lookup for all
+  if (pools && level <= 0.0) return fine;
+  vec4 coarse = sampleFacing(uvw, direction, directionalInBricks() ? max(level - 1.0, 0.0) : level);
+  return pools ? mix(fine, coarse, level) : coarse;
 }

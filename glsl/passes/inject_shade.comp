@@ -5,7 +5,7 @@
 // voxel.feedback it adds the voxel's stored bounce light (voxel_bounce.comp), which the gathers keep up to date.
 // Output: RGBA16F radiance (rgb, premultiplied by opacity) and opacity (a) at full resolution.
 #include "lib/common.glsl"
-#include "lib/voxel_bricks.glsl"
+#include "lib/voxel_each.glsl"
 #include "lib/lights.glsl"
 #include "lib/shadows.glsl"
 
@@ -19,8 +19,8 @@ layout(binding = LUCENT_IMG_VOXEL_RADIANCE, rgba16f) uniform writeonly image3D v
 layout(binding = LUCENT_IMG_VOXEL_BOUNCE, r11f_g11f_b10f) uniform readonly image3D voxelBounce;
 
 void main() {
-  ivec3 v = ivec3(gl_GlobalInvocationID);
-  if (any(greaterThanEqual(v, ivec3(voxelResolution())))) return;
+  ivec3 v = voxelOfInvocation();
+  if (v.x < 0) return;
   ivec3 at = voxelAddress(v);
   uint albedoPacked = imageLoad(voxelAlbedo, at).r;
   if (!voxelOccupied(albedoPacked)) {

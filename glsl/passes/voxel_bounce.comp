@@ -9,7 +9,7 @@
 // its voxels' luminance change and new bounce light to a slot of the convergence statistics.
 #include "lib/common.glsl"
 #include "lib/cone_trace.glsl"
-#include "lib/voxel_bricks.glsl"
+#include "lib/voxel_each.glsl"
 
 layout(local_size_x = LUCENT_VOXEL_GROUP, local_size_y = LUCENT_VOXEL_GROUP, local_size_z = LUCENT_VOXEL_GROUP) in;
 
@@ -37,9 +37,9 @@ void addFloat(uint index, float value) {
 }
 
 void main() {
-  ivec3 v = ivec3(gl_GlobalInvocationID);
+  ivec3 v = voxelOfInvocation();
   float change = 0.0, total = 0.0;
-  bool inside = all(lessThan(v, ivec3(voxelResolution())));
+  bool inside = v.x >= 0;
   if (inside && (voxelClass(v) & subset.x) == subset.y) {
     ivec3 at = voxelAddress(v);
     uint albedoBits = imageLoad(voxelAlbedo, at).r;

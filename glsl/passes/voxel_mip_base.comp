@@ -29,18 +29,26 @@ layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 3, rgba16f) uniform writeonly image3
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 4, rgba16f) uniform writeonly image3D outPZ;
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 5, rgba16f) uniform writeonly image3D outNZ;
 
-layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS) uniform usampler3D directionalBricks;
+layout(std430, binding = LUCENT_SSBO_DIRECTIONAL_BRICK_LIST) readonly buffer DirectionalBrickList {
+  uint directionalBrickList[];
+};
 
 void main() {
   ivec3 g = ivec3(gl_GlobalInvocationID), p = g, at = g;
   if (voxel.voxelization.z == LUCENT_STORAGE_BRICKS) {
-    // Over the cells of level 0's bricks (voxel/bricks.h): each texel of a present brick's cell, apron included
-    // (the texel beside the brick, or the volume's edge texel again), written to the brick's cell in the pools.
-    ivec3 b = g / LUCENT_DIRECTIONAL_CELL, j = g - b * LUCENT_DIRECTIONAL_CELL;
-    if (any(greaterThanEqual(b, textureSize(directionalBricks, 0)))) return;
-    uint page = texelFetch(directionalBricks, b, 0).r;
-    if ((page & LUCENT_BRICK_PRESENT) == 0u) return;
-    ivec3 place = brickPlace(page);
+    // Over the cells of level 0's pools, LUCENT_CELL_GROUPS work groups each (a 2D grid of groups): each texel of
+    // the cell, apron included (the texel beside the brick, or the volume's edge texel again), from the brick the
+    // brick list says the cell holds.
+    uint group = gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
+    uint cell = group / uint(LUCENT_CELL_GROUPS), part = group % uint(LUCENT_CELL_GROUPS);
+    if (cell >= uint(directionalBrickList.length()) || directionalBrickList[cell] == LUCENT_BRICK_UNUSED) return;
+    const uint side = uint(LUCENT_CELL_GROUP_SIDE);
+    ivec3 j = ivec3(part % side, (part / side) % side, part / (side * side)) * LUCENT_VOXEL_GROUP +
+              ivec3(gl_LocalInvocationID);
+    if (any(greaterThanEqual(j, ivec3(LUCENT_DIRECTIONAL_CELL)))) return;
+    ivec3 b = brickPlace(directionalBrickList[cell]);
+    uvec3 pool = uvec3(imageSize(outPX)) / uint(LUCENT_DIRECTIONAL_CELL);
+    ivec3 place = ivec3(cell % pool.x, (cell / pool.x) % pool.y, cell / (pool.x * pool.y));
     p = clamp(b * LUCENT_DIRECTIONAL_BRICK + j - 1, ivec3(0), ivec3(max(voxelResolution() / 2, 1) - 1));
     at = place * LUCENT_DIRECTIONAL_CELL + j;
   } else if (any(greaterThanEqual(p, imageSize(outPX)))) {

@@ -34,6 +34,9 @@
 #define LUCENT_SSBO_BOUNCE_STATS 23
 // the scene's vertex colours (Scene::colors: RGBA8 per vertex, or one white where it has none), for compute passes
 #define LUCENT_SSBO_SCENE_COLORS 24
+// voxel.storage = bricks: per pool place, the volume brick it holds (packed like a page, or LUCENT_BRICK_UNUSED)
+#define LUCENT_SSBO_VOXEL_BRICK_LIST 25
+#define LUCENT_SSBO_DIRECTIONAL_BRICK_LIST 26  // the same for the directional volumes' level 0
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
