@@ -10,10 +10,13 @@
 namespace lucent {
 namespace {
 
-gl::ProgramDesc coneProgram(bool thinWalls) {
+gl::ProgramDesc coneProgram(bool thinWalls, bool bricks) {
   std::vector<gl::Define> defines;
   if (thinWalls) defines.emplace_back(variant::thinWalls);
-  return {thinWalls ? "cone tracing, thin walls" : "cone tracing", {"passes/cone_trace.comp"}, defines};
+  if (bricks) defines.emplace_back(variant::directionalBricks);
+  return {std::string("cone tracing") + (thinWalls ? ", thin walls" : "") + (bricks ? ", bricks" : ""),
+          {"passes/cone_trace.comp"},
+          defines};
 }
 
 }  // namespace
@@ -29,9 +32,11 @@ void createIndirectTargets(PassBuilder& b, const Frame& frame) {
   b.create(Res::indirectSpecular, texture2D("indirect specular", GL_RGBA16F, frame.width, frame.height));
 }
 
-std::vector<gl::ProgramDesc> ConeTracePass::programs() const { return {coneProgram(false), coneProgram(true)}; }
+std::vector<gl::ProgramDesc> ConeTracePass::programs() const {
+  return {coneProgram(false, false), coneProgram(true, false), coneProgram(false, true), coneProgram(true, true)};
+}
 
-ConeTracePass::ConeTracePass() : program_(coneProgram(false)) {}
+ConeTracePass::ConeTracePass() : program_(coneProgram(false, false)) {}
 
 void ConeTracePass::declare(PassBuilder& b, const Frame& frame) const {
   b.read(Res::camera);
@@ -60,9 +65,10 @@ void ConeTracePass::execute(Frame& frame) {
   const gl::Texture& specular = r.texture(d > 1 ? Res::coneSpecular : Res::indirectSpecular);
   glBindImageTexture(LUCENT_IMG_INDIRECT_DIFFUSE, diffuse.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   glBindImageTexture(LUCENT_IMG_INDIRECT_SPECULAR, specular.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  bool thinWalls = frame.settings.voxel.thinWalls;
-  if (thinWalls && !thinWalls_) thinWalls_.emplace(coneProgram(true));
-  const gl::Program& program = thinWalls ? *thinWalls_ : program_;
+  bool thinWalls = frame.settings.voxel.thinWalls, bricks = frame.voxels->storage == LUCENT_STORAGE_BRICKS;
+  int key = (thinWalls ? 1 : 0) | (bricks ? 2 : 0);
+  if (key != 0 && !variants_.contains(key)) variants_.emplace(key, gl::Program(coneProgram(thinWalls, bricks)));
+  const gl::Program& program = key != 0 ? variants_.at(key) : program_;
   glProgramUniform1i(program.get(), LUCENT_LOC_CONE_DOWNSAMPLE, d);
   program.use();
   GLuint w = static_cast<GLuint>((frame.width + d - 1) / d), h = static_cast<GLuint>((frame.height + d - 1) / d);

@@ -4,7 +4,7 @@
 // of each d x d block into the small targets that cone_upsample.h fills the full ones from. Runs every frame.
 #pragma once
 
-#include <optional>
+#include <map>
 
 #include "passes/pass.h"
 
@@ -23,7 +23,7 @@ class ConeTracePass final : public Pass {
   gl::Program program_;
   // voxel.thinWalls: the variant that reads the wall flags, built the first time it is needed. Its code in the
   // plain program, even skipped, cost 45 % of the pass on an H100 (docs/HISTORY.md).
-  std::optional<gl::Program> thinWalls_;
+  std::map<int, gl::Program> variants_;  // thin walls (1), bricks (2): built on first use
 };
 
 // The voxel volumes every cone tracer reads: the traced radiance, the directional mips, the wall flags with

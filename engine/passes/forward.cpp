@@ -13,13 +13,14 @@ namespace lucent {
 
 namespace {
 
-gl::ProgramDesc forwardProgram(bool grid, bool gi, bool thinWalls) {
+gl::ProgramDesc forwardProgram(bool grid, bool gi, bool thinWalls, bool bricks) {
   std::vector<gl::Define> defines = {variant::forward};
   if (grid) defines.emplace_back(variant::lightGrid);
   if (gi) defines.emplace_back(variant::forwardGi);
   if (thinWalls) defines.emplace_back(variant::thinWalls);
+  if (bricks) defines.emplace_back(variant::directionalBricks);
   return {std::string("forward shading") + (grid ? " light grid" : " every light") + (gi ? " gi" : "") +
-              (thinWalls ? " thin walls" : ""),
+              (thinWalls ? " thin walls" : "") + (bricks ? " bricks" : ""),
           {"passes/gbuffer.vert", "passes/forward.frag"},
           defines};
 }
@@ -31,7 +32,9 @@ std::vector<gl::ProgramDesc> ForwardPass::programs() const {
   for (bool grid : {false, true})
     for (bool gi : {false, true})
       for (bool thinWalls : {false, true})
-        if (gi || !thinWalls) out.push_back(forwardProgram(grid, gi, thinWalls));  // thin walls shape cones only
+        for (bool bricks : {false, true})
+          if (gi || (!thinWalls && !bricks))  // thin walls and bricks shape cones only
+            out.push_back(forwardProgram(grid, gi, thinWalls, bricks));
   return out;
 }
 
@@ -55,9 +58,11 @@ void ForwardPass::execute(Frame& frame) {
   bool grid = frame.grid != nullptr;
   bool gi = tracesCones(frame);
   bool thinWalls = gi && frame.settings.voxel.thinWalls;  // cones keep to their side of thin walls
-  auto key = std::make_tuple(grid, gi, thinWalls);
+  bool bricks = gi && frame.voxels->storage == LUCENT_STORAGE_BRICKS;
+  auto key = std::make_tuple(grid, gi, thinWalls, bricks);
   auto it = programs_.find(key);
-  if (it == programs_.end()) it = programs_.emplace(key, gl::Program(forwardProgram(grid, gi, thinWalls))).first;
+  if (it == programs_.end())
+    it = programs_.emplace(key, gl::Program(forwardProgram(grid, gi, thinWalls, bricks))).first;
   GLuint program = it->second.get();
   bindShadowMaps(frame);
   bindIndirectLight(frame);

@@ -22,7 +22,8 @@ class ForwardPass final : public Pass {
   std::vector<gl::ProgramDesc> programs() const override;
 
  private:
-  std::map<std::tuple<bool, bool, bool>, gl::Program> programs_;  // (light grid, cone-traced GI, thin walls)
+  // (light grid, cone-traced GI, thin walls, directional bricks)
+  std::map<std::tuple<bool, bool, bool, bool>, gl::Program> programs_;
 };
 
 }  // namespace lucent

@@ -10,10 +10,13 @@
 namespace lucent {
 namespace {
 
-gl::ProgramDesc bounceProgram(bool thinWalls) {
+gl::ProgramDesc bounceProgram(bool thinWalls, bool bricks) {
   std::vector<gl::Define> defines = {variant::coneSkipBase};
   if (thinWalls) defines.emplace_back(variant::thinWalls);
-  return {thinWalls ? "voxel bounce, thin walls" : "voxel bounce", {"passes/voxel_bounce.comp"}, defines};
+  if (bricks) defines.emplace_back(variant::directionalBricks);
+  return {std::string("voxel bounce") + (thinWalls ? ", thin walls" : "") + (bricks ? ", bricks" : ""),
+          {"passes/voxel_bounce.comp"},
+          defines};
 }
 
 constexpr size_t kStatBytes = 2 * LUCENT_BOUNCE_STAT_SLOTS * sizeof(float);
@@ -21,12 +24,13 @@ constexpr size_t kStatBytes = 2 * LUCENT_BOUNCE_STAT_SLOTS * sizeof(float);
 }  // namespace
 
 std::vector<gl::ProgramDesc> VoxelBouncePass::programs() const {
-  std::vector<gl::ProgramDesc> out = {bounceProgram(false), bounceProgram(true)};
+  std::vector<gl::ProgramDesc> out = {bounceProgram(false, false), bounceProgram(true, false),
+                                      bounceProgram(false, true), bounceProgram(true, true)};
   for (gl::ProgramDesc& d : VoxelMipBuilder::programs()) out.push_back(std::move(d));
   return out;
 }
 
-VoxelBouncePass::VoxelBouncePass() : bounce_(bounceProgram(false)) {
+VoxelBouncePass::VoxelBouncePass() : bounce_(bounceProgram(false, false)) {
   for (Pending& p : pending_) p.stats = gl::Buffer("voxel bounce statistics", kStatBytes, nullptr, GL_MAP_READ_BIT);
 }
 
@@ -90,8 +94,10 @@ void VoxelBouncePass::gather(Frame& frame, GLuint mask, GLuint phase, bool first
   // With voxel.thinWalls the cones keep to their side of thin walls too (else a lit room's bounce reaches the dark
   // one).
   bool thinWalls = frame.settings.voxel.thinWalls;
-  if (thinWalls && !thinWalls_) thinWalls_.emplace(bounceProgram(true));
-  const gl::Program& program = thinWalls ? *thinWalls_ : bounce_;
+  bool bricks = frame.voxels->storage == LUCENT_STORAGE_BRICKS;
+  int key = (thinWalls ? 1 : 0) | (bricks ? 2 : 0);
+  if (key != 0 && !variants_.contains(key)) variants_.emplace(key, gl::Program(bounceProgram(thinWalls, bricks)));
+  const gl::Program& program = key != 0 ? variants_.at(key) : bounce_;
   glProgramUniform4ui(program.get(), LUCENT_LOC_BOUNCE_SUBSET, mask, phase, first ? 1u : 0u, stats ? 1u : 0u);
   program.use();
   dispatchVoxels(*frame.voxels);

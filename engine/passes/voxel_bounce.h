@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 
 #include "passes/voxel_mip.h"
@@ -42,7 +43,7 @@ class VoxelBouncePass final : public Pass {
   void readStatistics(VoxelVolume& volume, int stagger, double tolerance, bool wait);
 
   gl::Program bounce_;
-  std::optional<gl::Program> thinWalls_;  // voxel.thinWalls' variant, built on first use
+  std::map<int, gl::Program> variants_;  // thin walls (1), bricks (2): built on first use
   VoxelMipBuilder mips_;
   // Convergence statistics of the last gathers, read back when their fences have passed.
   struct Pending {

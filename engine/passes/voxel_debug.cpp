@@ -9,7 +9,8 @@
 namespace lucent {
 
 std::vector<gl::ProgramDesc> VoxelDebugPass::programs() const {
-  return {{"voxel debug view", {"passes/voxel_debug.comp"}, {}}};
+  return {{"voxel debug view", {"passes/voxel_debug.comp"}, {}},
+          {"voxel debug view, bricks", {"passes/voxel_debug.comp"}, {variant::directionalBricks}}};
 }
 
 VoxelDebugPass::VoxelDebugPass() : program_(programs()[0]) {}
@@ -34,7 +35,9 @@ void VoxelDebugPass::execute(Frame& frame) {
                      r.has(Res::voxelEmission) ? r.texture(Res::voxelEmission).get() : v.dummy.get(), 0, GL_TRUE, 0,
                      GL_READ_ONLY, GL_R32UI);
   glBindImageTexture(LUCENT_IMG_VOXEL_DEBUG_OUT, r.texture(Res::hdr).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  program_.use();
+  bool bricks = frame.voxels->storage == LUCENT_STORAGE_BRICKS;
+  if (bricks && !bricks_) bricks_.emplace(programs()[1]);
+  (bricks ? *bricks_ : program_).use();
   glDispatchCompute((static_cast<GLuint>(frame.width) + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP,
                     (static_cast<GLuint>(frame.height) + LUCENT_CONE_GROUP - 1) / LUCENT_CONE_GROUP, 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

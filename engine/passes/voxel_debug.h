@@ -2,6 +2,8 @@
 // albedo, normal, emission, and radiance by mip level and direction (render.voxelViewLevel / voxelViewDirection).
 #pragma once
 
+#include <optional>
+
 #include "passes/pass.h"
 
 namespace lucent {
@@ -20,6 +22,7 @@ class VoxelDebugPass final : public Pass {
 
  private:
   gl::Program program_;
+  std::optional<gl::Program> bricks_;  // voxel.storage = bricks, built on first use
 };
 
 }  // namespace lucent

@@ -14,7 +14,11 @@ std::vector<gl::ProgramDesc> VoxelMipBuilder::programs() {
           {"voxel mip base", {"passes/voxel_mip_base.comp"}, {}},
           {"voxel mip level", {"passes/voxel_mip.comp"}, {}},
           {"voxel mip base, emission only", {"passes/voxel_mip_base.comp"}, {variant::mipEmission}},
-          {"voxel mip level from the brick pools", {"passes/voxel_mip.comp"}, {variant::mipFromPool}}};
+          {"voxel mip level from the brick pools", {"passes/voxel_mip.comp"}, {variant::mipFromPool}},
+          {"voxel mip base, bricks", {"passes/voxel_mip_base.comp"}, {variant::directionalBricks}},
+          {"voxel mip base, emission only, bricks",
+           {"passes/voxel_mip_base.comp"},
+           {variant::mipEmission, variant::directionalBricks}}};
 }
 
 VoxelMipBuilder::VoxelMipBuilder()
@@ -22,7 +26,9 @@ VoxelMipBuilder::VoxelMipBuilder()
       base_(programs()[1]),
       level_(programs()[2]),
       emissionBase_(programs()[3]),
-      fromPool_(programs()[4]) {}
+      fromPool_(programs()[4]),
+      baseBricks_(programs()[5]),
+      emissionBaseBricks_(programs()[6]) {}
 
 namespace {
 bool inBricks(const Frame& frame) { return frame.resources.has(Res::voxelDirectionalPool); }
@@ -76,7 +82,7 @@ void VoxelMipBuilder::buildFromEmission(Frame& frame) const {
   glBindSampler(LUCENT_TEX_VOXEL_EMISSION_SOURCE, 0);
   glBindSampler(LUCENT_TEX_VOXEL_ALBEDO_SOURCE, 0);
   bindVoxelBricks(frame);
-  buildBase(frame, emissionBase_);
+  buildBase(frame, inBricks(frame) ? emissionBaseBricks_ : emissionBase_);
 }
 
 void VoxelMipBuilder::build(Frame& frame) const {
@@ -95,7 +101,7 @@ void VoxelMipBuilder::build(Frame& frame) const {
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   }
   glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, r.texture(traceRadiance(frame.settings)).get());
-  buildBase(frame, base_);
+  buildBase(frame, inBricks(frame) ? baseBricks_ : base_);
 }
 
 // The levels above level 0 of the six directional volumes, each from the level below: dense, levels 1.. of the same

@@ -20,7 +20,7 @@ class VoxelMipBuilder {
  private:
   void buildBase(Frame& frame, const gl::Program& base) const;
   void buildLevels(Frame& frame) const;
-  gl::Program filter_, base_, level_, emissionBase_, fromPool_;
+  gl::Program filter_, base_, level_, emissionBase_, fromPool_, baseBricks_, emissionBaseBricks_;
   mutable GLuint uploadedTable_ = 0;  // the directional page table (voxel.storage = bricks) and the version it holds
   mutable uint64_t uploadedVersion_ = 0;
 };

@@ -9,7 +9,11 @@ layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL) uniform sampler3D voxelDirectiona
 layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL_POOL) uniform sampler3D voxelDirectionalPool[6];
 layout(binding = LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS) uniform usampler3D voxelDirectionalBricks;
 
-bool directionalInBricks() { return voxel.voxelization.z == LUCENT_STORAGE_BRICKS; }
+#ifdef LUCENT_DIRECTIONAL_BRICKS
+bool directionalInBricks() { return true; }
+#else
+bool directionalInBricks() { return false; }
+#endif
 
 // Where level 0's trilinear footprint at uvw lies in the pools (normalized pool coordinates, w 1), or w 0 when every
 // texel it reaches lies in an empty brick (all zero). Any brick whose cell holds the whole footprint gives the dense

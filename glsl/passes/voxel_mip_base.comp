@@ -35,7 +35,8 @@ layout(std430, binding = LUCENT_SSBO_DIRECTIONAL_BRICK_LIST) readonly buffer Dir
 
 void main() {
   ivec3 g = ivec3(gl_GlobalInvocationID), p = g, at = g;
-  if (voxel.voxelization.z == LUCENT_STORAGE_BRICKS) {
+#ifdef LUCENT_DIRECTIONAL_BRICKS
+  {
     // Over the cells of level 0's pools, LUCENT_CELL_GROUPS work groups each (a 2D grid of groups): each texel of
     // the cell, apron included (the texel beside the brick, or the volume's edge texel again), from the brick the
     // brick list says the cell holds.
@@ -51,9 +52,10 @@ void main() {
     ivec3 place = ivec3(cell % pool.x, (cell / pool.x) % pool.y, cell / (pool.x * pool.y));
     p = clamp(b * LUCENT_DIRECTIONAL_BRICK + j - 1, ivec3(0), ivec3(max(voxelResolution() / 2, 1) - 1));
     at = place * LUCENT_DIRECTIONAL_CELL + j;
-  } else if (any(greaterThanEqual(p, imageSize(outPX)))) {
-    return;
   }
+#else
+  if (any(greaterThanEqual(p, imageSize(outPX)))) return;
+#endif
   vec4 children[8];
   for (int i = 0; i < 8; ++i) children[i] = child(2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2));
   imageStore(outPX, at, integrateChildren(children, 0));

@@ -40,6 +40,9 @@ inline constexpr Flag rasterTiles{"LUCENT_RASTER_TILES"};
 inline constexpr Flag rasterResolve{"LUCENT_RASTER_RESOLVE"};
 inline constexpr Flag mipEmission{"LUCENT_MIP_EMISSION"};      // mip base: from the voxels' emission alone
 inline constexpr Flag mipFromPool{"LUCENT_MIP_FROM_POOL"};     // mip levels: the first, from level 0's brick pools
+// voxel.storage = bricks: the directional level 0 in brick pools (cone tracers, the debug view, the mip base). A
+// variant, not a uniform branch: llvmpipe runs both sides of a branch, so dense programs must not hold this code.
+inline constexpr Flag directionalBricks{"LUCENT_DIRECTIONAL_BRICKS"};
 inline constexpr Flag wallsBase{"LUCENT_WALLS_BASE"};          // walls pass: level 0 from the voxels
 inline constexpr Flag wallsFlags{"LUCENT_WALLS_FLAGS"};        // walls pass: the flags of a level
 inline constexpr Flag voxelizeLarge{"LUCENT_VOXELIZE_LARGE"};  // compute voxelizer: a work group per large triangle

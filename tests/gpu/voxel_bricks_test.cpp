@@ -1,7 +1,8 @@
 // voxel.storage = bricks against dense storage: the same voxels, so the same image, in every pass that reads or
 // writes the full-resolution volumes (both voxelizers, with and without exact coverage, gather and scatter
-// injection, emission, fixed bounces and feedback, the mip filter, thin walls, the voxel debug views), and after a
-// node moves into bricks it did not occupy; with no voxel write that finds no brick, in less memory.
+// injection, emission, fixed bounces and feedback, the mip filter, thin walls, forward shading's cones, the voxel
+// debug views), and after a node moves into bricks it did not occupy; with no voxel write that finds no brick, in
+// less memory.
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gpu_test.h"
@@ -66,6 +67,7 @@ TEST_F(VoxelBricksTest, BrickStorageRendersTheDenseImageInEveryPassThatUsesTheVo
       {"cornell_box", {"render.debugView=voxel-radiance"}},
       {"cornell_box", {"voxel.feedback=true"}},
       {"cornell_box", {"voxel.mipFilter=gaussian"}},
+      {"cornell_box", {"render.shading=forward"}},
       {"furnace_box", {}},
       {"glossy_floor_cubes", {}},
       {"open_plane_dome", {}},
