@@ -1132,14 +1132,9 @@ class Importer {
                              meanEmissiveTexel(material.emissive);
         double luminance = 0.2126 * emitted.x + 0.7152 * emitted.y + 0.0722 * emitted.z;
         double area = 0.0;
-        for (uint32_t i = 0; i + 2 < primitive.indexCount; i += 3) {
-          glm::dvec3 p[3];
-          for (uint32_t k = 0; k < 3; ++k) {
-            uint32_t vertex = primitive.firstVertex + scene_.indices[primitive.firstIndex + i + k];
-            p[k] = glm::dvec3(node.world * glm::vec4(scene_.vertices[vertex].position, 1.0f));
-          }
-          area += 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
-        }
+        forEachTriangle(
+            scene_, primitive.firstIndex, primitive.indexCount, primitive.firstVertex, node.world,
+            [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) { area += 0.5 * glm::length(glm::cross(b - a, c - a)); });
         power += glm::pi<double>() * luminance * area;
       }
     }

@@ -145,4 +145,19 @@ struct Scene {
   size_t triangleCount() const;
 };
 
+// Calls f(a, b, c) with each triangle of the indices [firstIndex, firstIndex + indexCount) (relative to baseVertex),
+// its corners mapped by `world`.
+template <class F>
+void forEachTriangle(const Scene& scene, uint32_t firstIndex, uint32_t indexCount, uint32_t baseVertex,
+                     const glm::mat4& world, F&& f) {
+  for (uint32_t i = 0; i + 2 < indexCount; i += 3) {
+    glm::vec3 p[3];
+    for (uint32_t k = 0; k < 3; ++k) {
+      uint32_t vertex = baseVertex + scene.indices[firstIndex + i + k];
+      p[k] = glm::vec3(world * glm::vec4(scene.vertices[vertex].position, 1.0f));
+    }
+    f(p[0], p[1], p[2]);
+  }
+}
+
 }  // namespace lucent

@@ -131,16 +131,9 @@ float brickMargin(const VoxelVolume& v, const Settings& settings) {
 }
 
 uint32_t markDraw(BrickMap& map, const GpuScene& scene, const DrawItem& draw) {
-  const Scene& s = scene.scene();
   uint32_t added = 0;
-  for (uint32_t i = 0; i + 2 < draw.indexCount; i += 3) {
-    glm::vec3 p[3];
-    for (uint32_t k = 0; k < 3; ++k) {
-      uint32_t index = draw.baseVertex + s.indices[draw.firstIndex + i + k];
-      p[k] = glm::vec3(draw.world * glm::vec4(s.vertices[index].position, 1.0f));
-    }
-    added += markTriangle(map, p[0], p[1], p[2]);
-  }
+  forEachTriangle(scene.scene(), draw.firstIndex, draw.indexCount, draw.baseVertex, draw.world,
+                  [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) { added += markTriangle(map, a, b, c); });
   return added;
 }
 bool hasMovingNodes(const GpuScene& scene) {

@@ -38,8 +38,8 @@ inline constexpr Flag rasterClip{"LUCENT_RASTER_CLIP"};    // compute rasterizer
 inline constexpr Flag rasterExpand{"LUCENT_RASTER_EXPAND"};
 inline constexpr Flag rasterTiles{"LUCENT_RASTER_TILES"};
 inline constexpr Flag rasterResolve{"LUCENT_RASTER_RESOLVE"};
-inline constexpr Flag mipEmission{"LUCENT_MIP_EMISSION"};      // mip base: from the voxels' emission alone
-inline constexpr Flag mipFromPool{"LUCENT_MIP_FROM_POOL"};     // mip levels: the first, from level 0's brick pools
+inline constexpr Flag mipEmission{"LUCENT_MIP_EMISSION"};   // mip base: from the voxels' emission alone
+inline constexpr Flag mipFromPool{"LUCENT_MIP_FROM_POOL"};  // mip levels: the first, from level 0's brick pools
 // voxel.storage = bricks: the directional level 0 in brick pools (cone tracers, the debug view, the mip base). A
 // variant, not a uniform branch: llvmpipe runs both sides of a branch, so dense programs must not hold this code.
 inline constexpr Flag directionalBricks{"LUCENT_DIRECTIONAL_BRICKS"};

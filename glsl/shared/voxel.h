@@ -32,7 +32,7 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_BRICK_SHIFT 3
 #define LUCENT_BRICK_SIZE 8
 #define LUCENT_BRICK_PRESENT 0x80000000u
-#define LUCENT_BRICK_COORD_BITS 10  // pool bricks per side: at most 1024
+#define LUCENT_BRICK_COORD_BITS 10       // pool bricks per side: at most 1024
 #define LUCENT_BRICK_UNUSED 0xffffffffu  // a pool place no brick holds (the brick list)
 // The directional volumes' level 0 in bricks: a brick of 8^3 texels (16^3 voxels: 2^3 voxel bricks) is stored in a
 // cell of 10^3, its texels and a one-texel apron of its neighbours' (the volume's edge texels repeated at its edge),
@@ -43,9 +43,10 @@ LUCENT_BEGIN_SHARED
 #define LUCENT_CELL_GROUP_SIDE ((LUCENT_DIRECTIONAL_CELL + LUCENT_VOXEL_GROUP - 1) / LUCENT_VOXEL_GROUP)
 #define LUCENT_CELL_GROUPS (LUCENT_CELL_GROUP_SIDE * LUCENT_CELL_GROUP_SIDE * LUCENT_CELL_GROUP_SIDE)
 
-#define LUCENT_VOXEL_GROUP 4     // 4x4x4 threads per group in voxel compute passes
+#define LUCENT_VOXEL_GROUP 4  // 4x4x4 threads per group in voxel compute passes
 // Work groups per brick when a voxel pass runs over the brick list (voxel.storage = bricks)
-#define LUCENT_BRICK_GROUPS ((LUCENT_BRICK_SIZE / LUCENT_VOXEL_GROUP) * (LUCENT_BRICK_SIZE / LUCENT_VOXEL_GROUP) * (LUCENT_BRICK_SIZE / LUCENT_VOXEL_GROUP))
+#define LUCENT_BRICK_GROUP_SIDE (LUCENT_BRICK_SIZE / LUCENT_VOXEL_GROUP)
+#define LUCENT_BRICK_GROUPS (LUCENT_BRICK_GROUP_SIDE * LUCENT_BRICK_GROUP_SIDE * LUCENT_BRICK_GROUP_SIDE)
 #define LUCENT_SCATTER_GROUP 16  // 16x16 shadow-map texels per group
 #define LUCENT_CONE_GROUP 8      // 8x8 pixels per group in cone tracing
 // Bounce feedback's convergence statistics: per slot (work groups spread over them, so their float additions do not
