@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "cli.h"
 #include "platform/gl_context.h"
@@ -79,6 +80,8 @@ int runInfo(int argc, char** argv) {
   std::vector<std::string> scenes = args.positional();  // rejects unknown options
   if (scenes.size() > 1) throw UsageError{"expected at most one scene file"};
   HeadlessContext context;
+  std::optional<Scene> scene;  // loaded first: a file that does not load is the one line, before anything else
+  if (!scenes.empty()) scene = loadGltf(scenes[0]);
   GlInfo info = queryGlInfo();
   std::printf("commit     %s\n", buildCommit());
   std::printf("platform   %s\nvendor     %s\nrenderer   %s\nversion    %s\nGLSL       %s\nimage I/O  %s\n",
@@ -105,7 +108,7 @@ int runInfo(int argc, char** argv) {
                 : feature.usedNow ? "used"
                                   : " -- ",
                 feature.extension.c_str(), feature.use.c_str());
-  if (!scenes.empty()) printVoxelStorage(loadGltf(scenes[0]), settings);
+  if (scene) printVoxelStorage(*scene, settings);
   return 0;
 }
 
