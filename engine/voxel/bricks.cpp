@@ -76,13 +76,14 @@ uint32_t markTriangle(BrickMap& map, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   return added;
 }
 
-void layoutBricks(BrickMap& map, uint32_t room) {
+void layoutBricks(BrickMap& map, uint32_t room, int cell) {
   room = std::max({room, map.count, 1u});
-  // Square layers of bricks, at most 255 of them (2040 voxels: OpenGL's least GL_MAX_3D_TEXTURE_SIZE is 2048), each
-  // as small as that allows: unused are only the last layer's places past the room, fewer than one layer's.
-  auto side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(room) / 255.0) - 1e-9));
+  // Square layers of bricks, no deeper than 2048 texels (OpenGL's least GL_MAX_3D_TEXTURE_SIZE), each as small as
+  // that allows: unused are only the last layer's places past the room, fewer than one layer's.
+  auto most = static_cast<uint64_t>(std::min(2048 / cell, (1 << LUCENT_BRICK_COORD_BITS) - 1));
+  auto side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(room) / static_cast<double>(most)) - 1e-9));
   side = std::max(side, 1);
-  while (static_cast<uint64_t>(side) * side * 255u < room) ++side;
+  while (static_cast<uint64_t>(side) * static_cast<uint64_t>(side) * most < room) ++side;
   auto layers = static_cast<int>((room + static_cast<uint32_t>(side * side) - 1) / static_cast<uint32_t>(side * side));
   if (side >= (1 << LUCENT_BRICK_COORD_BITS))
     fail("a brick pool of {} bricks needs more than {} bricks per side", room, (1 << LUCENT_BRICK_COORD_BITS) - 1);

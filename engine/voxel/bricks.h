@@ -37,8 +37,8 @@ BrickMap makeBrickMap(int resolution, glm::vec3 volumeMin, float voxelSize, floa
 // by layoutBricks, or appended while they fit (appendBricks).
 uint32_t markTriangle(BrickMap& map, glm::vec3 a, glm::vec3 b, glm::vec3 c);
 // Gives every occupied brick its place in a pool with room for at least `room` bricks (at least the count), laid out
-// in brick order.
-void layoutBricks(BrickMap& map, uint32_t room);
+// in brick order; a brick takes `cell` texels a side in the pool.
+void layoutBricks(BrickMap& map, uint32_t room, int cell = LUCENT_BRICK_SIZE);
 // Gives the bricks marked since the last layout places after the others; lays everything out again with a quarter
 // more room when they do not fit. Returns true when it did that (the pool and its contents must be made again).
 bool appendBricks(BrickMap& map);

@@ -149,7 +149,7 @@ void updateDirectionalBricks(VoxelVolume& v, const GpuScene& scene) {
   BrickMap next = coarserBricks(v.bricks, 0);
   uint32_t room = next.count + (hasMovingNodes(scene) ? next.count / 4 : 0);
   if (previous.bricksPerSide == next.bricksPerSide && previous.capacity() >= next.count) room = previous.capacity();
-  layoutBricks(next, room);
+  layoutBricks(next, room, LUCENT_DIRECTIONAL_CELL);
   next.version = previous.version + 1;
   v.directionalBricks = std::move(next);
   v.directionalFrom = v.bricks.version;

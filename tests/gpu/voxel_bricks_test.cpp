@@ -3,7 +3,13 @@
 // injection, emission, fixed bounces and feedback, the mip filter, thin walls, forward shading's cones, the voxel
 // debug views), and after a node moves into bricks it did not occupy; with no voxel write that finds no brick, in
 // less memory.
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
+#include <regex>
+
+#include "core/file.h"
 
 #include "gpu_test.h"
 #include "render/camera.h"
@@ -167,6 +173,37 @@ TEST_F(VoxelBricksTest, ANodeMovingIntoEmptyBricksGetsThemAndTheImageFollowsTheD
     for (size_t i = 0; i < a.image.pixels.size(); ++i) differ += a.image.pixels[i] != c.image.pixels[i];
     EXPECT_EQ(differ, 0u);
   }
+}
+
+TEST_F(VoxelBricksTest, InfoPrintsTheBricksAndMemoryTheRendererAllocates) {
+  // `lucent info SCENE` reports, without rendering, what brick storage would take; a renderer with the same settings
+  // must occupy as many bricks and allocate that much for the volumes it names (its pools, page tables and the
+  // directional levels above the pools; the brick lists and statistics buffers are not in the figure).
+  const std::string asset = std::string(LUCENT_SOURCE_DIR) + "/assets/sunlit_courtyard.gltf";
+  auto dir = test::outputDir("voxel_bricks_info");
+  std::string command = std::string(LUCENT_COMMAND) + " info " + asset + " --set voxel.resolution=64 > " +
+                        (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
+  int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0) << readFile(dir / "stderr.txt");
+  std::string out = readFile(dir / "stdout.txt");
+  std::smatch total, occupied;
+  ASSERT_TRUE(std::regex_search(out, total, std::regex(R"(\n  bricks +([0-9.]+) = )"))) << out;
+  ASSERT_TRUE(std::regex_search(out, occupied, std::regex(R"(occupied: ([0-9]+) of ([0-9]+))"))) << out;
+
+  Settings settings;
+  for (const char* s : {"voxel.resolution=64", "voxel.storage=bricks"}) applySetting(settings, s);
+  Scene scene = loadGltf(asset);
+  Renderer renderer(scene, settings);
+  renderer.render(sceneCamera(scene, 0, 1.0f), 16, 16);
+  EXPECT_EQ(std::stoul(occupied[1].str()), renderer.voxels()->bricks.count);
+  EXPECT_EQ(std::stoul(occupied[2].str()), renderer.voxels()->bricks.brickCount());
+  size_t bytes = 0;
+  for (const MemoryEntry& e : renderer.memory())
+    for (const char* what : {"voxel albedo", "voxel normal", "voxel emission", "voxel radiance", "voxel bounce light",
+                             "voxel page table", "voxel directional"})
+      if (e.resource.rfind(what, 0) == 0 && e.resource.find("brick list") == std::string::npos) bytes += e.bytes;
+  EXPECT_NEAR(std::stod(total[1].str()), static_cast<double>(bytes) / (1 << 20), 0.001);  // printed to 0.001 MiB
 }
 
 }  // namespace
