@@ -39,19 +39,12 @@ vec4 sampleTracedRadiance(sampler3D radiance, vec3 uvw) {
   if (!tracedRadianceInBricks()) return textureLod(radiance, uvw, 0.0);
   int r = voxelResolution();
   vec3 p = uvw * float(r) - 0.5, f = fract(p);
-  ivec3 lo = clamp(ivec3(floor(p)), ivec3(0), ivec3(r - 1)), hi = min(ivec3(floor(p)) + 1, ivec3(r - 1));
-  hi = max(hi, ivec3(0));
-  // The 8 texels in one brick (7 times in 8 per axis): one page fetch for all.
-  bool oneBrick = all(equal(lo >> LUCENT_BRICK_SHIFT, hi >> LUCENT_BRICK_SHIFT));
-  ivec3 origin = oneBrick ? voxelAddress(lo) - (lo & (LUCENT_BRICK_SIZE - 1)) : ivec3(0);
-  if (oneBrick && origin.x < 0) return vec4(0.0);  // an empty brick
+  ivec3 base = ivec3(floor(p));
   vec4 sum = vec4(0.0);
   for (int i = 0; i < 8; ++i) {
     ivec3 o = ivec3(i & 1, (i >> 1) & 1, i >> 2);
     vec3 w = mix(1.0 - f, f, vec3(o));
-    ivec3 c = mix(lo, hi, bvec3(o));
-    vec4 t = oneBrick ? texelFetch(radiance, origin + (c & (LUCENT_BRICK_SIZE - 1)), 0) : fetchTracedRadiance(radiance, c);
-    sum += w.x * w.y * w.z * t;
+    sum += w.x * w.y * w.z * fetchTracedRadiance(radiance, clamp(base + o, ivec3(0), ivec3(r - 1)));
   }
   return sum;
 }

@@ -17,33 +17,24 @@ bool directionalInBricks() { return false; }
 
 // Where level 0's trilinear footprint at uvw lies in the pools (normalized pool coordinates, w 1), or w 0 when every
 // texel it reaches lies in an empty brick (all zero). Any brick whose cell holds the whole footprint gives the dense
-// texture's answer: per axis the bricks of the footprint's two texels both do. The brick holding uvw is one of them
-// and is tried first (one page fetch, and the only one where the footprint stays inside a brick, 7 times in 8 per
-// axis); only when it is empty are the others tried (up to 7 more at a brick's corner). uvw is clamped to the
-// volume, as the dense sampler's clamp to edge does (the apron repeats the edge texels).
-vec4 poolCoordinate(ivec3 b, vec3 q) {
-  uint page = texelFetch(voxelDirectionalBricks, b, 0).r;
-  if ((page & LUCENT_BRICK_PRESENT) == 0u) return vec4(0.0);
-  vec3 cell = vec3(brickPlace(page) * LUCENT_DIRECTIONAL_CELL) + 1.0 + (q - vec3(b * LUCENT_DIRECTIONAL_BRICK));
-  return vec4(cell / vec3(textureSize(voxelDirectionalPool[0], 0)), 1.0);
-}
+// texture's answer: per axis the bricks of the footprint's two texels both do, so the first present one of those
+// (up to 8 at a brick's corner, one almost everywhere) is taken. uvw is clamped to the volume, as the dense
+// sampler's clamp to edge does (the apron repeats the edge texels).
 vec4 directionalPoolCoordinate(vec3 uvw) {
   int n = max(voxelResolution() / 2, 1);
   vec3 q = clamp(uvw, 0.0, 1.0) * float(n);
-  ivec3 home = min(ivec3(q), ivec3(n - 1)) / LUCENT_DIRECTIONAL_BRICK;
-  vec4 at = poolCoordinate(home, q);
-  if (at.w != 0.0) return at;
   ivec3 t0 = ivec3(floor(q - 0.5));
   ivec3 lo = clamp(t0, ivec3(0), ivec3(n - 1)) / LUCENT_DIRECTIONAL_BRICK;
   ivec3 hi = clamp(t0 + 1, ivec3(0), ivec3(n - 1)) / LUCENT_DIRECTIONAL_BRICK;
-  if (all(equal(lo, hi))) return at;  // inside the empty brick: all zero
   for (int i = 0; i < 8; ++i) {
     ivec3 pick = ivec3(i & 1, (i >> 1) & 1, i >> 2);
     if (any(greaterThan(pick, ivec3(notEqual(lo, hi))))) continue;  // the same brick again
     ivec3 b = mix(lo, hi, bvec3(pick));
-    if (all(equal(b, home))) continue;
-    at = poolCoordinate(b, q);
-    if (at.w != 0.0) return at;
+    uint page = texelFetch(voxelDirectionalBricks, b, 0).r;
+    if ((page & LUCENT_BRICK_PRESENT) == 0u) continue;
+    ivec3 place = brickPlace(page);
+    vec3 cell = vec3(place * LUCENT_DIRECTIONAL_CELL) + 1.0 + (q - vec3(b * LUCENT_DIRECTIONAL_BRICK));
+    return vec4(cell / vec3(textureSize(voxelDirectionalPool[0], 0)), 1.0);
   }
   return vec4(0.0);
 }
