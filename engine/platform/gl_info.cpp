@@ -2,6 +2,8 @@
 
 #include <epoxy/gl.h>
 
+#include <cstdio>
+
 namespace lucent {
 
 #ifndef GL_GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX
@@ -10,6 +12,23 @@ namespace lucent {
 #endif
 
 bool hasExtension(const char* name) { return epoxy_has_gl_extension(name); }
+
+bool anisotropicFilteringBounded(const std::string& renderer, const std::string& version) {
+  if (renderer.find("llvmpipe") == std::string::npos) return true;
+  size_t mesa = version.find("Mesa ");
+  if (mesa == std::string::npos) return false;  // an llvmpipe that does not say its version: assume the old filter
+  int major = 0, minor = 0;
+  if (std::sscanf(version.c_str() + mesa + 5, "%d.%d", &major, &minor) != 2) return false;
+  return major > 25 || (major == 25 && minor >= 1);
+}
+
+bool anisotropicFilteringBounded() {
+  auto string = [](GLenum name) {
+    const GLubyte* value = glGetString(name);
+    return value ? std::string(reinterpret_cast<const char*>(value)) : std::string();
+  };
+  return anisotropicFilteringBounded(string(GL_RENDERER), string(GL_VERSION));
+}
 
 GlInfo queryGlInfo() {
   auto string = [](GLenum name) {
@@ -35,6 +54,12 @@ GlInfo queryGlInfo() {
       {"GL_KHR_shader_subgroup", "subgroup reductions in tiled light culling"},
   };
   for (OptionalFeature& feature : info.features) feature.present = hasExtension(feature.extension.c_str());
+  for (OptionalFeature& feature : info.features)
+    if (feature.extension == "GL_EXT_texture_filter_anisotropic" && feature.present &&
+        !anisotropicFilteringBounded(info.renderer, info.version)) {
+      feature.usedNow = false;
+      feature.use += " (not used: this llvmpipe's filter ignores the gradients and the maximum anisotropy)";
+    }
   if (hasExtension("GL_NVX_gpu_memory_info")) {
     GLint kib = 0;
     glGetIntegerv(GL_GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX, &kib);

@@ -22,6 +22,14 @@ struct GlInfo {
 
 GlInfo queryGlInfo();
 bool hasExtension(const char* name);
+// Whether the driver's anisotropic filter bounds its work by the gradients a shader gives and by the sampler's
+// maximum anisotropy. Mesa's llvmpipe before 25.1 does neither: it takes the footprint from the coordinates of
+// neighbouring SIMD lanes and visits every texel of its box, so in a compute shader, where neighbouring lanes hold
+// unrelated pixels or triangles, one fetch can visit millions of texels. Where it does not, material textures are
+// filtered isotropically (trilinear).
+bool anisotropicFilteringBounded();
+// The same decision from the GL_RENDERER and GL_VERSION strings.
+bool anisotropicFilteringBounded(const std::string& renderer, const std::string& version);
 // Driver-reported GPU memory in use (MiB) where the driver tells (NVIDIA), else -1.
 long long driverMemoryUsedMiB();
 long long driverMemoryAvailableMiB();  // free GPU memory (MiB) where the driver tells, else -1

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "glsl/shared/bindings.h"
+#include "platform/gl_info.h"
 #include "render/draw_chunks.h"
 
 namespace lucent {
@@ -32,7 +33,10 @@ void configureSampler(gl::Sampler& sampler, const SamplerDesc& desc) {
   sampler.set(GL_TEXTURE_MIN_FILTER, minFilter);
   sampler.set(GL_TEXTURE_WRAP_S, toGl(desc.wrapS));
   sampler.set(GL_TEXTURE_WRAP_T, toGl(desc.wrapT));
-  if (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_gl_version() >= 46)
+  // Where the driver's anisotropic filter does not bound its work (platform/gl_info.h), isotropic: the compute
+  // rasterizer's alpha test on a masked sphere took seconds a fetch on llvmpipe.
+  if ((epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_gl_version() >= 46) &&
+      anisotropicFilteringBounded())
     sampler.setFloat(GL_TEXTURE_MAX_ANISOTROPY_EXT, desc.maxAnisotropy);
 }
 

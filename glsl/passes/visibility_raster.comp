@@ -286,8 +286,6 @@ void rasterize(Window w, bool cullBack) {
     return;
   }
   if (record != NONE) atomicAdd(counters[rasterPass.y].counts.z, 1u);
-  // One loop over the box, not one per row and column: on llvmpipe nested loops around an alpha-masked draw's
-  // texture fetch made this dispatch take 26 s for a 7,080-triangle sphere whose fetch ran 7 times.
   ivec2 size = box.zw - box.xy + 1;
   for (int k = 0; k < size.x * size.y; ++k) fragment(w, area, box.xy + ivec2(k % size.x, k / size.x));
 }

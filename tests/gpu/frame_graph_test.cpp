@@ -3,9 +3,11 @@
 // runs; a bad setting never reaches the passes).
 #include <algorithm>
 #include <functional>
+#include <map>
 
 #include "core/error.h"
 #include "gpu_test.h"
+#include "render/camera.h"
 #include "render/frame_graph.h"
 #include "render/gpu_scene.h"
 #include "render/lights.h"
@@ -222,6 +224,41 @@ TEST_F(FrameGraphTest, AResourcePastTheDriversLimitsIsRefusedBeforeAnythingIsAll
   Harness fits;
   fits.add("fits", [&](PassBuilder& b, const Frame&) { b.create(Res::gridList, buffer("lists", 1 << 20)); });
   EXPECT_EQ(messageOf(fits), "");
+}
+
+// A GPU reset cannot be provoked on llvmpipe, so the driver's answer is: glGetGraphicsResetStatus reports one
+// (epoxy's entry point is a pointer the test replaces), as an NVIDIA driver does after a pass ran past its watchdog.
+// The frame's timer queries then hold garbage (seen on an H100: 1.8e12 ms, then zeros); the renderer must stop with
+// one line naming the reset and a pass, and keep no timing of the lost frames.
+TEST_F(FrameGraphTest, ALostContextIsOneLineNamingThePassAndNoTimings) {
+  Scene scene = loadDefaultScene();
+  Settings settings;
+  settings.voxel.resolution = 32;
+  Renderer renderer(scene, settings);
+  CameraView camera = sceneCamera(scene, 0, 1.0f);
+  renderer.render(camera, 32, 32);
+  std::vector<std::string> passes = renderer.timers().passOrder();
+  ASSERT_FALSE(passes.empty());
+  std::map<std::string, size_t> before;
+  for (const std::string& pass : passes) before[pass] = renderer.timers().samples(pass).size();
+
+  auto driver = epoxy_glGetGraphicsResetStatus;
+  epoxy_glGetGraphicsResetStatus = []() -> GLenum { return GL_GUILTY_CONTEXT_RESET; };
+  std::string message;
+  try {
+    for (int frame = 0; frame < 4 && message.empty(); ++frame) renderer.render(camera, 32, 32);
+  } catch (const Error& error) {
+    message = error.what();
+  }
+  epoxy_glGetGraphicsResetStatus = driver;
+
+  EXPECT_NE(message.find("the GPU reset the GL context (caused by this context)"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  bool namesAPass = false;
+  for (const std::string& pass : passes) namesAPass = namesAPass || message.find("'" + pass + "'") != std::string::npos;
+  EXPECT_TRUE(namesAPass) << message;
+  // The frames in flight when the reset was seen leave no sample.
+  for (const std::string& pass : passes) EXPECT_EQ(renderer.timers().samples(pass).size(), before[pass]) << pass;
 }
 
 TEST_F(FrameGraphTest, RendererRefusesSettingsOutsideTheTable) {

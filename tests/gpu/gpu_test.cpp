@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/error.h"
 #include "scene/gltf_loader.h"
 
 namespace lucent::test {
@@ -70,15 +71,18 @@ void SceneBuilder::addTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int materi
   addTriangles({{a, b, c}}, material);
 }
 
-void SceneBuilder::addTriangles(const std::vector<std::array<glm::vec3, 3>>& triangles, int material) {
+void SceneBuilder::addTriangles(const std::vector<std::array<glm::vec3, 3>>& triangles, int material,
+                                const std::vector<std::array<glm::vec2, 3>>& texcoords) {
+  LUCENT_ASSERT(texcoords.empty() || texcoords.size() == triangles.size());
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
-  for (const auto& t : triangles) {
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    const auto& t = triangles[i];
     glm::vec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
     n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
-    for (const glm::vec3& p : t) {
+    for (int k = 0; k < 3; ++k) {
       indices.push_back(static_cast<uint32_t>(vertices.size()));
-      vertices.push_back(Vertex{p, n, glm::vec4(1, 0, 0, 1), {0, 0}});
+      vertices.push_back(Vertex{t[k], n, glm::vec4(1, 0, 0, 1), texcoords.empty() ? glm::vec2(0) : texcoords[i][k]});
     }
   }
   addMeshNode(scene, vertices, indices, material, "triangles");

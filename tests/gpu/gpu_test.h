@@ -37,8 +37,10 @@ struct SceneBuilder {
   // A quad centred at `center` spanning center +- u +- v, facing cross(u, v) (counter-clockwise).
   void addQuad(glm::vec3 center, glm::vec3 u, glm::vec3 v, int material);
   void addTriangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, int material);  // a node of its own
-  // One node holding all `triangles` (one draw), each with its face normal.
-  void addTriangles(const std::vector<std::array<glm::vec3, 3>>& triangles, int material);
+  // One node holding all `triangles` (one draw), each with its face normal; `texcoords`, when given, holds each
+  // triangle's three texture coordinates (else they are zero).
+  void addTriangles(const std::vector<std::array<glm::vec3, 3>>& triangles, int material,
+                    const std::vector<std::array<glm::vec2, 3>>& texcoords = {});
   // An axis-aligned box from `lo` to `hi`; faces point inward (a room) or outward (a solid).
   void addBox(glm::vec3 lo, glm::vec3 hi, bool inward, int material);
   void addLight(const Light& light, glm::vec3 position, glm::vec3 direction);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "gpu_test.h"
+#include "platform/gl_info.h"
 #include "render/draw_chunks.h"
 #include "render/gpu_scene.h"
 #include "render/renderer.h"
@@ -60,10 +61,11 @@ Image holes() {
 Scene testScene(bool checkerFloor) {
   test::SceneBuilder b;
   Scene& s = b.scene;
-  // Isotropic filtering: llvmpipe's anisotropic filter in a compute shader mixes the explicit gradients of a SIMD
-  // vector's lanes (with 8x: mean 0.016 and max 0.53 against the raster path here, only in tiles where several
-  // materials meet, whose lanes hold unrelated triangles; 0.001 / 0.07 isotropic). The GPU run compares the two
-  // paths on Sponza with the default 8x (docs/BENCHMARKS.md).
+  // Isotropic filtering, stated so that the comparison means the same on any driver: llvmpipe's anisotropic filter
+  // in a compute shader takes its footprint from a SIMD vector's lanes (with 8x: mean 0.016 and max 0.53 against the
+  // raster path here, only in tiles where several materials meet, whose lanes hold unrelated triangles; 0.001 / 0.07
+  // isotropic), which is why the engine filters isotropically there anyway (platform/gl_info.h). The GPU run
+  // compares the two paths on Sponza with the default 8x (docs/BENCHMARKS.md).
   s.samplers.push_back(SamplerDesc{Filter::linear, Filter::linear, true, Wrap::clampToEdge, Wrap::clampToEdge, 1.0f});
   s.samplers.push_back(SamplerDesc{Filter::nearest, Filter::nearest, false, Wrap::repeat, Wrap::repeat, 1.0f});
   s.samplers.push_back(SamplerDesc{Filter::linear, Filter::linear, true, Wrap::repeat, Wrap::repeat, 1.0f});
@@ -483,6 +485,76 @@ TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCov
     // about their sagitta, 1 m x (1 - cos 1.5 deg) = 3.4e-4 m at 3 m: 1.1e-4 relative.
     EXPECT_LT(depthError, 3e-4);
   }
+}
+
+// The same sphere with its texture coordinates (longitude, latitude), as the Khronos TransmissionTest's masked
+// spheres have them. On llvmpipe before Mesa 25.1 an anisotropic sampler made the compute rasterizer's alpha test
+// slow and wrong: the driver's filter takes the footprint from the coordinates of neighbouring SIMD lanes (here
+// unrelated triangles), not from the gradients the shader gives, and visits every texel of its box unbounded by the
+// maximum anisotropy (that model took minutes at 16x16). Where the driver's filter is unbounded, material textures
+// are filtered isotropically (platform/gl_info.h), so each fetch reads at most 8 texels and both rasterizers read the
+// mask at the level of detail of the gradients.
+TEST_F(VisibilityTest, ATexturedMaskOnSmallTrianglesReadsTheGradientsLevelOfDetailOnBothRasterizers) {
+  test::SceneBuilder b;
+  b.scene.images.push_back(holes());
+  Material masked;
+  masked.baseColor = {0, -1};
+  masked.alphaMode = AlphaMode::mask;
+  masked.doubleSided = true;
+  int m = b.addMaterial(masked);  // the scene's default sampler: trilinear, 8x anisotropic where bounded
+  std::vector<std::array<glm::vec3, 3>> triangles;
+  std::vector<std::array<glm::vec2, 3>> texcoords;
+  const int rings = 60, segments = 59;
+  auto point = [](int ring, int segment) {
+    float theta = 3.14159265f * float(ring) / float(rings), phi = 6.2831853f * float(segment) / float(segments);
+    return glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi) - 4.0f);
+  };
+  auto uv = [](int ring, int segment) {
+    return glm::vec2(float(segment) / float(segments), float(ring) / float(rings));
+  };
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < segments; ++k) {
+      triangles.push_back({point(r, k), point(r + 1, k), point(r + 1, k + 1)});
+      texcoords.push_back({uv(r, k), uv(r + 1, k), uv(r + 1, k + 1)});
+      triangles.push_back({point(r, k), point(r + 1, k + 1), point(r, k + 1)});
+      texcoords.push_back({uv(r, k), uv(r + 1, k + 1), uv(r, k + 1)});
+    }
+  b.addTriangles(triangles, m, texcoords);
+  Camera camera;
+  camera.yfov = 0.6f;
+  camera.znear = 0.01f;
+  camera.zfar = 100.0f;
+  b.addCamera(camera, {0, 0, 0}, {0, 0, -1});
+  Scene scene = b.build();
+  for (int size : {16, 64}) {
+    SCOPED_TRACE(size);
+    Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, size);
+    Visibility hardware = drawVisibility(scene, VisibilityRasterizer::hardware, size);
+    size_t covered = 0, differ = 0;
+    for (size_t p = 0; p < hardware.depth.size(); ++p) {
+      covered += hardware.depth[p] > 0.0f;
+      differ += (hardware.depth[p] > 0.0f) != (compute.depth[p] > 0.0f);
+    }
+    EXPECT_GT(covered, hardware.depth.size() / 10);
+    // The hardware's level of detail comes from a 2x2 quad's differences, the compute rasterizer's from the
+    // triangle's own plane one pixel on: where they pick different levels of the 4-texel cells' mask, a pixel on a
+    // cell's edge may flip (none does on llvmpipe; with its unbounded anisotropic filter 16 of 133 at 16x16 and 45
+    // of 1,984 at 64x64 did).
+    EXPECT_LE(differ, std::max<size_t>(2, covered / 100));
+  }
+}
+
+// The drivers whose anisotropic filter is bounded: every one but llvmpipe before Mesa 25.1 (which rewrote it).
+TEST(GlInfo, AnisotropicFilteringIsUsedExceptOnLlvmpipeBeforeMesa25_1) {
+  EXPECT_FALSE(anisotropicFilteringBounded("llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6"));
+  EXPECT_FALSE(anisotropicFilteringBounded("llvmpipe (LLVM 17.0.6, 256 bits)", "4.5 (Core Profile) Mesa 24.2.8"));
+  EXPECT_FALSE(anisotropicFilteringBounded("llvmpipe (LLVM 19.1.7, 256 bits)", "4.5 (Core Profile) Mesa 25.0.7"));
+  EXPECT_FALSE(anisotropicFilteringBounded("llvmpipe (LLVM 19.1.7, 256 bits)", "4.5 (Core Profile)"));
+  EXPECT_TRUE(anisotropicFilteringBounded("llvmpipe (LLVM 19.1.7, 256 bits)", "4.5 (Core Profile) Mesa 25.1.9"));
+  EXPECT_TRUE(anisotropicFilteringBounded("llvmpipe (LLVM 20.1.2, 256 bits)", "4.5 (Core Profile) Mesa 26.0.1"));
+  EXPECT_TRUE(anisotropicFilteringBounded("NVIDIA H100 80GB HBM3/PCIe/SSE2", "4.6.0 NVIDIA 580.178.04"));
+  EXPECT_TRUE(anisotropicFilteringBounded("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.6)",
+                                          "4.6 (Core Profile) Mesa 22.3.6"));
 }
 
 // A file without a camera is framed from a three-quarter view above (render/camera.h): a square lying in the XZ
