@@ -4,6 +4,7 @@
 
 #include <charconv>
 
+#include "scene/environment.h"
 #include "scene/gltf_loader.h"
 
 namespace lucent::app {
@@ -66,9 +67,14 @@ Settings settingsFromArgs(Args& args) {
   return settings;
 }
 
-Scene sceneFromArgs(const std::vector<std::string>& positional) {
+Scene sceneFromArgs(const std::vector<std::string>& positional, const std::optional<std::string>& environment) {
   if (positional.size() > 1) throw UsageError{"expected at most one scene file"};
-  return positional.empty() ? loadDefaultScene() : loadGltf(positional[0]);
+  Environment map = environment ? loadEnvironment(*environment) : Environment{};
+  GltfOptions options;
+  options.defaultSun = !map.present();
+  Scene scene = positional.empty() ? loadDefaultScene(options) : loadGltf(positional[0], options);
+  if (map.present()) setEnvironment(scene, std::move(map));
+  return scene;
 }
 
 }  // namespace lucent::app

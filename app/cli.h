@@ -32,7 +32,10 @@ class Args {
 // (last, in order).
 Settings settingsFromArgs(Args& args);
 // The scene named on the command line, or the built-in default scene.
-Scene sceneFromArgs(const std::vector<std::string>& positional);
+// The scene file named (at most one; the built-in scene when none), lit by `environment` (--environment FILE, read
+// before positional()) when given: its equirectangular map (scene/environment.h), and then no default sun.
+Scene sceneFromArgs(const std::vector<std::string>& positional,
+                    const std::optional<std::string>& environment = std::nullopt);
 
 // The commit the executable was built from (cmake/WriteCommit.cmake): "abc1234", "abc1234-dirty" or "unknown".
 const char* buildCommit();

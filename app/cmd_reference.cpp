@@ -37,6 +37,8 @@ options:
   --height H           image height in pixels (default 720)
   --camera N           use the scene's N-th camera (default 0; a framing camera if the scene has none)
   --threads T          worker threads (default: every hardware thread)
+  --environment FILE   an equirectangular HDR image (.exr, .hdr): the light of rays that leave the scene (as
+                       `lucent render --environment`; instead of render.background)
   --settings FILE      settings JSON; only render.background (radiance of escaping rays) is used
   --set KEY=VALUE      change one setting, e.g. --set render.background=[0.1,0.1,0.1] (repeatable)
   --quiet              print only the output path
@@ -101,11 +103,12 @@ int runReference(int argc, char** argv) {
   options.threads = args.intValue("--threads", 1, 4096).value_or(0);
   int camera = args.intValue("--camera", 0, 1 << 20).value_or(-1);
   bool quiet = args.flag("--quiet");
+  std::optional<std::string> environment = args.value("--environment");
   std::vector<std::string> positional = args.positional();
   if (output && std::filesystem::path(*output).extension() != ".exr") throw UsageError{"-o must name an .exr file"};
   options.background = settings.render.background;
 
-  Scene scene = sceneFromArgs(positional);
+  Scene scene = sceneFromArgs(positional, environment);
   std::filesystem::path path =
       output ? std::filesystem::path(*output) : std::filesystem::path("out") / (scene.name + "_reference.exr");
   CameraView view = sceneCamera(scene, camera, static_cast<float>(options.width) / static_cast<float>(options.height));

@@ -28,6 +28,8 @@ options:
   --height H           image height in pixels (default 720)
   --camera N           use the scene's N-th camera (default 0; a framing camera if the scene has none)
   --frames N           frames to draw (default: render.frames); times are medians over them
+  --environment FILE   an equirectangular HDR image (.exr, .hdr) of the light around the scene: the background and
+                       what rays and cones leaving the scene see (instead of render.background)
   --preset NAME        fast, balanced (the defaults) or accurate: GI's speed/accuracy points (docs/ACCURACY.md)
   --settings FILE      settings JSON (the same keys as --set and the viewer's panel; "preset": NAME allowed)
   --set KEY=VALUE      change one setting, e.g. --set tonemap.exposure=1.5 (repeatable)
@@ -54,6 +56,7 @@ int runRender(int argc, char** argv) {
   if (auto frames = args.intValue("--frames", 1, 10000)) settings.render.frames = *frames;
   bool quiet = args.flag("--quiet");
   bool printGraph = args.flag("--print-graph");
+  std::optional<std::string> environment = args.value("--environment");
   std::vector<std::string> positional = args.positional();
   if (output) {
     std::string extension = std::filesystem::path(*output).extension().string();
@@ -66,7 +69,7 @@ int runRender(int argc, char** argv) {
   else
     createFolder("out", "out");
 
-  Scene scene = sceneFromArgs(positional);
+  Scene scene = sceneFromArgs(positional, environment);
   HeadlessContext context;
   Renderer renderer(scene, settings);
   CameraView view = sceneCamera(scene, camera, static_cast<float>(width) / static_cast<float>(height));

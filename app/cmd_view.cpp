@@ -50,6 +50,8 @@ options:
   --settings FILE        settings JSON (the same file `lucent render --settings` reads)
   --set KEY=VALUE        change one setting (repeatable)
   --frames N             close after N frames (and, when the bounce light has not converged by then, once it has)
+  --environment FILE     an equirectangular HDR image (.exr, .hdr) of the light around the scene (as `lucent
+                         render --environment`)
   --screenshot FILE      write the last frame (window with panel) to FILE (.png; .exr writes the HDR scene) and
                          FILE.json with the panel's rectangle
   --script FILE          commands by frame, one per line: `FRAME COMMAND ARGS`, with COMMAND one of
@@ -456,7 +458,8 @@ int runView(int argc, char** argv) {
   std::vector<ScriptCommand> script;
   if (auto path = args.value("--script")) script = readScript(*path);
   bool vsync = !args.flag("--no-vsync");
-  Scene scene = sceneFromArgs(args.positional());
+  std::optional<std::string> environment = args.value("--environment");
+  Scene scene = sceneFromArgs(args.positional(), environment);
   WindowContext window("lucent — " + scene.name, width, height, ContextOptions{true, true});
 
   Viewer viewer(std::move(scene), settings, camera, window);

@@ -39,6 +39,7 @@ add_library(lucent_engine STATIC
   platform/window_context.cpp
   shader/preprocessor.cpp
   shader/program.cpp
+  scene/environment.cpp
   scene/gltf_loader.cpp
   scene/gltf_schema.cpp
   scene/image_io_common.cpp

@@ -25,10 +25,14 @@ gl::ProgramDesc forwardProgram(bool grid, bool gi, bool thinWalls, bool bricks) 
           defines};
 }
 
+gl::ProgramDesc backgroundProgram() {
+  return {"forward background", {"passes/forward_background.vert", "passes/forward_background.frag"}, {}};
+}
+
 }  // namespace
 
 std::vector<gl::ProgramDesc> ForwardPass::programs() const {
-  std::vector<gl::ProgramDesc> out;
+  std::vector<gl::ProgramDesc> out = {backgroundProgram()};
   for (bool grid : {false, true})
     for (bool gi : {false, true})
       for (bool thinWalls : {false, true})
@@ -84,6 +88,15 @@ void ForwardPass::execute(Frame& frame) {
   glDepthMask(GL_FALSE);
   glFrontFace(GL_CCW);
   const Scene& scene = frame.scene.scene();
+  // 0. An environment map behind everything: where the pre-pass left the cleared (far) depth.
+  if (final && scene.environment.present()) {
+    if (!background_) background_ = gl::Program(backgroundProgram());
+    frame.scene.bindEnvironment();
+    glUseProgram(background_.get());
+    glBindVertexArray(frame.scene.vertexArray());
+    glDepthFunc(GL_EQUAL);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
   auto blended = [&](const DrawItem& d) {
     return scene.materials[static_cast<size_t>(d.material)].alphaMode == AlphaMode::blend;
   };

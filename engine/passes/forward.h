@@ -24,6 +24,7 @@ class ForwardPass final : public Pass {
  private:
   // (light grid, cone-traced GI, thin walls, directional bricks)
   std::map<std::tuple<bool, bool, bool, bool>, gl::Program> programs_;
+  gl::Program background_;  // the environment map behind the scene (made when a scene has one)
 };
 
 }  // namespace lucent

@@ -59,6 +59,7 @@ void LightingPass::execute(Frame& frame) {
   glBindImageTexture(LUCENT_IMG_HDR, r.texture(Res::hdr).get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   bindShadowMaps(frame);
   bindIndirectLight(frame);
+  frame.scene.bindEnvironment();  // sky pixels
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   const LightSettings& s = frame.settings.lights;
   GLuint width = static_cast<GLuint>(frame.width), height = static_cast<GLuint>(frame.height);

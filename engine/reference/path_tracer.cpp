@@ -18,6 +18,7 @@
 #include "glsl/shared/lights.h"
 #include "reference/sampling.h"
 #include "render/gpu_light.h"
+#include "scene/environment.h"
 #include "scene/image_io.h"
 
 namespace lucent {
@@ -436,12 +437,17 @@ struct PathTracer::Impl {
     }
   }
 
+  // What a ray that leaves the scene along `direction` sees: the environment map, else render.background.
+  glm::vec3 outside(glm::vec3 direction, const ReferenceOptions& options) const {
+    return scene.environment.present() ? environmentRadiance(scene.environment, direction) : options.background;
+  }
+
   // One path's radiance estimate along a camera ray.
   glm::vec3 radiance(glm::vec3 origin, glm::vec3 direction, float tnear, float tfar, const ReferenceOptions& options,
                      Rng& rng, uint64_t& rays) const {
     ++rays;
     Hit hit = intersect(origin, direction, tnear, tfar, rng.next());
-    if (!hit.found) return options.background;
+    if (!hit.found) return outside(direction, options);
     Surface s = surfaceAt(hit, direction);
     glm::vec3 L = s.emission;
     glm::vec3 throughput(1.0f);
@@ -462,7 +468,8 @@ struct PathTracer::Impl {
       ++rays;
       hit = intersect(origin, direction, 0.0f, kInfinity, rng.next());
       if (!hit.found) {
-        L += throughput * options.background;  // no light sampling of the background: BSDF sampling takes it all
+        // No light sampling of the environment or background: BSDF sampling takes it all.
+        L += throughput * outside(direction, options);
         break;
       }
       Surface next = surfaceAt(hit, direction);

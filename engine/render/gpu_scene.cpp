@@ -138,6 +138,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   }
   white_ = solidTexture("fallback white", 255, 255, 255);
   flatNormal_ = solidTexture("fallback flat normal", 128, 128, 255);
+  uploadEnvironment();
 
   std::vector<gpu::GpuMaterial> materials;
   for (const Material& m : scene.materials) {
@@ -261,7 +262,7 @@ Bounds GpuScene::setNodeWorld(int node, const glm::mat4& world) {
 }
 
 size_t GpuScene::textureBytes() const {
-  size_t bytes = white_.bytes() + flatNormal_.bytes();
+  size_t bytes = white_.bytes() + flatNormal_.bytes() + environment_.bytes();
   for (const auto& [key, texture] : textures_) bytes += texture.bytes();
   return bytes;
 }
@@ -330,6 +331,38 @@ size_t GpuScene::drawFromCamera(GLuint program, bool cullBackFaces, const Camera
   }
   glDisable(GL_CULL_FACE);
   return visible.size();
+}
+
+void GpuScene::uploadEnvironment() {
+  environmentSampler_ = gl::Sampler("environment sampler");
+  environmentSampler_.set(GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  environmentSampler_.set(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  environmentSampler_.set(GL_TEXTURE_WRAP_S, GL_REPEAT);  // around in longitude
+  environmentSampler_.set(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  const Environment& e = scene_.environment;
+  if (!e.present()) {
+    environment_ = gl::Texture("environment (none)", {GL_TEXTURE_2D, GL_RGBA16F, 1, 1, 1, 1});
+    const float black[3] = {0.0f, 0.0f, 0.0f};
+    glTextureSubImage2D(environment_.get(), 0, 0, 0, 1, 1, GL_RGB, GL_FLOAT, black);
+    return;
+  }
+  GLint limit = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limit);
+  if (e.width > limit || e.height > limit)
+    fail("{}: the environment map's {} x {} texels are more than this GPU's textures hold (GL_MAX_TEXTURE_SIZE {})",
+         e.name, e.width, e.height, limit);
+  // Half floats hold radiance up to 65504; a brighter texel (a sun) needs full floats.
+  float brightest = e.rgb.empty() ? 0.0f : *std::max_element(e.rgb.begin(), e.rgb.end());
+  GLenum format = brightest <= 65504.0f ? GL_RGBA16F : GL_RGBA32F;
+  environment_ = gl::Texture(fmt::format("environment {}", e.name),
+                             {GL_TEXTURE_2D, format, e.width, e.height, 1, gl::mipLevelCount(e.width, e.height)});
+  glTextureSubImage2D(environment_.get(), 0, 0, 0, e.width, e.height, GL_RGB, GL_FLOAT, e.rgb.data());
+  glGenerateTextureMipmap(environment_.get());
+}
+
+void GpuScene::bindEnvironment() const {
+  glBindTextureUnit(LUCENT_TEX_ENVIRONMENT, environment_.get());
+  glBindSampler(LUCENT_TEX_ENVIRONMENT, environmentSampler_.get());
 }
 
 void GpuScene::bindMaterial(int material) const {

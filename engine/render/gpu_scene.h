@@ -70,6 +70,9 @@ class GpuScene {
   size_t bufferBytes() const { return drawBuffer_.bytes() + materialBuffer_.bytes(); }
 
   void bindMaterial(int material) const;  // textures and samplers on the LUCENT_TEX_* material units
+  // The environment map (mipmapped; a 1x1 black texture when the scene has none) on LUCENT_TEX_ENVIRONMENT.
+  void bindEnvironment() const;
+  size_t environmentBytes() const { return environment_.bytes(); }
   // Draws every draw item with `program` (bound here, with the scene's vertex array), binding each material's
   // textures and setting LUCENT_LOC_DRAW_INDEX. cullBackFaces: cull single-sided materials' back faces (double-sided
   // ones never are). skip: draws for which it returns true are left out. Returns the number of draws issued.
@@ -86,12 +89,15 @@ class GpuScene {
 
  private:
   GLuint texture(int image, bool srgb);
+  void uploadEnvironment();
 
   const Scene& scene_;
   gl::Buffer vertexBuffer_, indexBuffer_, colorBuffer_, drawBuffer_, materialBuffer_;
   gl::VertexArray vertexArray_;
   std::map<std::pair<int, bool>, gl::Texture> textures_;
   gl::Texture white_, flatNormal_;
+  gl::Texture environment_;
+  gl::Sampler environmentSampler_;
   std::vector<gl::Sampler> samplers_;
   gl::Sampler defaultSampler_;
   std::vector<MaterialTextures> materialTextures_;

@@ -114,7 +114,7 @@ void Renderer::render(const CameraView& camera, int width, int height) {
       settings_.lights.culling == LightCulling::bruteForce ? 0u : static_cast<uint32_t>(settings_.lights.tileCapacity);
   u.counts = glm::uvec4(lightCount, static_cast<uint32_t>(settings_.render.debugView),
                         static_cast<uint32_t>(settings_.tonemap.op), heatScale);
-  u.background = glm::vec4(settings_.render.background, 0.0f);
+  u.background = glm::vec4(settings_.render.background, scene_.environment.present() ? 1.0f : 0.0f);
   const ShadowViews& shadows = lights_.shadows;
   u.shadow = glm::vec4(settings_.shadow.pcfRadius, settings_.shadow.normalOffset,
                        shadows.resolution > 0 ? 1.0f / static_cast<float>(shadows.resolution) : 0.0f, 0.0f);

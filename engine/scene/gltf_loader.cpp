@@ -283,7 +283,8 @@ struct AccessorView {
 
 class Importer {
  public:
-  Importer(const tinygltf::Model& model, std::string file) : model_(model), file_(std::move(file)) {}
+  Importer(const tinygltf::Model& model, std::string file, const GltfOptions& options)
+      : model_(model), file_(std::move(file)), options_(options) {}
 
   Scene run() {
     scene_.images.reserve(model_.images.size());
@@ -301,7 +302,7 @@ class Importer {
     for (size_t i = 0; i < model_.lights.size(); ++i) scene_.lights.push_back(convertLight(i));
     convertNodes();
     warnAboutWhatIsNotRead();
-    addDefaultSunIfUnlit();
+    if (options_.defaultSun) addDefaultSunIfUnlit();
     return std::move(scene_);
   }
 
@@ -1160,7 +1161,7 @@ class Importer {
     double emitted = emittedPower(), sunPower = kDefaultSunLux * seenArea;
     if (emitted > 0.0 && emitted >= kEmittersLightTheScene * sunPower) return;
     Light sun;
-    sun.name = "Lucent default sun";
+    sun.name = kDefaultSunName;
     sun.type = LightType::directional;
     sun.intensity = kDefaultSunLux;
     scene_.lights.push_back(sun);
@@ -1186,6 +1187,7 @@ class Importer {
 
   const tinygltf::Model& model_;
   std::string file_;
+  GltfOptions options_;
   Scene scene_;
   int defaultMaterial_ = -1;
   mutable std::deque<std::vector<uint8_t>> dense_;  // sparse accessors' elements (sparseView), kept while importing
@@ -1207,7 +1209,7 @@ void checkBeforeParsing(bool binary, const std::string& bytes, const std::string
       fail("{}: requires unsupported extension {}", name, shortened(extension.get<std::string>()));
 }
 
-Scene importModel(bool binary, const std::string& bytes, const std::string& name,
+Scene importModel(bool binary, const std::string& bytes, const std::string& name, const GltfOptions& options,
                   const std::filesystem::path& baseDir) {
   checkBeforeParsing(binary, bytes, name);
   tinygltf::TinyGLTF gltf;
@@ -1233,7 +1235,7 @@ Scene importModel(bool binary, const std::string& bytes, const std::string& name
     if (message.rfind(name, 0) == 0) throw Error(message);
     fail("{}: {}", name, message);
   }
-  Scene scene = Importer(model, name).run();
+  Scene scene = Importer(model, name, options).run();
   return scene;
 }
 
@@ -1258,29 +1260,30 @@ size_t Scene::triangleCount() const {
   return triangles;
 }
 
-Scene loadGltf(const std::filesystem::path& path) {
+Scene loadGltf(const std::filesystem::path& path, const GltfOptions& options) {
   std::string bytes = readFile(path);
   bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
   if (!binary && path.extension() == ".glb") fail("{}: not a binary glTF file (no 'glTF' header)", path.string());
-  Scene scene = importModel(binary, bytes, path.string(), path.parent_path());
+  Scene scene = importModel(binary, bytes, path.string(), options, path.parent_path());
   scene.name = path.stem().string();
   scene.source = path.string();
   return scene;
 }
 
-Scene loadGltfFromMemory(const std::string& bytes, const std::string& name, const std::filesystem::path& baseDir) {
+Scene loadGltfFromMemory(const std::string& bytes, const std::string& name, const std::filesystem::path& baseDir,
+                         const GltfOptions& options) {
   bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-  Scene scene = importModel(binary, bytes, name, baseDir);
+  Scene scene = importModel(binary, bytes, name, options, baseDir);
   scene.name = std::filesystem::path(name).stem().string();
   scene.source = name;
   return scene;
 }
 
-Scene loadDefaultScene() {
+Scene loadDefaultScene(const GltfOptions& options) {
   const auto& files = embedded::files();
   auto it = files.find("assets/cornell_box.gltf");
   LUCENT_ASSERT(it != files.end());
-  Scene scene = loadGltfFromMemory(std::string(it->second), "cornell_box.gltf", "");
+  Scene scene = loadGltfFromMemory(std::string(it->second), "cornell_box.gltf", "", options);
   scene.source = "<built-in>";
   return scene;
 }

@@ -36,6 +36,8 @@ void writeExr(const std::filesystem::path& path, const ImageRGBA32F& image);  //
 void writePng(const std::filesystem::path& path, const ImageRGBA8& image);
 ImageRGBA8 readPng(const std::filesystem::path& path);
 ImageRGBA32F readExr(const std::filesystem::path& path);
+// A linear float image: OpenEXR, or Radiance RGBE (.hdr).
+ImageRGBA32F readFloatImage(const std::filesystem::path& path);
 const char* imageBackendName();
 
 }  // namespace lucent

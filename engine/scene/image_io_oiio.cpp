@@ -167,4 +167,6 @@ ImageRGBA32F readExr(const std::filesystem::path& path) {
   return image;
 }
 
+ImageRGBA32F readFloatImage(const std::filesystem::path& path) { return readExr(path); }  // any format OIIO reads
+
 }  // namespace lucent

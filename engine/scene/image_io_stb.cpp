@@ -4,6 +4,7 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_ONLY_PNG
 #define STBI_ONLY_JPEG
+#define STBI_ONLY_HDR
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wconversion"
 #pragma GCC diagnostic ignored "-Wshadow"
@@ -84,6 +85,20 @@ ImageRGBA32F readExr(const std::filesystem::path& path) {
   ImageRGBA32F image{width, height, {}};
   image.pixels.assign(data, data + static_cast<size_t>(width) * height * 4);
   free(data);
+  return image;
+}
+
+ImageRGBA32F readFloatImage(const std::filesystem::path& path) {
+  if (path.extension() != ".hdr") return readExr(path);
+  std::string bytes = readFile(path);
+  int width = 0, height = 0, channels = 0;
+  std::unique_ptr<float, void (*)(void*)> data(
+      stbi_loadf_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width,
+                             &height, &channels, 4),
+      stbi_image_free);
+  if (!data) fail("{}: cannot read image: {}", path.string(), stbi_failure_reason());
+  ImageRGBA32F image{width, height, {}};
+  image.pixels.assign(data.get(), data.get() + static_cast<size_t>(width) * height * 4);
   return image;
 }
 

@@ -122,6 +122,16 @@ struct Node {
   bool dynamic = false;  // moves at run time: glTF extras {"dynamic": true}, or the target of an animation channel
 };
 
+// Light arriving from every direction at infinity (glsl/shared/environment.h: the equirectangular mapping): what
+// rays and cones that leave the scene see, and the background. Not part of a glTF file: the user names one
+// (`--environment FILE`). Empty (width 0) when there is none; then render.background is the light from outside.
+struct Environment {
+  std::string name;  // the file it came from
+  int width = 0, height = 0;
+  std::vector<float> rgb;  // linear radiance (W/sr/m^2 per channel), 3 floats per texel, row 0 straight up
+  bool present() const { return width > 0; }
+};
+
 struct Scene {
   std::string name;    // file stem, used for output names
   std::string source;  // the file it came from ("<built-in>" for the default scene)
@@ -139,6 +149,7 @@ struct Scene {
   std::vector<Node> nodes;
   std::vector<int> roots;  // nodes of the displayed glTF scene
   Bounds bounds;           // world space, over every drawn primitive
+  Environment environment;
 
   // Nodes (of the displayed scene's hierarchy) that carry a mesh / camera / light, in traversal order.
   std::vector<int> meshNodes, cameraNodes, lightNodes;

@@ -90,7 +90,7 @@ void updateVoxelUniforms(VoxelVolume& v, const Settings& settings, const GpuScen
       static_cast<uint32_t>(v.conservativeMode),
       settings.voxel.injection == InjectionMethod::shadowMapScatter ? LUCENT_INJECT_SCATTER : LUCENT_INJECT_GATHER,
       v.hasEmission ? 1u : 0u, lightCount);
-  u.emission = glm::vec4(v.emissionScale, 0.0f, 0.0f, 0.0f);
+  u.emission = glm::vec4(v.emissionScale, scene.scene().environment.present() ? 1.0f : 0.0f, 0.0f, 0.0f);
   u.cone = glm::vec4(c.startOffset, c.stepFactor, c.maxDistance * v.size, c.occlusionThreshold);
   u.coneShape = glm::vec4(std::tan(std::min(cones.halfAngle * c.apertureScale, 1.45f)), c.apertureScale,
                           static_cast<float>(cones.axes.size()), c.aoStrength);
@@ -231,6 +231,7 @@ void bindVoxelTextures(const Frame& frame) {
   const VoxelVolume& v = *frame.voxels;
   const FrameResources& r = frame.resources;
   bindVoxelBricks(frame);
+  frame.scene.bindEnvironment();  // what cones that leave the volume see
   // Level 0's pools and their page table (bricks), or the dense volumes again and the dummy (unread).
   bool pools = r.has(Res::voxelDirectionalPool);
   GLuint poolTextures[6], poolSamplers[6];

@@ -5,9 +5,11 @@
 // volumes the cone faces are blended by the squared components of its direction. Samples are composited front to
 // back; opacity is corrected for the step length (a sample is a slab one diameter thick, the step is stepFactor
 // diameters), and the march stops at the occlusion threshold, the maximum distance, or the volume's edge, where the
-// unoccluded remainder sees the sky radiance. With LUCENT_THIN_WALLS (voxel.thinWalls: a variant of every program
-// that traces cones) samples keep to their side of walls thinner than their footprint (glsl/lib/voxel_walls.glsl).
+// unoccluded remainder sees the environment map (lib/environment.glsl) or the sky radiance. With LUCENT_THIN_WALLS
+// (voxel.thinWalls: a variant of every program that traces cones) samples keep to their side of walls thinner than
+// their footprint (glsl/lib/voxel_walls.glsl).
 #pragma once
+#include "lib/environment.glsl"
 #include "lib/voxel_bricks.glsl"
 #include "lib/voxel_directional.glsl"
 #include "lib/voxel_walls.glsl"
@@ -302,7 +304,9 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
     }
     distance += stepFactor * diameter;
   }
-  if (leftVolume) color += (1.0 - alpha) * voxel.sky.rgb;
+  // What lies beyond the volume: the environment map over the cone's footprint, else the constant sky.
+  if (leftVolume)
+    color += (1.0 - alpha) * (voxel.emission.y != 0.0 ? environmentRadiance(direction, tanHalfAngle) : voxel.sky.rgb);
   return vec4(color, alpha);
 }
 

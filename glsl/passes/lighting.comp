@@ -13,6 +13,7 @@
 // - LUCENT_LIGHT_GRID, clustered deferred shading: each pixel sums the list of its cluster, built beforehand by the
 //   light grid passes (engine/lighting).
 #include "lib/common.glsl"
+#include "lib/background.glsl"
 #include "lib/packing.glsl"
 #include "lib/brdf.glsl"
 #include "lib/lights.glsl"
@@ -193,7 +194,8 @@ void main() {
 
   if (!inside) return;
   if (!surface) {
-    imageStore(hdrImage, pixel, vec4(view == LUCENT_VIEW_FINAL ? frame.background.rgb : vec3(0.0), 1.0));
+    vec3 sky = view == LUCENT_VIEW_FINAL ? backgroundRadiance(vec2(pixel) + 0.5) : vec3(0.0);
+    imageStore(hdrImage, pixel, vec4(sky, 1.0));
     return;
   }
 

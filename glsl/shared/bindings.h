@@ -68,6 +68,7 @@
 // units of LUCENT_TEX_VOXEL_DIRECTIONAL then hold levels 1.. (glsl/lib/voxel_directional.glsl)
 #define LUCENT_TEX_VOXEL_DIRECTIONAL_POOL 29
 #define LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS 35
+#define LUCENT_TEX_ENVIRONMENT 36  // Scene::environment (equirectangular, mipmapped; shared/environment.h)
 
 // Image units
 #define LUCENT_IMG_HDR 0

@@ -42,10 +42,12 @@
   using glm::min;                \
   using glm::mix;                \
   using glm::normalize;          \
-  using std::sqrt;
+  using std::sqrt;               \
+  using std::acos;
 #define LUCENT_FUNCTION inline
 namespace lucent::gpu {
 inline constexpr float PI = 3.14159265358979f;
+inline float atan(float y, float x) { return std::atan2(y, x); }  // GLSL's two-argument atan
 }
 #else
 #define LUCENT_BEGIN_SHARED_CODE

@@ -85,7 +85,7 @@ LUCENT_STRUCT(FrameUniforms) {
   vec4 cameraPosition;  // perspective: xyz world position, w 0; orthographic: xyz view direction, w 1
   vec4 viewport;        // width, height, 1/width, 1/height in pixels
   uvec4 counts;         // x light count, y debug view (LUCENT_VIEW_*), z tone-map operator, w unused
-  vec4 background;      // rgb radiance seen where no surface is; w unused
+  vec4 background;      // rgb radiance seen where no surface is; w 1: the environment map is seen there instead
   vec4 shadow;          // x PCF kernel radius in texels, y normal offset in texels, z 1/shadow resolution, w bias
   vec4 exposure;        // x linear exposure multiplier (2^EV), yzw unused
   vec4 indirect;        // x 1 when cone-traced indirect light is composed, y AO strength, z indirect scale, w unused

@@ -59,14 +59,15 @@ LUCENT_STRUCT(VoxelUniforms) {
   uvec4 modes;     // x conservative mode (LUCENT_CONSERVATIVE_*), y injection (LUCENT_INJECT_*), z emission volume
                    // present, w light count
   vec4 emission;   // x scale: emission volume stores radiance / scale in RGBA8 (scale = the scene's largest emission),
-                   // yzw unused
+                   // y 1: cones that leave the volume see the environment map (LUCENT_TEX_ENVIRONMENT), not sky.rgb;
+                   // zw unused
   vec4 cone;       // x start offset (voxels), y step factor, z max distance (m), w occlusion threshold
   vec4 coneShape;  // x diffuse half-angle tangent, y specular aperture scale, z diffuse cone count, w AO strength
   uvec4 toggles;   // x diffuse, y specular, z debug mip level, w debug direction (0 = isotropic base, 1..6 = +X..-Z)
   vec4 sky;        // rgb radiance that cones see when they leave the volume unoccluded; w surface lift
   uvec4 voxelization;  // x 1: keep only candidate voxels the triangle truly overlaps (exact coverage); y 1: injection
                        // adds each voxel's stored bounce light (voxel.feedback); z storage (LUCENT_STORAGE_*);
-                       // w unused
+                       // w 1: the traced radiance is in bricks (lib/voxel_bricks.glsl)
   vec4 sceneMin;       // xyz volume coordinates ([0, 1]) of the box beyond which cone samples bring no light
                        // (cone.sceneBounds: the scene's bounds; else the volume), w unused
   vec4 sceneMax;       // xyz its max corner, w unused

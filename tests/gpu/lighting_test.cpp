@@ -9,6 +9,7 @@
 #include "gpu_test.h"
 #include "reference/path_tracer.h"
 #include "render/renderer.h"
+#include "scene/environment.h"
 #include "scene/gltf_loader.h"
 
 namespace lucent {
@@ -397,6 +398,143 @@ TEST_F(LightingTest, HugeIntensityStaysFiniteAndEmptyScenesRender) {
   EXPECT_EQ(sky.pixels[0], 0.25f);
   EXPECT_EQ(sky.pixels[1], 0.5f);
   EXPECT_EQ(sky.pixels[2], 1.0f);
+}
+
+// Environment maps (Scene::environment, glsl/shared/environment.h). An equirectangular map 64 x 32 whose upper
+// half (rows 0-15: elevations above the horizon) holds `top` and lower half `bottom`.
+Environment twoToneEnvironment(glm::vec3 top, glm::vec3 bottom) {
+  Environment e;
+  e.name = "two-tone";
+  e.width = 64;
+  e.height = 32;
+  for (int row = 0; row < e.height; ++row)
+    for (int x = 0; x < e.width; ++x) {
+      glm::vec3 c = row < e.height / 2 ? top : bottom;
+      e.rgb.insert(e.rgb.end(), {c.x, c.y, c.z});
+    }
+  return e;
+}
+
+// A white Lambert floor (albedo 0.5) 6 x 4 m at y = -1 in front of a camera at the origin looking along -Z: the
+// image's lower part sees the floor, its upper part the sky.
+Scene environmentFloorScene() {
+  test::SceneBuilder b;
+  Material white;
+  white.baseColorFactor = {0.5f, 0.5f, 0.5f, 1.0f};
+  white.metallic = 0.0f;
+  white.roughness = 1.0f;
+  b.addQuad({0, -1, -4}, {0, 0, 2}, {3, 0, 0}, b.addMaterial(white));  // faces +Y
+  Camera camera;
+  camera.yfov = 1.2f;
+  camera.znear = 0.05f;
+  camera.zfar = 50.0f;
+  b.addCamera(camera, {0, 0, 0}, {0, 0, -1});
+  return b.build();
+}
+
+// The elevation (radians above the horizon) of the view ray through the centre of row `row` of an image `rows` high
+// from environmentFloorScene's camera.
+double rowElevation(int row, int rows) { return std::atan((1.0 - 2.0 * (row + 0.5) / rows) * std::tan(0.6)); }
+
+// A map of one radiance everywhere lights the scene exactly as render.background of that radiance does: in the sky
+// pixels, through the cones that leave the volume and in the bounce light, deferred and forward. The values are
+// exact in the map's half floats, and a constant's mipmaps are that constant, so the images agree to the last bit
+// but for the frame's own rounding.
+TEST_F(LightingTest, AUniformEnvironmentLightsTheSceneAsTheSameBackgroundDoes) {
+  const glm::vec3 c(0.5f, 0.25f, 0.75f);
+  for (ShadingPath shading : {ShadingPath::deferred, ShadingPath::forward}) {
+    SCOPED_TRACE(shading == ShadingPath::deferred ? "deferred" : "forward");
+    Settings settings;
+    settings.voxel.resolution = 32;
+    settings.render.shading = shading;
+    Scene constant = environmentFloorScene();
+    settings.render.background = c;
+    Renderer withBackground(constant, settings);
+    withBackground.render(sceneCamera(constant, 0, 1.0f), kSize, kSize);
+    ImageRGBA32F expected = withBackground.readHdr();
+
+    Scene mapped = environmentFloorScene();
+    setEnvironment(mapped, twoToneEnvironment(c, c));
+    settings.render.background = glm::vec3(0.0f);
+    Renderer withMap(mapped, settings);
+    withMap.render(sceneCamera(mapped, 0, 1.0f), kSize, kSize);
+    ImageRGBA32F got = withMap.readHdr();
+    ASSERT_EQ(got.pixels.size(), expected.pixels.size());
+    double worst = 0.0, floorMean = 0.0;
+    for (size_t i = 0; i < got.pixels.size(); ++i) {
+      worst = std::max(worst, std::abs(double(got.pixels[i]) - expected.pixels[i]) / (expected.pixels[i] + 1e-3));
+      if (i % 4 == 0 && i / 4 >= static_cast<size_t>(kSize * kSize * 3 / 4)) floorMean += got.pixels[i];
+    }
+    EXPECT_LT(worst, 2e-3);     // half-float rounding of the frame (2^-11) twice
+    EXPECT_GT(floorMean, 0.0);  // the floor is lit by the sky
+  }
+}
+
+// The reference tracer: a ray that leaves the scene sees the map along its direction; a Lambert floor under a sky of
+// radiance T over the horizon and B below it, with nothing else around, reflects albedo x T (its upper hemisphere
+// is all sky: irradiance pi T). Only directions within half a map row (2.8 degrees) of the horizon blend the two
+// (bilinear filtering), a cosine-weighted share of sin^2(2.8 deg) = 0.24 %.
+TEST_F(LightingTest, TheReferenceSeesTheEnvironmentAlongEveryRayThatLeaves) {
+  Scene scene = environmentFloorScene();
+  const glm::vec3 top(0.8f, 0.9f, 1.0f), bottom(0.1f, 0.05f, 0.02f);
+  setEnvironment(scene, twoToneEnvironment(top, bottom));
+  PathTracer tracer(scene);
+  ReferenceOptions o;
+  o.width = o.height = kSize;
+  o.samplesPerPixel = 1024;  // a sample within the horizon's blend costs up to 1.4 % of a 64-sample pixel
+  o.jitter = false;
+  o.lambertOnly = true;
+  ReferenceResult reference = tracer.render(sceneCamera(scene, 0, 1.0f), o);
+  int sky = 0, floor = 0;
+  for (int row = 0; row < kSize; ++row) {
+    double elevation = rowElevation(row, kSize);
+    const float* p = &reference.image.pixels[(static_cast<size_t>(row) * kSize + kSize / 2) * 4];
+    if (elevation > 0.1) {  // the sky, well above the horizon row's blend
+      ++sky;
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], top[c], 1e-5) << "row " << row;
+    } else if (elevation < -0.22 && elevation > -0.42) {  // the floor: from atan(1/2) down (2 m) to atan(1/6) (6 m)
+      ++floor;
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], 0.5f * top[c], 0.5f * top[c] * 0.004f) << "row " << row;
+    }
+  }
+  EXPECT_GT(sky, 10);
+  EXPECT_GT(floor, 5);
+}
+
+// The cone tracer against that answer: the floor's diffuse cones that leave the volume read the map at their
+// footprint's mip level, whose texels near the horizon blend in the dark ground (a wide cone's level of a 64 x 32
+// map is a few texels high), so the floor reads 9 % under albedo x T on llvmpipe (0.409 / 0.410 against 0.45),
+// bounded here at 12 % and never above it. Sky pixels show the map along their ray, deferred and forward.
+TEST_F(LightingTest, ConesThatLeaveTheVolumeSeeTheEnvironmentAndSkyPixelsShowIt) {
+  Scene scene = environmentFloorScene();
+  const glm::vec3 top(0.8f, 0.9f, 1.0f), bottom(0.1f, 0.05f, 0.02f);
+  setEnvironment(scene, twoToneEnvironment(top, bottom));
+  for (ShadingPath shading : {ShadingPath::deferred, ShadingPath::forward}) {
+    SCOPED_TRACE(shading == ShadingPath::deferred ? "deferred" : "forward");
+    Settings settings;
+    settings.voxel.resolution = 32;
+    settings.render.shading = shading;
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
+    ImageRGBA32F image = renderer.readHdr();
+    double floorSum = 0.0;
+    int floorPixels = 0;
+    for (int row = 0; row < kSize; ++row) {
+      double elevation = rowElevation(row, kSize);
+      const float* p = &image.pixels[(static_cast<size_t>(row) * kSize + kSize / 2) * 4];
+      if (elevation > 0.1) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], top[c], top[c] * 2e-3) << "row " << row;
+      }
+      if (elevation < -0.22 && elevation > -0.42) {
+        floorSum += p[1];
+        ++floorPixels;
+      }
+    }
+    ASSERT_GT(floorPixels, 5);
+    double floor = floorSum / floorPixels, want = 0.5 * top.y;
+    EXPECT_GT(floor, 0.88 * want);
+    EXPECT_LT(floor, 1.001 * want);
+  }
 }
 
 }  // namespace

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/error.h"
 #include "core/file.h"
+#include "glsl/shared/environment.h"
+#include "scene/environment.h"
+#include "scene/gltf_loader.h"
+#include "test_files.h"
 
 namespace lucent {
 namespace {
@@ -53,6 +58,75 @@ TEST(ImageIo, GarbageIsAnErrorNamingTheImage) {
   }
   const uint8_t truncatedPng[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0};
   EXPECT_THROW(decodeImage(truncatedPng, sizeof(truncatedPng), "t.png"), Error);
+}
+
+// An environment map read from an EXR: its texels' RGB, and the equirectangular mapping (shared/environment.h)
+// with bilinear filtering between texel centres, around in longitude and clamped at the poles.
+TEST(Environment, ReadsTheMapAndLooksUpDirectionsAsTheShadersDo) {
+  ImageRGBA32F image{8, 4, {}};
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) image.pixels.insert(image.pixels.end(), {float(x), float(y), 0.5f, 1.0f});
+  std::filesystem::path path = outputDir() / "environment.exr";
+  writeExr(path, image);  // half floats: every value here is exact
+  Environment e = loadEnvironment(path);
+  ASSERT_EQ(e.width, 8);
+  ASSERT_EQ(e.height, 4);
+  EXPECT_EQ(e.rgb[(2 * 8 + 5) * 3 + 0], 5.0f);
+  EXPECT_EQ(e.rgb[(2 * 8 + 5) * 3 + 1], 2.0f);
+  // Straight up and down: the first and last rows (clamped); along -Z: the middle column, u = 0.5.
+  EXPECT_NEAR(gpu::environmentUv(glm::vec3(0, 0, -1)).x, 0.5f, 1e-6f);
+  EXPECT_NEAR(gpu::environmentUv(glm::vec3(1, 0, 0)).x, 0.75f, 1e-6f);
+  EXPECT_NEAR(gpu::environmentUv(glm::vec3(0, 1, 0)).y, 0.0f, 1e-6f);
+  EXPECT_NEAR(environmentRadiance(e, glm::vec3(0, 1, 0)).y, 0.0f, 1e-5f);
+  EXPECT_NEAR(environmentRadiance(e, glm::vec3(0, -1, 0)).y, 3.0f, 1e-5f);
+  // On the horizon along -Z: between rows 1 and 2 and between columns 3 and 4 (u = 0.5 is the edge between them).
+  glm::vec3 horizon = environmentRadiance(e, glm::vec3(0, 0, -1));
+  EXPECT_NEAR(horizon.x, 3.5f, 1e-5f);
+  EXPECT_NEAR(horizon.y, 1.5f, 1e-5f);
+  // Along +Z, u = 0 (and 1): the seam, halfway between the last column and the first.
+  EXPECT_NEAR(environmentRadiance(e, glm::vec3(0, 0, 1)).x, 3.5f, 1e-5f);  // (7 + 0) / 2
+}
+
+TEST(Environment, AMapThatIsNotRadianceIsRefusedNamingTheFileAndTexel) {
+  ImageRGBA32F image{4, 2, std::vector<float>(4 * 2 * 4, 1.0f)};
+  image.pixels[(1 * 4 + 2) * 4 + 1] = -0.5f;
+  std::filesystem::path path = outputDir() / "negative_environment.exr";
+  writeExr(path, image);
+  try {
+    loadEnvironment(path);
+    ADD_FAILURE() << "a negative texel was read";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find(path.string() + ": texel (2, 1) holds -0.5 in channel G"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_THROW(loadEnvironment(outputDir() / "no_such_environment.exr"), Error);
+}
+
+// With an environment the loader adds no default sun; a scene loaded with one (by a caller that sets the map
+// later) loses it to the map.
+TEST(Environment, TakesThePlaceOfTheDefaultSun) {
+  std::string file = test::TriangleFile{}.json().dump();  // one triangle, no light
+  Scene sunlit = loadGltfFromMemory(file, "triangle.gltf", "");
+  ASSERT_EQ(sunlit.lights.size(), 1u);
+  EXPECT_EQ(sunlit.lights[0].name, kDefaultSunName);
+  Environment e;
+  e.name = "sky";
+  e.width = 2;
+  e.height = 1;
+  e.rgb.assign(6, 1.0f);
+  setEnvironment(sunlit, e);
+  EXPECT_TRUE(sunlit.lights.empty());
+  EXPECT_TRUE(sunlit.lightNodes.empty());
+  EXPECT_EQ(std::count(sunlit.roots.begin(), sunlit.roots.end(), static_cast<int>(sunlit.nodes.size())), 0);
+  EXPECT_TRUE(sunlit.environment.present());
+  GltfOptions unlit;
+  unlit.defaultSun = false;
+  EXPECT_TRUE(loadGltfFromMemory(file, "triangle.gltf", "", unlit).lights.empty());
+  Scene box = loadDefaultScene();  // brings its own light: kept
+  size_t lights = box.lights.size();
+  setEnvironment(box, e);
+  EXPECT_EQ(box.lights.size(), lights);
 }
 
 }  // namespace
