@@ -63,7 +63,9 @@ sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
     "scenes": [{"path": "assets/cornell_box.gltf",   glTF path relative to the current directory, or "default"
                 "camera": 0,                        the scene's camera (default 0; a framing camera if none)
                 "reference": "refs/cornell_box.exr",            optional, relative to the sweep file
-                "reference_one_bounce": "refs/cornell_box_1b.exr"}],  optional, likewise
+                "reference_one_bounce": "refs/cornell_box_1b.exr",  optional, likewise
+                "environment": "sky.exr"}],                  optional: an environment map (as --environment),
+                                                             relative to the current directory
     "resolutions": [[256, 256], [1920, 1080]],       [width, height] pairs (default [[1280, 720]])
     "base": {"voxel.resolution": 64},                settings applied to every point
     "grid": {"voxel.resolution": [64, 128], "cone.diffuseCones": ["4", "6"]},   cartesian product
@@ -144,6 +146,7 @@ struct Metrics {
 
 struct PointResult {
   std::string scene, scenePath;
+  std::string environment;  // the sweep scene's environment map, as written; empty = none
   int width = 0, height = 0;
   size_t point = 0;
   std::string hash;
@@ -240,6 +243,7 @@ std::string resultLine(const Sweep& sweep, const GlInfo& info, const std::string
   line["card"] = info.renderer;
   line["driver"] = info.version;
   line["scene"] = r.scenePath;
+  if (!r.environment.empty()) line["environment"] = r.environment;
   line["width"] = r.width;
   line["height"] = r.height;
   line["point"] = r.point;
@@ -292,6 +296,7 @@ void writeJson(const fs::path& path, const Sweep& sweep, const GlInfo& info, con
     json point;
     point["scene"] = r.scene;
     point["scene_path"] = r.scenePath;
+    if (!r.environment.empty()) point["environment"] = r.environment;
     point["width"] = r.width;
     point["height"] = r.height;
     point["point"] = r.point;
@@ -384,7 +389,10 @@ int runBench(int argc, char** argv) {
                  info.version.c_str());
 
   for (const SweepScene& sweepScene : sweep.scenes) {
-    Scene scene = sweepScene.path == "default" ? loadDefaultScene() : loadGltf(sweepScene.path);
+    std::vector<std::string> file;
+    if (sweepScene.path != "default") file.push_back(sweepScene.path);
+    Scene scene = sceneFromArgs(
+        file, sweepScene.environment.empty() ? std::nullopt : std::optional<std::string>(sweepScene.environment));
     for (auto [width, height] : sweep.resolutions) {
       const ImageRGBA32F* reference = loadReference(references, sweep, sweepScene.reference, width, height);
       const ImageRGBA32F* referenceOneBounce =
@@ -395,6 +403,7 @@ int runBench(int argc, char** argv) {
         PointResult result;
         result.scene = scene.name;
         result.scenePath = sweepScene.path;
+        result.environment = sweepScene.environment;
         result.width = width;
         result.height = height;
         result.point = pointIndex;

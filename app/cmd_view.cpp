@@ -110,7 +110,12 @@ class Viewer {
   // Loads a scene file; on failure keeps the current scene and shows the error.
   void load(const std::string& path) {
     try {
-      adopt(std::make_unique<Scene>(loadGltf(path)));
+      // The map given with --environment lights every scene dropped after it.
+      GltfOptions options;
+      options.defaultSun = !scene_->environment.present();
+      auto next = std::make_unique<Scene>(loadGltf(path, options));
+      next->environment = scene_->environment;
+      adopt(std::move(next));
       status_ = "loaded " + path;
       error_.clear();
     } catch (const Error& e) {

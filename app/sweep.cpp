@@ -68,13 +68,15 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
     if (!entry.is_object() || !entry.contains("path") || !entry["path"].is_string())
       fail("{}: every scene must be an object with a \"path\" string", origin);
     for (const auto& [key, value] : entry.items())
-      if (key != "path" && key != "camera" && key != "reference" && key != "reference_one_bounce")
+      if (key != "path" && key != "camera" && key != "reference" && key != "reference_one_bounce" &&
+          key != "environment")
         fail("{}: unknown scene member \"{}\"", origin, key);
     SweepScene scene;
     scene.path = entry["path"].get<std::string>();
     scene.camera = intMember(entry, "camera", 0, 0, 1 << 20, origin);
     scene.reference = stringMember(entry, "reference", origin, "scene");
     scene.referenceOneBounce = stringMember(entry, "reference_one_bounce", origin, "scene");
+    scene.environment = stringMember(entry, "environment", origin, "scene");
     sweep.scenes.push_back(scene);
   }
 

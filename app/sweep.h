@@ -19,6 +19,7 @@ struct SweepScene {
   std::string path;  // as written; "default" = the built-in Cornell box
   int camera = 0;
   std::string reference, referenceOneBounce;  // as written (may hold {width}/{height}); empty = none
+  std::string environment;                    // an environment map (as --environment); empty = none
 };
 
 struct SweepPoint {

@@ -165,6 +165,39 @@ TEST(BenchCommand, SettleFalseTimesTheFramesThatConvergeTheFeedback) {
   }
 }
 
+// A sweep scene's "environment" lights it as `lucent render --environment` does: the first point, with the
+// reference's own settings, renders the reference's image, and the results name the map.
+TEST(BenchCommand, ASweepSceneTakesAnEnvironmentMap) {
+  auto dir = test::outputDir("bench_environment");
+  std::filesystem::remove_all(dir / "out");
+  ImageRGBA32F sky{8, 4, {}};
+  for (int row = 0; row < 4; ++row)
+    for (int x = 0; x < 8; ++x) sky.pixels.insert(sky.pixels.end(), {row < 2 ? 2.0f : 0.25f, 1.0f, 0.5f, 1.0f});
+  writeExr(dir / "sky.exr", sky);
+  std::string render = "cd " + dir.string() + " && " + LUCENT_COMMAND +
+                       " render --width 64 --height 48 --frames 4 --set voxel.resolution=32"
+                       " --set shadow.resolution=256 --environment sky.exr -o ref.exr > render.txt 2>&1";
+  ASSERT_EQ(run(render), 0) << readFile(dir / "render.txt");
+  writeFile(dir / "sweep.json", std::string(R"({"name": "environment", "warmup": 2, "frames": 2,
+    "scenes": [{"path": "default", "reference": "ref.exr", "environment": "sky.exr"}],
+    "resolutions": [[64, 48]], "base": {)") +
+                                    kBase + R"(}, "points": [{}]})");
+  std::string command = "cd " + dir.string() + " && " + kBench + "sweep.json -o out > stdout.txt 2> stderr.txt";
+  ASSERT_EQ(run(command), 0) << readFile(dir / "stderr.txt");
+  nlohmann::json results = nlohmann::json::parse(readFile(dir / "out/results.json"));
+  const nlohmann::json& point = results["points"][0];
+  EXPECT_EQ(point["environment"], "sky.exr");
+  EXPECT_LT(point["metrics"]["flip"].get<double>(), 1e-3) << point["metrics"].dump();
+  // A scene without one records none.
+  writeFile(dir / "sweep_plain.json", std::string(R"({"name": "plain", "warmup": 2, "frames": 2,
+    "scenes": [{"path": "default", "reference": "ref.exr"}], "resolutions": [[64, 48]], "base": {)") +
+                                          kBase + R"(}, "points": [{}]})");
+  command = "cd " + dir.string() + " && " + kBench + "sweep_plain.json -o out_plain > stdout.txt 2> stderr.txt";
+  ASSERT_EQ(run(command), 0) << readFile(dir / "stderr.txt");
+  nlohmann::json plain = nlohmann::json::parse(readFile(dir / "out_plain/results.json"));
+  EXPECT_FALSE(plain["points"][0].contains("environment"));
+}
+
 TEST(BenchCommand, BadSweepFilesGiveOneLineNamingTheFile) {
   auto dir = test::outputDir("bench_cli_errors");
   std::filesystem::remove_all(dir / "out");
