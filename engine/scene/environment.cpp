@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -68,6 +70,86 @@ glm::vec3 environmentRadiance(const Environment& environment, glm::vec3 d) {
   };
   int i = static_cast<int>(fx), j = static_cast<int>(fy);
   return glm::mix(glm::mix(texel(i, j), texel(i + 1, j), tx), glm::mix(texel(i, j + 1), texel(i + 1, j + 1), tx), ty);
+}
+
+namespace {
+
+// Perez et al.'s all-weather distribution: the sky's value at zenith angle theta and angle gamma from the sun,
+// relative to the zenith's, from five coefficients.
+struct Perez {
+  double a, b, c, d, e;
+  double operator()(double cosTheta, double gamma) const {
+    double cosGamma = std::cos(gamma);
+    return (1.0 + a * std::exp(b / std::max(cosTheta, 1e-3))) *
+           (1.0 + c * std::exp(d * gamma) + e * cosGamma * cosGamma);
+  }
+};
+
+}  // namespace
+
+Environment skyEnvironment(glm::vec3 towardsSun, float sunIlluminance, float turbidity, int width) {
+  const double t = turbidity;
+  glm::dvec3 sun = glm::normalize(glm::dvec3(towardsSun));
+  double thetaSun = std::acos(std::clamp(sun.y, 0.0, 1.0));
+  // Preetham et al., appendix A.2: the distributions' coefficients of luminance Y and chromaticities x, y.
+  Perez luminance{0.1787 * t - 1.4630, -0.3554 * t + 0.4275, -0.0227 * t + 5.3251, 0.1206 * t - 2.5771,
+                  -0.0670 * t + 0.3703};
+  Perez chromaX{-0.0193 * t - 0.2592, -0.0665 * t + 0.0008, -0.0004 * t + 0.2125, -0.0641 * t - 0.8989,
+                -0.0033 * t + 0.0452};
+  Perez chromaY{-0.0167 * t - 0.2608, -0.0950 * t + 0.0092, -0.0079 * t + 0.2102, -0.0441 * t - 1.6537,
+                -0.0109 * t + 0.0529};
+  // The zenith's values (appendix A.2): luminance from the sun's elevation, chromaticities as cubics in its angle.
+  double chi = (4.0 / 9.0 - t / 120.0) * (std::numbers::pi - 2.0 * thetaSun);
+  double zenithY = (4.0453 * t - 4.9710) * std::tan(chi) - 0.2155 * t + 2.4192;
+  double s1 = thetaSun, s2 = s1 * s1, s3 = s2 * s1, t2 = t * t;
+  double zenithX = t2 * (0.00166 * s3 - 0.00375 * s2 + 0.00209 * s1) +
+                   t * (-0.02903 * s3 + 0.06377 * s2 - 0.03202 * s1 + 0.00394) +
+                   (0.11693 * s3 - 0.21196 * s2 + 0.06052 * s1 + 0.25886);
+  double zenithYc = t2 * (0.00275 * s3 - 0.00610 * s2 + 0.00317 * s1) +
+                    t * (-0.04214 * s3 + 0.08970 * s2 - 0.04153 * s1 + 0.00516) +
+                    (0.15346 * s3 - 0.26756 * s2 + 0.06670 * s1 + 0.26688);
+  auto skyRgb = [&](glm::dvec3 d) {
+    double cosTheta = d.y, gamma = std::acos(std::clamp(glm::dot(d, sun), -1.0, 1.0));
+    double Y = zenithY * luminance(cosTheta, gamma) / luminance(1.0, thetaSun);
+    double x = zenithX * chromaX(cosTheta, gamma) / chromaX(1.0, thetaSun);
+    double y = zenithYc * chromaY(cosTheta, gamma) / chromaY(1.0, thetaSun);
+    glm::dvec3 xyz(x / y * Y, Y, (1.0 - x - y) / y * Y);                       // CIE xyY to XYZ
+    glm::dvec3 rgb(3.2404542 * xyz.x - 1.5371385 * xyz.y - 0.4985314 * xyz.z,  // XYZ to linear Rec. 709 (D65)
+                   -0.9692660 * xyz.x + 1.8760108 * xyz.y + 0.0415560 * xyz.z,
+                   0.0556434 * xyz.x - 0.2040259 * xyz.y + 1.0572252 * xyz.z);
+    return glm::max(rgb, glm::dvec3(0.0));
+  };
+
+  Environment e;
+  e.name = "Lucent's sky";
+  e.width = std::max(width, 4);
+  e.height = e.width / 2;
+  e.rgb.resize(static_cast<size_t>(e.width) * static_cast<size_t>(e.height) * 3);
+  // Texel centres' directions (the inverse of environmentUv), the sky above the horizon, and its illuminance on a
+  // horizontal surface (each texel's solid angle: 2 pi / width x pi / height x sin(polar angle)).
+  std::vector<glm::dvec3> sky(static_cast<size_t>(e.width) * static_cast<size_t>(e.height), glm::dvec3(0.0));
+  double illuminance = 0.0;
+  for (int row = 0; row < e.height; ++row) {
+    double polar = (row + 0.5) / e.height * std::numbers::pi;
+    if (polar >= std::numbers::pi / 2) break;
+    double solidAngle = (2.0 * std::numbers::pi / e.width) * (std::numbers::pi / e.height) * std::sin(polar);
+    for (int column = 0; column < e.width; ++column) {
+      double azimuth = ((column + 0.5) / e.width - 0.5) * 2.0 * std::numbers::pi;  // atan(d.x, -d.z)
+      glm::dvec3 d(std::sin(polar) * std::sin(azimuth), std::cos(polar), -std::sin(polar) * std::cos(azimuth));
+      glm::dvec3 rgb = skyRgb(d);
+      sky[static_cast<size_t>(row) * static_cast<size_t>(e.width) + static_cast<size_t>(column)] = rgb;
+      illuminance += (0.2126 * rgb.x + 0.7152 * rgb.y + 0.0722 * rgb.z) * d.y * solidAngle;
+    }
+  }
+  double sunHorizontal = sunIlluminance * std::max(sun.y, 0.0);
+  double scale = illuminance > 0.0 ? 0.2 * sunHorizontal / illuminance : 0.0;
+  double ground = 0.2 * (sunHorizontal + 0.2 * sunHorizontal) / std::numbers::pi;  // Lambert, albedo 0.2
+  for (size_t i = 0; i < sky.size(); ++i) {
+    bool below = i / static_cast<size_t>(e.width) >= static_cast<size_t>(e.height) / 2;
+    glm::dvec3 rgb = below ? glm::dvec3(ground) : sky[i] * scale;
+    for (int c = 0; c < 3; ++c) e.rgb[i * 3 + static_cast<size_t>(c)] = static_cast<float>(rgb[c]);
+  }
+  return e;
 }
 
 }  // namespace lucent

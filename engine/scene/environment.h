@@ -17,6 +17,15 @@ Environment loadEnvironment(const std::filesystem::path& path);
 // Sets `scene`'s environment; the loader's default sun (a file without light) gives way to it, and one line says so.
 void setEnvironment(Scene& scene, Environment environment);
 
+// A clear sky for a sun in unit direction `towardsSun` (above the horizon) whose illuminance on a surface facing it
+// is `sunIlluminance` (lux): Preetham, Shirley and Smits' analytic daylight model ("A Practical Analytic Model for
+// Daylight", 1999) at turbidity `turbidity`, its luminance and chromaticity as the Perez distributions about the
+// zenith values, in linear Rec. 709; scaled so that the sky lights a horizontal surface with a fifth of what the sun
+// gives it (the model's absolute scale belongs to its own sun, not to the scene's); below the horizon a grey ground
+// of albedo 0.2 lit by both. The sun's disc is not in the map: the sun stays the scene's directional light.
+// `width` x width / 2 texels.
+Environment skyEnvironment(glm::vec3 towardsSun, float sunIlluminance, float turbidity = 3.0f, int width = 256);
+
 // The environment's radiance arriving from unit direction `d` (bilinear between texel centres, wrapping around in
 // longitude, clamped at the poles): what the shaders' textureLod(..., 0) returns, in float.
 glm::vec3 environmentRadiance(const Environment& environment, glm::vec3 d);

@@ -22,6 +22,7 @@
 #include "core/file.h"
 #include "core/log.h"
 #include "embedded/embedded.h"
+#include "scene/environment.h"
 #include "scene/gltf_schema.h"
 #include "scene/image_io.h"
 
@@ -1175,14 +1176,16 @@ class Importer {
     int index = static_cast<int>(scene_.nodes.size()) - 1;
     scene_.roots.push_back(index);
     scene_.lightNodes.push_back(index);
+    // Its sky: what a sunlit surface's shadowed side sees outdoors (scene/environment.h).
+    scene_.environment = skyEnvironment(towardsSun, kDefaultSunLux);
     if (emitted > 0.0)
       log(LogLevel::info,
-          "{}: its emissive surfaces give off {:.2g} % of the light a sun would bring: lit by Lucent's default sun too "
-          "(3 lux from 50 degrees up)",
+          "{}: its emissive surfaces give off {:.2g} % of the light a sun would bring: lit by Lucent's default sun and "
+          "sky too (3 lux from 50 degrees up)",
           file_, 100.0 * emitted / sunPower);
     else
-      log(LogLevel::info, "{}: the file brings no light: lit by Lucent's default sun (3 lux from 50 degrees up)",
-          file_);
+      log(LogLevel::info,
+          "{}: the file brings no light: lit by Lucent's default sun and sky (3 lux from 50 degrees up)", file_);
   }
 
   const tinygltf::Model& model_;

@@ -129,5 +129,45 @@ TEST(Environment, TakesThePlaceOfTheDefaultSun) {
   EXPECT_EQ(box.lights.size(), lights);
 }
 
+// The default sky (Preetham et al.'s model): on a horizontal surface it gives a fifth of the sun's illuminance
+// (integrated here over the map's texels with the same solid angles, independently of the generator's loop), a clear
+// sky is bluer at the zenith than near the horizon away from the sun and brightest round the sun, and the ground
+// below the horizon is one grey of radiance 0.2 (E_sun + E_sky) / pi.
+TEST(Environment, TheDefaultSkyHasItsStatedIlluminanceColourAndGround) {
+  const float elevation = 0.8726646f;  // 50 degrees
+  glm::vec3 towardsSun(0.0f, std::sin(elevation), -std::cos(elevation));
+  Environment sky = skyEnvironment(towardsSun, 3.0f);
+  ASSERT_EQ(sky.width, 256);
+  ASSERT_EQ(sky.height, 128);
+  double horizontal = 0.0;
+  auto at = [&](int row, int column) {
+    const float* p = &sky.rgb[(static_cast<size_t>(row) * sky.width + column) * 3];
+    return glm::dvec3(p[0], p[1], p[2]);
+  };
+  for (int row = 0; row < sky.height / 2; ++row) {
+    double polar = (row + 0.5) / sky.height * 3.14159265358979;
+    for (int column = 0; column < sky.width; ++column) {
+      glm::dvec3 c = at(row, column);
+      horizontal += (0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z) * std::cos(polar) * std::sin(polar) *
+                    (2.0 * 3.14159265358979 / sky.width) * (3.14159265358979 / sky.height);
+    }
+  }
+  double sunHorizontal = 3.0 * std::sin(elevation);
+  EXPECT_NEAR(horizontal, 0.2 * sunHorizontal, 1e-4 * sunHorizontal);
+  glm::dvec3 zenith = at(0, 0), awayHorizon = at(sky.height / 2 - 2, 0);  // column 0: azimuth +Z, away from the sun
+  EXPECT_GT(zenith.z / zenith.x, awayHorizon.z / awayHorizon.x);
+  EXPECT_GT(zenith.z, zenith.x);
+  // Round the sun (middle column: azimuth -Z; the sun's row) against the opposite side at the same elevation.
+  int sunRow = static_cast<int>((1.5707963 - elevation) / 3.14159265358979 * sky.height);
+  EXPECT_GT(at(sunRow, sky.width / 2).y, 2.0 * at(sunRow, 0).y);
+  double ground = 0.2 * 1.2 * sunHorizontal / 3.14159265358979;
+  for (int row : {sky.height / 2, sky.height - 1})
+    for (int column : {0, sky.width / 3}) EXPECT_NEAR(at(row, column).y, ground, 1e-6) << row << ", " << column;
+  // A file without light gets the sun and this sky; one that brings its own light neither.
+  Scene unlit = loadGltfFromMemory(test::TriangleFile{}.json().dump(), "triangle.gltf", "");
+  EXPECT_TRUE(unlit.environment.present());
+  EXPECT_FALSE(loadDefaultScene().environment.present());
+}
+
 }  // namespace
 }  // namespace lucent
