@@ -430,35 +430,47 @@ TEST_F(VisibilityTest, ComputeRasterizerClipsCullsAndOverflowsLikeTheHardware) {
   expectAgreement(a);
 }
 
-// An alpha-masked, double-sided sphere of 7,080 small triangles (the mesh of the Khronos TransmissionTest's spheres)
-// in a 16x16 and a 64x64 image: most triangles are smaller than a pixel and take the setup's small-triangle path,
-// with the mask's texture fetch in its loop over the box.
-TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCovers) {
+// An alpha-masked (holes()), double-sided unit sphere of 7,080 small triangles (the mesh of the Khronos
+// TransmissionTest's spheres) 4 m in front of a camera at the origin; `texcoords`: with its longitude and latitude
+// as texture coordinates, as the Khronos model has them (else zero: the mask reads one texel).
+Scene maskedSphere(bool texcoords) {
   test::SceneBuilder b;
   b.scene.images.push_back(holes());
   Material masked;
   masked.baseColor = {0, -1};
   masked.alphaMode = AlphaMode::mask;
   masked.doubleSided = true;
-  int m = b.addMaterial(masked);
+  int m = b.addMaterial(masked);  // the scene's default sampler: trilinear, 8x anisotropic where bounded
   std::vector<std::array<glm::vec3, 3>> triangles;
+  std::vector<std::array<glm::vec2, 3>> uvs;
   const int rings = 60, segments = 59;  // 2 x 60 x 59 = 7,080 triangles
   auto point = [](int ring, int segment) {
     float theta = 3.14159265f * float(ring) / float(rings), phi = 6.2831853f * float(segment) / float(segments);
     return glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi) - 4.0f);
   };
+  auto uv = [](int ring, int segment) {
+    return glm::vec2(float(segment) / float(segments), float(ring) / float(rings));
+  };
   for (int r = 0; r < rings; ++r)
     for (int k = 0; k < segments; ++k) {
       triangles.push_back({point(r, k), point(r + 1, k), point(r + 1, k + 1)});
+      uvs.push_back({uv(r, k), uv(r + 1, k), uv(r + 1, k + 1)});
       triangles.push_back({point(r, k), point(r + 1, k + 1), point(r, k + 1)});
+      uvs.push_back({uv(r, k), uv(r + 1, k + 1), uv(r, k + 1)});
     }
-  b.addTriangles(triangles, m);
+  b.addTriangles(triangles, m, texcoords ? uvs : std::vector<std::array<glm::vec2, 3>>{});
   Camera camera;
   camera.yfov = 0.6f;
   camera.znear = 0.01f;
   camera.zfar = 100.0f;
   b.addCamera(camera, {0, 0, 0}, {0, 0, -1});
-  Scene scene = b.build();
+  return b.build();
+}
+
+// maskedSphere(false) in a 16x16 and a 64x64 image: most triangles are smaller than a pixel and take the setup's
+// small-triangle path, with the mask's texture fetch in its loop over the box.
+TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCovers) {
+  Scene scene = maskedSphere(false);
   for (int size : {16, 64}) {
     SCOPED_TRACE(size);
     Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, size);
@@ -487,7 +499,7 @@ TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCov
   }
 }
 
-// The same sphere with its texture coordinates (longitude, latitude), as the Khronos TransmissionTest's masked
+// maskedSphere(true): the same sphere with its texture coordinates, as the Khronos TransmissionTest's masked
 // spheres have them. On llvmpipe before Mesa 25.1 an anisotropic sampler made the compute rasterizer's alpha test
 // slow and wrong: the driver's filter takes the footprint from the coordinates of neighbouring SIMD lanes (here
 // unrelated triangles), not from the gradients the shader gives, and visits every texel of its box unbounded by the
@@ -495,37 +507,7 @@ TEST_F(VisibilityTest, AnAlphaMaskedMeshOfSmallTrianglesCoversWhatTheHardwareCov
 // are filtered isotropically (platform/gl_info.h), so each fetch reads at most 8 texels and both rasterizers read the
 // mask at the level of detail of the gradients.
 TEST_F(VisibilityTest, ATexturedMaskOnSmallTrianglesReadsTheGradientsLevelOfDetailOnBothRasterizers) {
-  test::SceneBuilder b;
-  b.scene.images.push_back(holes());
-  Material masked;
-  masked.baseColor = {0, -1};
-  masked.alphaMode = AlphaMode::mask;
-  masked.doubleSided = true;
-  int m = b.addMaterial(masked);  // the scene's default sampler: trilinear, 8x anisotropic where bounded
-  std::vector<std::array<glm::vec3, 3>> triangles;
-  std::vector<std::array<glm::vec2, 3>> texcoords;
-  const int rings = 60, segments = 59;
-  auto point = [](int ring, int segment) {
-    float theta = 3.14159265f * float(ring) / float(rings), phi = 6.2831853f * float(segment) / float(segments);
-    return glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi) - 4.0f);
-  };
-  auto uv = [](int ring, int segment) {
-    return glm::vec2(float(segment) / float(segments), float(ring) / float(rings));
-  };
-  for (int r = 0; r < rings; ++r)
-    for (int k = 0; k < segments; ++k) {
-      triangles.push_back({point(r, k), point(r + 1, k), point(r + 1, k + 1)});
-      texcoords.push_back({uv(r, k), uv(r + 1, k), uv(r + 1, k + 1)});
-      triangles.push_back({point(r, k), point(r + 1, k + 1), point(r, k + 1)});
-      texcoords.push_back({uv(r, k), uv(r + 1, k + 1), uv(r, k + 1)});
-    }
-  b.addTriangles(triangles, m, texcoords);
-  Camera camera;
-  camera.yfov = 0.6f;
-  camera.znear = 0.01f;
-  camera.zfar = 100.0f;
-  b.addCamera(camera, {0, 0, 0}, {0, 0, -1});
-  Scene scene = b.build();
+  Scene scene = maskedSphere(true);
   for (int size : {16, 64}) {
     SCOPED_TRACE(size);
     Visibility compute = drawVisibility(scene, VisibilityRasterizer::compute, size);
