@@ -43,6 +43,7 @@ add_library(lucent_engine STATIC
   scene/gltf_loader.cpp
   scene/gltf_schema.cpp
   scene/image_io_common.cpp
+  render/brdf_albedo.cpp
   render/camera.cpp
   render/draw_chunks.cpp
   render/frame_graph.cpp

@@ -12,6 +12,7 @@ set(LUCENT_TEST_DEFINITIONS LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LUCENT_EXE
 # Unit tests: no GL context.
 add_executable(lucent_unit_tests
   unit/camera_controller_test.cpp
+  unit/brdf_albedo_test.cpp
   unit/camera_test.cpp
   unit/draw_chunks_test.cpp
   unit/voxel_bricks_test.cpp

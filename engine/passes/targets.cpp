@@ -85,6 +85,7 @@ void bindIndirectLight(const Frame& frame) {
                     traced ? frame.resources.texture(Res::indirectSpecular).get() : frame.blackTexture);
   glBindSampler(LUCENT_TEX_INDIRECT_DIFFUSE, 0);
   glBindSampler(LUCENT_TEX_INDIRECT_SPECULAR, 0);
+  frame.scene.bindBrdfAlbedo();  // what the BRDF's lobes make of that light
 }
 
 Res sceneDepth(const Frame& frame) { return forwardMsaa(frame) ? Res::forwardDepth : Res::depth; }

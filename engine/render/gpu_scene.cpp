@@ -10,6 +10,7 @@
 #include "core/log.h"
 #include "glsl/shared/bindings.h"
 #include "platform/gl_info.h"
+#include "render/brdf_albedo.h"
 #include "render/draw_chunks.h"
 
 namespace lucent {
@@ -139,6 +140,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   white_ = solidTexture("fallback white", 255, 255, 255);
   flatNormal_ = solidTexture("fallback flat normal", 128, 128, 255);
   uploadEnvironment();
+  uploadBrdfAlbedo();
 
   std::vector<gpu::GpuMaterial> materials;
   for (const Material& m : scene.materials) {
@@ -262,7 +264,7 @@ Bounds GpuScene::setNodeWorld(int node, const glm::mat4& world) {
 }
 
 size_t GpuScene::textureBytes() const {
-  size_t bytes = white_.bytes() + flatNormal_.bytes() + environment_.bytes();
+  size_t bytes = white_.bytes() + flatNormal_.bytes() + environment_.bytes() + brdfAlbedo_.bytes();
   for (const auto& [key, texture] : textures_) bytes += texture.bytes();
   return bytes;
 }
@@ -363,6 +365,22 @@ void GpuScene::uploadEnvironment() {
 void GpuScene::bindEnvironment() const {
   glBindTextureUnit(LUCENT_TEX_ENVIRONMENT, environment_.get());
   glBindSampler(LUCENT_TEX_ENVIRONMENT, environmentSampler_.get());
+}
+
+void GpuScene::uploadBrdfAlbedo() {
+  constexpr int n = LUCENT_BRDF_TABLE_SIZE;
+  brdfAlbedo_ = gl::Texture("BRDF albedo table", {GL_TEXTURE_2D, GL_RGBA16F, n, n, 1, 1});
+  glTextureSubImage2D(brdfAlbedo_.get(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, brdfAlbedoTable().data());
+  brdfAlbedoSampler_ = gl::Sampler("BRDF albedo sampler");
+  brdfAlbedoSampler_.set(GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  brdfAlbedoSampler_.set(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  brdfAlbedoSampler_.set(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  brdfAlbedoSampler_.set(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void GpuScene::bindBrdfAlbedo() const {
+  glBindTextureUnit(LUCENT_TEX_BRDF_ALBEDO, brdfAlbedo_.get());
+  glBindSampler(LUCENT_TEX_BRDF_ALBEDO, brdfAlbedoSampler_.get());
 }
 
 void GpuScene::bindMaterial(int material) const {

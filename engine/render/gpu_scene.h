@@ -73,6 +73,9 @@ class GpuScene {
   // The environment map (mipmapped; a 1x1 black texture when the scene has none) on LUCENT_TEX_ENVIRONMENT.
   void bindEnvironment() const;
   size_t environmentBytes() const { return environment_.bytes(); }
+  // The BRDF's directional albedo table (render/brdf_albedo.h) on LUCENT_TEX_BRDF_ALBEDO, for the passes that compose
+  // cone-traced light.
+  void bindBrdfAlbedo() const;
   // Draws every draw item with `program` (bound here, with the scene's vertex array), binding each material's
   // textures and setting LUCENT_LOC_DRAW_INDEX. cullBackFaces: cull single-sided materials' back faces (double-sided
   // ones never are). skip: draws for which it returns true are left out. Returns the number of draws issued.
@@ -90,6 +93,7 @@ class GpuScene {
  private:
   GLuint texture(int image, bool srgb);
   void uploadEnvironment();
+  void uploadBrdfAlbedo();
 
   const Scene& scene_;
   gl::Buffer vertexBuffer_, indexBuffer_, colorBuffer_, drawBuffer_, materialBuffer_;
@@ -98,6 +102,8 @@ class GpuScene {
   gl::Texture white_, flatNormal_;
   gl::Texture environment_;
   gl::Sampler environmentSampler_;
+  gl::Texture brdfAlbedo_;
+  gl::Sampler brdfAlbedoSampler_;
   std::vector<gl::Sampler> samplers_;
   gl::Sampler defaultSampler_;
   std::vector<MaterialTextures> materialTextures_;

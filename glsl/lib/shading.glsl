@@ -14,13 +14,17 @@ vec3 shadeLight(uint i, vec3 position, vec3 N, vec3 V, vec3 baseColor, float met
   return evaluateBrdfCosine(N, V, s.L, baseColor, metallic, roughness) * s.irradiance * visible;
 }
 
-// Cone-traced indirect light: diffuse irradiance / pi (indirectD.rgb, AO in .a) times the diffuse albedo, specular
-// radiance times the Fresnel of the view angle; the material's occlusion and (optionally) cone AO scale both.
-vec3 composeIndirect(vec4 indirectD, vec3 indirectS, vec3 N, vec3 V, vec3 baseColor, float metallic, float occlusion) {
-  vec3 f0 = mix(vec3(0.04), baseColor, metallic);
-  vec3 F = fresnelSchlick(f0, max(dot(N, V), 0.0));
+// Cone-traced indirect light: diffuse irradiance / pi (indirectD.rgb, AO in .a) and specular radiance, each times
+// its lobe's directional albedo (shared/brdf.h: Schlick's F at N.V instead counts the grazing Fresnel peak of a
+// mirror for rough surfaces too, and takes it from the diffuse lobe); the material's occlusion and (optionally) cone
+// AO scale both.
+vec3 composeIndirect(vec4 indirectD, vec3 indirectS, vec3 N, vec3 V, vec3 baseColor, float metallic, float roughness,
+                     float occlusion) {
+  vec3 f0 = specularF0(baseColor, metallic);
+  vec3 terms = brdfAlbedoTerms(max(dot(N, V), 0.0), roughness);
   float visibility = occlusion * (1.0 - frame.indirect.y * indirectD.a);
-  return ((1.0 - F) * (1.0 - metallic) * baseColor * indirectD.rgb + F * indirectS) * visibility * frame.indirect.z;
+  return (diffuseAlbedo(baseColor, metallic, f0, terms) * indirectD.rgb + specularAlbedo(f0, terms) * indirectS) *
+         visibility * frame.indirect.z;
 }
 
 // Light-count heat map: black 0, blue .. green .. red up to `scale` (frame.counts.w: one round's or one list's

@@ -76,7 +76,8 @@ void main() {
     terms.indirectD = traceDiffuseCones(position, m.N);
     terms.indirectS = traceSpecularCone(position, m.N, V, m.roughness);
   }
-  terms.indirect = composeIndirect(terms.indirectD, terms.indirectS, m.N, V, m.baseColor.rgb, m.metallic, m.occlusion);
+  terms.indirect =
+      composeIndirect(terms.indirectD, terms.indirectS, m.N, V, m.baseColor.rgb, m.metallic, m.roughness, m.occlusion);
   radiance += terms.indirect;
 #endif
   terms.baseColor = m.baseColor.rgb;

@@ -206,7 +206,7 @@ void main() {
   if (frame.indirect.x > 0.0) {
     terms.indirectD = texelFetch(indirectDiffuseTexture, pixel, 0);
     terms.indirectS = texelFetch(indirectSpecularTexture, pixel, 0).rgb;
-    terms.indirect = composeIndirect(terms.indirectD, terms.indirectS, N, V, albedoOcclusion.rgb, metallic,
+    terms.indirect = composeIndirect(terms.indirectD, terms.indirectS, N, V, albedoOcclusion.rgb, metallic, roughness,
                                      albedoOcclusion.a);
     radiance += terms.indirect;
   }

@@ -51,4 +51,19 @@ LUCENT_FUNCTION vec3 evaluateBrdfCosine(vec3 N, vec3 V, vec3 L, vec3 baseColor, 
   return (diffuse + specular) * NdotL;
 }
 
+// The BRDF's directional albedo: what it reflects toward V of light arriving evenly over the hemisphere, per lobe,
+// as three terms of NdotV and roughness (engine/render/brdf_albedo.cpp integrates them from the functions above;
+// lib/brdf.glsl reads them from a table of LUCENT_BRDF_TABLE_SIZE^2 texels, NdotV = i / (N - 1) along x, roughness
+// = j / (N - 1) along y). With Fc = (1 - V.H)^5, so that Schlick's F = f0 (1 - Fc) + Fc:
+// x = integral of D Vis (1 - Fc) cos, y = integral of D Vis Fc cos (the specular lobe reflects f0 x + y),
+// z = integral of (1 - Fc) cos / pi (the diffuse lobe reflects (1 - f0) z (1 - metallic) baseColor).
+// Cone-traced light is one radiance per cone, so these, not F at N.V, are what the lobes make of it.
+#define LUCENT_BRDF_TABLE_SIZE 32
+
+LUCENT_FUNCTION vec3 specularAlbedo(vec3 f0, vec3 terms) { return f0 * terms.x + vec3(terms.y); }
+
+LUCENT_FUNCTION vec3 diffuseAlbedo(vec3 baseColor, float metallic, vec3 f0, vec3 terms) {
+  return (vec3(1.0f) - f0) * (terms.z * (1.0f - metallic)) * baseColor;
+}
+
 LUCENT_END_SHARED

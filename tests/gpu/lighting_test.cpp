@@ -8,6 +8,7 @@
 
 #include "gpu_test.h"
 #include "reference/path_tracer.h"
+#include "render/brdf_albedo.h"
 #include "render/renderer.h"
 #include "scene/environment.h"
 #include "scene/gltf_loader.h"
@@ -417,12 +418,12 @@ Environment twoToneEnvironment(glm::vec3 top, glm::vec3 bottom) {
 
 // A white Lambert floor (albedo 0.5) 6 x 4 m at y = -1 in front of a camera at the origin looking along -Z: the
 // image's lower part sees the floor, its upper part the sky.
-Scene environmentFloorScene() {
+Scene environmentFloorScene(float roughness = 1.0f) {
   test::SceneBuilder b;
   Material white;
   white.baseColorFactor = {0.5f, 0.5f, 0.5f, 1.0f};
   white.metallic = 0.0f;
-  white.roughness = 1.0f;
+  white.roughness = roughness;
   b.addQuad({0, -1, -4}, {0, 0, 2}, {3, 0, 0}, b.addMaterial(white));  // faces +Y
   Camera camera;
   camera.yfov = 1.2f;
@@ -501,10 +502,13 @@ TEST_F(LightingTest, TheReferenceSeesTheEnvironmentAlongEveryRayThatLeaves) {
   EXPECT_GT(floor, 5);
 }
 
-// The cone tracer against that answer: the floor's diffuse cones that leave the volume read the map at their
-// footprint's mip level, whose texels near the horizon blend in the dark ground (a wide cone's level of a 64 x 32
-// map is a few texels high), so the floor reads 9 % under albedo x T on llvmpipe (0.409 / 0.410 against 0.45),
-// bounded here at 12 % and never above it. Sky pixels show the map along their ray, deferred and forward.
+// The cone tracer against that answer, for the glTF BRDF the raster shades with: T times the floor's directional
+// albedo at each row's view angle (brdfAlbedoTerms; roughness 1, base colour 0.5). The floor's cones that leave the
+// volume read the map at their footprint's mip level, whose texels near the horizon blend in the dark ground (a
+// wide cone's level of a 64 x 32 map is a few texels high), and see a little of the floor's own voxels, so the
+// floor reads 16 % under it on llvmpipe (0.381 / 0.379 against 0.4545; with Schlick's F at N.V weighting the cones'
+// light, 10 % under: that over-weighting hid part of the cones' loss), bounded here at 20 % and never above it. Sky
+// pixels show the map along their ray, deferred and forward.
 TEST_F(LightingTest, ConesThatLeaveTheVolumeSeeTheEnvironmentAndSkyPixelsShowIt) {
   Scene scene = environmentFloorScene();
   const glm::vec3 top(0.8f, 0.9f, 1.0f), bottom(0.1f, 0.05f, 0.02f);
@@ -517,7 +521,7 @@ TEST_F(LightingTest, ConesThatLeaveTheVolumeSeeTheEnvironmentAndSkyPixelsShowIt)
     Renderer renderer(scene, settings);
     renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
     ImageRGBA32F image = renderer.readHdr();
-    double floorSum = 0.0;
+    double floorSum = 0.0, wantSum = 0.0;
     int floorPixels = 0;
     for (int row = 0; row < kSize; ++row) {
       double elevation = rowElevation(row, kSize);
@@ -526,15 +530,75 @@ TEST_F(LightingTest, ConesThatLeaveTheVolumeSeeTheEnvironmentAndSkyPixelsShowIt)
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], top[c], top[c] * 2e-3) << "row " << row;
       }
       if (elevation < -0.22 && elevation > -0.42) {
+        glm::vec3 terms = brdfAlbedoTerms(static_cast<float>(std::sin(-elevation)), 1.0f, 64), f0(0.04f);
         floorSum += p[1];
+        wantSum += top.y * (gpu::diffuseAlbedo(glm::vec3(0.5f), 0.0f, f0, terms) + gpu::specularAlbedo(f0, terms)).y;
         ++floorPixels;
       }
     }
     ASSERT_GT(floorPixels, 5);
-    double floor = floorSum / floorPixels, want = 0.5 * top.y;
-    EXPECT_GT(floor, 0.88 * want);
+    double floor = floorSum / floorPixels, want = wantSum / floorPixels;
+    EXPECT_GT(floor, 0.80 * want);
     EXPECT_LT(floor, 1.001 * want);
   }
+}
+
+// Cone-traced light through the BRDF's lobes (lib/shading.glsl composeIndirect): a floor of roughness 0.5 and base
+// colour 0.5 under a uniform sky T, seen from 6 m (N.V 0.17) to 2 m (0.45) down the image's middle column.
+// (1) The composed indirect light is the traced diffuse and specular light weighted by the lobes' directional albedo
+// at the pixel's N.V (brdfAlbedoTerms at 64^2 directions here, not the table the GPU interpolates): within 1 %, the
+// table's bilinear interpolation and the views' half floats. Schlick's F at N.V instead weighs it 15 % higher at
+// N.V 0.18, 1.5 % at 0.4. (2) The reference tracer's floor, whose upper hemisphere is all sky, reflects T times that
+// albedo (within 1.5 %: its noise over 16 columns). The cone tracer reads 9-11 % under it at every row, bounded here
+// at 14 % below and 2 % above: the open floor's cones see its own voxels (docs/ACCURACY.md, "Known limits"). F at
+// N.V read from 3.5 % over it at the far rows to 9 % under at the near ones, an error that follows the view angle.
+TEST_F(LightingTest, ConeTracedLightIsReflectedByTheLobesDirectionalAlbedo) {
+  const float roughness = 0.5f;
+  const glm::vec3 sky(0.8f, 0.9f, 1.0f);
+  Scene scene = environmentFloorScene(roughness);
+  setEnvironment(scene, twoToneEnvironment(sky, sky));
+  auto view = [&](const char* debugView) {
+    Settings settings;
+    settings.voxel.resolution = 32;
+    applySetting(settings, std::string("render.debugView=") + debugView);
+    Renderer renderer(scene, settings);
+    renderer.render(sceneCamera(scene, 0, 1.0f), kSize, kSize);
+    return renderer.readHdr();
+  };
+  ImageRGBA32F final = view("final"), indirect = view("indirect"), diffuse = view("indirect-diffuse"),
+               specular = view("indirect-specular");
+  PathTracer tracer(scene);
+  ReferenceOptions o;
+  o.width = o.height = kSize;
+  o.samplesPerPixel = 256;
+  o.jitter = false;
+  ReferenceResult reference = tracer.render(sceneCamera(scene, 0, 1.0f), o);
+  const int column = kSize / 2, band = 8;  // the reference's noise averaged over the columns column +- band
+  int rows = 0;
+  for (int row = 0; row < kSize; ++row) {
+    // The pixel centre's ray (the camera's yfov 1.2, square image) and its N.V with the floor's normal +Y.
+    double x = (2.0 * (column + 0.5) / kSize - 1.0) * std::tan(0.6),
+           y = (1.0 - 2.0 * (row + 0.5) / kSize) * std::tan(0.6);
+    double NdotV = -y / std::sqrt(x * x + y * y + 1.0);
+    if (y >= 0.0 || -1.0 / y > 5.8 || -1.0 / y < 2.2) continue;  // the floor, 6 m to 2 m away, off its edges
+    ++rows;
+    SCOPED_TRACE(testing::Message() << "row " << row << ", N.V " << NdotV);
+    size_t p = (static_cast<size_t>(row) * kSize + column) * 4;
+    glm::vec3 terms = brdfAlbedoTerms(static_cast<float>(NdotV), roughness, 64);
+    glm::vec3 f0(0.04f);
+    glm::vec3 diffuseWeight = gpu::diffuseAlbedo(glm::vec3(0.5f), 0.0f, f0, terms);
+    glm::vec3 specularWeight = gpu::specularAlbedo(f0, terms);
+    double albedo = diffuseWeight.y + specularWeight.y;
+    double composed = diffuseWeight.y * diffuse.pixels[p + 1] + specularWeight.y * specular.pixels[p + 1];
+    EXPECT_NEAR(indirect.pixels[p + 1], composed, 0.01 * composed);
+    double want = 0.0;
+    for (int c = column - band; c < column + band; ++c)
+      want += reference.image.pixels[(static_cast<size_t>(row) * kSize + c) * 4 + 1] / (2 * band);
+    EXPECT_NEAR(want, albedo * sky.y, 0.015 * want);
+    EXPECT_GT(final.pixels[p + 1], 0.86 * want);
+    EXPECT_LT(final.pixels[p + 1], 1.02 * want);
+  }
+  EXPECT_GT(rows, 5);
 }
 
 }  // namespace
