@@ -117,7 +117,11 @@ TEST_F(VoxelBricksTest, ANodeMovingIntoEmptyBricksGetsThemAndTheImageFollowsTheD
   // A room with a dynamic block in one corner. The block moves into bricks nothing occupied: a small move that fits
   // the room a scene with dynamic nodes gets in its pool (a quarter more: bricks appended, a partial voxelization),
   // then grows to 1.4 m across in the room's middle, which outgrows it (the pool laid out again, a full
-  // voxelization). After each, the image equals a dense renderer's that saw the same moves.
+  // voxelization). After each, the image equals a dense renderer's that saw the same moves: bit for bit but for a
+  // few values one half-float step apart after the growth. Those come from the specular cones: five values of the
+  // indirect-specular view differ by one step at 4e-4 (the pool's texel coordinates are not the dense volume's, and
+  // the filter's weights round from them), which weighting that light by Schlick's F at N.V hid in the final image
+  // and its directional albedo now shows in one value (5.17368e-05 against 5.17964e-05).
   test::SceneBuilder b;
   Material grey, red;
   grey.metallic = red.metallic = 0.0f;
@@ -169,9 +173,15 @@ TEST_F(VoxelBricksTest, ANodeMovingIntoEmptyBricksGetsThemAndTheImageFollowsTheD
     }
     Rendered a = finish(dense), c = finish(bricks);
     EXPECT_EQ(c.unbricked, 0u);
-    size_t differ = 0;
-    for (size_t i = 0; i < a.image.pixels.size(); ++i) differ += a.image.pixels[i] != c.image.pixels[i];
-    EXPECT_EQ(differ, 0u);
+    size_t differ = 0, apart = 0;
+    for (size_t i = 0; i < a.image.pixels.size(); ++i) {
+      float x = a.image.pixels[i], y = c.image.pixels[i];
+      differ += x != y;
+      // One step of the HDR target's half floats: 2^-10 relative, 2^-24 among the subnormals.
+      apart += std::abs(x - y) > std::max(std::abs(x), std::abs(y)) * 0x1p-10f + 0x1p-24f;
+    }
+    EXPECT_EQ(apart, 0u);
+    EXPECT_LE(differ, 4u) << "of " << a.image.pixels.size();
   }
 }
 

@@ -698,7 +698,9 @@ TEST_F(VoxelTest, TwoRoomAssetIsBlackWithThinWallsAndSceneBounds) {
   EXPECT_EQ(render({"voxel.bounces=2"}).max(0), 0.0f);
   EXPECT_EQ(render({"render.shading=forward"}).max(0), 0.0f);
   Readback withoutBounds = render({"cone.sceneBounds=false"});
-  EXPECT_GT(withoutBounds.mean(0), 0.005);  // the leak this guards against is there without it
+  // The leak this guards against is there without it: mean 0.0047 here (128x72, the cones' light weighted by the
+  // BRDF's directional albedo; 0.0107 at 160x90 when Schlick's F at N.V weighted it), exactly 0 with it.
+  EXPECT_GT(withoutBounds.mean(0), 0.002);
 }
 
 TEST_F(VoxelTest, ThinWallsKeepTheClosedBoxAndTheEmissiveFurnace) {
