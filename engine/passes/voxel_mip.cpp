@@ -75,6 +75,11 @@ void VoxelMipBuilder::buildBase(Frame& frame, const gl::Program& base) const {
   buildLevels(frame);
 }
 
+void VoxelMipBuilder::bindNormals(Frame& frame) {
+  glBindTextureUnit(LUCENT_TEX_VOXEL_NORMAL_SOURCE, frame.resources.texture(Res::voxelNormal).get());
+  glBindSampler(LUCENT_TEX_VOXEL_NORMAL_SOURCE, 0);
+}
+
 void VoxelMipBuilder::buildFromEmission(Frame& frame) const {
   const FrameResources& r = frame.resources;
   glBindTextureUnit(LUCENT_TEX_VOXEL_EMISSION_SOURCE, r.texture(Res::voxelEmission).get());
@@ -82,6 +87,7 @@ void VoxelMipBuilder::buildFromEmission(Frame& frame) const {
   glBindSampler(LUCENT_TEX_VOXEL_EMISSION_SOURCE, 0);
   glBindSampler(LUCENT_TEX_VOXEL_ALBEDO_SOURCE, 0);
   bindVoxelBricks(frame);
+  bindNormals(frame);
   buildBase(frame, inBricks(frame) ? emissionBaseBricks_ : emissionBase_);
 }
 
@@ -101,6 +107,7 @@ void VoxelMipBuilder::build(Frame& frame) const {
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   }
   glBindTextureUnit(LUCENT_TEX_VOXEL_SOURCE, r.texture(traceRadiance(frame.settings)).get());
+  bindNormals(frame);
   buildBase(frame, inBricks(frame) ? baseBricks_ : base_);
 }
 
@@ -184,6 +191,7 @@ void readVoxelDirectional(PassBuilder& b, const Frame& frame) {
 
 void VoxelMipPass::declare(PassBuilder& b, const Frame& frame) const {
   b.read(Res::voxelRadiance);
+  b.read(Res::voxelNormal);  // the first level sees each voxel's light from its lit side only
   declareVoxelMipOutputs(b, frame, true);
   b.setting(frame.settings.voxel.mipFilter);
 }

@@ -18,6 +18,7 @@ class VoxelMipBuilder {
   void buildFromEmission(Frame& frame) const;
 
  private:
+  static void bindNormals(Frame& frame);
   void buildBase(Frame& frame, const gl::Program& base) const;
   void buildLevels(Frame& frame) const;
   gl::Program filter_, base_, level_, emissionBase_, fromPool_, baseBricks_, emissionBaseBricks_;

@@ -291,8 +291,10 @@ vec4 traceCone(vec3 apex, vec3 direction, float tanHalfAngle, float maxDistance,
     // only blurred into coarse texels (both sides of a wall in one), so it keeps its opacity but brings no light.
     if (any(lessThan(uvw, voxel.sceneMin.xyz)) || any(greaterThan(uvw, voxel.sceneMax.xyz))) s.rgb = vec3(0.0);
     if (s.a > 0.0) {
-      // A sample stands for a slab one diameter thick; the step covers stepFactor of that.
-      float corrected = 1.0 - pow(max(1.0 - s.a, 0.0), stepFactor);
+      // A sample stands for a slab one diameter thick; the step covers stepFactor of that. The sample where the axis
+      // leaves the volume stands for the boundary texel the cone crossed whole: its whole opacity (a step's share let
+      // finer steps pass more of a wall on the boundary, so cone.stepFactor did not converge: docs/ACCURACY.md).
+      float corrected = 1.0 - pow(max(1.0 - s.a, 0.0), leaving ? 1.0 : stepFactor);
       s.rgb *= corrected / s.a;
       s.a = corrected;
       color += (1.0 - alpha) * s.rgb;

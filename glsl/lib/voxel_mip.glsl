@@ -5,6 +5,13 @@
 
 vec4 compositeFrontToBack(vec4 front, vec4 back) { return front + (1.0 - front.a) * back; }
 
+// The travel vector of direction index `direction`.
+vec3 directionVector(int direction) {
+  vec3 d = vec3(0.0);
+  d[direction / 2] = (direction & 1) == 1 ? -1.0 : 1.0;
+  return d;
+}
+
 // children[i] with i = x + 2 y + 4 z.
 vec4 integrateChildren(vec4 children[8], int direction) {
   int axis = direction / 2;

@@ -1,6 +1,7 @@
 #version 450 core
 // Anisotropic mipmaps, first level: each texel of the six half-resolution directional volumes integrates its 2x2x2
-// children of the (isotropic) full-resolution radiance volume along its direction. One dispatch writes all six:
+// children of the (isotropic) full-resolution radiance volume along its direction, each child as seen from that
+// direction (facing, below). One dispatch writes all six:
 // the whole volumes, or with voxel.storage = bricks the cells of level 0's brick pools (lib/voxel_directional.glsl).
 // LUCENT_MIP_EMISSION: the children are the voxels' emission alone (opaque where occupied), for the fixed-bounce
 // mode's first gather, which gives emitted light its bounce off the first surface (passes/voxel_bounce.h).
@@ -22,6 +23,28 @@ vec4 child(ivec3 v) {
 layout(binding = LUCENT_TEX_VOXEL_SOURCE) uniform sampler3D source;
 vec4 child(ivec3 v) { return fetchTracedRadiance(source, v); }
 #endif
+layout(binding = LUCENT_TEX_VOXEL_NORMAL_SOURCE) uniform usampler3D normalSource;
+
+// The stored normal of voxel v; zero where it is empty (no write counted), as in an empty brick, so that the blur of
+// voxel.mipFilter, which reaches into empty voxels, is seen from every side in both storages.
+vec3 childNormal(ivec3 v) {
+  ivec3 at = voxelAddress(v);
+  uint bits = at.x < 0 ? 0u : texelFetch(normalSource, at, 0).r;
+  return voxelOccupied(bits) ? voxelColor(bits) * 2.0 - 1.0 : vec3(0.0);
+}
+
+// How much of a voxel a cone travelling along `d` sees. A surface reflects and emits from the side its normal faces
+// and, in the reference, a cone leaving it never meets it again; from behind a voxel is therefore neither lit nor
+// opaque: the cones that leave a surface do not see its own voxels (which occluded them, the open plane's AO, and lit
+// them with their own light, a quarter of what a voxel gathered in the furnace) and a wall's lit outer face is not
+// seen from inside. Full from edge-on, none from 30 degrees behind. n: the voxel's stored normal; shorter than 0.25
+// where opposite faces share the voxel, which is seen both ways (as inject_shade.comp lights it from both sides).
+float facing(vec3 n, vec3 d) {
+  float len = length(n);
+  if (len < 0.25) return 1.0;
+  return clamp(1.0 + 2.0 * dot(n / len, -d), 0.0, 1.0);
+}
+
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 0, rgba16f) uniform writeonly image3D outPX;
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 1, rgba16f) uniform writeonly image3D outNX;
 layout(binding = LUCENT_IMG_VOXEL_MIP_OUT + 2, rgba16f) uniform writeonly image3D outPY;
@@ -57,11 +80,22 @@ void main() {
   if (any(greaterThanEqual(p, imageSize(outPX)))) return;
 #endif
   vec4 children[8];
-  for (int i = 0; i < 8; ++i) children[i] = child(2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2));
-  imageStore(outPX, at, integrateChildren(children, 0));
-  imageStore(outNX, at, integrateChildren(children, 1));
-  imageStore(outPY, at, integrateChildren(children, 2));
-  imageStore(outNY, at, integrateChildren(children, 3));
-  imageStore(outPZ, at, integrateChildren(children, 4));
-  imageStore(outNZ, at, integrateChildren(children, 5));
+  vec3 normals[8];
+  for (int i = 0; i < 8; ++i) {
+    ivec3 v = 2 * p + ivec3(i & 1, (i >> 1) & 1, i >> 2);
+    children[i] = child(v);
+    normals[i] = childNormal(v);
+  }
+  vec4 out6[6];
+  for (int d = 0; d < 6; ++d) {
+    vec4 seen[8];
+    for (int i = 0; i < 8; ++i) seen[i] = children[i] * facing(normals[i], directionVector(d));
+    out6[d] = integrateChildren(seen, d);
+  }
+  imageStore(outPX, at, out6[0]);
+  imageStore(outNX, at, out6[1]);
+  imageStore(outPY, at, out6[2]);
+  imageStore(outNY, at, out6[3]);
+  imageStore(outPZ, at, out6[4]);
+  imageStore(outNZ, at, out6[5]);
 }

@@ -69,7 +69,8 @@
 #define LUCENT_TEX_VOXEL_DIRECTIONAL_POOL 29
 #define LUCENT_TEX_VOXEL_DIRECTIONAL_BRICKS 35
 #define LUCENT_TEX_ENVIRONMENT 36  // Scene::environment (equirectangular, mipmapped; shared/environment.h)
-#define LUCENT_TEX_BRDF_ALBEDO 37  // the BRDF's directional albedo terms (shared/brdf.h, render/brdf_albedo.h)
+#define LUCENT_TEX_BRDF_ALBEDO 37
+#define LUCENT_TEX_VOXEL_NORMAL_SOURCE 38  // the BRDF's directional albedo terms (shared/brdf.h, render/brdf_albedo.h)
 
 // Image units
 #define LUCENT_IMG_HDR 0

@@ -43,12 +43,8 @@ double luminance(const ImageRGBA32F& image, size_t pixel) {
 }
 
 // Measured at 96x54 on llvmpipe (bias, HDR-FLIP): the bounds leave a point or two of bias and 0.03 of HDR-FLIP.
-// The Cornell box reads -8.3 % / 0.193 since cone-traced light is weighted by the BRDF's directional albedo instead
-// of Schlick's F at N.V (lib/shading.glsl composeIndirect; it read -2.7 % / 0.264 before): that F over-weighted
-// the specular cone at grazing views by up to 15 % and hid as much of the cones' own loss, so its bias bound moved
-// down with it and its HDR-FLIP bound down from 0.30.
 const std::vector<AccuracyCase> kCases = {
-    {"cornell_box", -0.10, 0.05, 0.23, {}},
+    {"cornell_box", -0.05, 0.05, 0.24, {}},
     {"furnace_box", -0.03, 0.03, 0.04, {}},
     {"sunlit_courtyard", -0.05, 0.05, 0.31, {}},
     {"glossy_floor_cubes", -0.05, 0.05, 0.56, {{"glossy_floor", 0.53, 0.8}, {"white", 1.2, 1.75}}},

@@ -255,6 +255,21 @@ Texels cpuIntegrate(const Texels& children, int childSize, int direction) {
   return out;
 }
 
+// How much of a voxel with stored normal bits `normal` (RGBA8: xyz * 0.5 + 0.5, write count in alpha) the first
+// directional level shows to a cone travelling along axis direction `direction` (+X, -X, +Y, -Y, +Z, -Z): all of it
+// from the side the normal faces and edge-on, none from 30 degrees behind, linear between; all of it where the voxel
+// is empty or its normal is shorter than 0.25 (opposite faces in one voxel).
+float cpuFacing(uint32_t normal, int direction) {
+  if ((normal >> 24) == 0u) return 1.0f;
+  glm::vec3 n(static_cast<float>(normal & 255u), static_cast<float>((normal >> 8) & 255u),
+              static_cast<float>((normal >> 16) & 255u));
+  n = n / 255.0f * 2.0f - 1.0f;
+  float length = glm::length(n);
+  if (length < 0.25f) return 1.0f;
+  float towardsCone = -(n[direction / 2] / length) * (direction % 2 == 1 ? -1.0f : 1.0f);
+  return std::clamp(1.0f + 2.0f * towardsCone, 0.0f, 1.0f);
+}
+
 TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
   test::SceneBuilder b;
   Scene scene = b.build();
@@ -270,24 +285,38 @@ TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
     float a = r < 0.4f ? 0.0f : r < 0.7f ? 1.0f : unit(random);
     t = glm::vec4(unit(random) * 4.0f * a, unit(random) * 4.0f * a, unit(random) * 4.0f * a, a);
   }
+  // Random stored normals: any direction, a fifth of them short (two-sided), a tenth of the voxels empty.
+  std::vector<uint32_t> normals(base.size());
+  for (uint32_t& n : normals) {
+    glm::vec3 v(unit(random) * 2.0f - 1.0f, unit(random) * 2.0f - 1.0f, unit(random) * 2.0f - 1.0f);
+    if (unit(random) < 0.2f) v *= 0.1f;
+    auto channel = [](float c) { return static_cast<uint32_t>(std::lround((c * 0.5f + 0.5f) * 255.0f)); };
+    uint32_t count = unit(random) < 0.1f ? 0u : 1u;
+    n = channel(v.x) | channel(v.y) << 8 | channel(v.z) << 16 | count << 24;
+  }
   // A graph of two passes: one that creates the radiance volume and uploads `base`, then the mip pass.
   struct UploadRadiance final : Pass {
     Texels* texels = nullptr;
+    std::vector<uint32_t>* normals = nullptr;
     const char* name() const override { return "upload radiance"; }
     bool enabled(const Frame&) const override { return true; }
     void declare(PassBuilder& b, const Frame&) const override {
       b.create(Res::voxelRadiance, texture3D("test radiance", GL_RGBA16F, 32));
+      b.create(Res::voxelNormal, texture3D("test normals", GL_R32UI, 32));
     }
     void execute(Frame& frame) override {
       // Round to half floats first, as the GPU stores them, so the CPU integrates the same inputs.
       GLuint radiance = frame.resources.texture(Res::voxelRadiance).get();
       glTextureSubImage3D(radiance, 0, 0, 0, 0, 32, 32, 32, GL_RGBA, GL_FLOAT, texels->data());
       glGetTextureImage(radiance, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(texels->size() * 16), texels->data());
+      glTextureSubImage3D(frame.resources.texture(Res::voxelNormal).get(), 0, 0, 0, 0, 32, 32, 32, GL_RED_INTEGER,
+                          GL_UNSIGNED_INT, normals->data());
     }
     std::vector<gl::ProgramDesc> programs() const override { return {}; }
   };
   auto upload = std::make_unique<UploadRadiance>();
   upload->texels = &base;
+  upload->normals = &normals;
   FrameGraph graph;
   graph.add(std::move(upload));
   graph.add(std::make_unique<VoxelMipPass>());
@@ -300,7 +329,9 @@ TEST_F(VoxelTest, AnisotropicMipsMatchCpuIntegration) {
   ASSERT_EQ(graph.ranLastFrame(), (std::vector<std::string>{"upload radiance", "voxel mipmaps"}));
 
   for (int d = 0; d < 6; ++d) {
+    // The first level sees each voxel as it faces the direction; the levels above integrate the level below.
     Texels level = base;
+    for (size_t i = 0; i < level.size(); ++i) level[i] *= cpuFacing(normals[i], d);
     int size = 32;
     for (int l = 0; l < volume.directionalLevels; ++l) {
       level = cpuIntegrate(level, size, d);
