@@ -66,13 +66,15 @@ std::vector<int> Renderer::readMaterials() const {
   std::vector<uint32_t> words = readVisibility();
   if (words.empty()) return {};
   std::vector<int> materials(words.size(), -1);
-  const std::vector<DrawItem>& draws = gpuScene_.draws();
+  // The visibility buffer holds the draw's index in the draws buffer; draws() is sorted by material.
+  std::vector<int> materialOfDraw(gpuScene_.draws().size(), -1);
+  for (const DrawItem& d : gpuScene_.draws()) materialOfDraw[d.drawIndex] = d.material;
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
       uint32_t word = words[static_cast<size_t>(height_ - 1 - y) * static_cast<size_t>(width_) + x];
       uint32_t draw = primitiveBits_ > 0 ? word >> primitiveBits_ : word;  // draw index + 1; 0: nothing drawn
-      if (draw == 0 || draw > draws.size()) continue;
-      materials[static_cast<size_t>(y) * static_cast<size_t>(width_) + x] = draws[draw - 1].material;
+      if (draw == 0 || draw > materialOfDraw.size()) continue;
+      materials[static_cast<size_t>(y) * static_cast<size_t>(width_) + x] = materialOfDraw[draw - 1];
     }
   return materials;
 }

@@ -7,9 +7,12 @@
 //     listed as not there yet, which must stay within their own stated range;
 //   - HDR-FLIP no worse than the stated bound.
 // The bounds are today's errors with a margin for drivers (llvmpipe's rounding of half floats and atomics' order),
-// not the targets: docs/ACCURACY.md has the targets and where each scene stands. Not there yet: the glossy floor's
-// floor (58 % of the reference: its mirror cone is too dark) and white cubes (167 %), whose errors cancel in the
-// image's mean, and the open-plane dome's ground (53 %: its cones see their own plane, the whole image 26 % dark).
+// not the targets: docs/ACCURACY.md has the targets and where each scene stands. Not there yet: the Cornell box's red
+// wall (126 %: the rooms' first bounce is too bright), the glossy floor's floor (55 % of the reference: its mirror
+// cone is too dark) and white cubes (175 %), whose errors cancel in the image's mean, and the open-plane dome's ground
+// (61 %: cones pass through its shell, the whole image 22 % dark). (Until the masks followed the visibility buffer's
+// draw index to its draw, Renderer::readMaterials named the Cornell box's materials wrongly: its red wall read
+// 169 % before cause 0 of docs/ACCURACY.md was fixed, unchecked.)
 #include <cmath>
 #include <map>
 
@@ -44,11 +47,11 @@ double luminance(const ImageRGBA32F& image, size_t pixel) {
 
 // Measured at 96x54 on llvmpipe (bias, HDR-FLIP): the bounds leave a point or two of bias and 0.03 of HDR-FLIP.
 const std::vector<AccuracyCase> kCases = {
-    {"cornell_box", -0.05, 0.05, 0.24, {}},
+    {"cornell_box", -0.05, 0.05, 0.24, {{"red", 1.1, 1.35}}},
     {"furnace_box", -0.03, 0.03, 0.04, {}},
     {"sunlit_courtyard", -0.05, 0.05, 0.31, {}},
     {"glossy_floor_cubes", -0.05, 0.05, 0.56, {{"glossy_floor", 0.53, 0.8}, {"white", 1.2, 1.75}}},
-    {"open_plane_dome", -0.30, -0.20, 0.30, {{"ground", 0.48, 0.8}}},
+    {"open_plane_dome", -0.25, -0.18, 0.24, {{"ground", 0.55, 0.8}}},
 };
 
 class DefaultsAgainstReference : public AccuracyTest, public ::testing::WithParamInterface<AccuracyCase> {};
