@@ -551,7 +551,7 @@ TEST_F(VoxelTest, FeedbackConvergesToEveryBounceOfTheFurnace) {
   // With feedback (the default) the emitted light bounces until it converges: L / (1 - a), 2 L for a = 1/2. Every
   // gather loses what the one-bounce furnace above loses (its walls lie on the volume's boundary, where cones that
   // leave with some transmittance left see the black sky: 2-4 % low), and the loss compounds over the bounces:
-  // L / (1 - a (1 - e)) with e = 0.045 is the measured 1.91 L (-4.4 %). Mean within 5 %, every stagger converging
+  // L / (1 - a (1 - e)) with e = 0.037 is the measured 1.928 L (-3.6 %). Mean within 5 %, every stagger converging
   // to the same answer, no pixel far from it.
   const float L = 1.0f, a = 0.5f;
   Scene scene = albedoFurnace(L, a);
