@@ -426,13 +426,12 @@ TEST_F(VoxelTest, PointInsideClosedBoxIsFullyOccluded) {
 }
 
 TEST_F(VoxelTest, PlaneUnderOpenSkyHasLittleOcclusion) {
-  // Physically AO is 0 here. With the default surface lift (cone.surfaceLift = 1: samples raised until their
-  // footprint clears the tangent plane by 1.5 diameters) it is 0.15 (64^3, 6 cones, the plane in a volume twice its
-  // size; 0.37 when the volume is fitted to the plane: clamp-to-edge extends the plane at the volume's boundary;
-  // 0.72 without the lift): a sample blends two mip levels, and the coarser one's texels, up to twice the
-  // footprint, still hold the plane. With cone.surfaceLift = 2 (three diameters) it is near 0: measured 0.0155 at
-  // most (0.048 in the fitted volume); that lift costs accuracy in the enclosed scenes (docs/ACCURACY.md, "Surface
-  // lift"), so it is a setting, not the default.
+  // Physically AO is 0 here. The first directional level hides a voxel from behind, so the plane's own voxels occlude
+  // the cones that leave it from above much less than they did. With the default surface lift
+  // (cone.surfaceLift = 1: samples raised until their footprint clears the tangent plane by 1.5 diameters) it is
+  // 0.054 at most (64^3, 6 cones, the plane in a volume twice its size; 0.15 when the voxels were seen from behind
+  // too), 0.32 without the lift (0.72 then). With cone.surfaceLift = 2 (three diameters) 0.0065 at most; that lift
+  // costs accuracy in the enclosed scenes (docs/ACCURACY.md), so it is a setting, not the default.
   test::SceneBuilder b;
   Material grey;
   grey.metallic = 0.0f;
@@ -444,9 +443,9 @@ TEST_F(VoxelTest, PlaneUnderOpenSkyHasLittleOcclusion) {
                       {"render.debugView=ambient-occlusion", "voxel.volumeSize=4", "voxel.volumeCenter=[0,0,0]", lift});
   };
   Readback lifted = ao("cone.surfaceLift=1"), noLift = ao("cone.surfaceLift=0"), high = ao("cone.surfaceLift=2");
-  EXPECT_LT(lifted.max(0), 0.2f);
+  EXPECT_LT(lifted.max(0), 0.08f);
   EXPECT_LT(lifted.max(0), 0.5f * noLift.mean(0));  // the lift removes most of the self-occlusion
-  EXPECT_LT(high.max(0), 0.02f);                    // near 0
+  EXPECT_LT(high.max(0), 0.01f);                    // near 0
 }
 
 TEST_F(VoxelTest, EmissiveFurnaceGivesIrradianceOfTheWalls) {
