@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 
+#include "scene/animation.h"
 #include "scene/environment.h"
 #include "scene/gltf_loader.h"
 
@@ -49,6 +51,16 @@ std::optional<int> Args::intValue(const std::string& name, int min, int max) {
   return result;
 }
 
+std::optional<float> Args::floatValue(const std::string& name) {
+  auto text = value(name);
+  if (!text) return std::nullopt;
+  float result = 0.0f;
+  auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), result);
+  if (error != std::errc() || end != text->data() + text->size() || !std::isfinite(result))
+    throw UsageError{fmt::format("{} must be a finite number, not '{}'", name, *text)};
+  return result;
+}
+
 std::vector<std::string> Args::positional() {
   std::vector<std::string> out;
   for (size_t i = 0; i < args_.size(); ++i) {
@@ -65,6 +77,24 @@ Settings settingsFromArgs(Args& args) {
   if (auto file = args.value("--settings")) loadSettingsFile(settings, *file);
   for (const std::string& assignment : args.values("--set")) applySetting(settings, assignment);
   return settings;
+}
+
+PoseArgs poseFromArgs(Args& args) {
+  PoseArgs pose;
+  std::optional<int> animation = args.intValue("--animation", 0, 1 << 20);
+  pose.animation = animation.value_or(0);
+  pose.time = args.floatValue("--time");
+  if (animation && !pose.time) throw UsageError{"--animation needs --time"};
+  return pose;
+}
+
+void applyPose(const PoseArgs& pose, Scene& scene) {
+  if (!pose.time) return;
+  if (scene.animations.empty()) throw UsageError{fmt::format("--time: {} has no animation of its nodes", scene.source)};
+  if (static_cast<size_t>(pose.animation) >= scene.animations.size())
+    throw UsageError{
+        fmt::format("--animation {}: {} has {} animation(s)", pose.animation, scene.source, scene.animations.size())};
+  poseScene(scene, pose.animation, *pose.time);
 }
 
 Scene sceneFromArgs(const std::vector<std::string>& positional, const std::optional<std::string>& environment) {

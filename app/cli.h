@@ -22,7 +22,8 @@ class Args {
   std::optional<std::string> value(const std::string& name);  // --name VALUE (last one wins)
   std::vector<std::string> values(const std::string& name);   // every --name VALUE, in order
   std::optional<int> intValue(const std::string& name, int min, int max);
-  std::vector<std::string> positional();  // what is left; rejects unknown options
+  std::optional<float> floatValue(const std::string& name);  // a finite number
+  std::vector<std::string> positional();                     // what is left; rejects unknown options
  private:
   std::vector<std::string> args_;
   std::vector<bool> used_;
@@ -36,6 +37,15 @@ Settings settingsFromArgs(Args& args);
 // before positional()) when given: its equirectangular map (scene/environment.h), and then no default sun.
 Scene sceneFromArgs(const std::vector<std::string>& positional,
                     const std::optional<std::string>& environment = std::nullopt);
+
+// --animation N and --time T: the scene posed at T seconds of its animation N (default 0) before anything renders
+// it; without --time the nodes stand as the file places them.
+struct PoseArgs {
+  int animation = 0;
+  std::optional<float> time;
+};
+PoseArgs poseFromArgs(Args& args);
+void applyPose(const PoseArgs& pose, Scene& scene);  // UsageError when the scene has no such animation
 
 // The commit the executable was built from (cmake/WriteCommit.cmake): "abc1234", "abc1234-dirty" or "unknown".
 const char* buildCommit();

@@ -30,6 +30,10 @@ options:
   --frames N           frames to draw (default: render.frames); times are medians over them
   --environment FILE   an equirectangular HDR image (.exr, .hdr) of the light around the scene: the background and
                        what rays and cones leaving the scene see (instead of render.background)
+  --time T             pose the scene at T seconds of its animation (glTF animations: node translation, rotation,
+                       scale; before the first key the first pose, after the last the last); default: as the file
+                       places its nodes
+  --animation N        which animation --time poses (default 0)
   --preset NAME        fast, balanced (the defaults) or accurate: GI's speed/accuracy points (docs/ACCURACY.md)
   --settings FILE      settings JSON (the same keys as --set and the viewer's panel; "preset": NAME allowed)
   --set KEY=VALUE      change one setting, e.g. --set tonemap.exposure=1.5 (repeatable)
@@ -57,6 +61,7 @@ int runRender(int argc, char** argv) {
   bool quiet = args.flag("--quiet");
   bool printGraph = args.flag("--print-graph");
   std::optional<std::string> environment = args.value("--environment");
+  PoseArgs pose = poseFromArgs(args);
   std::vector<std::string> positional = args.positional();
   if (output) {
     std::string extension = std::filesystem::path(*output).extension().string();
@@ -70,6 +75,7 @@ int runRender(int argc, char** argv) {
     createFolder("out", "out");
 
   Scene scene = sceneFromArgs(positional, environment);
+  applyPose(pose, scene);
   HeadlessContext context;
   Renderer renderer(scene, settings);
   CameraView view = sceneCamera(scene, camera, static_cast<float>(width) / static_cast<float>(height));

@@ -11,6 +11,7 @@
 #include <imgui_stdlib.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -25,6 +26,7 @@
 #include "gl/resources.h"
 #include "platform/gl_context.h"
 #include "render/renderer.h"
+#include "scene/animation.h"
 #include "scene/gltf_loader.h"
 #include "scene/image_io.h"
 #include "ui/camera_controller.h"
@@ -41,7 +43,7 @@ Drop a .gltf/.glb on the window to load it; a file that fails to load leaves the
 
 Controls: right mouse drag looks (fly) or rotates (orbit), WASD/QE move, mouse wheel changes speed (fly) or
 distance (orbit), F frames the whole scene (as a file without a camera starts), Tab toggles the panel, F12 writes a
-screenshot.
+screenshot, Space plays or pauses the scene's animation (the panel picks which, its time and speed).
 
 options:
   --width W --height H   window size in screen coordinates (default 1280x720)
@@ -57,7 +59,8 @@ options:
   --script FILE          commands by frame, one per line: `FRAME COMMAND ARGS`, with COMMAND one of
                          set KEY=VALUE | move RIGHT UP FORWARD | turn YAW PITCH (degrees) | fly | orbit |
                          camera N (-1: free camera) | frame | panel show|hide | load PATH | drop PATH |
-                         save-settings PATH | load-settings PATH | screenshot PATH | quit
+                         save-settings PATH | load-settings PATH | screenshot PATH | play | pause |
+                         time SECONDS (pauses there) | animation N | quit
   --no-vsync             do not wait for the display
 )";
 
@@ -105,6 +108,47 @@ class Viewer {
                    scene_->cameraNodes.size(), -1};
     voxelsCounted_ = false;
     scenePath_ = scene_->source;
+    animation_ = 0;
+    animationTime_ = scene_->animations.empty() ? 0.0f : scene_->animations[0].start;
+    playing_ = !scene_->animations.empty();
+    posed_.clear();
+    for (const Node& node : scene_->nodes) posed_.push_back(node.world);
+  }
+
+  // Playback: the time moves on by the frame's seconds times the speed and loops over the animation's keys; the
+  // mesh nodes whose world transform changed move in the renderer (only what they left and entered re-voxelizes).
+  void advanceAnimation(double seconds) {
+    if (scene_->animations.empty()) return;
+    const Animation& a = scene_->animations[static_cast<size_t>(animation_)];
+    if (playing_) {
+      float length = a.end - a.start;
+      animationTime_ += static_cast<float>(seconds) * animationSpeed_;
+      animationTime_ =
+          length > 0.0f ? a.start + std::fmod(std::fmod(animationTime_ - a.start, length) + length, length) : a.start;
+    }
+    std::vector<glm::mat4> worlds = animatedWorlds(*scene_, animation_, animationTime_);
+    for (int node : scene_->meshNodes)
+      if (worlds[static_cast<size_t>(node)] != posed_[static_cast<size_t>(node)])
+        renderer_->setNodeWorld(node, posed_[static_cast<size_t>(node)] = worlds[static_cast<size_t>(node)]);
+  }
+
+  void drawAnimationPanel() {
+    if (scene_->animations.empty() || !ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const Animation& current = scene_->animations[static_cast<size_t>(animation_)];
+    if (ImGui::BeginCombo("animation", current.name.c_str())) {
+      for (size_t i = 0; i < scene_->animations.size(); ++i)
+        if (ImGui::Selectable(fmt::format("{}: {}", i, scene_->animations[i].name).c_str(),
+                              animation_ == static_cast<int>(i))) {
+          animation_ = static_cast<int>(i);
+          animationTime_ = scene_->animations[i].start;
+        }
+      ImGui::EndCombo();
+    }
+    const Animation& a = scene_->animations[static_cast<size_t>(animation_)];
+    ImGui::Checkbox("play", &playing_);
+    ImGui::SameLine();
+    ImGui::SliderFloat("time (s)", &animationTime_, a.start, a.end, "%.3f");
+    ImGui::SliderFloat("speed", &animationSpeed_, 0.0f, 4.0f, "%.2fx");
   }
 
   // Loads a scene file; on failure keeps the current scene and shows the error.
@@ -158,6 +202,17 @@ class Viewer {
       saveSettings(c.arguments);
     } else if (c.command == "load-settings") {
       loadSettings(c.arguments);
+    } else if (c.command == "time") {
+      args >> animationTime_;
+      playing_ = false;
+    } else if (c.command == "animation") {
+      args >> animation_;
+      if (animation_ < 0 || static_cast<size_t>(animation_) >= scene_->animations.size()) {
+        error_ = fmt::format("script: the scene has {} animation(s)", scene_->animations.size());
+        animation_ = 0;
+      }
+    } else if (c.command == "play" || c.command == "pause") {
+      playing_ = c.command == "play" && !scene_->animations.empty();
     } else if (c.command == "screenshot") {
       pendingScreenshot_ = c.arguments;
     } else if (c.command == "quit") {
@@ -214,6 +269,9 @@ class Viewer {
       ImGui::NewFrame();
       handleInput(static_cast<float>(seconds));
       if (showPanel_) drawPanel(width, height);
+      // A scripted run's last frames hold the pose still, so the bounce light can settle for its screenshot.
+      if (frames > 0 && frame_ >= frames - 1) playing_ = false;
+      advanceAnimation(seconds);
       ImGui::Render();
 
       renderer_->setSettings(settings_);
@@ -271,6 +329,7 @@ class Viewer {
       if (pressed(GLFW_KEY_TAB)) showPanel_ = !showPanel_;
       if (pressed(GLFW_KEY_F12)) pendingScreenshot_ = fmt::format("lucent_{}.png", frame_);
       if (pressed(GLFW_KEY_F)) frameScene();
+      if (pressed(GLFW_KEY_SPACE) && !scene_->animations.empty()) playing_ = !playing_;
       glm::vec3 d(0.0f);
       if (glfwGetKey(w, GLFW_KEY_W)) d.z += 1;
       if (glfwGetKey(w, GLFW_KEY_S)) d.z -= 1;
@@ -323,6 +382,7 @@ class Viewer {
       if (ImGui::Button("frame scene (F)")) frameScene();
       if (ImGui::Checkbox("vsync", &vsync_)) glfwSwapInterval(vsync_ ? 1 : 0);
     }
+    drawAnimationPanel();
     if (settings_.render.debugView == DebugView::lightCount) drawLightCountLegend();
     if (ImGui::CollapsingHeader("Settings", ImGuiTreeNodeFlags_DefaultOpen)) drawSettingsPanel(settings_, error_);
     if (ImGui::CollapsingHeader("Files")) {
@@ -433,6 +493,10 @@ class Viewer {
   CameraController controller_;
   int cameraIndex_ = -1;
   int frame_ = 0;
+  int animation_ = 0;  // the animation played, its time and speed (scene.animations)
+  float animationTime_ = 0.0f, animationSpeed_ = 1.0f;
+  bool playing_ = false;
+  std::vector<glm::mat4> posed_;  // every node's world transform as the renderer has it
   bool showPanel_ = true, quit_ = false, vsync_ = true, voxelsCounted_ = false;
   std::string error_, status_, scenePath_, settingsPath_ = "lucent_settings.json", screenshotPath_ = "lucent.png";
   std::string pendingScreenshot_;

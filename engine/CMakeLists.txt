@@ -40,6 +40,7 @@ add_library(lucent_engine STATIC
   shader/preprocessor.cpp
   shader/program.cpp
   scene/environment.cpp
+  scene/animation.cpp
   scene/gltf_loader.cpp
   scene/gltf_schema.cpp
   scene/image_io_common.cpp

@@ -17,6 +17,7 @@ add_executable(lucent_unit_tests
   unit/draw_chunks_test.cpp
   unit/voxel_bricks_test.cpp
   unit/geometry_test.cpp
+  unit/animation_test.cpp
   unit/gltf_import_test.cpp
   unit/hostile_input_test.cpp
   unit/bad_input_test.cpp
@@ -43,6 +44,7 @@ add_executable(lucent_gpu_tests
   gpu/golden_test.cpp
   gpu/voxel_test.cpp
   gpu/voxel_bricks_test.cpp
+  gpu/animation_test.cpp
   gpu/render_cli_test.cpp
   gpu/viewer_test.cpp
   gpu/light_culling_test.cpp

@@ -22,6 +22,7 @@
 #include "core/file.h"
 #include "core/log.h"
 #include "embedded/embedded.h"
+#include "scene/animation.h"
 #include "scene/environment.h"
 #include "scene/gltf_schema.h"
 #include "scene/image_io.h"
@@ -993,6 +994,11 @@ class Importer {
       Node& out = scene_.nodes[i];
       out.name = in.name.empty() ? fmt::format("node{}", i) : in.name;
       out.local = localTransform(in);
+      if (in.matrix.size() != 16) {
+        if (in.translation.size() == 3) out.translation = glm::vec3(glm::make_vec3(in.translation.data()));
+        if (in.rotation.size() == 4) out.rotation = glm::normalize(glm::vec4(glm::make_vec4(in.rotation.data())));
+        if (in.scale.size() == 3) out.scale = glm::vec3(glm::make_vec3(in.scale.data()));
+      }
       for (float v : std::span<const float>(glm::value_ptr(out.local), 16))
         if (!std::isfinite(v)) error("node '{}' has a non-finite transform", out.name);
       if (in.mesh >= 0 && static_cast<size_t>(in.mesh) >= model_.meshes.size())
@@ -1020,11 +1026,11 @@ class Importer {
         out.children.push_back(child);
       }
     }
-    // Nodes that animations move are dynamic (Lucent does not play animations yet; the flag drives re-voxelization).
-    for (const tinygltf::Animation& animation : model_.animations)
-      for (const tinygltf::AnimationChannel& channel : animation.channels)
-        if (channel.target_node >= 0 && static_cast<size_t>(channel.target_node) < count)
-          scene_.nodes[static_cast<size_t>(channel.target_node)].dynamic = true;
+    // Nodes that animations move are dynamic (the flag drives re-voxelization).
+    convertAnimations();
+    for (const Animation& animation : scene_.animations)
+      for (const AnimationChannel& channel : animation.channels)
+        scene_.nodes[static_cast<size_t>(channel.node)].dynamic = true;
     for (size_t i = 0; i < count; ++i) expandInstances(i);  // after the flags: instances move with their node
     // The displayed scene: `scene`, else scene 0, else every parentless node.
     if (!model_.scenes.empty()) {
@@ -1075,10 +1081,125 @@ class Importer {
         scene_.cameraNodes.push_back(index);
       }
       if (node.light >= 0) scene_.lightNodes.push_back(index);
-      for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
+      for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
+        if (node.dynamic) scene_.nodes[static_cast<size_t>(*child)].dynamic = true;  // it moves with its parent
         pending.push_back({*child, node.world});
+      }
+    }
+    extendBoundsOverAnimations();
+  }
+
+  // glTF animations (3.11): each channel's sampler read into key times and values, checked as the specification
+  // requires. Channels that animate morph target weights are skipped (warned by warnAboutWhatIsNotRead).
+  void convertAnimations() {
+    for (size_t a = 0; a < model_.animations.size(); ++a) {
+      const tinygltf::Animation& in = model_.animations[a];
+      Animation out;
+      out.name = in.name.empty() ? fmt::format("animation{}", a) : in.name;
+      bool first = true;
+      for (size_t c = 0; c < in.channels.size(); ++c) {
+        const tinygltf::AnimationChannel& channel = in.channels[c];
+        std::string where = fmt::format("animation '{}' channel {}", out.name, c);
+        if (channel.target_path == "weights") continue;
+        AnimationChannel ch;
+        if (channel.target_path == "translation")
+          ch.path = AnimationPath::translation;
+        else if (channel.target_path == "rotation")
+          ch.path = AnimationPath::rotation;
+        else if (channel.target_path == "scale")
+          ch.path = AnimationPath::scale;
+        else
+          error("{} animates '{}', which is not a node property", where, shortened(channel.target_path));
+        if (channel.target_node < 0) continue;  // no target: the specification lets extensions name one; nothing moves
+        if (static_cast<size_t>(channel.target_node) >= scene_.nodes.size() ||
+            static_cast<size_t>(channel.target_node) >= model_.nodes.size())
+          error("{} targets node {}, but the file has {}", where, channel.target_node, model_.nodes.size());
+        if (model_.nodes[static_cast<size_t>(channel.target_node)].matrix.size() == 16)
+          error("{} animates node '{}', which has a matrix (glTF animates only nodes given by TRS)", where,
+                scene_.nodes[static_cast<size_t>(channel.target_node)].name);
+        ch.node = channel.target_node;
+        if (channel.sampler < 0 || static_cast<size_t>(channel.sampler) >= in.samplers.size())
+          error("{} refers to sampler {}, but the animation has {}", where, channel.sampler, in.samplers.size());
+        const tinygltf::AnimationSampler& sampler = in.samplers[static_cast<size_t>(channel.sampler)];
+        if (sampler.interpolation == "STEP")
+          ch.interpolation = Interpolation::step;
+        else if (sampler.interpolation == "CUBICSPLINE")
+          ch.interpolation = Interpolation::cubicSpline;
+        else if (sampler.interpolation == "LINEAR" || sampler.interpolation.empty())
+          ch.interpolation = Interpolation::linear;
+        else
+          error("{}: interpolation '{}' is not STEP, LINEAR or CUBICSPLINE", where, shortened(sampler.interpolation));
+        AccessorView input = view(sampler.input, where + " input", TINYGLTF_TYPE_SCALAR);
+        if (input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) error("{}: its key times are not floats", where);
+        if (input.count == 0) error("{} has no keys", where);
+        bool rotation = ch.path == AnimationPath::rotation;
+        AccessorView output =
+            view(sampler.output, where + " output", rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
+        if (!rotation && output.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+          error("{}: its {} values are not floats", where, channel.target_path);
+        if (rotation && output.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !output.normalized)
+          error("{}: its rotations are integers that are not normalized", where);
+        size_t perKey = ch.interpolation == Interpolation::cubicSpline ? 3 : 1;
+        if (output.count != input.count * perKey)
+          error("{} has {} key times but {} values ({} expected)", where, input.count, output.count,
+                input.count * perKey);
+        ch.times.resize(input.count);
+        for (size_t k = 0; k < input.count; ++k) {
+          ch.times[k] = input.component(k, 0);
+          if (!std::isfinite(ch.times[k]) || (k > 0 && !(ch.times[k] > ch.times[k - 1])))
+            error("{}: key time {} ({}) is not finite and greater than the one before", where, k, ch.times[k]);
+        }
+        ch.values.resize(output.count);
+        for (size_t k = 0; k < output.count; ++k) {
+          glm::vec4 v(0.0f);
+          for (int i = 0; i < (rotation ? 4 : 3); ++i) v[i] = output.component(k, i);
+          if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || !std::isfinite(v.w))
+            error("{}: value {} is not finite", where, k);
+          // A key rotation must be a rotation; cubic-spline tangents need not be unit length.
+          bool key = perKey == 1 || k % 3 == 1;
+          if (rotation && key && !(glm::length(v) > 1e-6f)) error("{}: value {} is not a rotation", where, k);
+          ch.values[k] = v;
+        }
+        out.start = first ? ch.times.front() : std::min(out.start, ch.times.front());
+        out.end = first ? ch.times.back() : std::max(out.end, ch.times.back());
+        first = false;
+        out.channels.push_back(std::move(ch));
+      }
+      if (!out.channels.empty()) scene_.animations.push_back(std::move(out));
     }
   }
+
+  // The voxel volume is fitted to scene.bounds: they hold what animated nodes cover at every key time (and halfway
+  // between keys, where a rotation sweeps furthest from both), so an animated model stays inside.
+  void extendBoundsOverAnimations() {
+    for (size_t a = 0; a < scene_.animations.size(); ++a) {
+      std::vector<float> times;
+      for (const AnimationChannel& channel : scene_.animations[a].channels)
+        for (size_t k = 0; k < channel.times.size(); ++k) {
+          times.push_back(channel.times[k]);
+          if (k + 1 < channel.times.size()) times.push_back(0.5f * (channel.times[k] + channel.times[k + 1]));
+        }
+      std::sort(times.begin(), times.end());
+      times.erase(std::unique(times.begin(), times.end()), times.end());
+      // Long animations (or many): evenly spaced poses, ends included, at most kMaxBoundsPoses over the file.
+      size_t poses = std::max<size_t>(kMaxBoundsPoses / scene_.animations.size(), 2);
+      if (times.size() > poses) {
+        std::vector<float> kept;
+        for (size_t i = 0; i < poses; ++i) kept.push_back(times[i * (times.size() - 1) / (poses - 1)]);
+        times = std::move(kept);
+      }
+      for (float t : times) {
+        std::vector<glm::mat4> worlds = animatedWorlds(scene_, static_cast<int>(a), t);
+        for (int index : scene_.meshNodes) {
+          const Node& node = scene_.nodes[static_cast<size_t>(index)];
+          if (!node.dynamic) continue;
+          for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
+            scene_.bounds.extend(transformBounds(primitive.bounds, worlds[static_cast<size_t>(index)]));
+        }
+      }
+    }
+  }
+  static constexpr size_t kMaxBoundsPoses = 1024;
 
   // What the file holds that Lucent does not read yet says so, once per kind (docs/GLTF.md): an extension it uses
   // (a required one was refused before parsing), morph targets, skins, animations.
@@ -1094,9 +1215,11 @@ class Importer {
     if (!model_.skins.empty())
       log(LogLevel::warning, "{}: {} skin(s) are not read: the meshes keep their bind pose", file_,
           model_.skins.size());
-    if (!model_.animations.empty())
-      log(LogLevel::warning, "{}: {} animation(s) are not played: the scene is shown as its nodes stand", file_,
-          model_.animations.size());
+    size_t weights = 0;
+    for (const tinygltf::Animation& animation : model_.animations)
+      for (const tinygltf::AnimationChannel& channel : animation.channels) weights += channel.target_path == "weights";
+    if (weights > 0)
+      log(LogLevel::warning, "{}: {} animation channel(s) of morph target weights are not played", file_, weights);
   }
 
   // The default sun's illuminance (lux) and the share of the light it would bring that a file's emitters must give

@@ -118,8 +118,30 @@ struct Node {
   std::vector<int> children;
   glm::mat4 local{1.0f};
   glm::mat4 world{1.0f};
+  // The local transform's parts, local = T * R * S, for animation to replace one of them (glTF animates only nodes
+  // given by TRS; a node given by a matrix keeps these at the identity and is not animated). Rotation: x, y, z, w.
+  glm::vec3 translation{0.0f};
+  glm::vec4 rotation{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec3 scale{1.0f};
   int mesh = -1, camera = -1, light = -1;
   bool dynamic = false;  // moves at run time: glTF extras {"dynamic": true}, or the target of an animation channel
+};
+
+// A glTF animation (glTF 2.0, 3.11): channels that move nodes' translation, rotation or scale over time. Morph target
+// weights are not read (the loader warns). Values hold x, y, z (w unused) or a rotation's x, y, z, w.
+enum class AnimationPath { translation, rotation, scale };
+enum class Interpolation { step, linear, cubicSpline };
+struct AnimationChannel {
+  int node = -1;
+  AnimationPath path = AnimationPath::translation;
+  Interpolation interpolation = Interpolation::linear;
+  std::vector<float> times;       // seconds, strictly increasing, at least one
+  std::vector<glm::vec4> values;  // one per time; cubicSpline: three (in-tangent, value, out-tangent)
+};
+struct Animation {
+  std::string name;
+  std::vector<AnimationChannel> channels;
+  float start = 0.0f, end = 0.0f;  // the first and last key time of any channel
 };
 
 // Light arriving from every direction at infinity (glsl/shared/environment.h: the equirectangular mapping): what
@@ -148,7 +170,8 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Node> nodes;
   std::vector<int> roots;  // nodes of the displayed glTF scene
-  Bounds bounds;           // world space, over every drawn primitive
+  std::vector<Animation> animations;
+  Bounds bounds;  // world space, over every drawn primitive at rest and at every key time of every animation
   Environment environment;
 
   // Nodes (of the displayed scene's hierarchy) that carry a mesh / camera / light, in traversal order.

@@ -1,0 +1,91 @@
+// Animation through the renderer: a scene posed at a time before the renderer is made (`lucent render --time`) and
+// the same scene moved there while it runs (the viewer's playback: Renderer::setNodeWorld, which re-voxelizes only
+// the voxels the node left and entered) give the same image.
+#include <cmath>
+#include <glm/gtc/quaternion.hpp>
+
+#include "gpu_test.h"
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "scene/animation.h"
+#include "scene/gltf_loader.h"
+
+namespace lucent {
+namespace {
+
+class AnimationTest : public test::GpuTest {};
+
+int nodeNamed(const Scene& scene, const std::string& name) {
+  for (size_t i = 0; i < scene.nodes.size(); ++i)
+    if (scene.nodes[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+TEST_F(AnimationTest, PlaybackMovesTheRendererWhereAPosedSceneStarts) {
+  // The built-in Cornell box with its short block sliding 14 cm and turning 40 degrees within the room (inside the
+  // bounds the loader fitted, as the loader's own bounds over an animation's keys would be).
+  Scene scene = loadDefaultScene();
+  int block = nodeNamed(scene, "short_block");
+  ASSERT_GE(block, 0);
+  const Node& rest = scene.nodes[static_cast<size_t>(block)];
+  AnimationChannel slide{block, AnimationPath::translation, Interpolation::linear, {0.0f, 2.0f}, {}};
+  slide.values = {glm::vec4(rest.translation, 0.0f), glm::vec4(rest.translation + glm::vec3(-0.1f, 0.0f, 0.1f), 0.0f)};
+  AnimationChannel turn{block, AnimationPath::rotation, Interpolation::linear, {0.0f, 2.0f}, {}};
+  glm::quat end = glm::angleAxis(glm::radians(40.0f), glm::vec3(0, 1, 0)) *
+                  glm::quat(rest.rotation.w, rest.rotation.x, rest.rotation.y, rest.rotation.z);
+  turn.values = {rest.rotation, glm::vec4(end.x, end.y, end.z, end.w)};
+  scene.animations.push_back(Animation{"slide", {slide, turn}, 0.0f, 2.0f});
+  scene.nodes[static_cast<size_t>(block)].dynamic = true;
+
+  CameraView view = sceneCamera(scene, 0, 1.0f);
+  const float time = 1.5f;
+  Scene posed = scene;
+  poseScene(posed, 0, time);
+  std::vector<glm::mat4> worlds = animatedWorlds(scene, 0, time);
+  for (bool feedback : {false, true}) {
+    SCOPED_TRACE(feedback ? "feedback" : "two fixed bounces");
+    Settings settings;
+    for (const char* s : {"voxel.resolution=64", "cone.downsample=1"}) applySetting(settings, s);
+    if (!feedback) applySetting(settings, "voxel.feedback=false"), applySetting(settings, "voxel.bounces=2");
+
+    Renderer fresh(posed, settings);
+    fresh.settle(view, 64, 64);
+    ImageRGBA32F expected = fresh.readHdr();
+
+    Renderer playing(scene, settings);
+    playing.settle(view, 64, 64);
+    ImageRGBA32F atRest = playing.readHdr();
+    int moved = 0;
+    for (int node : scene.meshNodes)
+      if (worlds[static_cast<size_t>(node)] != scene.nodes[static_cast<size_t>(node)].world) {
+        playing.setNodeWorld(node, worlds[static_cast<size_t>(node)]);
+        ++moved;
+      }
+    EXPECT_EQ(moved, 1);  // only the block
+    playing.settle(view, 64, 64);
+    ImageRGBA32F image = playing.readHdr();
+
+    double fromRest = 0, difference = 0, mean = 0;
+    size_t channels = 0;
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+      if (i % 4 == 3) continue;
+      fromRest += std::abs(atRest.pixels[i] - expected.pixels[i]);
+      difference += std::abs(image.pixels[i] - expected.pixels[i]);
+      mean += expected.pixels[i];
+      ++channels;
+    }
+    EXPECT_GT(fromRest, 0.05 * mean) << "the block moved in the image";
+    if (!feedback) {
+      // Fixed bounces are computed again from the voxels, which the moved node's boxes re-voxelized exactly.
+      EXPECT_EQ(image.pixels, expected.pixels);
+    } else {
+      // The feedback settles again from the bounce light it had, a fresh renderer from nothing; each stops once a
+      // sweep changes the light by less than voxel.feedbackTolerance, so they agree to that, not bit for bit:
+      // measured 0.39 % of the image's mean per channel on average (0.5 %, as after a light moves: voxel_test.cpp).
+      EXPECT_LT(difference / static_cast<double>(channels), 0.005 * mean / static_cast<double>(channels));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lucent
