@@ -113,6 +113,7 @@ class Viewer {
     playing_ = !scene_->animations.empty();
     posed_.clear();
     for (const Node& node : scene_->nodes) posed_.push_back(node.world);
+    posedAnimation_ = -1;
   }
 
   // Playback: the time moves on by the frame's seconds times the speed and loops over the animation's keys; the
@@ -126,10 +127,16 @@ class Viewer {
       animationTime_ =
           length > 0.0f ? a.start + std::fmod(std::fmod(animationTime_ - a.start, length) + length, length) : a.start;
     }
+    if (animation_ == posedAnimation_ && animationTime_ == posedTime_) return;
+    posedAnimation_ = animation_, posedTime_ = animationTime_;
     std::vector<glm::mat4> worlds = animatedWorlds(*scene_, animation_, animationTime_);
     for (int node : scene_->meshNodes)
       if (worlds[static_cast<size_t>(node)] != posed_[static_cast<size_t>(node)])
         renderer_->setNodeWorld(node, posed_[static_cast<size_t>(node)] = worlds[static_cast<size_t>(node)]);
+    // Skinned and morphed meshes: their vertices posed on the CPU and uploaded.
+    if (scene_->deformedNodes.empty()) return;
+    deformMeshes(*scene_, worlds, animatedWeights(*scene_, animation_, animationTime_));
+    for (int node : scene_->deformedNodes) renderer_->updateNodeVertices(node);
   }
 
   void drawAnimationPanel() {
@@ -497,6 +504,8 @@ class Viewer {
   float animationTime_ = 0.0f, animationSpeed_ = 1.0f;
   bool playing_ = false;
   std::vector<glm::mat4> posed_;  // every node's world transform as the renderer has it
+  int posedAnimation_ = -1;       // the animation and time the renderer shows (-1: the scene as loaded)
+  float posedTime_ = 0.0f;
   bool showPanel_ = true, quit_ = false, vsync_ = true, voxelsCounted_ = false;
   std::string error_, status_, scenePath_, settingsPath_ = "lucent_settings.json", screenshotPath_ = "lucent.png";
   std::string pendingScreenshot_;

@@ -97,8 +97,10 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
           "{}: {} {} take {} MiB, more than this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE ({} MiB) that the passes read "
           "them through",
           scene.name, count, what, bytes >> 20, limit >> 20);
+  // Updated only where meshes deform (skins, morph targets).
   vertexBuffer_ = gl::Buffer("scene vertices", std::max<size_t>(scene.vertices.size(), 1) * sizeof(Vertex),
-                             scene.vertices.empty() ? &noVertex : scene.vertices.data(), 0);
+                             scene.vertices.empty() ? &noVertex : scene.vertices.data(),
+                             scene.deformedNodes.empty() ? 0 : GL_DYNAMIC_STORAGE_BIT);
   indexBuffer_ = gl::Buffer("scene indices", std::max<size_t>(indices.size(), 1) * sizeof(uint32_t),
                             indices.empty() ? &noIndex : indices.data(), 0);
   // Vertex colours: one per vertex, or where the scene has none one white (for the passes that read them from a
@@ -259,6 +261,27 @@ Bounds GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     d.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(world)));
     d.indices = glm::uvec4(static_cast<uint32_t>(draw.material), draw.firstIndex, draw.baseVertex, 0u);
     drawBuffer_.update(&d, sizeof(d), draw.drawIndex * sizeof(gpu::GpuDraw));
+  }
+  return moved;
+}
+
+Bounds GpuScene::updateNodeVertices(int node) {
+  const Mesh& mesh = scene_.meshes[static_cast<size_t>(scene_.nodes[static_cast<size_t>(node)].mesh)];
+  for (const Primitive& p : mesh.primitives)
+    vertexBuffer_.update(&scene_.vertices[p.firstVertex], p.vertexCount * sizeof(Vertex),
+                         p.firstVertex * sizeof(Vertex));
+  Bounds moved;
+  for (DrawItem& draw : draws_) {
+    if (draw.node != node) continue;
+    for (const Primitive& p : mesh.primitives)
+      if (p.firstVertex == draw.baseVertex && p.firstIndex == draw.firstIndex) draw.localBounds = p.bounds;
+    moved.extend(draw.worldBounds);
+    draw.worldBounds = transformBounds(draw.localBounds, draw.world);
+    moved.extend(draw.worldBounds);
+    for (uint32_t c = draw.firstChunk; c < draw.firstChunk + draw.chunkCount; ++c) {
+      chunks_[c].localBounds = draw.localBounds;
+      chunks_[c].worldBounds = draw.worldBounds;
+    }
   }
   return moved;
 }

@@ -89,6 +89,10 @@ class GpuScene {
   const std::vector<DrawChunk>& chunks() const { return chunks_; }
   // Moves a mesh node: updates its draws' transforms on the GPU; returns the world bounds before and after the move.
   Bounds setNodeWorld(int node, const glm::mat4& world);
+  // A deformed node's vertices changed in the scene (Scene::deformedNodes: posed by scene/animation.h): uploads them
+  // and takes its draws' bounds from its primitives' (its chunks take the whole draw's: the triangles move within
+  // it). Returns the world bounds before and after.
+  Bounds updateNodeVertices(int node);
 
  private:
   GLuint texture(int image, bool srgb);

@@ -51,7 +51,12 @@ void Renderer::invalidateLighting() {
 }
 
 void Renderer::setNodeWorld(int node, const glm::mat4& world) {
-  Bounds moved = gpuScene_.setNodeWorld(node, world);
+  geometryMoved(node, gpuScene_.setNodeWorld(node, world));
+}
+
+void Renderer::updateNodeVertices(int node) { geometryMoved(node, gpuScene_.updateNodeVertices(node)); }
+
+void Renderer::geometryMoved(int node, const Bounds& moved) {
   changed_.push_back(Res::geometry);
   if (!voxels_ || moved.empty()) return;
   VoxelVolume& v = *voxels_;

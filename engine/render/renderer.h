@@ -58,6 +58,9 @@ class Renderer {
   // Moves a mesh node (one flagged dynamic, typically) to a new world transform: its draws move, shadows are
   // re-rendered, and only the voxels it left and entered are voxelized again.
   void setNodeWorld(int node, const glm::mat4& world);
+  // A deformed mesh node's vertices changed in the scene (the caller posed them: scene/animation.h deformMeshes): they
+  // are uploaded, shadows re-rendered, and the voxels of the node's old and new bounds voxelized again.
+  void updateNodeVertices(int node);
   LightingPass& lightingPass();                         // tiled-culling statistics and test hooks
   const LightGrid& lightGrid() const { return grid_; }  // per-cell lists (forward, clustered)
   // Culling statistics of the last frame for the path in use (waits for the GPU); zeros for brute force.
@@ -69,6 +72,8 @@ class Renderer {
   std::string describeGraph() const { return graph_.describe(); }  // the last frame's passes (frame_graph.h)
 
  private:
+  // What moved geometry invalidates: shadows and re-voxelization of `moved` (world bounds before and after).
+  void geometryMoved(int node, const Bounds& moved);
   const Scene& scene_;
   Settings settings_;
   GpuScene gpuScene_;

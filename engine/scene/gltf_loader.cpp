@@ -302,6 +302,7 @@ class Importer {
     for (size_t i = 0; i < model_.meshes.size(); ++i) scene_.meshes.push_back(convertMesh(i));
     for (size_t i = 0; i < model_.cameras.size(); ++i) scene_.cameras.push_back(convertCamera(i));
     for (size_t i = 0; i < model_.lights.size(); ++i) scene_.lights.push_back(convertLight(i));
+    for (size_t i = 0; i < model_.skins.size(); ++i) scene_.skins.push_back(convertSkin(i));
     convertNodes();
     warnAboutWhatIsNotRead();
     if (options_.defaultSun) addDefaultSunIfUnlit();
@@ -760,6 +761,48 @@ class Importer {
       });
     }
 
+    // Skinning (JOINTS_0, WEIGHTS_0: four influences; weights scaled to sum to 1) and morph targets (POSITION and
+    // NORMAL displacements; TANGENT ones are not read: tangents follow the skin only).
+    std::vector<SkinVertex> skinning;
+    bool hasJoints = in.attributes.count("JOINTS_0") != 0, hasWeights = in.attributes.count("WEIGHTS_0") != 0;
+    if (hasJoints != hasWeights)
+      error("{} has {} without {}", where, hasJoints ? "JOINTS_0" : "WEIGHTS_0", hasJoints ? "WEIGHTS_0" : "JOINTS_0");
+    if (hasJoints) {
+      skinning.resize(vertexCount);
+      readAttribute("JOINTS_0", TINYGLTF_TYPE_VEC4, 4, [&](Vertex& vertex, const float* v) {
+        SkinVertex& s = skinning[static_cast<size_t>(&vertex - vertices.data())];
+        for (int c = 0; c < 4; ++c) {
+          if (!(v[c] >= 0.0f)) error("{} JOINTS_0 has a negative joint", where);
+          s.joints[c] = static_cast<uint32_t>(v[c]);
+        }
+      });
+      readAttribute("WEIGHTS_0", TINYGLTF_TYPE_VEC4, 4, [&](Vertex& vertex, const float* v) {
+        SkinVertex& s = skinning[static_cast<size_t>(&vertex - vertices.data())];
+        glm::vec4 w(std::max(v[0], 0.0f), std::max(v[1], 0.0f), std::max(v[2], 0.0f), std::max(v[3], 0.0f));
+        float sum = w.x + w.y + w.z + w.w;
+        s.weights = sum > 0.0f ? w / sum : glm::vec4(0.0f);
+      });
+    }
+    std::vector<MorphDelta> deltas;
+    if (in.targets.size() > kMaxMorphTargets)
+      error("{} has {} morph targets; Lucent reads at most {}", where, in.targets.size(), kMaxMorphTargets);
+    for (size_t t = 0; t < in.targets.size(); ++t) {
+      size_t first = deltas.size();
+      deltas.resize(first + vertexCount);
+      for (const char* name : {"POSITION", "NORMAL"}) {
+        auto it = in.targets[t].find(name);
+        if (it == in.targets[t].end()) continue;
+        std::string what = fmt::format("{} morph target {} {}", where, t, name);
+        AccessorView delta = view(it->second, what, TINYGLTF_TYPE_VEC3);
+        if (delta.count != vertexCount) error("{} has {} elements but POSITION has {}", what, delta.count, vertexCount);
+        for (size_t i = 0; i < vertexCount; ++i) {
+          glm::vec3 d(delta.component(i, 0), delta.component(i, 1), delta.component(i, 2));
+          if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z)) error("{} {} is not finite", what, i);
+          (name[0] == 'P' ? deltas[first + i].position : deltas[first + i].normal) = d;
+        }
+      }
+    }
+
     std::vector<uint32_t> indices;
     if (in.indices >= 0) {
       AccessorView indexView = view(in.indices, where + " indices", TINYGLTF_TYPE_SCALAR);
@@ -816,6 +859,14 @@ class Importer {
     }
     out.firstIndex = static_cast<uint32_t>(scene_.indices.size());
     out.indexCount = static_cast<uint32_t>(indices.size());
+    if (!skinning.empty() || !scene_.skinning.empty()) {  // as the colours below: zero weights where not skinned
+      scene_.skinning.resize(scene_.vertices.size());
+      if (skinning.empty()) skinning.resize(vertexCount);
+      scene_.skinning.insert(scene_.skinning.end(), skinning.begin(), skinning.end());
+    }
+    out.firstDelta = static_cast<uint32_t>(scene_.morphDeltas.size());
+    out.targetCount = static_cast<uint32_t>(in.targets.size());
+    scene_.morphDeltas.insert(scene_.morphDeltas.end(), deltas.begin(), deltas.end());
     // Vertex colours for every vertex once any primitive has them (white for the others), none otherwise.
     if (!colors.empty() || !scene_.colors.empty()) {
       scene_.colors.resize(scene_.vertices.size(), kOpaqueWhite);  // the vertices before the first coloured one
@@ -844,6 +895,40 @@ class Importer {
     out.name = in.name.empty() ? fmt::format("mesh{}", index) : in.name;
     for (size_t p = 0; p < in.primitives.size(); ++p)
       appendPrimitive(out, in.primitives[p], fmt::format("mesh '{}' primitive {}", out.name, p));
+    uint32_t targets = 0;
+    for (const Primitive& primitive : out.primitives) targets = std::max(targets, primitive.targetCount);
+    out.weights.assign(targets, 0.0f);
+    for (size_t i = 0; i < in.weights.size() && i < targets; ++i) {
+      out.weights[i] = static_cast<float>(in.weights[i]);
+      if (!std::isfinite(out.weights[i])) error("mesh '{}' weight {} is not finite", out.name, i);
+    }
+    return out;
+  }
+
+  Skin convertSkin(size_t index) const {
+    const tinygltf::Skin& in = model_.skins[index];
+    Skin out;
+    out.name = in.name.empty() ? fmt::format("skin{}", index) : in.name;
+    if (in.joints.empty()) error("skin '{}' has no joints", out.name);
+    for (int joint : in.joints) {
+      if (joint < 0 || static_cast<size_t>(joint) >= model_.nodes.size())
+        error("skin '{}' names joint node {}, but the file has {}", out.name, joint, model_.nodes.size());
+      out.joints.push_back(joint);
+    }
+    out.inverseBind.assign(out.joints.size(), glm::mat4(1.0f));
+    if (in.inverseBindMatrices >= 0) {
+      std::string what = fmt::format("skin '{}' inverseBindMatrices", out.name);
+      AccessorView matrices = view(in.inverseBindMatrices, what, TINYGLTF_TYPE_MAT4);
+      if (matrices.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) error("{} are not floats", what);
+      if (matrices.count < out.joints.size())
+        error("{} has {} matrices for {} joints", what, matrices.count, out.joints.size());
+      for (size_t j = 0; j < out.joints.size(); ++j)
+        for (int c = 0; c < 16; ++c) {
+          float v = matrices.component(j, c);
+          if (!std::isfinite(v)) error("{} {} is not finite", what, j);
+          out.inverseBind[j][c / 4][c % 4] = v;
+        }
+    }
     return out;
   }
 
@@ -1007,6 +1092,16 @@ class Importer {
         error("node '{}' refers to camera {}, but the file has {}", out.name, in.camera, model_.cameras.size());
       out.mesh = in.mesh;
       out.camera = in.camera;
+      if (in.skin >= 0) {
+        if (static_cast<size_t>(in.skin) >= scene_.skins.size())
+          error("node '{}' refers to skin {}, but the file has {}", out.name, in.skin, scene_.skins.size());
+        if (in.mesh < 0) error("node '{}' has a skin but no mesh", out.name);
+        out.skin = in.skin;
+      }
+      for (double w : in.weights) {
+        out.weights.push_back(static_cast<float>(w));
+        if (!std::isfinite(out.weights.back())) error("node '{}' has a weight that is not finite", out.name);
+      }
       if (in.extras.IsObject() && in.extras.Has("dynamic") && in.extras.Get("dynamic").IsBool())
         out.dynamic = in.extras.Get("dynamic").Get<bool>();
       if (auto it = in.extensions.find("KHR_lights_punctual"); it != in.extensions.end()) {
@@ -1086,7 +1181,65 @@ class Importer {
         pending.push_back({*child, node.world});
       }
     }
+    prepareDeformation();
     extendBoundsOverAnimations();
+  }
+
+  // Meshes that deform: each deformed node gets a mesh of its own (a copy of its vertices when another node draws
+  // the same mesh), the file's vertices are kept as restVertices, and the scene is posed as it stands (skins by their
+  // joints' rest transforms); the bounds are taken again over the posed vertices.
+  void prepareDeformation() {
+    std::vector<int> uses(scene_.meshes.size(), 0);
+    for (int index : scene_.meshNodes) ++uses[static_cast<size_t>(scene_.nodes[static_cast<size_t>(index)].mesh)];
+    for (int index : scene_.meshNodes) {
+      Node& node = scene_.nodes[static_cast<size_t>(index)];
+      bool morphs = !scene_.meshes[static_cast<size_t>(node.mesh)].weights.empty();
+      if (node.skin < 0 && !morphs) continue;
+      if (node.skin >= 0) {
+        if (scene_.skinning.empty()) error("node '{}' has a skin, but its mesh has no JOINTS_0", node.name);
+        size_t joints = scene_.skins[static_cast<size_t>(node.skin)].joints.size();
+        for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
+          for (uint32_t i = 0; i < primitive.vertexCount; ++i) {
+            const SkinVertex& s = scene_.skinning[primitive.firstVertex + i];
+            for (int k = 0; k < 4; ++k)
+              if (s.weights[k] > 0.0f && s.joints[k] >= joints)
+                error("node '{}': vertex {} of its mesh uses joint {}, but skin '{}' has {}", node.name, i, s.joints[k],
+                      scene_.skins[static_cast<size_t>(node.skin)].name, joints);
+          }
+      }
+      if (uses[static_cast<size_t>(node.mesh)] > 1) {  // a copy of the mesh's vertices for this node alone
+        --uses[static_cast<size_t>(node.mesh)];
+        Mesh copy = scene_.meshes[static_cast<size_t>(node.mesh)];
+        for (Primitive& primitive : copy.primitives) {
+          uint32_t first = static_cast<uint32_t>(scene_.vertices.size());
+          auto copyRange = [&](auto& array) {
+            if (array.empty()) return;
+            auto begin = array.begin() + primitive.firstVertex;
+            std::vector<typename std::decay_t<decltype(array)>::value_type> range(begin, begin + primitive.vertexCount);
+            array.insert(array.end(), range.begin(), range.end());
+          };
+          copyRange(scene_.vertices);
+          copyRange(scene_.colors);
+          copyRange(scene_.skinning);
+          primitive.firstVertex = first;
+        }
+        node.mesh = static_cast<int>(scene_.meshes.size());
+        scene_.meshes.push_back(std::move(copy));
+      }
+      node.dynamic = node.dynamic || !scene_.animations.empty();  // its joints or weights may move it
+      scene_.deformedNodes.push_back(index);
+    }
+    if (scene_.deformedNodes.empty()) return;
+    scene_.restVertices = scene_.vertices;
+    std::vector<glm::mat4> worlds;
+    for (const Node& node : scene_.nodes) worlds.push_back(node.world);
+    deformMeshes(scene_, worlds, {});
+    scene_.bounds = Bounds{};
+    for (int index : scene_.meshNodes) {
+      const Node& node = scene_.nodes[static_cast<size_t>(index)];
+      for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
+        scene_.bounds.extend(transformBounds(primitive.bounds, node.world));
+    }
   }
 
   // glTF animations (3.11): each channel's sampler read into key times and values, checked as the specification
@@ -1100,7 +1253,6 @@ class Importer {
       for (size_t c = 0; c < in.channels.size(); ++c) {
         const tinygltf::AnimationChannel& channel = in.channels[c];
         std::string where = fmt::format("animation '{}' channel {}", out.name, c);
-        if (channel.target_path == "weights") continue;
         AnimationChannel ch;
         if (channel.target_path == "translation")
           ch.path = AnimationPath::translation;
@@ -1108,13 +1260,16 @@ class Importer {
           ch.path = AnimationPath::rotation;
         else if (channel.target_path == "scale")
           ch.path = AnimationPath::scale;
+        else if (channel.target_path == "weights")
+          ch.path = AnimationPath::weights;
         else
           error("{} animates '{}', which is not a node property", where, shortened(channel.target_path));
         if (channel.target_node < 0) continue;  // no target: the specification lets extensions name one; nothing moves
         if (static_cast<size_t>(channel.target_node) >= scene_.nodes.size() ||
             static_cast<size_t>(channel.target_node) >= model_.nodes.size())
           error("{} targets node {}, but the file has {}", where, channel.target_node, model_.nodes.size());
-        if (model_.nodes[static_cast<size_t>(channel.target_node)].matrix.size() == 16)
+        if (channel.target_path != "weights" &&
+            model_.nodes[static_cast<size_t>(channel.target_node)].matrix.size() == 16)
           error("{} animates node '{}', which has a matrix (glTF animates only nodes given by TRS)", where,
                 scene_.nodes[static_cast<size_t>(channel.target_node)].name);
         ch.node = channel.target_node;
@@ -1132,22 +1287,44 @@ class Importer {
         AccessorView input = view(sampler.input, where + " input", TINYGLTF_TYPE_SCALAR);
         if (input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) error("{}: its key times are not floats", where);
         if (input.count == 0) error("{} has no keys", where);
-        bool rotation = ch.path == AnimationPath::rotation;
-        AccessorView output =
-            view(sampler.output, where + " output", rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
-        if (!rotation && output.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-          error("{}: its {} values are not floats", where, channel.target_path);
-        if (rotation && output.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !output.normalized)
-          error("{}: its rotations are integers that are not normalized", where);
         size_t perKey = ch.interpolation == Interpolation::cubicSpline ? 3 : 1;
-        if (output.count != input.count * perKey)
-          error("{} has {} key times but {} values ({} expected)", where, input.count, output.count,
-                input.count * perKey);
+        if (ch.path == AnimationPath::weights) {
+          const Node& target = scene_.nodes[static_cast<size_t>(ch.node)];
+          ch.weightCount = target.mesh >= 0 ? scene_.meshes[static_cast<size_t>(target.mesh)].weights.size() : 0;
+          if (ch.weightCount == 0)
+            error("{} animates the weights of node '{}', which has no morph targets", where, target.name);
+          AccessorView output = view(sampler.output, where + " output", TINYGLTF_TYPE_SCALAR);
+          if (output.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT ||
+              (output.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !output.normalized))
+            error("{}: its weights are neither floats nor normalized integers", where);
+          if (output.count != input.count * perKey * ch.weightCount)
+            error("{} has {} key times but {} weights ({} expected: {} morph targets)", where, input.count,
+                  output.count, input.count * perKey * ch.weightCount, ch.weightCount);
+          ch.weights.resize(output.count);
+          for (size_t k = 0; k < output.count; ++k) {
+            ch.weights[k] = output.component(k, 0);
+            if (!std::isfinite(ch.weights[k])) error("{}: weight {} is not finite", where, k);
+          }
+        }
         ch.times.resize(input.count);
         for (size_t k = 0; k < input.count; ++k) {
           ch.times[k] = input.component(k, 0);
           if (!std::isfinite(ch.times[k]) || (k > 0 && !(ch.times[k] > ch.times[k - 1])))
             error("{}: key time {} ({}) is not finite and greater than the one before", where, k, ch.times[k]);
+        }
+        bool rotation = ch.path == AnimationPath::rotation;
+        AccessorView output =
+            ch.path == AnimationPath::weights
+                ? AccessorView{}
+                : view(sampler.output, where + " output", rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
+        if (ch.path != AnimationPath::weights) {
+          if (!rotation && output.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+            error("{}: its {} values are not floats", where, channel.target_path);
+          if (rotation && output.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !output.normalized)
+            error("{}: its rotations are integers that are not normalized", where);
+          if (output.count != input.count * perKey)
+            error("{} has {} key times but {} values ({} expected)", where, input.count, output.count,
+                  input.count * perKey);
         }
         ch.values.resize(output.count);
         for (size_t k = 0; k < output.count; ++k) {
@@ -1172,6 +1349,11 @@ class Importer {
   // The voxel volume is fitted to scene.bounds: they hold what animated nodes cover at every key time (and halfway
   // between keys, where a rotation sweeps furthest from both), so an animated model stays inside.
   void extendBoundsOverAnimations() {
+    size_t deformedCount = 0;
+    for (int index : scene_.deformedNodes)
+      for (const Primitive& p :
+           scene_.meshes[static_cast<size_t>(scene_.nodes[static_cast<size_t>(index)].mesh)].primitives)
+        deformedCount += p.vertexCount;
     for (size_t a = 0; a < scene_.animations.size(); ++a) {
       std::vector<float> times;
       for (const AnimationChannel& channel : scene_.animations[a].channels)
@@ -1181,8 +1363,11 @@ class Importer {
         }
       std::sort(times.begin(), times.end());
       times.erase(std::unique(times.begin(), times.end()), times.end());
-      // Long animations (or many): evenly spaced poses, ends included, at most kMaxBoundsPoses over the file.
+      // Long animations (or many, or large deformed meshes): evenly spaced poses, ends included, at most
+      // kMaxBoundsPoses over the file and kMaxBoundsVertices deformed vertices.
       size_t poses = std::max<size_t>(kMaxBoundsPoses / scene_.animations.size(), 2);
+      if (deformedCount > 0)
+        poses = std::max<size_t>(std::min(poses, kMaxBoundsVertices / scene_.animations.size() / deformedCount), 2);
       if (times.size() > poses) {
         std::vector<float> kept;
         for (size_t i = 0; i < poses; ++i) kept.push_back(times[i * (times.size() - 1) / (poses - 1)]);
@@ -1190,36 +1375,34 @@ class Importer {
       }
       for (float t : times) {
         std::vector<glm::mat4> worlds = animatedWorlds(scene_, static_cast<int>(a), t);
+        std::vector<std::vector<float>> weights = animatedWeights(scene_, static_cast<int>(a), t);
         for (int index : scene_.meshNodes) {
           const Node& node = scene_.nodes[static_cast<size_t>(index)];
           if (!node.dynamic) continue;
+          const glm::mat4& world = worlds[static_cast<size_t>(index)];
+          if (std::find(scene_.deformedNodes.begin(), scene_.deformedNodes.end(), index) !=
+              scene_.deformedNodes.end()) {
+            for (const Vertex& v : deformedVertices(scene_, index, worlds, weights))
+              scene_.bounds.extend(glm::vec3(world * glm::vec4(v.position, 1.0f)));
+            continue;
+          }
           for (const Primitive& primitive : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
-            scene_.bounds.extend(transformBounds(primitive.bounds, worlds[static_cast<size_t>(index)]));
+            scene_.bounds.extend(transformBounds(primitive.bounds, world));
         }
       }
     }
   }
   static constexpr size_t kMaxBoundsPoses = 1024;
+  static constexpr size_t kMaxMorphTargets = 256;
+  static constexpr size_t kMaxBoundsVertices = size_t{1} << 24;
 
   // What the file holds that Lucent does not read yet says so, once per kind (docs/GLTF.md): an extension it uses
-  // (a required one was refused before parsing), morph targets, skins, animations.
+  // (a required one was refused before parsing).
   void warnAboutWhatIsNotRead() const {
     for (const std::string& extension : model_.extensionsUsed)
       if (!kSupportedExtensions.count(extension))
         log(LogLevel::warning, "{}: uses extension {}, which Lucent does not read: ignored", file_,
             shortened(extension));
-    bool targets = false;
-    for (const tinygltf::Mesh& mesh : model_.meshes)
-      for (const tinygltf::Primitive& primitive : mesh.primitives) targets = targets || !primitive.targets.empty();
-    if (targets) log(LogLevel::warning, "{}: morph targets are not read: the meshes keep their base shape", file_);
-    if (!model_.skins.empty())
-      log(LogLevel::warning, "{}: {} skin(s) are not read: the meshes keep their bind pose", file_,
-          model_.skins.size());
-    size_t weights = 0;
-    for (const tinygltf::Animation& animation : model_.animations)
-      for (const tinygltf::AnimationChannel& channel : animation.channels) weights += channel.target_path == "weights";
-    if (weights > 0)
-      log(LogLevel::warning, "{}: {} animation channel(s) of morph target weights are not played", file_, weights);
   }
 
   // The default sun's illuminance (lux) and the share of the light it would bring that a file's emitters must give

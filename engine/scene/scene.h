@@ -84,12 +84,33 @@ struct Primitive {
   uint32_t firstIndex = 0, indexCount = 0;    // into Scene::indices
   uint32_t firstVertex = 0, vertexCount = 0;  // indices are relative to firstVertex
   int material = -1;  // -1: the glTF default material (Scene::materials has it appended when needed)
-  Bounds bounds;      // object space
+  Bounds bounds;      // object space (of the vertices as they stand: posed, for a skinned or morphed mesh)
+  // Morph targets: targetCount blocks of vertexCount deltas each in Scene::morphDeltas, from firstDelta.
+  uint32_t firstDelta = 0, targetCount = 0;
 };
 
 struct Mesh {
   std::string name;
   std::vector<Primitive> primitives;
+  std::vector<float> weights;  // the morph targets' default weights (zeros when the file gives none)
+};
+
+// A morph target's displacement of one vertex.
+struct MorphDelta {
+  glm::vec3 position{0.0f}, normal{0.0f};
+};
+
+// A vertex's joints (indices into its skin's joint list) and their weights, which sum to 1 (all zero: not skinned).
+struct SkinVertex {
+  glm::uvec4 joints{0u};
+  glm::vec4 weights{0.0f};
+};
+
+// A glTF skin: the joint nodes and the inverse bind matrices that take the mesh into each joint's space.
+struct Skin {
+  std::string name;
+  std::vector<int> joints;
+  std::vector<glm::mat4> inverseBind;  // one per joint
 };
 
 struct Camera {
@@ -124,12 +145,14 @@ struct Node {
   glm::vec4 rotation{0.0f, 0.0f, 0.0f, 1.0f};
   glm::vec3 scale{1.0f};
   int mesh = -1, camera = -1, light = -1;
+  int skin = -1;               // Scene::skins; a skinned node's mesh is its own (the loader copies a shared one)
+  std::vector<float> weights;  // morph target weights in place of its mesh's (empty: the mesh's)
   bool dynamic = false;  // moves at run time: glTF extras {"dynamic": true}, or the target of an animation channel
 };
 
 // A glTF animation (glTF 2.0, 3.11): channels that move nodes' translation, rotation or scale over time. Morph target
 // weights are not read (the loader warns). Values hold x, y, z (w unused) or a rotation's x, y, z, w.
-enum class AnimationPath { translation, rotation, scale };
+enum class AnimationPath { translation, rotation, scale, weights };
 enum class Interpolation { step, linear, cubicSpline };
 struct AnimationChannel {
   int node = -1;
@@ -137,6 +160,9 @@ struct AnimationChannel {
   Interpolation interpolation = Interpolation::linear;
   std::vector<float> times;       // seconds, strictly increasing, at least one
   std::vector<glm::vec4> values;  // one per time; cubicSpline: three (in-tangent, value, out-tangent)
+  // path weights: the node's morph target weights, `weightCount` per value (in `weights`; `values` is empty)
+  std::vector<float> weights;
+  size_t weightCount = 0;
 };
 struct Animation {
   std::string name;
@@ -171,6 +197,14 @@ struct Scene {
   std::vector<Node> nodes;
   std::vector<int> roots;  // nodes of the displayed glTF scene
   std::vector<Animation> animations;
+  std::vector<Skin> skins;
+  // Meshes that deform (skinned, or with morph targets): `vertices` holds them posed (in their node's space), and
+  // restVertices as the file gives them, with skinning (per vertex, zero weights elsewhere) and morphDeltas.
+  // All three are empty in a scene where nothing deforms.
+  std::vector<Vertex> restVertices;
+  std::vector<SkinVertex> skinning;
+  std::vector<MorphDelta> morphDeltas;
+  std::vector<int> deformedNodes;  // mesh nodes with a skin or morph targets
   Bounds bounds;  // world space, over every drawn primitive at rest and at every key time of every animation
   Environment environment;
 

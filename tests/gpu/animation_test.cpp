@@ -28,9 +28,9 @@ TEST_F(AnimationTest, PlaybackMovesTheRendererWhereAPosedSceneStarts) {
   int block = nodeNamed(scene, "short_block");
   ASSERT_GE(block, 0);
   const Node& rest = scene.nodes[static_cast<size_t>(block)];
-  AnimationChannel slide{block, AnimationPath::translation, Interpolation::linear, {0.0f, 2.0f}, {}};
+  AnimationChannel slide{block, AnimationPath::translation, Interpolation::linear, {0.0f, 2.0f}, {}, {}, 0};
   slide.values = {glm::vec4(rest.translation, 0.0f), glm::vec4(rest.translation + glm::vec3(-0.1f, 0.0f, 0.1f), 0.0f)};
-  AnimationChannel turn{block, AnimationPath::rotation, Interpolation::linear, {0.0f, 2.0f}, {}};
+  AnimationChannel turn{block, AnimationPath::rotation, Interpolation::linear, {0.0f, 2.0f}, {}, {}, 0};
   glm::quat end = glm::angleAxis(glm::radians(40.0f), glm::vec3(0, 1, 0)) *
                   glm::quat(rest.rotation.w, rest.rotation.x, rest.rotation.y, rest.rotation.z);
   turn.values = {rest.rotation, glm::vec4(end.x, end.y, end.z, end.w)};
@@ -85,6 +85,53 @@ TEST_F(AnimationTest, PlaybackMovesTheRendererWhereAPosedSceneStarts) {
       EXPECT_LT(difference / static_cast<double>(channels), 0.005 * mean / static_cast<double>(channels));
     }
   }
+}
+
+TEST_F(AnimationTest, AMorphingMeshUploadsItsVerticesAndMatchesAPosedScene) {
+  // The short block of the built-in Cornell box given one morph target that raises its top by 12 cm, its weight
+  // animated from 0 to 1 over a second: the renderer that is handed the posed vertices (the viewer's playback:
+  // updateNodeVertices) draws, shadows and voxelizes what a renderer made for the posed scene does.
+  Scene scene = loadDefaultScene();
+  int block = nodeNamed(scene, "short_block");
+  ASSERT_GE(block, 0);
+  Mesh& mesh = scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(block)].mesh)];
+  mesh.weights = {0.0f};
+  for (Primitive& primitive : mesh.primitives) {
+    primitive.firstDelta = static_cast<uint32_t>(scene.morphDeltas.size());
+    primitive.targetCount = 1;
+    for (uint32_t i = 0; i < primitive.vertexCount; ++i) {
+      bool top = scene.vertices[primitive.firstVertex + i].position.y > 0.0f;
+      scene.morphDeltas.push_back(MorphDelta{glm::vec3(0.0f, top ? 0.12f : 0.0f, 0.0f), glm::vec3(0.0f)});
+    }
+  }
+  scene.restVertices = scene.vertices;
+  scene.deformedNodes = {block};
+  scene.nodes[static_cast<size_t>(block)].dynamic = true;
+  AnimationChannel grow{block, AnimationPath::weights, Interpolation::linear, {0.0f, 1.0f}, {}, {0.0f, 1.0f}, 1};
+  scene.animations.push_back(Animation{"grow", {grow}, 0.0f, 1.0f});
+
+  Settings settings;
+  for (const char* s : {"voxel.resolution=64", "cone.downsample=1", "voxel.feedback=false", "voxel.bounces=2"})
+    applySetting(settings, s);
+  CameraView view = sceneCamera(scene, 0, 1.0f);
+  Scene posed = scene;
+  poseScene(posed, 0, 0.75f);
+  EXPECT_NEAR(
+      posed.meshes[static_cast<size_t>(posed.nodes[static_cast<size_t>(block)].mesh)].primitives[0].bounds.max.y,
+      mesh.primitives[0].bounds.max.y + 0.09f, 1e-5f);
+  Renderer fresh(posed, settings);
+  fresh.settle(view, 64, 64);
+  ImageRGBA32F expected = fresh.readHdr();
+
+  Scene playing = scene;
+  Renderer renderer(playing, settings);
+  renderer.settle(view, 64, 64);
+  ImageRGBA32F atRest = renderer.readHdr();
+  deformMeshes(playing, animatedWorlds(playing, 0, 0.75f), animatedWeights(playing, 0, 0.75f));
+  renderer.updateNodeVertices(block);
+  renderer.settle(view, 64, 64);
+  EXPECT_NE(atRest.pixels, expected.pixels);
+  EXPECT_EQ(renderer.readHdr().pixels, expected.pixels);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -142,9 +143,118 @@ TEST(Animation, ChildrenMoveWithTheirAnimatedParent) {
   expectNear(glm::vec3(scene.nodes[1].world * glm::vec4(0, 0, 0, 1)), {1.0f, 0.0f, -1.0f});
 }
 
+// An accessor over `bytes` in a buffer of its own; returns its index.
+size_t addAccessor(nlohmann::json& doc, const std::string& bytes, int componentType, size_t count,
+                   const std::string& type) {
+  doc["buffers"].push_back(
+      {{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(bytes)}});
+  doc["bufferViews"].push_back(
+      {{"buffer", doc["buffers"].size() - 1}, {"byteOffset", 0}, {"byteLength", bytes.size()}});
+  doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1},
+                              {"componentType", componentType},
+                              {"count", count},
+                              {"type", type}});
+  return doc["accessors"].size() - 1;
+}
+template <class T>
+std::string bytesOf(const std::vector<T>& values) {
+  return std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+// Linear blend skinning (glTF 2.0, 3.7.3): a triangle (0,0,0), (1,1,0), (0,2,0) on two joints, the root and a child
+// one metre up whose inverse bind matrix undoes that; the first vertex follows the root, the last the child, the
+// middle one both halves. The child turns a quarter about z: (0,2,0) goes to (-1,1,0), and (1,1,0) to the mean of
+// (1,1,0) and (0,2,0). The skinned node's own translation is ignored, as glTF requires.
+TEST(Animation, SkinsBlendTheirJointsAndIgnoreTheSkinnedNodesTransform) {
+  test::TriangleFile triangle;
+  triangle.positions = {0, 0, 0, 1, 1, 0, 0, 2, 0};
+  nlohmann::json doc = triangle.json();
+  doc["accessors"][0]["max"] = {1, 2, 0};
+  size_t joints = addAccessor(doc, bytesOf(std::vector<uint8_t>{0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0}), 5121, 3, "VEC4");
+  size_t weights =
+      addAccessor(doc, bytesOf(std::vector<float>{1, 0, 0, 0, 0.5f, 0.5f, 0, 0, 0, 1, 0, 0}), 5126, 3, "VEC4");
+  glm::mat4 inverseBind = glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0));
+  std::vector<float> matrices(32);
+  for (int c = 0; c < 16; ++c) matrices[static_cast<size_t>(c)] = c % 5 == 0 ? 1.0f : 0.0f;
+  for (int c = 0; c < 16; ++c) matrices[16 + static_cast<size_t>(c)] = inverseBind[c / 4][c % 4];
+  size_t bind = addAccessor(doc, bytesOf(matrices), 5126, 2, "MAT4");
+  doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = joints;
+  doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = weights;
+  doc["nodes"] = {
+      {{"mesh", 0}, {"skin", 0}, {"translation", {5, 0, 0}}}, {{"children", {2}}}, {{"translation", {0, 1, 0}}}};
+  doc["scenes"][0]["nodes"] = {0, 1};
+  doc["skins"] = {{{"joints", {1, 2}}, {"inverseBindMatrices", bind}}};
+  float s = std::sin(glm::radians(45.0f)), c = std::cos(glm::radians(45.0f));
+  addChannel(doc, 2, "rotation", "LINEAR", {0.0f, 1.0f}, {0, 0, 0, 1, 0, 0, s, c});
+  Scene scene = load(doc, "skin");
+  ASSERT_EQ(scene.deformedNodes, std::vector<int>{0});
+  EXPECT_TRUE(scene.nodes[0].dynamic);
+  auto worldPositions = [&](const Scene& posed) {
+    std::vector<glm::vec3> out;
+    for (uint32_t i = 0; i < 3; ++i)
+      out.push_back(glm::vec3(posed.nodes[0].world * glm::vec4(posed.vertices[i].position, 1.0f)));
+    return out;
+  };
+  std::vector<glm::vec3> rest = worldPositions(scene);  // the rest pose: the joints as bound
+  expectNear(rest[0], {0, 0, 0});
+  expectNear(rest[1], {1, 1, 0});
+  expectNear(rest[2], {0, 2, 0});
+  Scene posed = scene;
+  poseScene(posed, 0, 1.0f);
+  std::vector<glm::vec3> turned = worldPositions(posed);
+  expectNear(turned[0], {0, 0, 0});
+  expectNear(turned[1], {0.5f, 1.5f, 0});
+  expectNear(turned[2], {-1, 1, 0});
+  // The normal (0, 0, 1) of a turn about z stays; the bounds hold the turned pose.
+  expectNear(posed.vertices[2].normal, {0, 0, 1});
+  EXPECT_LE(scene.bounds.min.x, -1.0f + 1e-5f);
+}
+
+// A vertex that names a joint its skin does not have, and JOINTS_0 without WEIGHTS_0, are refused.
+TEST(Animation, SkinnedVerticesMustNameTheirSkinsJoints) {
+  nlohmann::json doc = test::TriangleFile().json();
+  size_t joints = addAccessor(doc, bytesOf(std::vector<uint8_t>{0, 0, 0, 0, 3, 0, 0, 0, 0, 0, 0, 0}), 5121, 3, "VEC4");
+  size_t weights = addAccessor(doc, bytesOf(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}), 5126, 3, "VEC4");
+  doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = joints;
+  doc["nodes"] = {{{"mesh", 0}, {"skin", 0}}, nlohmann::json::object()};
+  doc["scenes"][0]["nodes"] = {0, 1};
+  doc["skins"] = {{{"joints", {1}}}};
+  EXPECT_NE(loadError(doc, "unweighted").find("has JOINTS_0 without WEIGHTS_0"), std::string::npos)
+      << loadError(doc, "unweighted");
+  doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = weights;
+  EXPECT_NE(loadError(doc, "joint").find("vertex 1 of its mesh uses joint 3, but skin 'skin0' has 1"),
+            std::string::npos)
+      << loadError(doc, "joint");
+}
+
+// Morph targets (glTF 2.0, 3.7.2.2) with animated weights: from (1, 0) at t = 0 to (0, 1) at t = 1, so halfway the
+// triangle lies at the mean of the two targets' positions; the mesh's default weights pose it at rest.
+TEST(Animation, AMorphHalfwayBetweenTwoTargetsIsTheirMean) {
+  nlohmann::json doc = test::TriangleFile().json();
+  std::vector<float> up = {0, 0, 1, 0, 0, 1, 0, 0, 1}, side = {2, 0, 0, 0, 0, 0, 0, 4, 0};
+  size_t a = addAccessor(doc, bytesOf(up), 5126, 3, "VEC3"), b = addAccessor(doc, bytesOf(side), 5126, 3, "VEC3");
+  doc["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", a}}, {{"POSITION", b}}};
+  doc["meshes"][0]["weights"] = {0.25, 0.0};
+  std::vector<float> keys = {1, 0, 0, 1};
+  addChannel(doc, 0, "translation", "LINEAR", {0.0f, 1.0f}, {0, 0, 0, 0, 0, 0});  // a channel to replace
+  size_t output = addAccessor(doc, bytesOf(keys), 5126, 4, "SCALAR");
+  doc["animations"][0]["samplers"][0]["output"] = output;
+  doc["animations"][0]["channels"][0]["target"]["path"] = "weights";
+  Scene scene = load(doc, "morph");
+  ASSERT_EQ(scene.deformedNodes, std::vector<int>{0});
+  expectNear(scene.vertices[1].position, {1, 0, 0.25f});  // rest: the default weights (0.25, 0)
+  poseScene(scene, 0, 0.5f);
+  const glm::vec3 base[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  for (size_t i = 0; i < 3; ++i) {
+    glm::vec3 first = base[i] + glm::vec3(up[3 * i], up[3 * i + 1], up[3 * i + 2]);
+    glm::vec3 second = base[i] + glm::vec3(side[3 * i], side[3 * i + 1], side[3 * i + 2]);
+    expectNear(scene.vertices[i].position, 0.5f * (first + second));
+  }
+}
+
 // What glTF 2.0 forbids is refused with a message naming the channel: key times that do not increase, a value count
-// that does not match the keys, a node given by a matrix, a path that is not a node property. A channel of morph
-// target weights is skipped with a warning.
+// that does not match the keys, a node given by a matrix, a path that is not a node property, weights of a node
+// without morph targets.
 TEST(Animation, FilesTheSpecificationForbidsAreRefused) {
   nlohmann::json base = test::TriangleFile().json();
   nlohmann::json doc = base;
@@ -168,12 +278,9 @@ TEST(Animation, FilesTheSpecificationForbidsAreRefused) {
   doc = base;
   addChannel(doc, 0, "translation", "LINEAR", {0.0f, 1.0f}, {0, 0, 0, 1, 0, 0});
   doc["animations"][0]["channels"][0]["target"]["path"] = "weights";
-  testing::internal::CaptureStderr();
-  Scene scene = load(doc, "weights");
-  std::string printed = testing::internal::GetCapturedStderr();
-  EXPECT_TRUE(scene.animations.empty());
-  EXPECT_NE(printed.find("1 animation channel(s) of morph target weights are not played"), std::string::npos)
-      << printed;
+  EXPECT_NE(loadError(doc, "weights").find("animates the weights of node 'node0', which has no morph targets"),
+            std::string::npos)
+      << loadError(doc, "weights");
 }
 
 }  // namespace
