@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,8 +24,10 @@
 #include "metrics/image_metrics.h"
 #include "platform/gl_context.h"
 #include "platform/gl_info.h"
+#include "render/animation_player.h"
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "scene/compose.h"
 #include "scene/gltf_loader.h"
 #include "scene/image_io.h"
 #include "sweep.h"
@@ -64,8 +67,14 @@ sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
                 "camera": 0,                        the scene's camera (default 0; a framing camera if none)
                 "reference": "refs/cornell_box.exr",            optional, relative to the sweep file
                 "reference_one_bounce": "refs/cornell_box_1b.exr",  optional, likewise
-                "environment": "sky.exr"}],                  optional: an environment map (as --environment),
+                "environment": "sky.exr",                    optional: an environment map (as --environment),
                                                              relative to the current directory
+                "add": [{"path": "Fox.glb", "translation": [0, 0, 0], "rotation_y": 90, "scale": 0.01}],
+                                                             optional: other files' scenes placed into it
+                                                             (translation, turn about +Y in degrees, scale)
+                "animation": 1}],                            optional: the scene's animation N (an added scene's
+                                                             come after the file's own) plays 1/60 s a frame
+                                                             through the warm-up and the measured frames
     "resolutions": [[256, 256], [1920, 1080]],       [width, height] pairs (default [[1280, 720]])
     "base": {"voxel.resolution": 64},                settings applied to every point
     "grid": {"voxel.resolution": [64, 128], "cone.diffuseCones": ["4", "6"]},   cartesian product
@@ -367,8 +376,12 @@ int runBench(int argc, char** argv) {
   std::vector<Settings> settingsOfPoint;
   for (size_t i = 0; i < sweep.points.size(); ++i) settingsOfPoint.push_back(pointSettings(sweep, i, extra));
   for (const SweepScene& scene : sweep.scenes)
-    if (scene.path != "default" && !fs::exists(scene.path))
-      fail("{}: scene {} does not exist", sweep.file.string(), scene.path);
+    for (const std::string& path : [&] {
+           std::vector<std::string> paths{scene.path};
+           for (const SweepAddition& a : scene.add) paths.push_back(a.path);
+           return paths;
+         }())
+      if (path != "default" && !fs::exists(path)) fail("{}: scene {} does not exist", sweep.file.string(), path);
   std::map<std::string, ImageRGBA32F> references;
   for (const SweepScene& scene : sweep.scenes)
     for (auto [width, height] : sweep.resolutions) {
@@ -393,6 +406,19 @@ int runBench(int argc, char** argv) {
     if (sweepScene.path != "default") file.push_back(sweepScene.path);
     Scene scene = sceneFromArgs(
         file, sweepScene.environment.empty() ? std::nullopt : std::optional<std::string>(sweepScene.environment));
+    for (const SweepAddition& a : sweepScene.add) {
+      GltfOptions options;
+      options.defaultSun = false;  // lit by the scene it is placed in
+      Scene added = loadGltf(a.path, options);
+      glm::mat4 place = glm::translate(glm::mat4(1.0f), a.translation) *
+                        glm::rotate(glm::mat4(1.0f), glm::radians(a.rotationY), glm::vec3(0, 1, 0)) *
+                        glm::scale(glm::mat4(1.0f), glm::vec3(a.scale));
+      addScene(scene, added, place);
+      scene.name += "+" + added.name;
+    }
+    if (sweepScene.animation >= 0 && static_cast<size_t>(sweepScene.animation) >= scene.animations.size())
+      fail("{}: scene {} has {} animation(s), not animation {}", sweep.file.string(), scene.name,
+           scene.animations.size(), sweepScene.animation);
     for (auto [width, height] : sweep.resolutions) {
       const ImageRGBA32F* reference = loadReference(references, sweep, sweepScene.reference, width, height);
       const ImageRGBA32F* referenceOneBounce =
@@ -422,10 +448,24 @@ int runBench(int argc, char** argv) {
           result.swept.emplace_back(key, settingValueText(result.settings[key.substr(0, dot)][key.substr(dot + 1)]));
         }
 
-        // A fresh renderer per point: every setting then takes effect exactly as in `lucent render`.
+        // A fresh renderer per point: every setting then takes effect exactly as in `lucent render`. An animated
+        // scene starts from its pose as loaded (a copy: the player writes its deformed meshes' vertices) and moves
+        // on 1/60 s a frame from the warm-up's first frame.
         ImageRGBA32F image;
         {
-          Renderer renderer(scene, settings);
+          Scene animated;
+          if (sweepScene.animation >= 0) animated = scene;
+          const Scene& drawn = sweepScene.animation >= 0 ? animated : scene;
+          Renderer renderer(drawn, settings);
+          std::optional<AnimationPlayer> player;
+          if (sweepScene.animation >= 0) {
+            player.emplace(animated);
+            player->select(sweepScene.animation);
+          }
+          auto render = [&] {
+            if (player) player->advance(1.0 / 60.0), player->apply(renderer);
+            renderer.render(view, width, height);
+          };
           // Warm up for `warmup` frames and at least `warmup_ms`: each point follows seconds of CPU work (loading,
           // metrics) during which the GPU idles and clocks down; the first sweep on an H100 measured the same pass
           // 0.6 to 3.2 ms apart between points with 3 frames of warm-up.
@@ -435,12 +475,12 @@ int runBench(int argc, char** argv) {
           for (int frame = 0; frame < sweep.warmup ||
                               std::chrono::steady_clock::now() - warmStart < std::chrono::milliseconds(sweep.warmupMs);
                ++frame) {
-            renderer.render(view, width, height);
+            render();
             glFinish();
           }
           renderer.timers().finish();
           renderer.timers().clearSamples();
-          for (int frame = 0; frame < sweep.frames; ++frame) renderer.render(view, width, height);
+          for (int frame = 0; frame < sweep.frames; ++frame) render();
           renderer.timers().finish();
           checkGlError("bench");
           for (const std::string& pass : renderer.timers().passOrder()) {

@@ -25,8 +25,8 @@
 #include "gl/debug.h"
 #include "gl/resources.h"
 #include "platform/gl_context.h"
+#include "render/animation_player.h"
 #include "render/renderer.h"
-#include "scene/animation.h"
 #include "scene/gltf_loader.h"
 #include "scene/image_io.h"
 #include "ui/camera_controller.h"
@@ -108,54 +108,23 @@ class Viewer {
                    scene_->cameraNodes.size(), -1};
     voxelsCounted_ = false;
     scenePath_ = scene_->source;
-    animation_ = 0;
-    animationTime_ = scene_->animations.empty() ? 0.0f : scene_->animations[0].start;
-    playing_ = !scene_->animations.empty();
-    posed_.clear();
-    for (const Node& node : scene_->nodes) posed_.push_back(node.world);
-    posedAnimation_ = -1;
-  }
-
-  // Playback: the time moves on by the frame's seconds times the speed and loops over the animation's keys; the
-  // mesh nodes whose world transform changed move in the renderer (only what they left and entered re-voxelizes).
-  void advanceAnimation(double seconds) {
-    if (scene_->animations.empty()) return;
-    const Animation& a = scene_->animations[static_cast<size_t>(animation_)];
-    if (playing_) {
-      float length = a.end - a.start;
-      animationTime_ += static_cast<float>(seconds) * animationSpeed_;
-      animationTime_ =
-          length > 0.0f ? a.start + std::fmod(std::fmod(animationTime_ - a.start, length) + length, length) : a.start;
-    }
-    if (animation_ == posedAnimation_ && animationTime_ == posedTime_) return;
-    posedAnimation_ = animation_, posedTime_ = animationTime_;
-    std::vector<glm::mat4> worlds = animatedWorlds(*scene_, animation_, animationTime_);
-    for (int node : scene_->meshNodes)
-      if (worlds[static_cast<size_t>(node)] != posed_[static_cast<size_t>(node)])
-        renderer_->setNodeWorld(node, posed_[static_cast<size_t>(node)] = worlds[static_cast<size_t>(node)]);
-    // Skinned and morphed meshes: their vertices posed on the CPU and uploaded.
-    if (scene_->deformedNodes.empty()) return;
-    deformMeshes(*scene_, worlds, animatedWeights(*scene_, animation_, animationTime_));
-    for (int node : scene_->deformedNodes) renderer_->updateNodeVertices(node);
+    player_ = std::make_unique<AnimationPlayer>(*scene_);
   }
 
   void drawAnimationPanel() {
-    if (scene_->animations.empty() || !ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    const Animation& current = scene_->animations[static_cast<size_t>(animation_)];
-    if (ImGui::BeginCombo("animation", current.name.c_str())) {
+    AnimationPlayer& p = *player_;
+    if (!p.hasAnimations() || !ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (ImGui::BeginCombo("animation", p.current().name.c_str())) {
       for (size_t i = 0; i < scene_->animations.size(); ++i)
         if (ImGui::Selectable(fmt::format("{}: {}", i, scene_->animations[i].name).c_str(),
-                              animation_ == static_cast<int>(i))) {
-          animation_ = static_cast<int>(i);
-          animationTime_ = scene_->animations[i].start;
-        }
+                              p.animation == static_cast<int>(i)))
+          p.select(static_cast<int>(i));
       ImGui::EndCombo();
     }
-    const Animation& a = scene_->animations[static_cast<size_t>(animation_)];
-    ImGui::Checkbox("play", &playing_);
+    ImGui::Checkbox("play", &p.playing);
     ImGui::SameLine();
-    ImGui::SliderFloat("time (s)", &animationTime_, a.start, a.end, "%.3f");
-    ImGui::SliderFloat("speed", &animationSpeed_, 0.0f, 4.0f, "%.2fx");
+    ImGui::SliderFloat("time (s)", &p.time, p.current().start, p.current().end, "%.3f");
+    ImGui::SliderFloat("speed", &p.speed, 0.0f, 4.0f, "%.2fx");
   }
 
   // Loads a scene file; on failure keeps the current scene and shows the error.
@@ -210,16 +179,17 @@ class Viewer {
     } else if (c.command == "load-settings") {
       loadSettings(c.arguments);
     } else if (c.command == "time") {
-      args >> animationTime_;
-      playing_ = false;
+      args >> player_->time;
+      player_->playing = false;
     } else if (c.command == "animation") {
-      args >> animation_;
-      if (animation_ < 0 || static_cast<size_t>(animation_) >= scene_->animations.size()) {
+      int index = -1;
+      args >> index;
+      if (index < 0 || static_cast<size_t>(index) >= scene_->animations.size())
         error_ = fmt::format("script: the scene has {} animation(s)", scene_->animations.size());
-        animation_ = 0;
-      }
+      else
+        player_->select(index);
     } else if (c.command == "play" || c.command == "pause") {
-      playing_ = c.command == "play" && !scene_->animations.empty();
+      player_->playing = c.command == "play" && player_->hasAnimations();
     } else if (c.command == "screenshot") {
       pendingScreenshot_ = c.arguments;
     } else if (c.command == "quit") {
@@ -277,8 +247,9 @@ class Viewer {
       handleInput(static_cast<float>(seconds));
       if (showPanel_) drawPanel(width, height);
       // A scripted run's last frames hold the pose still, so the bounce light can settle for its screenshot.
-      if (frames > 0 && frame_ >= frames - 1) playing_ = false;
-      advanceAnimation(seconds);
+      if (frames > 0 && frame_ >= frames - 1) player_->playing = false;
+      player_->advance(seconds);
+      player_->apply(*renderer_);
       ImGui::Render();
 
       renderer_->setSettings(settings_);
@@ -336,7 +307,7 @@ class Viewer {
       if (pressed(GLFW_KEY_TAB)) showPanel_ = !showPanel_;
       if (pressed(GLFW_KEY_F12)) pendingScreenshot_ = fmt::format("lucent_{}.png", frame_);
       if (pressed(GLFW_KEY_F)) frameScene();
-      if (pressed(GLFW_KEY_SPACE) && !scene_->animations.empty()) playing_ = !playing_;
+      if (pressed(GLFW_KEY_SPACE) && player_->hasAnimations()) player_->playing = !player_->playing;
       glm::vec3 d(0.0f);
       if (glfwGetKey(w, GLFW_KEY_W)) d.z += 1;
       if (glfwGetKey(w, GLFW_KEY_S)) d.z -= 1;
@@ -500,12 +471,7 @@ class Viewer {
   CameraController controller_;
   int cameraIndex_ = -1;
   int frame_ = 0;
-  int animation_ = 0;  // the animation played, its time and speed (scene.animations)
-  float animationTime_ = 0.0f, animationSpeed_ = 1.0f;
-  bool playing_ = false;
-  std::vector<glm::mat4> posed_;  // every node's world transform as the renderer has it
-  int posedAnimation_ = -1;       // the animation and time the renderer shows (-1: the scene as loaded)
-  float posedTime_ = 0.0f;
+  std::unique_ptr<AnimationPlayer> player_;  // the scene's animation (none: it does nothing)
   bool showPanel_ = true, quit_ = false, vsync_ = true, voxelsCounted_ = false;
   std::string error_, status_, scenePath_, settingsPath_ = "lucent_settings.json", screenshotPath_ = "lucent.png";
   std::string pendingScreenshot_;

@@ -1,5 +1,6 @@
 #include "sweep.h"
 
+#include <cmath>
 #include <set>
 
 #include "core/error.h"
@@ -69,7 +70,7 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
       fail("{}: every scene must be an object with a \"path\" string", origin);
     for (const auto& [key, value] : entry.items())
       if (key != "path" && key != "camera" && key != "reference" && key != "reference_one_bounce" &&
-          key != "environment")
+          key != "environment" && key != "add" && key != "animation")
         fail("{}: unknown scene member \"{}\"", origin, key);
     SweepScene scene;
     scene.path = entry["path"].get<std::string>();
@@ -77,6 +78,34 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
     scene.reference = stringMember(entry, "reference", origin, "scene");
     scene.referenceOneBounce = stringMember(entry, "reference_one_bounce", origin, "scene");
     scene.environment = stringMember(entry, "environment", origin, "scene");
+    scene.animation = intMember(entry, "animation", -1, 0, 1 << 20, origin);
+    if (entry.contains("add")) {
+      if (!entry["add"].is_array()) fail("{}: a scene's \"add\" must be an array of {{\"path\": ...}} objects", origin);
+      for (const json& added : entry["add"]) {
+        if (!added.is_object() || !added.contains("path") || !added["path"].is_string())
+          fail("{}: every entry of \"add\" must be an object with a \"path\" string", origin);
+        SweepAddition a;
+        for (const auto& [key, value] : added.items()) {
+          if (key == "path") {
+            a.path = value.get<std::string>();
+          } else if (key == "translation") {
+            if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
+                !value[2].is_number())
+              fail("{}: \"translation\" of an added scene must be [x, y, z], not {}", origin, value.dump());
+            a.translation = glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
+          } else if (key == "rotation_y" || key == "scale") {
+            if (!value.is_number() || !std::isfinite(value.get<double>()) ||
+                (key == "scale" && !(value.get<double>() > 0)))
+              fail("{}: \"{}\" of an added scene must be a finite number{}, not {}", origin, key,
+                   key == "scale" ? " above 0" : "", value.dump());
+            (key == "scale" ? a.scale : a.rotationY) = value.get<float>();
+          } else {
+            fail("{}: unknown member \"{}\" of an added scene", origin, key);
+          }
+        }
+        scene.add.push_back(a);
+      }
+    }
     sweep.scenes.push_back(scene);
   }
 

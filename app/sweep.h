@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -15,9 +16,20 @@ namespace lucent::app {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+// Another scene placed into a sweep's scene (scene/compose.h): translation, then a turn about +Y, then a uniform
+// scale.
+struct SweepAddition {
+  std::string path;
+  glm::vec3 translation{0.0f};
+  float rotationY = 0.0f;  // degrees
+  float scale = 1.0f;
+};
+
 struct SweepScene {
   std::string path;  // as written; "default" = the built-in Cornell box
   int camera = 0;
+  std::vector<SweepAddition> add;
+  int animation = -1;  // the scene's animation played during the warm-up and the measured frames (-1: none)
   std::string reference, referenceOneBounce;  // as written (may hold {width}/{height}); empty = none
   std::string environment;                    // an environment map (as --environment); empty = none
 };

@@ -41,9 +41,11 @@ add_library(lucent_engine STATIC
   shader/program.cpp
   scene/environment.cpp
   scene/animation.cpp
+  scene/compose.cpp
   scene/gltf_loader.cpp
   scene/gltf_schema.cpp
   scene/image_io_common.cpp
+  render/animation_player.cpp
   render/brdf_albedo.cpp
   render/camera.cpp
   render/draw_chunks.cpp

@@ -18,6 +18,7 @@ add_executable(lucent_unit_tests
   unit/voxel_bricks_test.cpp
   unit/geometry_test.cpp
   unit/animation_test.cpp
+  unit/compose_test.cpp
   unit/gltf_import_test.cpp
   unit/hostile_input_test.cpp
   unit/bad_input_test.cpp

@@ -198,6 +198,33 @@ TEST(BenchCommand, ASweepSceneTakesAnEnvironmentMap) {
   EXPECT_FALSE(plain["points"][0].contains("environment"));
 }
 
+// A sweep scene's "animation" plays while the frames are measured: the short block of the animated Cornell box
+// moves every frame, so the voxelization (of the block's old and new boxes) runs in each of them, where the same
+// scene without it voxelizes only before the warm-up. "add" places another file's scene into it: the results name
+// both, and the added scene's animation follows the file's own in the list.
+TEST(BenchCommand, AnAnimatedSweepSceneMovesEveryMeasuredFrame) {
+  auto dir = test::outputDir("bench_animation");
+  test::writeAnimatedCornellBox(dir);
+  auto voxelizeFrames = [&](const std::string& scene) {
+    std::filesystem::remove_all(dir / "out");
+    writeFile(dir / "sweep.json", R"({"name": "animated", "warmup": 1, "warmup_ms": 0, "frames": 3, "scenes": [)" +
+                                      scene + R"(], "resolutions": [[16, 16]], "base": {)" + kBase + "}}");
+    std::string command = "cd " + dir.string() + " && " + kBench + "sweep.json -o out --quiet > stdout.txt 2>&1";
+    EXPECT_EQ(run(command), 0) << readFile(dir / "stdout.txt");
+    nlohmann::json document = nlohmann::json::parse(readFile(dir / "out" / "results.json"));
+    int frames = 0;
+    for (const nlohmann::json& pass : document["points"][0]["passes"])
+      if (pass["name"] == "voxelize") frames = pass["frames"].get<int>();
+    return std::make_pair(frames, document["points"][0]["scene"].get<std::string>());
+  };
+  EXPECT_EQ(voxelizeFrames(R"({"path": "animated.gltf", "animation": 0})").first, 3);
+  EXPECT_EQ(voxelizeFrames(R"({"path": "animated.gltf"})").first, 0);
+  auto [frames, name] = voxelizeFrames(
+      R"({"path": "default", "add": [{"path": "animated.gltf", "translation": [0, 0, -3], "scale": 0.5}], "animation": 0})");
+  EXPECT_EQ(frames, 3);
+  EXPECT_EQ(name, "cornell_box+animated");
+}
+
 TEST(BenchCommand, BadSweepFilesGiveOneLineNamingTheFile) {
   auto dir = test::outputDir("bench_cli_errors");
   std::filesystem::remove_all(dir / "out");
@@ -215,6 +242,8 @@ TEST(BenchCommand, BadSweepFilesGiveOneLineNamingTheFile) {
       {"missing_scene.json", R"({"scenes": [{"path": "no/such/scene.gltf"}]})", "no/such/scene.gltf"},
       {"missing_reference.json", R"({"scenes": [{"path": "default", "reference": "nothing.exr"}]})", "nothing.exr"},
       {"bad_settle.json", "{" + scene + R"(, "settle": 1})", "\"settle\" must be true or false"},
+      {"bad_add.json", R"({"scenes": [{"path": "default", "add": [{"path": "x.glb", "turn": 3}]}]})",
+       "unknown member \"turn\" of an added scene"},
       {"wrong_size.json", R"({"scenes": [{"path": "default", "reference": "small.exr"}], "resolutions": [[16, 16]]})",
        "small.exr is 8x8 but is used at 16x16"},
   };
@@ -229,6 +258,15 @@ TEST(BenchCommand, BadSweepFilesGiveOneLineNamingTheFile) {
   }
   // Reference sizes are checked before the first frame: no output directory is made.
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // An animation the scene lacks is found once the scene is loaded.
+  writeFile(dir / "bad_animation.json",
+            R"({"scenes": [{"path": "default", "animation": 2}], "resolutions": [[16, 16]]})");
+  EXPECT_EQ(run("cd " + dir.string() + " && " + kBench + "bad_animation.json -o out --quiet 2> stderr.txt"), 1);
+  std::vector<std::string> lines = splitLines(readFile(dir / "stderr.txt"));
+  ASSERT_EQ(lines.size(), 1u) << readFile(dir / "stderr.txt");
+  EXPECT_NE(lines[0].find("bad_animation.json: scene cornell_box has 0 animation(s), not animation 2"),
+            std::string::npos)
+      << lines[0];
   EXPECT_EQ(run("cd " + dir.string() + " && " + kBench + "does_not_exist.json 2> stderr.txt"), 1);
   EXPECT_NE(readFile(dir / "stderr.txt").find("does_not_exist.json"), std::string::npos);
   EXPECT_EQ(run(kBench + "2> /dev/null"), 2);

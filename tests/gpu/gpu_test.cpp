@@ -1,8 +1,11 @@
 #include "gpu_test.h"
 
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "scene/gltf_loader.h"
 
 namespace lucent::test {
@@ -137,6 +140,35 @@ Scene SceneBuilder::build() {
     if (node.light >= 0) scene.lightNodes.push_back(static_cast<int>(i));
   }
   return scene;
+}
+
+// The built-in Cornell box with an animation that slides its short block 20 cm along x over two seconds (key
+// times and values in a .bin beside the file).
+void writeAnimatedCornellBox(const std::filesystem::path& dir) {
+  nlohmann::json doc =
+      nlohmann::json::parse(readFile(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets/cornell_box.gltf"));
+  int block = -1;
+  for (size_t i = 0; i < doc["nodes"].size(); ++i)
+    if (doc["nodes"][i].value("name", "") == "short_block") block = static_cast<int>(i);
+  if (block < 0) fail("assets/cornell_box.gltf has no node short_block");
+  std::vector<float> t = doc["nodes"][static_cast<size_t>(block)]["translation"].get<std::vector<float>>();
+  std::vector<float> data = {0.0f, 2.0f, t[0], t[1], t[2], t[0] - 0.2f, t[1], t[2]};
+  std::ofstream(dir / "slide.bin", std::ios::binary).write(reinterpret_cast<const char*>(data.data()), 32);
+  size_t buffer = doc["buffers"].size(), view = doc["bufferViews"].size(), accessor = doc["accessors"].size();
+  doc["buffers"].push_back({{"byteLength", 32}, {"uri", "slide.bin"}});
+  doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", 0}, {"byteLength", 8}});
+  doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", 8}, {"byteLength", 24}});
+  doc["accessors"].push_back({{"bufferView", view},
+                              {"componentType", 5126},
+                              {"count", 2},
+                              {"type", "SCALAR"},
+                              {"min", {0.0}},
+                              {"max", {2.0}}});
+  doc["accessors"].push_back({{"bufferView", view + 1}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+  doc["animations"] = {{{"name", "slide"},
+                        {"samplers", {{{"input", accessor}, {"output", accessor + 1}}}},
+                        {"channels", {{{"sampler", 0}, {"target", {{"node", block}, {"path", "translation"}}}}}}}};
+  std::ofstream(dir / "animated.gltf") << doc.dump();
 }
 
 }  // namespace lucent::test

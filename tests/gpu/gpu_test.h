@@ -30,6 +30,10 @@ class GpuTest : public ::testing::Test {
 
 std::filesystem::path outputDir(const std::string& name);
 
+// Writes dir/animated.gltf (and slide.bin): the built-in Cornell box with one animation, "slide", that moves its
+// short block 20 cm along -x over two seconds.
+void writeAnimatedCornellBox(const std::filesystem::path& dir);
+
 // Small scenes built in code, with analytic answers.
 struct SceneBuilder {
   Scene scene;

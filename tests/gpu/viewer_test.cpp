@@ -110,40 +110,11 @@ TEST(Viewer, SettingsSavedFromTheViewerReproduceItsImage) {
   EXPECT_GT(compare(shot, defaults, right).maxOutside, 20) << "the script's settings changed nothing visible";
 }
 
-// The built-in Cornell box with an animation that slides its short block 20 cm along x over two seconds (key
-// times and values in a .bin beside the file).
-void writeAnimatedCornellBox(const std::filesystem::path& dir) {
-  nlohmann::json doc =
-      nlohmann::json::parse(readFile(std::filesystem::path(LUCENT_SOURCE_DIR) / "assets/cornell_box.gltf"));
-  int block = -1;
-  for (size_t i = 0; i < doc["nodes"].size(); ++i)
-    if (doc["nodes"][i].value("name", "") == "short_block") block = static_cast<int>(i);
-  ASSERT_GE(block, 0);
-  std::vector<float> t = doc["nodes"][static_cast<size_t>(block)]["translation"].get<std::vector<float>>();
-  std::vector<float> data = {0.0f, 2.0f, t[0], t[1], t[2], t[0] - 0.2f, t[1], t[2]};
-  std::ofstream(dir / "slide.bin", std::ios::binary).write(reinterpret_cast<const char*>(data.data()), 32);
-  size_t buffer = doc["buffers"].size(), view = doc["bufferViews"].size(), accessor = doc["accessors"].size();
-  doc["buffers"].push_back({{"byteLength", 32}, {"uri", "slide.bin"}});
-  doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", 0}, {"byteLength", 8}});
-  doc["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", 8}, {"byteLength", 24}});
-  doc["accessors"].push_back({{"bufferView", view},
-                              {"componentType", 5126},
-                              {"count", 2},
-                              {"type", "SCALAR"},
-                              {"min", {0.0}},
-                              {"max", {2.0}}});
-  doc["accessors"].push_back({{"bufferView", view + 1}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
-  doc["animations"] = {{{"name", "slide"},
-                        {"samplers", {{{"input", accessor}, {"output", accessor + 1}}}},
-                        {"channels", {{{"sampler", 0}, {"target", {{"node", block}, {"path", "translation"}}}}}}}};
-  std::ofstream(dir / "animated.gltf") << doc.dump();
-}
-
 // The viewer's playback paused at a time (script `time`) shows what `lucent render --time` renders, and not the
 // rest pose. Fixed bounces: the feedback settles from different starting light in the two (animation_test.cpp).
 TEST(Viewer, PausedPlaybackShowsWhatRenderTimeRenders) {
   auto dir = test::outputDir("viewer_animation");
-  writeAnimatedCornellBox(dir);
+  test::writeAnimatedCornellBox(dir);
   std::ofstream(dir / "script.txt") << "0 time 1.5\n";
   std::string settings = "--set voxel.resolution=32 --set voxel.feedback=false";
   runViewer(dir, "animated.gltf " + settings + " --script script.txt --screenshot shot.png");
