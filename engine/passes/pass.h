@@ -45,6 +45,10 @@ struct Frame {
   uint32_t boundedLights = 0;  // lights with a finite range: the only ones culling can reject
   int msaaSamples = 1;         // forward shading's samples per pixel (render.msaa within the driver's limits)
   GLuint blackTexture = 0;     // a 1x1 RGBA16F zero, bound where indirect light is absent
+  // Since the last frame: the world bounds that moved geometry left and entered (empty when none moved), and
+  // whether the lights changed. Passes that read Res::geometry may redo only that region when nothing else changed.
+  Bounds movedGeometry{};
+  bool lightsChanged = false;
   // Set for the pass that runs: true when it runs because it is new to the frame, its settings changed, or what it
   // creates was (re)allocated or runs every frame; false when only something it reads changed.
   bool fullRun = true;

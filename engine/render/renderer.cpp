@@ -58,6 +58,7 @@ void Renderer::updateNodeVertices(int node) { geometryMoved(node, gpuScene_.upda
 
 void Renderer::geometryMoved(int node, const Bounds& moved) {
   changed_.push_back(Res::geometry);
+  movedGeometry_.extend(moved);
   if (!voxels_ || moved.empty()) return;
   VoxelVolume& v = *voxels_;
   markMovedBricks(v, gpuScene_, node);  // a pool that grows is made again, and everything voxelized
@@ -155,6 +156,9 @@ void Renderer::render(const CameraView& camera, int width, int height) {
               bounded,
               samples,
               blackTexture_.get()};
+  frame.movedGeometry = movedGeometry_;
+  frame.lightsChanged = std::find(changed_.begin(), changed_.end(), Res::lights) != changed_.end();
+  movedGeometry_ = Bounds{};
   changed_.push_back(Res::camera);
   graph_.run(frame, changed_);
   changed_.clear();

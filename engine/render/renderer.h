@@ -76,6 +76,7 @@ class Renderer {
   void geometryMoved(int node, const Bounds& moved);
   const Scene& scene_;
   Settings settings_;
+  Bounds movedGeometry_;  // what moved geometry left and entered since the last frame (Frame::movedGeometry)
   GpuScene gpuScene_;
   SceneLights lights_;
   gl::Buffer lightBuffer_, frameBuffer_;

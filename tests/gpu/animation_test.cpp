@@ -2,9 +2,11 @@
 // the same scene moved there while it runs (the viewer's playback: Renderer::setNodeWorld, which re-voxelizes only
 // the voxels the node left and entered) give the same image.
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "gpu_test.h"
+#include "passes/resources.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "scene/animation.h"
@@ -132,6 +134,62 @@ TEST_F(AnimationTest, AMorphingMeshUploadsItsVerticesAndMatchesAPosedScene) {
   renderer.settle(view, 64, 64);
   EXPECT_NE(atRest.pixels, expected.pixels);
   EXPECT_EQ(renderer.readHdr().pixels, expected.pixels);
+}
+
+// A moved node redraws the shadow maps only inside the texels its old and new boxes cover (passes/shadow.cpp): the maps
+// then equal a fresh renderer's, made for the scene with the node where it moved, texel for texel; for the Cornell
+// box's spot light (a perspective view) and for a directional sun added to it (orthographic).
+TEST_F(AnimationTest, AMovedNodeRedrawsOnlyItsPartOfTheShadowMapsAndTheyMatchAFreshRenderersMaps) {
+  for (bool sun : {false, true}) {
+    SCOPED_TRACE(sun ? "sun" : "spot");
+    Scene scene = loadDefaultScene();
+    if (sun) {
+      Light light;
+      light.type = LightType::directional;
+      light.intensity = 2.0f;
+      scene.lights.push_back(light);
+      Node node;
+      node.name = "sun";
+      node.light = static_cast<int>(scene.lights.size()) - 1;
+      node.world = node.local = glm::mat4_cast(glm::angleAxis(glm::radians(-60.0f), glm::vec3(1, 0, 0.3f)));
+      scene.nodes.push_back(node);
+      scene.lightNodes.push_back(static_cast<int>(scene.nodes.size()) - 1);
+    }
+    int block = nodeNamed(scene, "short_block");
+    ASSERT_GE(block, 0);
+    scene.nodes[static_cast<size_t>(block)].dynamic = true;
+    glm::mat4 moved =
+        glm::translate(glm::mat4(1.0f), glm::vec3(-0.08f, 0.0f, 0.05f)) * scene.nodes[static_cast<size_t>(block)].world;
+    Settings settings;
+    for (const char* s : {"voxel.enabled=false", "shadow.resolution=256"}) applySetting(settings, s);
+    CameraView view = sceneCamera(scene, 0, 1.0f);
+    auto maps = [&](Renderer& renderer) {
+      const gl::Texture& texture = renderer.resources().texture(Res::shadowMaps);
+      GLint layers = 0;
+      glGetTextureLevelParameteriv(texture.get(), 0, GL_TEXTURE_DEPTH, &layers);
+      std::vector<float> depth(static_cast<size_t>(256 * 256 * layers));
+      glGetTextureImage(texture.get(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * 4),
+                        depth.data());
+      return depth;
+    };
+    Renderer playing(scene, settings);
+    playing.render(view, 32, 32);
+    std::vector<float> rest = maps(playing);
+    playing.setNodeWorld(block, moved);
+    playing.render(view, 32, 32);
+    std::vector<float> partial = maps(playing);
+
+    Scene posed = scene;
+    posed.nodes[static_cast<size_t>(block)].world = moved;
+    Renderer fresh(posed, settings);
+    fresh.render(view, 32, 32);
+    std::vector<float> full = maps(fresh);
+    ASSERT_EQ(full.size(), partial.size());
+    EXPECT_NE(rest, full) << "the block's shadow moved";
+    size_t differing = 0;
+    for (size_t i = 0; i < full.size(); ++i) differing += full[i] != partial[i];
+    EXPECT_EQ(differing, 0u);
+  }
 }
 
 }  // namespace
