@@ -97,13 +97,16 @@ void applyPose(const PoseArgs& pose, Scene& scene) {
   poseScene(scene, pose.animation, *pose.time);
 }
 
-Scene sceneFromArgs(const std::vector<std::string>& positional, const std::optional<std::string>& environment) {
+Scene sceneFromArgs(const std::vector<std::string>& positional, const std::optional<std::string>& environment,
+                    bool sky) {
   if (positional.size() > 1) throw UsageError{"expected at most one scene file"};
+  if (sky && environment) throw UsageError{"--sky and --environment each give the scene an environment: give one"};
   Environment map = environment ? loadEnvironment(*environment) : Environment{};
   GltfOptions options;
   options.defaultSun = !map.present();
   Scene scene = positional.empty() ? loadDefaultScene(options) : loadGltf(positional[0], options);
   if (map.present()) setEnvironment(scene, std::move(map));
+  if (sky) setSkyOfSun(scene);
   return scene;
 }
 

@@ -35,8 +35,9 @@ Settings settingsFromArgs(Args& args);
 // The scene named on the command line, or the built-in default scene.
 // The scene file named (at most one; the built-in scene when none), lit by `environment` (--environment FILE, read
 // before positional()) when given: its equirectangular map (scene/environment.h), and then no default sun.
+// sky (--sky): instead, the clear sky of the file's own sun (scene/environment.h setSkyOfSun).
 Scene sceneFromArgs(const std::vector<std::string>& positional,
-                    const std::optional<std::string>& environment = std::nullopt);
+                    const std::optional<std::string>& environment = std::nullopt, bool sky = false);
 
 // --animation N and --time T: the scene posed at T seconds of its animation N (default 0) before anything renders
 // it; without --time the nodes stand as the file places them.

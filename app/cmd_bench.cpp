@@ -72,7 +72,9 @@ sweep file (docs/ACCURACY.md, "Benchmark sweeps"):
                 "add": [{"path": "Fox.glb", "translation": [0, 0, 0], "rotation_y": 90, "scale": 0.01}],
                                                              optional: other files' scenes placed into it
                                                              (translation, turn about +Y in degrees, scale)
-                "animation": 1}],                            optional: the scene's animation N (an added scene's
+                "animation": 1,
+                "sky": true}],                               optional: the clear sky of the file's own sun as its
+                                                             environment (as --sky)                            optional: the scene's animation N (an added scene's
                                                              come after the file's own) plays 1/60 s a frame
                                                              through the warm-up and the measured frames
     "resolutions": [[256, 256], [1920, 1080]],       [width, height] pairs (default [[1280, 720]])
@@ -405,7 +407,8 @@ int runBench(int argc, char** argv) {
     std::vector<std::string> file;
     if (sweepScene.path != "default") file.push_back(sweepScene.path);
     Scene scene = sceneFromArgs(
-        file, sweepScene.environment.empty() ? std::nullopt : std::optional<std::string>(sweepScene.environment));
+        file, sweepScene.environment.empty() ? std::nullopt : std::optional<std::string>(sweepScene.environment),
+        sweepScene.sky);
     for (const SweepAddition& a : sweepScene.add) {
       GltfOptions options;
       options.defaultSun = false;  // lit by the scene it is placed in

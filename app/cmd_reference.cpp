@@ -39,6 +39,8 @@ options:
   --threads T          worker threads (default: every hardware thread)
   --environment FILE   an equirectangular HDR image (.exr, .hdr): the light of rays that leave the scene (as
                        `lucent render --environment`; instead of render.background)
+  --sky                the clear sky of the file's own sun (its first directional light) as the environment:
+                       Preetham's daylight model, as the default sun's sky (docs/GLTF.md)
   --time T             pose the scene at T seconds of its animation, as `lucent render --time` does
   --animation N        which animation --time poses (default 0)
   --settings FILE      settings JSON; only render.background (radiance of escaping rays) is used
@@ -106,12 +108,13 @@ int runReference(int argc, char** argv) {
   int camera = args.intValue("--camera", 0, 1 << 20).value_or(-1);
   bool quiet = args.flag("--quiet");
   std::optional<std::string> environment = args.value("--environment");
+  bool sky = args.flag("--sky");
   PoseArgs pose = poseFromArgs(args);
   std::vector<std::string> positional = args.positional();
   if (output && std::filesystem::path(*output).extension() != ".exr") throw UsageError{"-o must name an .exr file"};
   options.background = settings.render.background;
 
-  Scene scene = sceneFromArgs(positional, environment);
+  Scene scene = sceneFromArgs(positional, environment, sky);
   applyPose(pose, scene);
   std::filesystem::path path =
       output ? std::filesystem::path(*output) : std::filesystem::path("out") / (scene.name + "_reference.exr");

@@ -30,6 +30,8 @@ options:
   --frames N           frames to draw (default: render.frames); times are medians over them
   --environment FILE   an equirectangular HDR image (.exr, .hdr) of the light around the scene: the background and
                        what rays and cones leaving the scene see (instead of render.background)
+  --sky                the clear sky of the file's own sun (its first directional light) as the environment:
+                       Preetham's daylight model, as the default sun's sky (docs/GLTF.md)
   --time T             pose the scene at T seconds of its animation (glTF animations: node translation, rotation,
                        scale; before the first key the first pose, after the last the last); default: as the file
                        places its nodes
@@ -61,6 +63,7 @@ int runRender(int argc, char** argv) {
   bool quiet = args.flag("--quiet");
   bool printGraph = args.flag("--print-graph");
   std::optional<std::string> environment = args.value("--environment");
+  bool sky = args.flag("--sky");
   PoseArgs pose = poseFromArgs(args);
   std::vector<std::string> positional = args.positional();
   if (output) {
@@ -74,7 +77,7 @@ int runRender(int argc, char** argv) {
   else
     createFolder("out", "out");
 
-  Scene scene = sceneFromArgs(positional, environment);
+  Scene scene = sceneFromArgs(positional, environment, sky);
   applyPose(pose, scene);
   HeadlessContext context;
   Renderer renderer(scene, settings);

@@ -54,6 +54,7 @@ options:
   --frames N             close after N frames (and, when the bounce light has not converged by then, once it has)
   --environment FILE     an equirectangular HDR image (.exr, .hdr) of the light around the scene (as `lucent
                          render --environment`)
+  --sky                  the clear sky of the file's own sun as the environment (as `lucent render --sky`)
   --screenshot FILE      write the last frame (window with panel) to FILE (.png; .exr writes the HDR scene) and
                          FILE.json with the panel's rectangle
   --script FILE          commands by frame, one per line: `FRAME COMMAND ARGS`, with COMMAND one of
@@ -503,7 +504,8 @@ int runView(int argc, char** argv) {
   if (auto path = args.value("--script")) script = readScript(*path);
   bool vsync = !args.flag("--no-vsync");
   std::optional<std::string> environment = args.value("--environment");
-  Scene scene = sceneFromArgs(args.positional(), environment);
+  bool sky = args.flag("--sky");
+  Scene scene = sceneFromArgs(args.positional(), environment, sky);
   WindowContext window("lucent — " + scene.name, width, height, ContextOptions{true, true});
 
   Viewer viewer(std::move(scene), settings, camera, window);

@@ -70,7 +70,7 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
       fail("{}: every scene must be an object with a \"path\" string", origin);
     for (const auto& [key, value] : entry.items())
       if (key != "path" && key != "camera" && key != "reference" && key != "reference_one_bounce" &&
-          key != "environment" && key != "add" && key != "animation")
+          key != "environment" && key != "add" && key != "animation" && key != "sky")
         fail("{}: unknown scene member \"{}\"", origin, key);
     SweepScene scene;
     scene.path = entry["path"].get<std::string>();
@@ -79,6 +79,10 @@ Sweep parseSweepText(const std::string& text, const fs::path& file) {
     scene.referenceOneBounce = stringMember(entry, "reference_one_bounce", origin, "scene");
     scene.environment = stringMember(entry, "environment", origin, "scene");
     scene.animation = intMember(entry, "animation", -1, 0, 1 << 20, origin);
+    if (entry.contains("sky")) {
+      if (!entry["sky"].is_boolean()) fail("{}: a scene's \"sky\" must be true or false", origin);
+      scene.sky = entry["sky"].get<bool>();
+    }
     if (entry.contains("add")) {
       if (!entry["add"].is_array()) fail("{}: a scene's \"add\" must be an array of {{\"path\": ...}} objects", origin);
       for (const json& added : entry["add"]) {

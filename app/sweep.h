@@ -32,6 +32,7 @@ struct SweepScene {
   int animation = -1;  // the scene's animation played during the warm-up and the measured frames (-1: none)
   std::string reference, referenceOneBounce;  // as written (may hold {width}/{height}); empty = none
   std::string environment;                    // an environment map (as --environment); empty = none
+  bool sky = false;                           // the clear sky of the file's own sun (as --sky)
 };
 
 struct SweepPoint {

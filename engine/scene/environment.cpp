@@ -55,6 +55,22 @@ void setEnvironment(Scene& scene, Environment environment) {
   scene.environment = std::move(environment);
 }
 
+void setSkyOfSun(Scene& scene) {
+  for (int index : scene.lightNodes) {
+    const Node& node = scene.nodes[static_cast<size_t>(index)];
+    const Light& light = scene.lights[static_cast<size_t>(node.light)];
+    if (light.type != LightType::directional) continue;
+    glm::vec3 towardsSun = glm::normalize(glm::vec3(node.world[2]));
+    if (!(towardsSun.y > 0.0f))
+      fail("{}: its sun '{}' is below the horizon (elevation {:.1f} degrees): no daylight sky", scene.source,
+           light.name, glm::degrees(std::asin(std::clamp(towardsSun.y, -1.0f, 1.0f))));
+    scene.environment = skyEnvironment(towardsSun, light.intensity);
+    scene.environment.name = fmt::format("the clear sky of '{}'", light.name);
+    return;
+  }
+  fail("{}: the scene has no directional light for a sky to belong to", scene.source);
+}
+
 glm::vec3 environmentRadiance(const Environment& environment, glm::vec3 d) {
   if (!environment.present()) return glm::vec3(0.0f);
   glm::vec2 uv = gpu::environmentUv(d);

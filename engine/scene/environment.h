@@ -26,6 +26,11 @@ void setEnvironment(Scene& scene, Environment environment);
 // `width` x width / 2 texels.
 Environment skyEnvironment(glm::vec3 towardsSun, float sunIlluminance, float turbidity = 3.0f, int width = 256);
 
+// Lights `scene` with the clear sky of its own sun: skyEnvironment for its first directional light (towards the light:
+// its node's +Z axis; its intensity as the sun's illuminance), in place of any environment. Refuses, naming the
+// scene, one without a directional light or whose sun is below the horizon.
+void setSkyOfSun(Scene& scene);
+
 // The environment's radiance arriving from unit direction `d` (bilinear between texel centres, wrapping around in
 // longitude, clamped at the poles): what the shaders' textureLod(..., 0) returns, in float.
 glm::vec3 environmentRadiance(const Environment& environment, glm::vec3 d);

@@ -232,6 +232,17 @@ TEST(BadInput, BadCommandLinesAndSettingsFiles) {
   auto [status2, err2] = runLucent("render --set shadow.resolutoin=512", dir / "e.txt");
   EXPECT_EQ(status2, 1);
   EXPECT_NE(err2.find("unknown setting 'shadow.resolutoin'"), std::string::npos) << err2;
+  // --sky needs the file's own sun; with --environment it would be a second environment; --time an animation.
+  auto [status3, err3] = runLucent("render --sky", dir / "e.txt");
+  EXPECT_EQ(status3, 1);
+  EXPECT_NE(err3.find("<built-in>: the scene has no directional light for a sky to belong to"), std::string::npos)
+      << err3;
+  EXPECT_EQ(runLucent("render --sky --environment sky.exr", dir / "e.txt").first, 2);
+  auto [status4, err4] = runLucent("render --time 1", dir / "e.txt");
+  EXPECT_EQ(status4, 2);
+  EXPECT_NE(err4.find("--time: <built-in> has no animation of its nodes"), std::string::npos) << err4;
+  EXPECT_EQ(runLucent("render --time 1e40", dir / "e.txt").first, 2);  // not a finite float
+  EXPECT_EQ(runLucent("render --animation 1", dir / "e.txt").first, 2);  // without --time
 }
 
 }  // namespace

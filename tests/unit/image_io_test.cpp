@@ -129,6 +129,54 @@ TEST(Environment, TakesThePlaceOfTheDefaultSun) {
   EXPECT_EQ(box.lights.size(), lights);
 }
 
+// --sky (setSkyOfSun): the clear sky of the scene's own sun is skyEnvironment of its first directional light (towards
+// it: the light node's +Z axis; its intensity as the illuminance), to the last bits of the direction; a scene without a directional
+// light, or whose sun has set, is refused with a line naming it.
+TEST(Environment, TheSkyOfTheScenesOwnSunFollowsItsDirectionAndIlluminance) {
+  Scene scene;
+  scene.source = "outdoor.gltf";
+  Light spot;
+  spot.type = LightType::spot;
+  Light sun;
+  sun.type = LightType::directional;
+  sun.name = "sun";
+  sun.intensity = 7.0f;
+  scene.lights = {spot, sun};
+  glm::vec3 towards = glm::normalize(glm::vec3(0.3f, 0.8f, -0.5f));
+  glm::vec3 x = glm::normalize(glm::cross(glm::vec3(0, 1, 0), towards)), y = glm::cross(towards, x);
+  Node spotNode, sunNode;
+  spotNode.light = 0;
+  sunNode.light = 1;
+  sunNode.world = glm::mat4(glm::vec4(x, 0), glm::vec4(y, 0), glm::vec4(towards, 0), glm::vec4(0, 0, 0, 1));
+  scene.nodes = {spotNode, sunNode};
+  scene.lightNodes = {0, 1};
+  setSkyOfSun(scene);
+  Environment expected = skyEnvironment(towards, 7.0f);
+  ASSERT_EQ(scene.environment.rgb.size(), expected.rgb.size());
+  float largest = 0.0f;  // the direction is normalized again from the node's axis: its last bits may differ
+  for (size_t i = 0; i < expected.rgb.size(); ++i)
+    largest = std::max(largest, std::abs(scene.environment.rgb[i] - expected.rgb[i]) / expected.rgb[i]);
+  EXPECT_LT(largest, 1e-4f);
+  EXPECT_NE(scene.environment.name.find("sun"), std::string::npos);
+
+  scene.nodes[1].world[2] = glm::vec4(towards.x, -towards.y, towards.z, 0);  // below the horizon
+  try {
+    setSkyOfSun(scene);
+    ADD_FAILURE() << "a sky for a sun below the horizon";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("outdoor.gltf: its sun 'sun' is below the horizon"), std::string::npos)
+        << e.what();
+  }
+  scene.lightNodes = {0};
+  try {
+    setSkyOfSun(scene);
+    ADD_FAILURE() << "a sky without a sun";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("outdoor.gltf: the scene has no directional light"), std::string::npos)
+        << e.what();
+  }
+}
+
 // The default sky (Preetham et al.'s model): on a horizontal surface it gives a fifth of the sun's illuminance
 // (integrated here over the map's texels with the same solid angles, independently of the generator's loop), a clear
 // sky is bluer at the zenith than near the horizon away from the sun and brightest round the sun, and the ground
