@@ -786,6 +786,9 @@ class Importer {
     std::vector<MorphDelta> deltas;
     if (in.targets.size() > kMaxMorphTargets)
       error("{} has {} morph targets; Lucent reads at most {}", where, in.targets.size(), kMaxMorphTargets);
+    if (scene_.morphDeltas.size() + in.targets.size() * vertexCount > kMaxMorphDeltas)
+      error("{} has {} morph targets of {} vertices; Lucent reads at most {} displacements in a file", where,
+            in.targets.size(), vertexCount, kMaxMorphDeltas);
     for (size_t t = 0; t < in.targets.size(); ++t) {
       size_t first = deltas.size();
       deltas.resize(first + vertexCount);
@@ -1394,6 +1397,7 @@ class Importer {
   }
   static constexpr size_t kMaxBoundsPoses = 1024;
   static constexpr size_t kMaxMorphTargets = 256;
+  static constexpr size_t kMaxMorphDeltas = size_t{1} << 25;  // 768 MiB of displacements
   static constexpr size_t kMaxBoundsVertices = size_t{1} << 24;
 
   // What the file holds that Lucent does not read yet says so, once per kind (docs/GLTF.md): an extension it uses
