@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "glsl/shared/brdf.h"
+#include "glsl/shared/environment.h"
 #include "glsl/shared/lights.h"
 #include "reference/sampling.h"
 #include "render/gpu_light.h"
@@ -175,6 +176,11 @@ struct PathTracer::Impl {
   std::vector<double> emitterCdf;        // cumulative selection probability, emitters.size() entries, last = 1
   std::vector<float> emitterPdfPerArea;  // per triangle: selection probability / area (0: not an emitter)
   float epsilon = 1e-5f;                 // scene-size part of ray offsets, metres
+  // The environment map's texels for light sampling (empty without a map): the cumulative probability of each row
+  // (height entries) and within each row of each texel (width x height), by luminance x sin(theta), the texel's
+  // share of the sphere.
+  std::vector<double> environmentRowCdf, environmentTexelCdf;
+  std::vector<float> environmentTexelProbability;  // per texel
 
   Impl(const Scene& s, int threads);
   ~Impl() {
@@ -356,9 +362,22 @@ struct PathTracer::Impl {
     return cosine > 0.0f ? perArea * distance * distance / cosine : 0.0f;
   }
 
-  // Next-event estimation at `s`: every punctual light, and one emissive triangle weighted against BSDF sampling.
-  glm::vec3 directLight(const Surface& s, const Bsdf& bsdf, Rng& rng, uint64_t& rays) const {
+  // Next-event estimation at `s`: every punctual light, one direction of the environment map and one emissive
+  // triangle, the last two weighted against BSDF sampling.
+  glm::vec3 directLight(const Surface& s, const Bsdf& bsdf, Rng& rng, uint64_t& rays,
+                        const ReferenceOptions& options) const {
     glm::vec3 sum(0.0f);
+    if (samplesEnvironment(options)) {
+      glm::vec3 L = sampleEnvironment(rng);
+      glm::vec3 f = bsdf.evaluate(L);
+      if (maxComponent(f) > 0.0f) {
+        ++rays;
+        if (!occluded(offset(s.position, s.geometricNormal, L), L, kInfinity, rng.next())) {
+          float pdf = environmentPdf(L);
+          sum += f * outside(L, options) * (reference::powerHeuristic(pdf, bsdf.pdf(L)) / pdf);
+        }
+      }
+    }
     for (const gpu::GpuLight& light : lights) {
       gpu::LightSample ls = gpu::sampleLight(light, s.position);
       if (!(maxComponent(ls.irradiance) > 0.0f)) continue;
@@ -437,6 +456,47 @@ struct PathTracer::Impl {
     }
   }
 
+  // Environment light sampling: with probability kEnvironmentTexels a texel by its power, uniformly in (u, v) within
+  // it, else a direction uniform on the sphere, so that every direction the bilinear lookup gives light has density.
+  static constexpr float kEnvironmentTexels = 0.9f;
+  glm::vec3 sampleEnvironment(Rng& rng) const {
+    if (rng.uniform() >= kEnvironmentTexels) {
+      glm::vec2 u = rng.uniform2();
+      float z = 1.0f - 2.0f * u.x, r = std::sqrt(std::max(0.0f, 1.0f - z * z)), phi = 2.0f * kPi * u.y;
+      return glm::vec3(r * std::cos(phi), z, r * std::sin(phi));
+    }
+    const Environment& e = scene.environment;
+    double pickRow = rng.uniform(), pickTexel = rng.uniform();
+    size_t row =
+        std::min(static_cast<size_t>(std::upper_bound(environmentRowCdf.begin(), environmentRowCdf.end(), pickRow) -
+                                     environmentRowCdf.begin()),
+                 static_cast<size_t>(e.height - 1));
+    auto first = environmentTexelCdf.begin() + static_cast<std::ptrdiff_t>(row * static_cast<size_t>(e.width));
+    size_t column = std::min(static_cast<size_t>(std::upper_bound(first, first + e.width, pickTexel) - first),
+                             static_cast<size_t>(e.width - 1));
+    glm::vec2 u = rng.uniform2();
+    float phi = ((static_cast<float>(column) + u.x) / static_cast<float>(e.width) - 0.5f) * 2.0f * kPi;
+    float theta = (static_cast<float>(row) + u.y) / static_cast<float>(e.height) * kPi;
+    return glm::vec3(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+  }
+  // Its density over solid angle in direction `d`.
+  float environmentPdf(glm::vec3 d) const {
+    const Environment& e = scene.environment;
+    glm::vec2 uv = gpu::environmentUv(d);
+    int column = std::clamp(static_cast<int>(uv.x * static_cast<float>(e.width)), 0, e.width - 1);
+    int row = std::clamp(static_cast<int>(uv.y * static_cast<float>(e.height)), 0, e.height - 1);
+    float sinTheta = std::sqrt(std::max(0.0f, 1.0f - d.y * d.y));
+    float texel = environmentTexelProbability[static_cast<size_t>(row) * static_cast<size_t>(e.width) +
+                                              static_cast<size_t>(column)];
+    float perSolidAngle = sinTheta > 1e-7f ? texel * static_cast<float>(e.width) * static_cast<float>(e.height) /
+                                                 (2.0f * kPi * kPi * sinTheta)
+                                           : 0.0f;
+    return kEnvironmentTexels * perSolidAngle + (1.0f - kEnvironmentTexels) / (4.0f * kPi);
+  }
+  bool samplesEnvironment(const ReferenceOptions& options) const {
+    return options.environmentSampling && !environmentRowCdf.empty();
+  }
+
   // What a ray that leaves the scene along `direction` sees: the environment map, else render.background.
   glm::vec3 outside(glm::vec3 direction, const ReferenceOptions& options) const {
     return scene.environment.present() ? environmentRadiance(scene.environment, direction) : options.background;
@@ -454,7 +514,7 @@ struct PathTracer::Impl {
     int lastVertex = options.bounces < 0 ? kMaxVertices - 1 : std::min(options.bounces, kMaxVertices - 1);
     for (int vertex = 0;; ++vertex) {
       Bsdf bsdf(s, -direction, options.lambertOnly);
-      L += throughput * directLight(s, bsdf, rng, rays);
+      L += throughput * directLight(s, bsdf, rng, rays, options);
       glm::vec3 weight;
       float bsdfPdf = 0.0f;
       if (!bsdf.sample(rng, direction, weight, bsdfPdf)) break;
@@ -468,8 +528,11 @@ struct PathTracer::Impl {
       ++rays;
       hit = intersect(origin, direction, 0.0f, kInfinity, rng.next());
       if (!hit.found) {
-        // No light sampling of the environment or background: BSDF sampling takes it all.
-        L += throughput * outside(direction, options);
+        // The environment map shares what it gives with its light sampling; a constant background is BSDF
+        // sampling's alone.
+        float share =
+            samplesEnvironment(options) ? reference::powerHeuristic(bsdfPdf, environmentPdf(direction)) : 1.0f;
+        L += throughput * outside(direction, options) * share;
         break;
       }
       Surface next = surfaceAt(hit, direction);
@@ -568,6 +631,48 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
     emitterPdfPerArea[emitters[i]] = static_cast<float>(power[i] / total / area);
   }
   if (!emitterCdf.empty()) emitterCdf.back() = 1.0;
+
+  if (const Environment& e = scene.environment; e.present()) {
+    size_t w = static_cast<size_t>(e.width), h = static_cast<size_t>(e.height);
+    std::vector<double> texelPower(w * h);
+    double mapTotal = 0.0;
+    for (size_t row = 0; row < h; ++row) {
+      double sinTheta = std::sin((static_cast<double>(row) + 0.5) / static_cast<double>(h) * kPi);
+      for (size_t column = 0; column < w; ++column) {
+        // The brightest of the texel and its neighbours: the bilinear lookup brings a neighbour's light into it.
+        double brightest = 0.0;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            size_t y = static_cast<size_t>(std::clamp(static_cast<int>(row) + dy, 0, static_cast<int>(h) - 1));
+            size_t x = (column + w + static_cast<size_t>(dx + 1) - 1) % w;  // around in longitude
+            const float* rgb = &e.rgb[3 * (y * w + x)];
+            brightest = std::max(brightest, static_cast<double>(luminance(glm::vec3(rgb[0], rgb[1], rgb[2]))));
+          }
+        texelPower[row * w + column] = brightest * sinTheta;
+        mapTotal += texelPower[row * w + column];
+      }
+    }
+    if (mapTotal > 0.0 && std::isfinite(mapTotal)) {
+      environmentRowCdf.resize(h);
+      environmentTexelCdf.resize(w * h);
+      environmentTexelProbability.resize(w * h);
+      double rows = 0.0;
+      for (size_t row = 0; row < h; ++row) {
+        double rowPower = 0.0;
+        for (size_t column = 0; column < w; ++column) rowPower += texelPower[row * w + column];
+        double inRow = 0.0;
+        for (size_t column = 0; column < w; ++column) {
+          inRow += texelPower[row * w + column];
+          environmentTexelCdf[row * w + column] = rowPower > 0.0 ? inRow / rowPower : 1.0;
+          environmentTexelProbability[row * w + column] = static_cast<float>(texelPower[row * w + column] / mapTotal);
+        }
+        environmentTexelCdf[row * w + w - 1] = 1.0;
+        rows += rowPower;
+        environmentRowCdf[row] = rows / mapTotal;
+      }
+      environmentRowCdf.back() = 1.0;
+    }
+  }
 
   Bounds bounds;
   for (const WorldVertex& v : vertices) bounds.extend(v.position);

@@ -38,6 +38,9 @@ struct ReferenceOptions {
   bool jitter = true;          // false: every sample through the pixel centre (tests with noise-free answers)
   bool lambertOnly = false;    // tests: Lambert with albedo = base colour instead of the glTF BRDF, for exactly
                                // known albedos (furnace, analytic irradiance)
+  // Next-event estimation samples the environment map by its texels' power, weighted against BSDF sampling (false:
+  // BSDF sampling alone reaches it; tests compare the two).
+  bool environmentSampling = true;
   // Called on the calling thread with (tiles done, tiles in all), about every 0.1 s and once at the end.
   std::function<void(int, int)> progress;
 };

@@ -485,6 +485,10 @@ TEST_F(LightingTest, TheReferenceSeesTheEnvironmentAlongEveryRayThatLeaves) {
   o.samplesPerPixel = 1024;  // a sample within the horizon's blend costs up to 1.4 % of a 64-sample pixel
   o.jitter = false;
   o.lambertOnly = true;
+  // BSDF sampling alone: cosine-weighted directions under a sky of one radiance give that radiance exactly, which the
+  // tolerance below is made for; the map's light sampling (weighted against them, on by default) brings 1 % of noise
+  // to a 1024-sample pixel here, and ReferenceDirect.EnvironmentSamplingFindsASmallBrightSunAndStaysUnbiased checks it.
+  o.environmentSampling = false;
   ReferenceResult reference = tracer.render(sceneCamera(scene, 0, 1.0f), o);
   int sky = 0, floor = 0;
   for (int row = 0; row < kSize; ++row) {

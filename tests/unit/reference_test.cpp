@@ -14,6 +14,7 @@
 #include "core/file.h"
 #include "reference/path_tracer.h"
 #include "reference/sampling.h"
+#include "scene/environment.h"
 #include "scene/gltf_loader.h"
 #include "scene/image_io.h"
 #include "test_files.h"
@@ -304,6 +305,66 @@ TEST(ReferenceDirect, DirectionalLightGivesLuxTimesCosine) {
   ReferenceResult r = renderDirect(p, tracer);
   expectPlanePixels(
       p, r, [&](glm::dvec3) { return albedo / kPi * (3.0 * -travel.y); }, 1e-5);
+}
+
+double luminanceOf(glm::vec3 c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
+
+// Environment light sampling: a Lambertian plane under a map that is dark but for a small bright patch (the sun of an
+// HDR sky, 4 x 2 texels of 64 x 32 at 2000) reads albedo / pi times the map's irradiance, which is integrated here over
+// a 1024 x 512 grid of directions through environmentRadiance (the tracer's own lookup, bilinear), independently of the
+// sampling. With the map sampled by its texels' power (each texel's the brightest of it and its neighbours, which
+// the bilinear lookup reaches) the estimate's variance is 2.6 % of BSDF sampling's alone, and both agree with the
+// integral within their noise.
+TEST(ReferenceDirect, EnvironmentSamplingFindsASmallBrightSunAndStaysUnbiased) {
+  const glm::dvec3 albedo(0.7, 0.7, 0.7);
+  PlaneView p = planeScene(diffuse(glm::vec3(albedo)));
+  Environment map;
+  map.name = "sun patch";
+  map.width = 64, map.height = 32;
+  map.rgb.assign(64 * 32 * 3, 0.05f);
+  for (int row = 8; row < 10; ++row)
+    for (int column = 40; column < 44; ++column)
+      for (int c = 0; c < 3; ++c) map.rgb[3 * (row * 64 + column) + c] = 2000.0f;
+  p.t.scene.environment = map;
+  p.view = sceneCamera(p.t.scene, 0, 1.0f);
+  double irradiance = 0.0;  // over the upper hemisphere, cos theta d omega
+  const int nu = 1024, nv = 512;
+  for (int j = 0; j < nv / 2; ++j) {
+    double theta = (j + 0.5) / nv * kPi;
+    for (int i = 0; i < nu; ++i) {
+      double phi = ((i + 0.5) / nu - 0.5) * 2.0 * kPi;
+      glm::vec3 d(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+      double dOmega = (2.0 * kPi / nu) * (kPi / nv) * std::sin(theta);
+      irradiance += luminanceOf(environmentRadiance(map, d)) * std::cos(theta) * dOmega;
+    }
+  }
+  double expected = 0.7 / kPi * irradiance;
+  PathTracer tracer(p.t.scene);
+  auto render = [&](bool sampling) {
+    ReferenceOptions o;
+    o.width = o.height = PlaneView::size;
+    o.samplesPerPixel = 16;
+    o.bounces = 0;
+    o.lambertOnly = true;
+    o.environmentSampling = sampling;
+    ReferenceResult r = tracer.render(p.view, o);
+    double mean = 0.0, variance = 0.0;  // of the image's mean; per pixel variances of the pixel means
+    size_t n = static_cast<size_t>(PlaneView::size) * PlaneView::size;
+    for (size_t i = 0; i < n; ++i) {
+      mean += luminanceOf(glm::vec3(r.image.pixels[4 * i], r.image.pixels[4 * i + 1], r.image.pixels[4 * i + 2]));
+      variance += r.variance[3 * i + 1];
+    }
+    return std::make_pair(mean / static_cast<double>(n), variance / static_cast<double>(n));
+  };
+  auto [sampledMean, sampledVariance] = render(true);
+  auto [bsdfMean, bsdfVariance] = render(false);
+  std::printf("expected %.5f; sampled %.5f (pixel variance %.3g); BSDF only %.5f (%.3g)\n", expected, sampledMean,
+              sampledVariance, bsdfMean, bsdfVariance);
+  size_t n = static_cast<size_t>(PlaneView::size) * PlaneView::size;
+  // The image mean's standard error: sqrt(mean pixel variance / pixels) (pixels independent), 4 of them allowed.
+  EXPECT_NEAR(sampledMean, expected, 4.0 * std::sqrt(sampledVariance / static_cast<double>(n)) + 1e-3 * expected);
+  EXPECT_NEAR(bsdfMean, expected, 4.0 * std::sqrt(bsdfVariance / static_cast<double>(n)) + 1e-3 * expected);
+  EXPECT_LT(sampledVariance, 0.05 * bsdfVariance);  // measured 0.026 (27 against 1,060)
 }
 
 // The glTF BRDF (not Lambert) under a point light, against an independent double-precision formula.
