@@ -465,9 +465,11 @@ int runBench(int argc, char** argv) {
             player.emplace(animated);
             player->select(sweepScene.animation);
           }
+          const int frameWidth = width,
+                    frameHeight = height;  // clang-tidy's clang 14 cannot capture structured bindings
           auto render = [&] {
             if (player) player->advance(1.0 / 60.0), player->apply(renderer);
-            renderer.render(view, width, height);
+            renderer.render(view, frameWidth, frameHeight);
           };
           // Warm up for `warmup` frames and at least `warmup_ms`: each point follows seconds of CPU work (loading,
           // metrics) during which the GPU idles and clocks down; the first sweep on an H100 measured the same pass

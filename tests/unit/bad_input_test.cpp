@@ -241,7 +241,7 @@ TEST(BadInput, BadCommandLinesAndSettingsFiles) {
   auto [status4, err4] = runLucent("render --time 1", dir / "e.txt");
   EXPECT_EQ(status4, 2);
   EXPECT_NE(err4.find("--time: <built-in> has no animation of its nodes"), std::string::npos) << err4;
-  EXPECT_EQ(runLucent("render --time 1e40", dir / "e.txt").first, 2);  // not a finite float
+  EXPECT_EQ(runLucent("render --time 1e40", dir / "e.txt").first, 2);    // not a finite float
   EXPECT_EQ(runLucent("render --animation 1", dir / "e.txt").first, 2);  // without --time
 }
 

@@ -130,8 +130,8 @@ TEST(Environment, TakesThePlaceOfTheDefaultSun) {
 }
 
 // --sky (setSkyOfSun): the clear sky of the scene's own sun is skyEnvironment of its first directional light (towards
-// it: the light node's +Z axis; its intensity as the illuminance), to the last bits of the direction; a scene without a directional
-// light, or whose sun has set, is refused with a line naming it.
+// it: the light node's +Z axis; its intensity as the illuminance), to the last bits of the direction; a scene without a
+// directional light, or whose sun has set, is refused with a line naming it.
 TEST(Environment, TheSkyOfTheScenesOwnSunFollowsItsDirectionAndIlluminance) {
   Scene scene;
   scene.source = "outdoor.gltf";
