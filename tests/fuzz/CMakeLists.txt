@@ -7,6 +7,7 @@ add_library(lucent_fuzz_inputs STATIC
   ${PROJECT_SOURCE_DIR}/engine/core/file.cpp
   ${PROJECT_SOURCE_DIR}/engine/core/log.cpp
   ${PROJECT_SOURCE_DIR}/engine/core/stderr_capture.cpp
+  ${PROJECT_SOURCE_DIR}/engine/scene/animation.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/environment.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_loader.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_schema.cpp
