@@ -42,6 +42,7 @@ add_library(lucent_engine STATIC
   scene/environment.cpp
   scene/animation.cpp
   scene/compose.cpp
+  scene/gltf_compression.cpp
   scene/gltf_loader.cpp
   scene/gltf_schema.cpp
   scene/image_io_common.cpp
@@ -73,6 +74,7 @@ target_link_libraries(lucent_engine PUBLIC PkgConfig::IMGUI)
 find_package(embree 3 REQUIRED)
 target_link_libraries(lucent_engine PRIVATE embree)
 
+
 if(LUCENT_IMAGE_IO STREQUAL "oiio")
   target_sources(lucent_engine PRIVATE scene/image_io_oiio.cpp)
   target_link_libraries(lucent_engine PRIVATE PkgConfig::OIIO)
@@ -90,6 +92,8 @@ target_include_directories(lucent_engine PUBLIC
   $<INSTALL_INTERFACE:include/lucent/glsl>)
 target_link_libraries(lucent_engine PUBLIC PkgConfig::EPOXY PkgConfig::GLFW glm::glm fmt::fmt
                                      PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json lucent_warnings)
+# Compressed glTF geometry (EXT_meshopt_compression: scene/gltf_compression.h).
+target_link_libraries(lucent_engine PRIVATE meshoptimizer::meshoptimizer)
 target_compile_definitions(lucent_engine PUBLIC GLM_FORCE_XYZW_ONLY)
 if(LUCENT_SANITIZE)  # a program linking the sanitized library links the sanitizers' runtimes too
   target_link_options(lucent_engine INTERFACE -fsanitize=address,undefined)

@@ -19,6 +19,7 @@ add_executable(lucent_unit_tests
   unit/geometry_test.cpp
   unit/animation_test.cpp
   unit/compose_test.cpp
+  unit/gltf_compression_test.cpp
   unit/gltf_import_test.cpp
   unit/hostile_input_test.cpp
   unit/bad_input_test.cpp
@@ -29,8 +30,9 @@ add_executable(lucent_unit_tests
   unit/reference_test.cpp
   unit/settings_test.cpp
   unit/test_files.cpp)
+# The compression tests write files with meshoptimizer's encoders.
 target_link_libraries(lucent_unit_tests PRIVATE lucent::engine GTest::gtest_main nlohmann_json::nlohmann_json
-                                                lucent_warnings)
+                                                lucent_warnings meshoptimizer::meshoptimizer)
 target_compile_definitions(lucent_unit_tests PRIVATE ${LUCENT_TEST_DEFINITIONS})
 add_dependencies(lucent_unit_tests lucent)  # the CLI tests run the real executable
 gtest_discover_tests(lucent_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

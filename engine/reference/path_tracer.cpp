@@ -40,8 +40,8 @@ constexpr int kTileSize = 16;
 struct WorldVertex {
   glm::vec3 position, normal;
   glm::vec4 tangent;
-  glm::vec2 texcoord;
-  glm::vec4 color{1.0f};  // COLOR_0, which multiplies the base colour
+  glm::vec4 texcoord{0.0f};  // xy TEXCOORD_0, zw TEXCOORD_1
+  glm::vec4 color{1.0f};     // COLOR_0, which multiplies the base colour
 };
 
 struct Triangle {
@@ -49,20 +49,6 @@ struct Triangle {
   const Material* material;
 };
 
-int wrapTexel(int i, int n, Wrap wrap) {
-  switch (wrap) {
-    case Wrap::clampToEdge:
-      return std::clamp(i, 0, n - 1);
-    case Wrap::mirroredRepeat: {
-      int m = ((i % (2 * n)) + 2 * n) % (2 * n);
-      return m < n ? m : 2 * n - 1 - m;
-    }
-    default:
-      return ((i % n) + n) % n;
-  }
-}
-
-// Texel coordinate reduced to a range where int conversion is safe and wrapping is unchanged.
 float reduceCoordinate(float x, int n, Wrap wrap) {
   if (!std::isfinite(x)) return 0.0f;
   float size = static_cast<float>(n);
@@ -196,9 +182,10 @@ struct PathTracer::Impl {
 
   // Bilinear (or nearest, by the sampler's magnification filter) lookup without mipmaps: the tracer's pixel samples
   // integrate the texture over each pixel's footprint themselves. sRGB textures decode before filtering, as on the GPU.
-  glm::vec4 sampleTexture(const TextureRef& ref, glm::vec2 meshUv, bool srgb) const {
+  // `meshUv`: both texcoord sets (xy TEXCOORD_0, zw TEXCOORD_1), of which the reference reads its own.
+  glm::vec4 sampleTexture(const TextureRef& ref, glm::vec4 meshUv, bool srgb) const {
     if (!ref.valid() || static_cast<size_t>(ref.image) >= scene.images.size()) return glm::vec4(1.0f);
-    glm::vec2 uv = ref.transformUv(meshUv);  // KHR_texture_transform
+    glm::vec2 uv = ref.transformUv(ref.texCoord == 1 ? glm::vec2(meshUv.z, meshUv.w) : glm::vec2(meshUv));
     const Image& image = scene.images[static_cast<size_t>(ref.image)];
     if (image.width <= 0 || image.height <= 0 ||
         image.rgba.size() < static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4)
@@ -228,7 +215,7 @@ struct PathTracer::Impl {
     return glm::mix(glm::mix(texel(xa, ya), texel(xb, ya), fx), glm::mix(texel(xa, yb), texel(xb, yb), fx), fy);
   }
 
-  glm::vec2 texcoordAt(const Triangle& tri, float u, float v) const {
+  glm::vec4 texcoordAt(const Triangle& tri, float u, float v) const {
     const WorldVertex& a = vertices[tri.vertices[0]];
     const WorldVertex& b = vertices[tri.vertices[1]];
     const WorldVertex& c = vertices[tri.vertices[2]];
@@ -325,7 +312,7 @@ struct PathTracer::Impl {
     s.position = w * a.position + hit.u * b.position + hit.v * c.position;
     glm::vec3 ng = glm::normalize(windingNormal(tri));
     bool front = glm::dot(ng, direction) < 0.0f;
-    glm::vec2 uv = w * a.texcoord + hit.u * b.texcoord + hit.v * c.texcoord;
+    glm::vec4 uv = w * a.texcoord + hit.u * b.texcoord + hit.v * c.texcoord;
 
     glm::vec3 N = w * a.normal + hit.u * b.normal + hit.v * c.normal;
     float nLength = glm::length(N);
@@ -570,6 +557,8 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
         fail("{}: a primitive of mesh {} lies outside the scene's vertex or index arrays", scene.source, node.mesh);
       if (!scene.colors.empty() && scene.colors.size() != scene.vertices.size())
         fail("{}: {} vertex colours for {} vertices", scene.source, scene.colors.size(), scene.vertices.size());
+      if (!scene.texcoords1.empty() && scene.texcoords1.size() != scene.vertices.size())
+        fail("{}: {} TEXCOORD_1 for {} vertices", scene.source, scene.texcoords1.size(), scene.vertices.size());
       uint32_t base = static_cast<uint32_t>(vertices.size());
       for (uint32_t i = 0; i < primitive.vertexCount; ++i) {
         const Vertex& v = scene.vertices[primitive.firstVertex + i];
@@ -577,7 +566,8 @@ PathTracer::Impl::Impl(const Scene& s, int threads) : scene(s) {
         out.position = glm::vec3(node.world * glm::vec4(v.position, 1.0f));
         out.normal = normalMatrix * v.normal;
         out.tangent = glm::vec4(linear * glm::vec3(v.tangent), v.tangent.w);
-        out.texcoord = v.texcoord;
+        out.texcoord = glm::vec4(
+            v.texcoord, scene.texcoords1.empty() ? glm::vec2(0.0f) : scene.texcoords1[primitive.firstVertex + i]);
         if (!scene.colors.empty()) {
           // Decoded as the GPU's normalized RGBA8 attribute is: byte / 255.
           uint32_t packed = scene.colors[primitive.firstVertex + i];

@@ -108,6 +108,12 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
   static const uint32_t white = 0xffffffffu;
   colorBuffer_ = gl::Buffer("scene vertex colours", std::max<size_t>(scene.colors.size(), 1) * sizeof(uint32_t),
                             scene.colors.empty() ? &white : scene.colors.data(), 0);
+  // TEXCOORD_1 where a material reads it, else one (0, 0) (lib/texcoord1.glsl).
+  if (!scene.texcoords1.empty() && scene.texcoords1.size() != scene.vertices.size())
+    fail("{}: {} TEXCOORD_1 for {} vertices", scene.name, scene.texcoords1.size(), scene.vertices.size());
+  static const glm::vec2 noTexcoord{0.0f};
+  texcoord1Buffer_ = gl::Buffer("scene TEXCOORD_1", std::max<size_t>(scene.texcoords1.size(), 1) * sizeof(glm::vec2),
+                                scene.texcoords1.empty() ? &noTexcoord : scene.texcoords1.data(), 0);
   vertexArray_ = gl::VertexArray("scene vertex array");
   GLuint vao = vertexArray_.get();
   glVertexArrayVertexBuffer(vao, 0, vertexBuffer_.get(), 0, sizeof(Vertex));
@@ -131,6 +137,14 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
     glVertexArrayAttribFormat(vao, LUCENT_ATTR_COLOR, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0);
     glVertexArrayAttribBinding(vao, LUCENT_ATTR_COLOR, 1);
   }
+  if (scene.texcoords1.empty()) {
+    glVertexAttrib2f(LUCENT_ATTR_TEXCOORD1, 0.0f, 0.0f);
+  } else {
+    glVertexArrayVertexBuffer(vao, 2, texcoord1Buffer_.get(), 0, sizeof(glm::vec2));
+    glEnableVertexArrayAttrib(vao, LUCENT_ATTR_TEXCOORD1);
+    glVertexArrayAttribFormat(vao, LUCENT_ATTR_TEXCOORD1, 2, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, LUCENT_ATTR_TEXCOORD1, 2);
+  }
 
   // Samplers and textures (only images some material uses, in the colour space that use needs).
   defaultSampler_ = gl::Sampler("default sampler");
@@ -153,7 +167,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
     const TextureRef* refs[5] = {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive};
     const bool srgb[5] = {true, false, false, false, true};
     MaterialTextures bound{};
-    uint32_t mask = 0, transformed = 0;
+    uint32_t mask = 0, transformed = 0;  // transformed: bit slot its transform, bit 8 + slot it reads TEXCOORD_1
     for (int slot = 0; slot < 5; ++slot) {
       const TextureRef& ref = *refs[slot];
       if (ref.valid()) {
@@ -167,6 +181,7 @@ GpuScene::GpuScene(const Scene& scene) : scene_(scene) {
       g.uvTransform[2 * slot] = glm::vec4(ref.uvRow0, 0.0f);
       g.uvTransform[2 * slot + 1] = glm::vec4(ref.uvRow1, 0.0f);
       if (ref.uvRow0 != glm::vec3(1, 0, 0) || ref.uvRow1 != glm::vec3(0, 1, 0)) transformed |= 1u << slot;
+      if (ref.valid() && ref.texCoord == 1) transformed |= 1u << (8 + slot);
     }
     g.flags = glm::uvec4(static_cast<uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, mask, transformed);
     materials.push_back(g);

@@ -64,8 +64,12 @@ class GpuScene {
   const gl::Buffer& vertexBuffer() const { return vertexBuffer_; }   // Vertex array (the compute voxelizer reads it)
   const gl::Buffer& indexBuffer() const { return indexBuffer_; }
   const gl::Buffer& colorBuffer() const { return colorBuffer_; }  // Scene::colors, or one white (lib/vertex_color.glsl)
+  // Scene::texcoords1, or one (0, 0) (lib/texcoord1.glsl)
+  const gl::Buffer& texcoord1Buffer() const { return texcoord1Buffer_; }
 
-  size_t geometryBytes() const { return vertexBuffer_.bytes() + indexBuffer_.bytes() + colorBuffer_.bytes(); }
+  size_t geometryBytes() const {
+    return vertexBuffer_.bytes() + indexBuffer_.bytes() + colorBuffer_.bytes() + texcoord1Buffer_.bytes();
+  }
   size_t textureBytes() const;
   size_t bufferBytes() const { return drawBuffer_.bytes() + materialBuffer_.bytes(); }
 
@@ -100,7 +104,7 @@ class GpuScene {
   void uploadBrdfAlbedo();
 
   const Scene& scene_;
-  gl::Buffer vertexBuffer_, indexBuffer_, colorBuffer_, drawBuffer_, materialBuffer_;
+  gl::Buffer vertexBuffer_, indexBuffer_, colorBuffer_, texcoord1Buffer_, drawBuffer_, materialBuffer_;
   gl::VertexArray vertexArray_;
   std::map<std::pair<int, bool>, gl::Texture> textures_;
   gl::Texture white_, flatNormal_;

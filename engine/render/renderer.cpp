@@ -132,6 +132,7 @@ void Renderer::render(const CameraView& camera, int width, int height) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_DRAWS, gpuScene_.drawBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_MATERIALS, gpuScene_.materialBuffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_COLORS, gpuScene_.colorBuffer().get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SCENE_TEXCOORDS1, gpuScene_.texcoord1Buffer().get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_LIGHTS, lightBuffer_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LUCENT_SSBO_SHADOW_VIEWS, shadows.viewBuffer.get());
   if (voxels_) {

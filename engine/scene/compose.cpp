@@ -26,6 +26,7 @@ void addScene(Scene& scene, const Scene& other, const glm::mat4& place) {
   };
   constexpr uint32_t kWhite = 0xffffffffu;
   appendPerVertex(scene.colors, other.colors, kWhite);
+  appendPerVertex(scene.texcoords1, other.texcoords1, glm::vec2(0.0f));
   appendPerVertex(scene.skinning, other.skinning, SkinVertex{});
   if (!scene.restVertices.empty() || !other.restVertices.empty()) {
     if (scene.restVertices.empty()) scene.restVertices = scene.vertices;

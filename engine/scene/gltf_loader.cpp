@@ -24,6 +24,7 @@
 #include "embedded/embedded.h"
 #include "scene/animation.h"
 #include "scene/environment.h"
+#include "scene/gltf_compression.h"
 #include "scene/gltf_schema.h"
 #include "scene/image_io.h"
 
@@ -48,7 +49,7 @@ std::string shortened(const std::string& text) {
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual",   "KHR_materials_emissive_strength",
                                                     "KHR_materials_unlit",   "KHR_materials_pbrSpecularGlossiness",
                                                     "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
-                                                    "KHR_texture_transform"};
+                                                    "KHR_texture_transform", "EXT_meshopt_compression"};
 
 // KHR_materials_pbrSpecularGlossiness's diffuse colour, specular F0 and glossiness as the metallic-roughness model's
 // base colour, metallic and roughness (glTF 2.0 Appendix B): that model's diffuse colour is b (1 - m) and its F0 is
@@ -351,9 +352,12 @@ class Importer {
     TextureRef out{texture.source, texture.sampler};
     if (auto it = info.extensions.find("KHR_texture_transform"); it != info.extensions.end())
       readTextureTransform(it->second, out, texCoord, fmt::format("material '{}' {}", material, slot));
-    if (texCoord != 0)
-      log(LogLevel::warning, "{}: material '{}' {} uses TEXCOORD_{}; Lucent reads TEXCOORD_0", file_, material, slot,
-          texCoord);
+    if (texCoord > 1)
+      log(LogLevel::warning,
+          "{}: material '{}' {} uses TEXCOORD_{}; Lucent reads TEXCOORD_0 and TEXCOORD_1, so reads it at TEXCOORD_0",
+          file_, material, slot, texCoord);
+    else
+      out.texCoord = texCoord;
     return out;
   }
 
@@ -531,10 +535,10 @@ class Importer {
     TextureRef ref = diffuseTexture.valid() ? diffuseTexture : specularTexture;
     if (diffuseTexture.valid() && specularTexture.valid() &&
         (diffuseTexture.sampler != specularTexture.sampler || diffuseTexture.uvRow0 != specularTexture.uvRow0 ||
-         diffuseTexture.uvRow1 != specularTexture.uvRow1))
+         diffuseTexture.uvRow1 != specularTexture.uvRow1 || diffuseTexture.texCoord != specularTexture.texCoord))
       log(LogLevel::warning,
           "{}: material '{}' KHR_materials_pbrSpecularGlossiness: its specular-glossiness texture is read through the "
-          "diffuse texture's sampler and transform",
+          "diffuse texture's sampler, transform and texture coordinates",
           file_, out.name);
     scene_.images.push_back(std::move(base));
     out.baseColor = ref;
@@ -744,6 +748,15 @@ class Importer {
     });
     bool hasTexcoords = readAttribute("TEXCOORD_0", TINYGLTF_TYPE_VEC2, 2,
                                       [](Vertex& vertex, const float* v) { vertex.texcoord = glm::vec2(v[0], v[1]); });
+    // TEXCOORD_1 only where a material of the file reads it (then for every vertex, as the colours below).
+    std::vector<glm::vec2> texcoords1;
+    bool hasTexcoords1 = false;
+    if (readsTexcoords1()) {
+      texcoords1.assign(vertexCount, glm::vec2(0.0f));
+      hasTexcoords1 = readAttribute("TEXCOORD_1", TINYGLTF_TYPE_VEC2, 2, [&](Vertex& vertex, const float* v) {
+        texcoords1[static_cast<size_t>(&vertex - vertices.data())] = glm::vec2(v[0], v[1]);
+      });
+    }
     std::vector<uint32_t> colors;
     if (auto color = in.attributes.find("COLOR_0"); color != in.attributes.end()) {
       bool known = color->second >= 0 && static_cast<size_t>(color->second) < model_.accessors.size();
@@ -851,14 +864,17 @@ class Importer {
     if (in.material >= 0 && static_cast<size_t>(in.material) >= model_.materials.size())
       error("{} refers to material {}, but the file has {}", where, in.material, model_.materials.size());
     out.material = in.material >= 0 ? in.material : defaultMaterial();
-    if (!hasTexcoords && in.material >= 0) {
+    if (in.material >= 0) {
       const Material& m = scene_.materials[static_cast<size_t>(in.material)];
-      if (m.baseColor.valid() || m.metallicRoughness.valid() || m.normal.valid() || m.occlusion.valid() ||
-          m.emissive.valid())
-        log(LogLevel::warning,
-            "{}: {} has no TEXCOORD_0, but its material '{}' is textured: its textures are read at "
-            "(0, 0)",
-            file_, where, m.name);
+      for (int set = 0; set < 2; ++set) {
+        bool reads = false;
+        for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive})
+          reads = reads || (t->valid() && t->texCoord == set);
+        if (reads && !(set == 0 ? hasTexcoords : hasTexcoords1))
+          log(LogLevel::warning,
+              "{}: {} has no TEXCOORD_{}, but its material '{}' reads textures there: they are read at (0, 0)", file_,
+              where, set, m.name);
+      }
     }
     out.firstIndex = static_cast<uint32_t>(scene_.indices.size());
     out.indexCount = static_cast<uint32_t>(indices.size());
@@ -876,9 +892,21 @@ class Importer {
       if (colors.empty()) colors.assign(vertexCount, kOpaqueWhite);
       scene_.colors.insert(scene_.colors.end(), colors.begin(), colors.end());
     }
+    scene_.texcoords1.insert(scene_.texcoords1.end(), texcoords1.begin(), texcoords1.end());
     scene_.vertices.insert(scene_.vertices.end(), vertices.begin(), vertices.end());
     scene_.indices.insert(scene_.indices.end(), indices.begin(), indices.end());
     mesh.primitives.push_back(out);
+  }
+
+  // Whether a material of the file reads TEXCOORD_1 (materials are converted before meshes).
+  bool readsTexcoords1() {
+    if (readsTexcoords1_ < 0) {
+      readsTexcoords1_ = 0;
+      for (const Material& m : scene_.materials)
+        for (const TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive})
+          if (t->valid() && t->texCoord == 1) readsTexcoords1_ = 1;
+    }
+    return readsTexcoords1_ == 1;
   }
 
   int defaultMaterial() {
@@ -1223,6 +1251,7 @@ class Importer {
           };
           copyRange(scene_.vertices);
           copyRange(scene_.colors);
+          copyRange(scene_.texcoords1);
           copyRange(scene_.skinning);
           primitive.firstVertex = first;
         }
@@ -1414,25 +1443,16 @@ class Importer {
   static constexpr float kDefaultSunLux = 3.0f;
   static constexpr double kEmittersLightTheScene = 0.1;
 
-  // The mean linear colour of an emissive texture (sRGB-encoded, glTF 2.0 3.9.3) over its texels: the surface's mean
-  // emission where its texcoords cover the texture evenly. At most about a million texels are read.
-  glm::dvec3 meanEmissiveTexel(const TextureRef& texture) const {
-    if (!texture.valid() || static_cast<size_t>(texture.image) >= scene_.images.size()) return glm::dvec3(1.0);
-    const Image& image = scene_.images[static_cast<size_t>(texture.image)];
-    size_t texels = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
-    if (texels == 0 || image.rgba.size() < 4 * texels) return glm::dvec3(1.0);
-    size_t stride = std::max<size_t>(1, texels / (1u << 20));
-    const std::array<float, 256>& decode = srgbByteToLinear();
-    glm::dvec3 sum(0.0);
-    size_t read = 0;
-    for (size_t i = 0; i < texels; i += stride, ++read)
-      for (int c = 0; c < 3; ++c) sum[c] += decode[image.rgba[4 * i + static_cast<size_t>(c)]];
-    return sum / static_cast<double>(read);
-  }
-
   // The luminous power the drawn emissive surfaces give off (lumens in the engine's units: pi x the mean emitted
-  // luminance x world-space area, one-sided Lambertian emitters).
+  // luminance x world-space area, one-sided Lambertian emitters). An emissive texture (sRGB-encoded, glTF 2.0 3.9.3)
+  // is read where the surface's texcoords put it: at six points of each triangle (the nearest texel, through the
+  // texture's transform and wrap modes), so a texture of which the mesh shows one corner counts only that corner. A
+  // primitive of more than 2^17 triangles is read at every k-th triangle, weighted by the area of all.
   double emittedPower() const {
+    static constexpr std::array<glm::vec2, 6> kPoints = {glm::vec2(1.0f / 6, 1.0f / 6), glm::vec2(4.0f / 6, 1.0f / 6),
+                                                         glm::vec2(1.0f / 6, 4.0f / 6), glm::vec2(1.0f / 3, 1.0f / 3),
+                                                         glm::vec2(1.0f / 2, 1.0f / 4), glm::vec2(1.0f / 4, 1.0f / 2)};
+    const std::array<float, 256>& decode = srgbByteToLinear();
     double power = 0.0;
     for (int index : scene_.meshNodes) {
       const Node& node = scene_.nodes[static_cast<size_t>(index)];
@@ -1440,14 +1460,60 @@ class Importer {
         if (primitive.material < 0) continue;
         const Material& material = scene_.materials[static_cast<size_t>(primitive.material)];
         if (!material.emits()) continue;
-        glm::dvec3 emitted = glm::dvec3(material.emissiveFactor) * static_cast<double>(material.emissiveStrength) *
-                             meanEmissiveTexel(material.emissive);
-        double luminance = 0.2126 * emitted.x + 0.7152 * emitted.y + 0.0722 * emitted.z;
-        double area = 0.0;
-        forEachTriangle(
-            scene_, primitive.firstIndex, primitive.indexCount, primitive.firstVertex, node.world,
-            [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) { area += 0.5 * glm::length(glm::cross(b - a, c - a)); });
-        power += glm::pi<double>() * luminance * area;
+        glm::dvec3 factor = glm::dvec3(material.emissiveFactor) * static_cast<double>(material.emissiveStrength);
+        const TextureRef& texture = material.emissive;
+        const Image* image = texture.valid() && static_cast<size_t>(texture.image) < scene_.images.size()
+                                 ? &scene_.images[static_cast<size_t>(texture.image)]
+                                 : nullptr;
+        if (image && (image->width <= 0 || image->height <= 0 ||
+                      image->rgba.size() < 4 * static_cast<size_t>(image->width) * static_cast<size_t>(image->height)))
+          image = nullptr;
+        SamplerDesc sampler = texture.sampler >= 0 && static_cast<size_t>(texture.sampler) < scene_.samplers.size()
+                                  ? scene_.samplers[static_cast<size_t>(texture.sampler)]
+                                  : SamplerDesc{};
+        auto texcoord = [&](uint32_t vertex) {
+          if (texture.texCoord == 1 && !scene_.texcoords1.empty()) return scene_.texcoords1[vertex];
+          return texture.texCoord == 1 ? glm::vec2(0.0f) : scene_.vertices[vertex].texcoord;
+        };
+        auto luminanceAt = [&](glm::vec2 meshUv) {
+          glm::dvec3 e = factor;
+          if (image) {
+            glm::vec2 uv = texture.transformUv(meshUv);
+            auto coordinate = [](float x, int n, Wrap wrap) {
+              float t = std::isfinite(x) ? std::clamp(x * static_cast<float>(n), -1e9f, 1e9f) : 0.0f;
+              return wrapTexel(static_cast<int>(std::floor(t)), n, wrap);
+            };
+            size_t x = static_cast<size_t>(coordinate(uv.x, image->width, sampler.wrapS));
+            size_t y = static_cast<size_t>(coordinate(uv.y, image->height, sampler.wrapT));
+            const uint8_t* t = &image->rgba[(y * static_cast<size_t>(image->width) + x) * 4];
+            e *= glm::dvec3(decode[t[0]], decode[t[1]], decode[t[2]]);
+          }
+          return 0.2126 * e.x + 0.7152 * e.y + 0.0722 * e.z;
+        };
+        size_t triangles = primitive.indexCount / 3, stride = std::max<size_t>(1, triangles >> 17);
+        double area = 0.0, sampledArea = 0.0, sampled = 0.0;
+        for (size_t t = 0; t < triangles; ++t) {
+          uint32_t v[3];
+          glm::dvec3 p[3];
+          for (uint32_t k = 0; k < 3; ++k) {
+            v[k] = primitive.firstVertex + scene_.indices[primitive.firstIndex + 3 * t + k];
+            p[k] = glm::dvec3(node.world * glm::vec4(scene_.vertices[v[k]].position, 1.0f));
+          }
+          double a = 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+          area += a;
+          if (t % stride != 0) continue;
+          double mean = 0.0;
+          if (image) {
+            glm::vec2 uv[3] = {texcoord(v[0]), texcoord(v[1]), texcoord(v[2])};
+            for (glm::vec2 b : kPoints) mean += luminanceAt((1.0f - b.x - b.y) * uv[0] + b.x * uv[1] + b.y * uv[2]);
+            mean /= static_cast<double>(kPoints.size());
+          } else {
+            mean = luminanceAt(glm::vec2(0.0f));
+          }
+          sampled += a * mean;
+          sampledArea += a;
+        }
+        if (sampledArea > 0.0) power += glm::pi<double>() * sampled / sampledArea * area;
       }
     }
     return power;
@@ -1458,7 +1524,7 @@ class Importer {
   // the shoulder of the framing camera, render/camera.h), shadowed like any light. A file brings light when it has a
   // punctual light, or when its emissive surfaces give off at least a tenth of what the sun would bring onto the
   // scene's bounds (its illuminance times the bounds' area seen from the sun): emitters that give less leave the image
-  // more than 3.3 stops darker than the sun would (DamagedHelmet's glowing details: 0.61 %). The sun is part of
+  // more than 3.3 stops darker than the sun would (DamagedHelmet's glowing details: 0.5 %). The sun is part of
   // the scene, so `lucent reference` sees the same light; one line says so, with the emitters' share.
   void addDefaultSunIfUnlit() {
     if (!scene_.lightNodes.empty()) return;
@@ -1503,28 +1569,33 @@ class Importer {
   GltfOptions options_;
   Scene scene_;
   int defaultMaterial_ = -1;
+  int readsTexcoords1_ = -1;                        // readsTexcoords1(): -1 not yet known
   mutable std::deque<std::vector<uint8_t>> dense_;  // sparse accessors' elements (sparseView), kept while importing
 };
 
 // What can be refused before tinygltf parses the file: nesting too deep for it, extensions Lucent does not read.
-void checkBeforeParsing(bool binary, const std::string& bytes, const std::string& name) {
+// Returns the file's bytes as tinygltf should read them where they differ (EXT_meshopt_compression's fallback
+// buffers, scene/gltf_compression.h), else an empty string.
+std::string checkBeforeParsing(bool binary, const std::string& bytes, const std::string& name) {
   std::string_view json = jsonText(binary, bytes);
   auto [depth, at] = jsonDepth(json);
   if (depth > kMaxJsonDepth)
     fail("{}: JSON nests {} levels deep (at byte {}); Lucent reads at most {}", name, depth, at, kMaxJsonDepth);
   nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
-  if (!document.is_object()) return;  // tinygltf says what is wrong
+  if (!document.is_object()) return {};  // tinygltf says what is wrong
   checkGltfTypes(document, name);
   auto required = document.find("extensionsRequired");
-  if (required == document.end() || !required->is_array()) return;
-  for (const nlohmann::json& extension : *required)
-    if (extension.is_string() && !kSupportedExtensions.count(extension.get<std::string>()))
-      fail("{}: requires unsupported extension {}", name, shortened(extension.get<std::string>()));
+  if (required != document.end() && required->is_array())
+    for (const nlohmann::json& extension : *required)
+      if (extension.is_string() && !kSupportedExtensions.count(extension.get<std::string>()))
+        fail("{}: requires unsupported extension {}", name, shortened(extension.get<std::string>()));
+  return withStandInFallbackBuffers(binary, bytes, document);
 }
 
 Scene importModel(bool binary, const std::string& bytes, const std::string& name, const GltfOptions& options,
                   const std::filesystem::path& baseDir) {
-  checkBeforeParsing(binary, bytes, name);
+  std::string prepared = checkBeforeParsing(binary, bytes, name);
+  const std::string& input = prepared.empty() ? bytes : prepared;
   tinygltf::TinyGLTF gltf;
   ImageLoaderContext context{name};
   gltf.SetImageLoader(decodeImageForTinygltf, &context);
@@ -1536,9 +1607,9 @@ Scene importModel(bool binary, const std::string& bytes, const std::string& name
   tinygltf::Model model;
   std::string err, warn;
   bool ok = binary
-                ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                            static_cast<unsigned int>(bytes.size()), baseDir.string())
-                : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                ? gltf.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(input.data()),
+                                            static_cast<unsigned int>(input.size()), baseDir.string())
+                : gltf.LoadASCIIFromString(&model, &err, &warn, input.data(), static_cast<unsigned int>(input.size()),
                                            baseDir.string());
   if (!access.refused.empty()) fail("{}: {}", name, access.refused);
   if (!ok) {
@@ -1548,6 +1619,7 @@ Scene importModel(bool binary, const std::string& bytes, const std::string& name
     if (message.rfind(name, 0) == 0) throw Error(message);
     fail("{}: {}", name, message);
   }
+  decompressModel(model, name);
   Scene scene = Importer(model, name, options).run();
   return scene;
 }

@@ -42,6 +42,20 @@ struct Image {
 
 enum class Filter { nearest, linear };
 enum class Wrap { repeat, clampToEdge, mirroredRepeat };
+
+// Texel i of a row of n under the wrap mode (GL's rules for integer texel coordinates).
+inline int wrapTexel(int i, int n, Wrap wrap) {
+  switch (wrap) {
+    case Wrap::clampToEdge:
+      return i < 0 ? 0 : (i >= n ? n - 1 : i);
+    case Wrap::mirroredRepeat: {
+      int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+      return m < n ? m : 2 * n - 1 - m;
+    }
+    default:
+      return ((i % n) + n) % n;
+  }
+}
 struct SamplerDesc {
   Filter magFilter = Filter::linear;
   Filter minFilter = Filter::linear;
@@ -56,6 +70,7 @@ struct TextureRef {
   // KHR_texture_transform: the texture is read at (dot(uvRow0, (u, v, 1)), dot(uvRow1, (u, v, 1))), the rows of
   // translation * rotation * scale; the identity without the extension.
   glm::vec3 uvRow0{1.0f, 0.0f, 0.0f}, uvRow1{0.0f, 1.0f, 0.0f};
+  int texCoord = 0;  // the texture coordinate set it reads: 0 (TEXCOORD_0) or 1 (TEXCOORD_1, Scene::texcoords1)
   bool valid() const { return image >= 0; }
   glm::vec2 transformUv(glm::vec2 uv) const {
     return {glm::dot(uvRow0, glm::vec3(uv, 1.0f)), glm::dot(uvRow1, glm::vec3(uv, 1.0f))};
@@ -187,6 +202,8 @@ struct Scene {
   // COLOR_0 per vertex (linear RGBA8, red in the low byte; white where a primitive has none), which multiplies the
   // material's base colour; empty when no primitive has vertex colours (then nothing is stored or uploaded).
   std::vector<uint32_t> colors;
+  // TEXCOORD_1 per vertex ((0, 0) where a primitive has none); empty unless a material reads it (TextureRef::texCoord).
+  std::vector<glm::vec2> texcoords1;
   std::vector<uint32_t> indices;
   std::vector<Mesh> meshes;
   std::vector<Material> materials;

@@ -6,7 +6,7 @@
 
 // Each slot reads at its own KHR_texture_transform (materialUv, lib/common.glsl); `material` is the sampled material.
 #ifdef LUCENT_MATERIAL_GRADIENTS
-vec2 materialUvDx, materialUvDy;
+vec4 materialUvDx, materialUvDy;  // both texcoord sets, as the texcoord (lib/common.glsl)
 #define LUCENT_MATERIAL_TEXTURE(tex, slot, uv)                                                          \
   textureGrad(tex, materialUv(material, slot, uv), materialUvDelta(material, slot, materialUvDx), \
               materialUvDelta(material, slot, materialUvDy))
@@ -27,8 +27,8 @@ struct MaterialSample {
   vec3 emissive;   // emitted radiance
 };
 
-// vertexColor: COLOR_0 (white where the mesh has none), which multiplies the base colour as glTF defines it.
-MaterialSample sampleMaterial(GpuMaterial material, vec3 normal, vec4 tangent, vec2 texcoord, vec4 vertexColor,
+// texcoord: xy TEXCOORD_0, zw TEXCOORD_1 (each slot reads its set). vertexColor: COLOR_0 (white where the mesh has none), which multiplies the base colour as glTF defines it.
+MaterialSample sampleMaterial(GpuMaterial material, vec3 normal, vec4 tangent, vec4 texcoord, vec4 vertexColor,
                               bool frontFacing) {
   MaterialSample m;
   m.baseColor = vertexColor * material.baseColorFactor * LUCENT_MATERIAL_TEXTURE(baseColorTexture, LUCENT_TEX_BASE_COLOR, texcoord);

@@ -11,7 +11,7 @@ layout(early_fragment_tests) in;
 layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
-in vec2 texcoord;
+in vec4 texcoord;
 in float oneMinusAlpha;
 
 void main() {

@@ -34,7 +34,7 @@ layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 in VertexOut {
   centroid vec3 normal;
   centroid vec4 tangent;
-  centroid vec2 texcoord;
+  centroid vec4 texcoord;
   centroid vec3 position;
   centroid vec4 oneMinusColor;
 } vin;

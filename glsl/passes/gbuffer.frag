@@ -10,7 +10,7 @@ layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 in VertexOut {
   vec3 normal;
   vec4 tangent;
-  vec2 texcoord;
+  vec4 texcoord;
   vec3 position;
   vec4 oneMinusColor;
 } vin;

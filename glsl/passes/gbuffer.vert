@@ -8,6 +8,7 @@ layout(location = LUCENT_ATTR_POSITION) in vec3 inPosition;
 layout(location = LUCENT_ATTR_NORMAL) in vec3 inNormal;
 layout(location = LUCENT_ATTR_TANGENT) in vec4 inTangent;
 layout(location = LUCENT_ATTR_TEXCOORD) in vec2 inTexcoord;
+layout(location = LUCENT_ATTR_TEXCOORD1) in vec2 inTexcoord1;
 layout(location = LUCENT_ATTR_COLOR) in vec4 inColor;
 
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
@@ -22,7 +23,7 @@ invariant gl_Position;  // matches depth_prepass.vert exactly, for the GL_EQUAL 
 out VertexOut {
   LUCENT_INTERPOLATION vec3 normal;
   LUCENT_INTERPOLATION vec4 tangent;
-  LUCENT_INTERPOLATION vec2 texcoord;
+  LUCENT_INTERPOLATION vec4 texcoord;  // xy TEXCOORD_0, zw TEXCOORD_1
   LUCENT_INTERPOLATION vec3 position;
   LUCENT_INTERPOLATION vec4 oneMinusColor;  // COLOR_0, as 1 - colour (lib/vertex_color.glsl)
 } vout;
@@ -32,7 +33,7 @@ void main() {
   vec4 world = draw.model * vec4(inPosition, 1.0);  // same expression as depth_prepass.vert
   vout.normal = mat3(draw.normalMatrix) * inNormal;
   vout.tangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
-  vout.texcoord = inTexcoord;
+  vout.texcoord = vec4(inTexcoord, inTexcoord1);
   vout.position = world.xyz / world.w;
   vout.oneMinusColor = 1.0 - inColor;
   gl_Position = frame.viewProjection * world;

@@ -11,6 +11,7 @@
 #include "lib/packing.glsl"
 #include "lib/material.glsl"
 #include "lib/visibility.glsl"
+#include "lib/texcoord1.glsl"
 #include "lib/vertex_color.glsl"
 
 layout(local_size_x = LUCENT_BIN_GROUP, local_size_y = LUCENT_BIN_GROUP) in;
@@ -69,8 +70,8 @@ void main() {
   // Every invocation of the tile evaluates the material, as a rasterizer's helper invocations do, and only those of
   // this material store: llvmpipe filters a SIMD vector's lanes together, and a lane that left early feeds the
   // others undefined derivatives. Sky lanes take a degenerate surface (texcoord 0, no derivatives).
-  vec2 texcoord = vec2(0.0);
-  materialUvDx = materialUvDy = vec2(0.0);
+  vec4 texcoord = vec4(0.0);  // xy TEXCOORD_0, zw TEXCOORD_1
+  materialUvDx = materialUvDy = vec4(0.0);
   vec3 N = vec3(0.0, 0.0, 1.0);
   vec4 T = vec4(1.0, 0.0, 0.0, 1.0);
   vec4 color = vec4(1.0);
@@ -78,7 +79,7 @@ void main() {
   if (surface) {
     vec3 world[3], normal[3];
     vec4 tangent[3];
-    vec2 uv[3];
+    vec4 uv[3];
     vec4 colors[3];
     for (int k = 0; k < 3; ++k) {
       uint vertex = indexData[draw.indices.y + 3u * vis.y + uint(k)] + draw.indices.z;
@@ -88,7 +89,7 @@ void main() {
       world[k] = w.xyz / w.w;
       normal[k] = mat3(draw.normalMatrix) * vertexVec3(base, 3u);
       tangent[k] = vec4(mat3(draw.model) * vertexVec3(base, 6u), vertexData[base + 9u]);
-      uv[k] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
+      uv[k] = vec4(vertexData[base + 10u], vertexData[base + 11u], texcoord1(vertex));
     }
     vec3 e1 = world[1] - world[0], e2 = world[2] - world[0];
     vec3 n = cross(e1, e2);

@@ -5,7 +5,7 @@
 layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
-in vec2 texcoord;
+in vec4 texcoord;
 in float oneMinusAlpha;
 
 void main() {

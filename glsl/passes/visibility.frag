@@ -15,7 +15,7 @@ layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 layout(location = LUCENT_LOC_TRIANGLE_OFFSET) uniform uint triangleOffset;  // the chunk's first (render/draw_chunks.h)
 
-in vec2 texcoord;
+in vec4 texcoord;
 in float oneMinusAlpha;
 layout(location = LUCENT_OUT_COLOR) out uvec2 outVisibility;
 

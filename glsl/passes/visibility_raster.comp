@@ -43,6 +43,7 @@
 // up (what gbuffer_resolve.comp uses for the G-buffer).
 #include "lib/common.glsl"
 #include "lib/visibility.glsl"
+#include "lib/texcoord1.glsl"
 #include "lib/vertex_color.glsl"
 
 #if defined(LUCENT_RASTER_TILES) || defined(LUCENT_RASTER_RESOLVE) || defined(LUCENT_RASTER_EXPAND)
@@ -94,7 +95,7 @@ bool covers(float e, vec2 a, vec2 b) {
 
 struct Window {
   vec4 v[3];  // window x, y, reversed depth, 1/w
-  vec3 uv[3];  // texcoord (xy) and 1 - COLOR_0's alpha (z; lib/vertex_color.glsl), both for the alpha test
+  vec3 uv[3];  // the texcoord set the base colour reads (xy) and 1 - COLOR_0's alpha (z; lib/vertex_color.glsl), both for the alpha test
   uint id;
 };
 
@@ -122,9 +123,10 @@ bool alphaPasses(Window w, vec2 p) {
   vec2 uv = at.xy;
   vec2 dx = texcoordAt(w, p + vec2(1.0, 0.0)).xy - uv, dy = texcoordAt(w, p + vec2(0.0, 1.0)).xy - uv;
   const uint slot = LUCENT_TEX_BASE_COLOR;
-  float alpha = (1.0 - at.z) * material.baseColorFactor.a * textureGrad(baseColorTexture, materialUv(material, slot, uv),
-                                                         materialUvDelta(material, slot, dx),
-                                                         materialUvDelta(material, slot, dy)).a;
+  // The corners hold the set the slot reads already, so both sets are that one.
+  float alpha = (1.0 - at.z) * material.baseColorFactor.a *
+                textureGrad(baseColorTexture, materialUv(material, slot, uv.xyxy), materialUvDelta(material, slot, dx.xyxy),
+                            materialUvDelta(material, slot, dy.xyxy)).a;
   return alpha >= material.emissive.w;
 #else
   return true;
@@ -326,7 +328,10 @@ bool fetchTriangle(uint drawIndex, uint firstIndex, uint baseVertex, out vec4 c[
     vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
     c[k] = frame.viewProjection * (model * vec4(position, 1.0));
 #ifdef LUCENT_ALPHA_MASKED
-    uv[k] = vec3(vertexData[base + 10u], vertexData[base + 11u], sceneHasColors() ? 1.0 - vertexColor(vertex).a : 0.0);
+    // The texcoord set the base colour reads (the alpha test's only texture).
+    vec2 set = materialUvSet(materials[draws[drawIndex].indices.x], LUCENT_TEX_BASE_COLOR,
+                             vec4(vertexData[base + 10u], vertexData[base + 11u], texcoord1(vertex)));
+    uv[k] = vec3(set, sceneHasColors() ? 1.0 - vertexColor(vertex).a : 0.0);
 #else
     uv[k] = vec3(0.0);  // only the alpha test reads texcoords
 #endif

@@ -16,7 +16,7 @@ layout(location = LUCENT_LOC_VOXEL_REGION_MAX) uniform ivec3 regionMax;
 
 in GeometryOut {
   vec3 normal;
-  vec2 texcoord;
+  vec4 texcoord;
   vec4 oneMinusColor;
   float depth;
   flat vec4 boundsXY;

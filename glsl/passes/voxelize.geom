@@ -14,13 +14,13 @@ layout(triangle_strip, max_vertices = 3) out;
 in VertexOut {
   vec3 world;
   vec3 normal;
-  vec2 texcoord;
+  vec4 texcoord;
   vec4 oneMinusColor;
 } gin[];
 
 out GeometryOut {
   vec3 normal;
-  vec2 texcoord;
+  vec4 texcoord;
   vec4 oneMinusColor;
   float depth;                // voxel units along the dominant axis
   flat vec4 boundsXY;         // triangle's 2D bounding box in pixels, grown by half a pixel (xy min, zw max)

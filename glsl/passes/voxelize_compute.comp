@@ -16,6 +16,7 @@
 #include "lib/common.glsl"
 #include "lib/voxel_atomics.glsl"
 #include "lib/voxel_coverage.glsl"
+#include "lib/texcoord1.glsl"
 #include "lib/vertex_color.glsl"
 
 #ifdef LUCENT_VOXELIZE_LARGE
@@ -51,9 +52,9 @@ LUCENT_DEFINE_VOXEL_AVERAGE_PAIR(mergeAlbedoNormal, voxelAlbedo, voxelNormal)
 
 struct Triangle {
   vec4 s0, s1, s2;  // corners in voxel units, dominant axis last; w: s0 depth gradient x, s1 gradient y, s2 axis
-  uvec4 columns;    // first candidate column (x, y), columns across, columns down
-  vec4 uv01;        // texcoords of corners 0 and 1
-  vec4 uv2;         // texcoord of corner 2, texture levels of the base colour and emissive textures
+  uvec4 columns;    // x first candidate column (x | y << 16), y columns across | down << 16, z the triangle, w 0
+  vec4 uv01;        // texcoords of corners 0 and 1, of the set the base colour reads
+  vec4 uv2;         // the same of corner 2, texture levels of the base colour and emissive textures
   vec4 n0, n1, n2;  // world normals; w: the corner's 1 - COLOR_0 (RGBA8 bits; lib/vertex_color.glsl)
 };
 
@@ -68,7 +69,7 @@ uint setupTriangle(uint t, out Triangle tri) {
   if (t >= triangles.y) return 0u;
   GpuDraw draw = draws[drawIndex];
   vec3 world[3], v[3], n[3];
-  vec2 uv[3];
+  vec4 uv[3];  // xy TEXCOORD_0, zw TEXCOORD_1
   uint colors[3];
   for (int i = 0; i < 3; ++i) {
     uint vertex = indexData[triangles.x + 3u * t + uint(i)] + triangles.z;
@@ -76,7 +77,7 @@ uint setupTriangle(uint t, out Triangle tri) {
     colors[i] = sceneHasColors() ? packUnorm4x8(1.0 - vertexColor(vertex)) : 0u;
     vec3 position = vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
     n[i] = mat3(draw.normalMatrix) * vec3(vertexData[base + 3u], vertexData[base + 4u], vertexData[base + 5u]);
-    uv[i] = vec2(vertexData[base + 10u], vertexData[base + 11u]);
+    uv[i] = vec4(vertexData[base + 10u], vertexData[base + 11u], texcoord1(vertex));
     world[i] = (draw.model * vec4(position, 1.0)).xyz;
     v[i] = worldToVoxel(world[i]);
   }
@@ -91,23 +92,31 @@ uint setupTriangle(uint t, out Triangle tri) {
   ivec2 first = clamp(ivec2(floor(lo.xy - 1e-4)), ivec2(0), ivec2(resolution - 1.0));
   ivec2 last = clamp(ivec2(floor(hi.xy + 1e-4)), ivec2(0), ivec2(resolution - 1.0));
   float worldArea = 0.5 * length(cross(world[1] - world[0], world[2] - world[0]));
-  vec2 e0 = uv[1] - uv[0], e1 = uv[2] - uv[0];
-  float uvArea = 0.5 * abs(e0.x * e1.y - e0.y * e1.x);
+  GpuMaterial material = materials[draw.indices.x];  // each slot's texture transform scales its texel area
+  // The area of the triangle in the texcoords that slot reads.
+  vec2 e0 = materialUvSet(material, LUCENT_TEX_BASE_COLOR, uv[1] - uv[0]);
+  vec2 e1 = materialUvSet(material, LUCENT_TEX_BASE_COLOR, uv[2] - uv[0]);
+  float baseUvArea = 0.5 * abs(e0.x * e1.y - e0.y * e1.x);
+  e0 = materialUvSet(material, LUCENT_TEX_EMISSIVE, uv[1] - uv[0]);
+  e1 = materialUvSet(material, LUCENT_TEX_EMISSIVE, uv[2] - uv[0]);
+  float emissiveUvArea = 0.5 * abs(e0.x * e1.y - e0.y * e1.x);
   tri.s0 = vec4(s0, -sn.x / sn.z);  // depth on the plane: s0.z + gx (x - s0.x) + gy (y - s0.y)
   tri.s1 = vec4(s1, -sn.y / sn.z);
   tri.s2 = vec4(s2, float(axis));
-  tri.columns = uvec4(first, last - first + 1);
-  tri.uv01 = vec4(uv[0], uv[1]);
-  GpuMaterial material = materials[draw.indices.x];  // each slot's texture transform scales its texel area
-  tri.uv2 = vec4(uv[2],
+  uvec2 count = uvec2(last - first + 1);
+  tri.columns = uvec4(uint(first.x) | (uint(first.y) << 16), count.x | (count.y << 16), t, 0u);
+  const uint baseSlot = LUCENT_TEX_BASE_COLOR;
+  tri.uv01 = vec4(materialUvSet(material, baseSlot, uv[0]), materialUvSet(material, baseSlot, uv[1]));
+  tri.uv2 = vec4(materialUvSet(material, baseSlot, uv[2]),
                  textureLevel(vec2(textureSize(baseColorTexture, 0)),
-                              uvArea * materialUvScale(material, LUCENT_TEX_BASE_COLOR), worldArea),
+                              baseUvArea * materialUvScale(material, LUCENT_TEX_BASE_COLOR), worldArea),
                  textureLevel(vec2(textureSize(emissiveTexture, 0)),
-                              uvArea * materialUvScale(material, LUCENT_TEX_EMISSIVE), worldArea));
+                              emissiveUvArea * materialUvScale(material, LUCENT_TEX_EMISSIVE), worldArea));
+
   tri.n0 = vec4(n[0], uintBitsToFloat(colors[0]));
   tri.n1 = vec4(n[1], uintBitsToFloat(colors[1]));
   tri.n2 = vec4(n[2], uintBitsToFloat(colors[2]));
-  return tri.columns.z * tri.columns.w;
+  return count.x * count.y;
 }
 
 // Barycentric weights of the point of the triangle nearest p (p projected on its plane, clamped into it).
@@ -193,7 +202,8 @@ void writeVoxel(ivec3 v, vec3 albedo, vec3 normal, vec3 emission) { writeVoxelDi
 
 // Writes the triangle into the voxels of candidate column `local` that it overlaps.
 void voxelizeColumn(Triangle tri, uint local) {
-  int x = int(tri.columns.x + local % tri.columns.z), y = int(tri.columns.y + local / tri.columns.z);
+  uint across = tri.columns.y & 0xffffu;
+  int x = int((tri.columns.x & 0xffffu) + local % across), y = int((tri.columns.x >> 16) + local / across);
   vec3 s0 = tri.s0.xyz, s1 = tri.s1.xyz, s2 = tri.s2.xyz;
   float gx = tri.s0.w, gy = tri.s1.w;
   int axis = int(tri.s2.w);
@@ -206,13 +216,26 @@ void voxelizeColumn(Triangle tri, uint local) {
   if (hi < 0.0 || lo >= float(resolution)) return;
   int firstLayer = clamp(int(floor(lo - 1e-4)), 0, resolution - 1), lastLayer = clamp(int(floor(hi + 1e-4)), 0, resolution - 1);
   GpuMaterial material = materials[draws[drawIndex].indices.x];
+  bool emissiveSecond = (material.flags.w & (256u << LUCENT_TEX_EMISSIVE)) != 0u;
+  bool otherSet = voxel.modes.z != 0u && emissiveSecond != ((material.flags.w & (256u << LUCENT_TEX_BASE_COLOR)) != 0u);
   for (int layer = firstLayer; layer <= lastLayer; ++layer) {
     ivec3 swizzled = ivec3(x, y, layer);
     if (!triangleOverlapsVoxel(swizzled, s0, s1, s2)) continue;
     ivec3 v = voxelUnswizzle(swizzled, axis);
     if (any(lessThan(v, regionMin)) || any(greaterThanEqual(v, regionMax))) continue;
     vec3 w = nearestBarycentrics(vec3(swizzled) + 0.5, s0, s1, s2);
-    vec2 uv = w.x * tri.uv01.xy + w.y * tri.uv01.zw + w.z * tri.uv2.xy;
+    vec2 baseUv = w.x * tri.uv01.xy + w.y * tri.uv01.zw + w.z * tri.uv2.xy;
+    // The triangle holds the base colour's set; the emission may read the other (then its corners are read here).
+    vec4 uv = vec4(baseUv, baseUv);
+    if (otherSet) {
+      vec2 other = vec2(0.0);
+      for (int i = 0; i < 3; ++i) {
+        uint vertex = indexData[triangles.x + 3u * tri.columns.z + uint(i)] + triangles.z;
+        vec2 corner = emissiveSecond ? texcoord1(vertex) : vec2(vertexData[vertex * 12u + 10u], vertexData[vertex * 12u + 11u]);
+        other += w[i] * corner;
+      }
+      uv = emissiveSecond ? vec4(baseUv, other) : vec4(other, baseUv);
+    }
     vec4 color = 1.0 - (w.x * unpackUnorm4x8(floatBitsToUint(tri.n0.w)) + w.y * unpackUnorm4x8(floatBitsToUint(tri.n1.w)) +
                         w.z * unpackUnorm4x8(floatBitsToUint(tri.n2.w)));
     vec4 baseColor = color * material.baseColorFactor * textureLod(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, uv), tri.uv2.z);

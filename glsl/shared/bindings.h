@@ -37,6 +37,8 @@
 // voxel.storage = bricks: per pool place, the volume brick it holds (packed like a page, or LUCENT_BRICK_UNUSED)
 #define LUCENT_SSBO_VOXEL_BRICK_LIST 25
 #define LUCENT_SSBO_DIRECTIONAL_BRICK_LIST 26  // the same for the directional volumes' level 0
+// the scene's TEXCOORD_1 (Scene::texcoords1: vec2 per vertex, or one (0, 0) where no material reads it)
+#define LUCENT_SSBO_SCENE_TEXCOORDS1 27
 
 // Texture units: material slots (G-buffer and shadow passes)
 #define LUCENT_TEX_BASE_COLOR 0
@@ -139,7 +141,8 @@
 #define LUCENT_ATTR_NORMAL 1
 #define LUCENT_ATTR_TANGENT 2
 #define LUCENT_ATTR_TEXCOORD 3
-#define LUCENT_ATTR_COLOR 4  // COLOR_0, normalized RGBA8 (one white for every vertex where the scene has none)
+#define LUCENT_ATTR_COLOR 4      // COLOR_0, normalized RGBA8 (one white for every vertex where the scene has none)
+#define LUCENT_ATTR_TEXCOORD1 5  // TEXCOORD_1 ((0, 0) for every vertex where no material reads it)
 
 // Compute work-group sizes
 #define LUCENT_LIGHTING_GROUP 8

@@ -114,7 +114,7 @@ LUCENT_STRUCT(GpuMaterial) {
   vec4 emissive;         // rgb = emissiveFactor * emissiveStrength (radiance); w alpha cutoff
   vec4 params;           // x metallic, y roughness, z normal scale, w occlusion strength
   uvec4 flags;           // x alpha mode (LUCENT_ALPHA_*), y double-sided, z texture mask (bit i: slot i), w slots whose
-                         // uvTransform is not the identity (bit i: slot i)
+                         // uvTransform is not the identity (bit i: slot i) and slots that read TEXCOORD_1 (bit 8 + i)
   // KHR_texture_transform per slot (the LUCENT_TEX_* units 0..4): rows 2 slot and 2 slot + 1 of the affine map from
   // the mesh's texcoord to the texture's, (row.xyz . (u, v, 1)); w unused. lib/material.glsl applies them.
   vec4 uvTransform[10];

@@ -9,6 +9,7 @@ add_library(lucent_fuzz_inputs STATIC
   ${PROJECT_SOURCE_DIR}/engine/core/stderr_capture.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/animation.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/environment.cpp
+  ${PROJECT_SOURCE_DIR}/engine/scene/gltf_compression.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_loader.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/gltf_schema.cpp
   ${PROJECT_SOURCE_DIR}/engine/scene/image_io_common.cpp
@@ -23,7 +24,7 @@ set(LUCENT_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fn
 target_compile_options(lucent_fuzz_inputs PUBLIC ${LUCENT_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
 target_link_options(lucent_fuzz_inputs PUBLIC -fsanitize=address,undefined)
 target_link_libraries(lucent_fuzz_inputs PUBLIC PkgConfig::OIIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-                                                fmt::fmt glm::glm PkgConfig::EPOXY)
+                                                fmt::fmt glm::glm PkgConfig::EPOXY meshoptimizer::meshoptimizer)
 foreach(target gltf image settings sweep)
   add_executable(lucent_fuzz_${target} ${target}_fuzz.cpp)
   target_link_libraries(lucent_fuzz_${target} PRIVATE lucent_fuzz_inputs)

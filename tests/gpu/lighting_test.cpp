@@ -263,6 +263,121 @@ TEST_F(LightingTest, ATextureTransformMovesWhereTheTextureIsRead) {
   }
 }
 
+// TEXCOORD_1: each material slot reads the texcoord set its texture info names. Scene A's plane has the quad's own
+// texcoords as TEXCOORD_0, (u, v) = ((x + 1) / 2, (1 - y) / 2), and the same swapped, (v, u), as TEXCOORD_1; its base
+// colour (a 2x1 texture, red then green, nearest) reads TEXCOORD_1 and its emission (blue then black) TEXCOORD_0. So
+// the albedo is red above the middle and green below, and the emission blue on the left. Scene B holds the two sets
+// the other way round and its slots name the other set: every path must render the two scenes alike (the same
+// values reach the same arithmetic: equal to the bit), both voxelizers store the same voxels, and the reference tracer
+// renders them alike.
+TEST_F(LightingTest, EachTextureReadsTheTexcoordSetItsMaterialNames) {
+  auto sceneWithSets = [](bool swapped) {
+    test::SceneBuilder b = planeScene(1.0f);
+    SamplerDesc nearest;
+    nearest.magFilter = nearest.minFilter = Filter::nearest;
+    nearest.mipmaps = false;
+    nearest.maxAnisotropy = 1.0f;
+    b.scene.samplers.push_back(nearest);
+    b.scene.images.push_back(Image{"red, green", 2, 1, {255, 0, 0, 255, 0, 255, 0, 255}});
+    b.scene.images.push_back(Image{"blue, black", 2, 1, {0, 0, 255, 255, 0, 0, 0, 255}});
+    Material& m = b.scene.materials[0];
+    m.baseColor = TextureRef{0, 0};
+    m.emissive = TextureRef{1, 0};
+    m.emissiveFactor = glm::vec3(0.5f);
+    m.baseColor.texCoord = swapped ? 0 : 1;
+    m.emissive.texCoord = swapped ? 1 : 0;
+    Light sun;
+    sun.type = LightType::directional;
+    sun.intensity = 2.0f;
+    b.addLight(sun, {0.3f, 0.2f, 1}, {0, 0, -1});
+    Scene scene = b.build();
+    for (Vertex& v : scene.vertices) {
+      glm::vec2 own = v.texcoord, other(own.y, own.x);
+      v.texcoord = swapped ? other : own;
+      scene.texcoords1.push_back(swapped ? own : other);
+    }
+    return scene;
+  };
+  Scene a = sceneWithSets(false), b = sceneWithSets(true);
+  for (const char* path :
+       {"render.gbuffer=visibility", "render.rasterizer=hardware", "render.gbuffer=raster", "render.shading=forward"}) {
+    SCOPED_TRACE(path);
+    Settings settings;
+    applySetting(settings, path);
+    settings.render.debugView = DebugView::albedo;
+    ImageRGBA32F albedo = render(a, settings);
+    for (int x : {kSize / 4, 3 * kSize / 4}) {
+      const float* top = &albedo.pixels[(static_cast<size_t>(kSize / 4) * kSize + x) * 4];
+      const float* bottom = &albedo.pixels[(static_cast<size_t>(3 * kSize / 4) * kSize + x) * 4];
+      EXPECT_NEAR(top[0], 1.0f, 1e-3f) << x;  // above the middle: red
+      EXPECT_NEAR(top[1], 0.0f, 1e-3f) << x;
+      EXPECT_NEAR(bottom[0], 0.0f, 1e-3f) << x;  // below: green
+      EXPECT_NEAR(bottom[1], 1.0f, 1e-3f) << x;
+    }
+    settings.render.debugView = DebugView::final;
+    settings.voxel.enabled = true;
+    Renderer ra(a, settings), rb(b, settings);
+    ra.render(sceneCamera(a, 0, 1.0f), kSize, kSize);
+    rb.render(sceneCamera(b, 0, 1.0f), kSize, kSize);
+    ImageRGBA32F ia = ra.readHdr(), ib = rb.readHdr();
+    const float* left = &ia.pixels[(static_cast<size_t>(kSize / 4) * kSize + kSize / 4) * 4];
+    const float* right = &ia.pixels[(static_cast<size_t>(kSize / 4) * kSize + 3 * kSize / 4) * 4];
+    EXPECT_NEAR(left[2] - right[2], 0.5f, 0.01f);  // the emission's blue on the left only (both red above)
+    EXPECT_EQ(ia.pixels, ib.pixels);
+  }
+  for (const char* voxelizer : {"rasterizer", "compute"}) {
+    SCOPED_TRACE(voxelizer);
+    Settings settings;
+    applySetting(settings, std::string("voxel.voxelizer=") + voxelizer);
+    applySetting(settings, "voxel.resolution=32");
+    auto volumes = [&](const Scene& scene) {
+      Renderer renderer(scene, settings);
+      renderer.render(sceneCamera(scene, 0, 1.0f), 8, 8);
+      std::vector<std::vector<uint32_t>> out;
+      for (Res res : {Res::voxelAlbedo, Res::voxelEmission}) {
+        const gl::Texture& texture = renderer.resources().texture(res);
+        const auto& d = texture.desc();
+        std::vector<uint32_t> data(static_cast<size_t>(d.width) * d.height * d.depth);
+        glGetTextureImage(texture.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(data.size() * 4),
+                          data.data());
+        out.push_back(std::move(data));
+      }
+      return out;
+    };
+    auto va = volumes(a), vb = volumes(b);
+    size_t occupied = 0;
+    for (uint32_t v : va[0]) occupied += (v >> 24) != 0;
+    EXPECT_GT(occupied, 100u);
+    if (std::string(voxelizer) == "rasterizer") {
+      EXPECT_EQ(va, vb);
+    } else {
+      // The compute voxelizer's averages depend on the order its work groups' atomics land in (docs/ACCURACY.md,
+      // "Voxel storage"): each 8-bit channel within one step.
+      for (size_t k = 0; k < 2; ++k)
+        for (size_t i = 0; i < va[k].size(); ++i)
+          for (int c = 0; c < 3; ++c) {
+            int x = static_cast<int>((va[k][i] >> (8 * c)) & 255u), y = static_cast<int>((vb[k][i] >> (8 * c)) & 255u);
+            ASSERT_LE(std::abs(x - y), 1) << "volume " << k << " voxel " << i << " channel " << c;
+          }
+    }
+  }
+  ReferenceOptions o;
+  o.width = o.height = kSize;
+  o.samplesPerPixel = 1;
+  o.bounces = 0;
+  o.jitter = false;
+  ReferenceResult ra = PathTracer(a).render(sceneCamera(a, 0, 1.0f), o);
+  ReferenceResult rb = PathTracer(b).render(sceneCamera(b, 0, 1.0f), o);
+  EXPECT_EQ(ra.image.pixels, rb.image.pixels);
+  const float* top = &ra.image.pixels[(static_cast<size_t>(kSize / 4) * kSize + 3 * kSize / 4) * 4];
+  const float* bottom = &ra.image.pixels[(static_cast<size_t>(3 * kSize / 4) * kSize + 3 * kSize / 4) * 4];
+  // Red above, lit by the sun, and green below; the other channel holds only the specular reflection (F0 0.04).
+  EXPECT_GT(top[0], 0.1f);
+  EXPECT_LT(top[1], 0.1f * top[0]);
+  EXPECT_GT(bottom[1], 0.1f);
+  EXPECT_LT(bottom[0], 0.1f * bottom[1]);
+}
+
 // COLOR_0 multiplies the base colour in every path that reads a material. The colour is an affine function of the
 // position (red rising along x, green along y), so any triangulation interpolates it to the same function at every
 // pixel: the G-buffer's albedo there is that function times the base colour, from the visibility buffer (compute

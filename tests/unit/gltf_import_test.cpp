@@ -405,17 +405,36 @@ TEST(GltfImport, AFileWithoutLightGetsTheDefaultSunAndOnlyThen) {
   faint["materials"][0]["emissiveFactor"] = {enough, enough, enough};
   EXPECT_EQ(lightsWith(faint, "enough.gltf"), 0u);
 
-  // An emissive texture scales the factor by its mean linear colour: one white texel of four is a quarter.
+  // An emissive texture scales the factor by its linear colour where the texcoords put it: a triangle mapped inside
+  // the white texel of a 2x2 texture (one white, three black) gives off what its factor says, one mapped inside a
+  // black texel nothing, however bright its factor.
   ImageRGBA8 quarter{2, 2, {255, 255, 255, 255, 0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255}};
   writePng(dir / "quarter.png", quarter);
-  nlohmann::json textured = emissive;
-  textured["images"] = {{{"uri", "quarter.png"}}};
-  textured["textures"] = {{{"source", 0}}};
-  textured["materials"][0]["emissiveTexture"] = {{"index", 0}};
-  textured["materials"][0]["emissiveFactor"] = {4.0 * enough, 4.0 * enough, 4.0 * enough};
-  EXPECT_EQ(lightsWith(textured, "textured_enough.gltf"), 0u);
-  textured["materials"][0]["emissiveFactor"] = {2.0 * enough, 2.0 * enough, 2.0 * enough};
-  EXPECT_EQ(lightsWith(textured, "textured_faint.gltf"), 1u);
+  auto mapped = [&](float offset) {
+    std::string uv;
+    for (float v : {0.1f, 0.1f, 0.4f, 0.1f, 0.1f, 0.4f}) {
+      float w = v + offset;
+      uv.append(reinterpret_cast<const char*>(&w), 4);
+    }
+    nlohmann::json file = emissive;
+    file["buffers"].push_back(
+        {{"byteLength", uv.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(uv)}});
+    file["bufferViews"].push_back({{"buffer", 1}, {"byteLength", uv.size()}});
+    file["accessors"].push_back({{"bufferView", static_cast<int>(file["bufferViews"].size()) - 1},
+                                 {"componentType", 5126},
+                                 {"count", 3},
+                                 {"type", "VEC2"}});
+    file["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = static_cast<int>(file["accessors"].size()) - 1;
+    file["images"] = {{{"uri", "quarter.png"}}};
+    file["textures"] = {{{"source", 0}}};
+    file["materials"][0]["emissiveTexture"] = {{"index", 0}};
+    return file;
+  };
+  nlohmann::json white = mapped(0.0f), black = mapped(0.5f);
+  white["materials"][0]["emissiveFactor"] = {enough, enough, enough};
+  EXPECT_EQ(lightsWith(white, "textured_white.gltf"), 0u);
+  black["materials"][0]["emissiveFactor"] = {100.0 * enough, 100.0 * enough, 100.0 * enough};
+  EXPECT_EQ(lightsWith(black, "textured_black.gltf"), 1u);
 
   nlohmann::json lit = doc;
   lit["extensionsUsed"] = {"KHR_lights_punctual"};
@@ -514,6 +533,55 @@ TEST(GltfImport, VertexColoursAreReadAndPrimitivesWithoutThemAreWhite) {
   doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = doc["meshes"][0]["primitives"][0]["indices"];
   test::write(dir / "scalar.gltf", doc.dump());
   EXPECT_THROW(loadGltf(dir / "scalar.gltf"), Error);  // a SCALAR accessor: COLOR_0 must be VEC3 or VEC4
+}
+
+// TEXCOORD_1 is stored only where a material reads it (a texture info's texCoord 1), for every vertex: (0, 0) for a
+// primitive without it. The positions (0,0,0), (1,0,0), (0,1,0) read as VEC2 give TEXCOORD_0 (0, 0), (0, 1), (0, 0)
+// from the first float and TEXCOORD_1 (0, 0), (1, 0), (0, 0) from the second. A set past 1 warns.
+TEST(GltfImport, TexcoordOneIsReadWhereAMaterialReadsIt) {
+  auto dir = test::scratchDir("texcoord1");
+  ImageRGBA8 pixel{1, 1, {255, 255, 255, 255}};
+  writePng(dir / "white.png", pixel);
+  nlohmann::json doc = test::TriangleFile().json();
+  doc["accessors"].push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+  doc["accessors"].push_back(
+      {{"bufferView", 0}, {"byteOffset", 4}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+  nlohmann::json plain = doc["meshes"][0]["primitives"][0];
+  doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 2;
+  doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = 3;
+  doc["meshes"][0]["primitives"].push_back(plain);
+  doc["images"] = nlohmann::json::array({{{"uri", "white.png"}}});
+  doc["textures"] = nlohmann::json::array({{{"source", 0}}});
+  doc["materials"] = nlohmann::json::array(
+      {{{"name", "second"}, {"emissiveTexture", {{"index", 0}, {"texCoord", 1}}}, {"emissiveFactor", {1, 1, 1}}}});
+  doc["meshes"][0]["primitives"][0]["material"] = 0;
+  doc["meshes"][0]["primitives"][1]["material"] = 0;
+  test::write(dir / "second.gltf", doc.dump());
+  testing::internal::CaptureStderr();
+  Scene scene = loadGltf(dir / "second.gltf");
+  std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(scene.materials[0].emissive.texCoord, 1);
+  EXPECT_EQ(scene.materials[0].baseColor.texCoord, 0);
+  ASSERT_EQ(scene.vertices.size(), 6u);
+  EXPECT_EQ(scene.vertices[1].texcoord, glm::vec2(0.0f, 1.0f));
+  EXPECT_EQ(scene.texcoords1, (std::vector<glm::vec2>{{0, 0}, {1, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}}));
+  // The second primitive lacks both sets its material reads.
+  EXPECT_NE(printed.find("has no TEXCOORD_1, but its material 'second' reads textures there"), std::string::npos)
+      << printed;
+
+  doc["materials"][0]["emissiveTexture"]["texCoord"] = 0;
+  test::write(dir / "first.gltf", doc.dump());
+  EXPECT_TRUE(loadGltf(dir / "first.gltf").texcoords1.empty());  // present in the file, read by nothing
+
+  doc["materials"][0]["emissiveTexture"]["texCoord"] = 2;
+  test::write(dir / "third.gltf", doc.dump());
+  testing::internal::CaptureStderr();
+  Scene third = loadGltf(dir / "third.gltf");
+  printed = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(third.materials[0].emissive.texCoord, 0);
+  EXPECT_NE(printed.find("material 'second' emissiveTexture uses TEXCOORD_2; Lucent reads TEXCOORD_0 and TEXCOORD_1"),
+            std::string::npos)
+      << printed;
 }
 
 // Sparse accessors (glTF 2.0 3.6.2.3): a base of zeros (no bufferView) with two of three positions replaced, and

@@ -449,7 +449,7 @@ TEST(HostileInput, FilesWithoutASceneOrNodesOrNormalsLoadWithAStatedRepair) {
   untextured["materials"] =
       json::array({{{"name", "painted"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
   untextured["meshes"][0]["primitives"][0]["material"] = 0;
-  EXPECT_NE(warningsOf(untextured).find("has no TEXCOORD_0, but its material 'painted' is textured"),
+  EXPECT_NE(warningsOf(untextured).find("has no TEXCOORD_0, but its material 'painted' reads textures there"),
             std::string::npos);
 }
 
