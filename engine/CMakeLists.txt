@@ -92,8 +92,15 @@ target_include_directories(lucent_engine PUBLIC
   $<INSTALL_INTERFACE:include/lucent/glsl>)
 target_link_libraries(lucent_engine PUBLIC PkgConfig::EPOXY PkgConfig::GLFW glm::glm fmt::fmt
                                      PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json lucent_warnings)
-# Compressed glTF geometry (EXT_meshopt_compression: scene/gltf_compression.h).
-target_link_libraries(lucent_engine PRIVATE meshoptimizer::meshoptimizer)
+# Compressed glTF geometry (EXT_meshopt_compression, KHR_draco_mesh_compression: scene/gltf_compression.h). Draco's
+# decoder lives in a shared library of its own, lucent_draco (draco/draco_mesh.h says why): Draco's archive linked in
+# with its symbols hidden (hidden visibility, --exclude-libs), only decodeDracoMesh exported.
+add_library(lucent_draco SHARED draco/draco_mesh.cpp)
+target_include_directories(lucent_draco PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lucent_draco PRIVATE draco::draco_static lucent_warnings)
+set_target_properties(lucent_draco PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(lucent_draco PRIVATE -Wl,--exclude-libs,ALL)
+target_link_libraries(lucent_engine PRIVATE meshoptimizer::meshoptimizer lucent_draco)
 target_compile_definitions(lucent_engine PUBLIC GLM_FORCE_XYZW_ONLY)
 if(LUCENT_SANITIZE)  # a program linking the sanitized library links the sanitizers' runtimes too
   target_link_options(lucent_engine INTERFACE -fsanitize=address,undefined)
@@ -106,7 +113,8 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(lucent_engine PROPERTIES EXPORT_NAME engine)
-install(TARGETS lucent_engine lucent_warnings EXPORT LucentTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS lucent_engine lucent_warnings lucent_draco EXPORT LucentTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES api/lucent.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lucent)
 foreach(header core/error.h platform/gl_context.h render/camera.h render/settings.h scene/scene.h
                scene/gltf_loader.h scene/image_io.h)

@@ -14,7 +14,7 @@ packages=(
   libstb-dev libtinyexr-dev                      # image I/O for the small GPU-machine bundle (preset "gpu")
   libimgui-dev                                   # the viewer's panel
   libembree-dev                                  # ray queries of the reference path tracer (Embree 3)
-  libmeshoptimizer-dev                           # compressed glTF geometry (EXT_meshopt_compression)
+  libmeshoptimizer-dev libdraco-dev              # compressed glTF geometry (EXT_meshopt_compression, KHR_draco_mesh_compression)
   libgtest-dev libgmock-dev                      # tests
   clang-format clang-tidy                        # the layout and lint checks of scripts/test (.clang-format, .clang-tidy)
   clang-14 libclang-rt-14-dev                    # libFuzzer for the fuzz targets (tests/fuzz, tests/fuzz/run)

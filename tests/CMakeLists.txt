@@ -30,9 +30,15 @@ add_executable(lucent_unit_tests
   unit/reference_test.cpp
   unit/settings_test.cpp
   unit/test_files.cpp)
-# The compression tests write files with meshoptimizer's encoders.
+# The compression tests write files with meshoptimizer's encoders and Draco's (in a library of its own, as the
+# engine's decoder is: engine/draco/draco_mesh.h).
+add_library(lucent_test_draco_encoder SHARED draco/draco_encoder.cpp)
+target_link_libraries(lucent_test_draco_encoder PRIVATE draco::draco_static lucent_warnings)
+set_target_properties(lucent_test_draco_encoder PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(lucent_test_draco_encoder PRIVATE -Wl,--exclude-libs,ALL)
 target_link_libraries(lucent_unit_tests PRIVATE lucent::engine GTest::gtest_main nlohmann_json::nlohmann_json
-                                                lucent_warnings meshoptimizer::meshoptimizer)
+                                                lucent_warnings meshoptimizer::meshoptimizer lucent_test_draco_encoder)
+target_include_directories(lucent_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/draco)
 target_compile_definitions(lucent_unit_tests PRIVATE ${LUCENT_TEST_DEFINITIONS})
 add_dependencies(lucent_unit_tests lucent)  # the CLI tests run the real executable
 gtest_discover_tests(lucent_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -49,7 +49,8 @@ std::string shortened(const std::string& text) {
 const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual",   "KHR_materials_emissive_strength",
                                                     "KHR_materials_unlit",   "KHR_materials_pbrSpecularGlossiness",
                                                     "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
-                                                    "KHR_texture_transform", "EXT_meshopt_compression"};
+                                                    "KHR_texture_transform", "EXT_meshopt_compression",
+                                                    "KHR_draco_mesh_compression"};
 
 // KHR_materials_pbrSpecularGlossiness's diffuse colour, specular F0 and glossiness as the metallic-roughness model's
 // base colour, metallic and roughness (glTF 2.0 Appendix B): that model's diffuse colour is b (1 - m) and its F0 is
@@ -1574,8 +1575,8 @@ class Importer {
 };
 
 // What can be refused before tinygltf parses the file: nesting too deep for it, extensions Lucent does not read.
-// Returns the file's bytes as tinygltf should read them where they differ (EXT_meshopt_compression's fallback
-// buffers, scene/gltf_compression.h), else an empty string.
+// Returns the file's bytes as tinygltf should read them where they differ (compressed geometry,
+// scene/gltf_compression.h), else an empty string.
 std::string checkBeforeParsing(bool binary, const std::string& bytes, const std::string& name) {
   std::string_view json = jsonText(binary, bytes);
   auto [depth, at] = jsonDepth(json);
@@ -1589,7 +1590,7 @@ std::string checkBeforeParsing(bool binary, const std::string& bytes, const std:
     for (const nlohmann::json& extension : *required)
       if (extension.is_string() && !kSupportedExtensions.count(extension.get<std::string>()))
         fail("{}: requires unsupported extension {}", name, shortened(extension.get<std::string>()));
-  return withStandInFallbackBuffers(binary, bytes, document);
+  return preparedForTinygltf(binary, bytes, document);
 }
 
 Scene importModel(bool binary, const std::string& bytes, const std::string& name, const GltfOptions& options,

@@ -24,7 +24,7 @@ set(LUCENT_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fn
 target_compile_options(lucent_fuzz_inputs PUBLIC ${LUCENT_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
 target_link_options(lucent_fuzz_inputs PUBLIC -fsanitize=address,undefined)
 target_link_libraries(lucent_fuzz_inputs PUBLIC PkgConfig::OIIO TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-                                                fmt::fmt glm::glm PkgConfig::EPOXY meshoptimizer::meshoptimizer)
+                                                fmt::fmt glm::glm PkgConfig::EPOXY meshoptimizer::meshoptimizer lucent_draco)
 foreach(target gltf image settings sweep)
   add_executable(lucent_fuzz_${target} ${target}_fuzz.cpp)
   target_link_libraries(lucent_fuzz_${target} PRIVATE lucent_fuzz_inputs)

@@ -83,10 +83,9 @@ std::vector<Case> badFiles() {
   }
   {
     json doc = triangle.json();
-    doc["extensionsUsed"] = json::array({"KHR_draco_mesh_compression"});
-    doc["extensionsRequired"] = json::array({"KHR_draco_mesh_compression"});
-    cases.push_back(
-        {"required_extension.gltf", doc.dump(), "requires unsupported extension KHR_draco_mesh_compression"});
+    doc["extensionsUsed"] = json::array({"KHR_texture_basisu"});
+    doc["extensionsRequired"] = json::array({"KHR_texture_basisu"});
+    cases.push_back({"required_extension.gltf", doc.dump(), "requires unsupported extension KHR_texture_basisu"});
   }
   {
     json doc = triangle.json();

@@ -1,6 +1,6 @@
-// Compressed glTF geometry (scene/gltf_compression.h): files written here with meshoptimizer's own encoders (vertex,
-// index and octahedral filter codecs) load as the same geometry uncompressed, within the codecs' stated precision;
-// data that does not decode is refused in one line.
+// Compressed glTF geometry (scene/gltf_compression.h): files written here with the libraries' own encoders
+// (meshoptimizer's vertex, index and octahedral filter codecs; Draco's mesh encoder, tests/draco) load as the same
+// geometry uncompressed, within the codecs' stated precision; data that does not decode is refused in one line.
 #include <gtest/gtest.h>
 #include <meshoptimizer.h>
 
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "draco_encoder.h"
 #include "scene/gltf_loader.h"
 #include "test_files.h"
 
@@ -137,6 +138,78 @@ TEST(GltfCompression, MeshoptBufferViewsDecodeToTheGeometryTheyCompress) {
   json stride = doc;
   stride["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteStride"] = 6;
   EXPECT_NE(refusal(stride, file.bin, "stride.glb").find("byteStride 6"), std::string::npos);
+}
+
+// Draco: the quad's positions (quantized to 16 bits) and texcoords (12 bits), edgebreaker-coded. Draco may reorder
+// points and faces, so each decoded triangle must match one of the quad's, corners in the same cyclic order.
+TEST(GltfCompression, DracoPrimitivesDecodeToTheGeometryTheyCompress) {
+  auto dir = test::scratchDir("draco");
+  std::vector<std::array<float, 5>> corners;
+  for (uint32_t index : kIndices) {
+    const float* p = &kPositions[3 * index];
+    corners.push_back({p[0], p[1], p[2], p[0], 1.0f - p[1]});
+  }
+  uint32_t positionId = 0, texcoordId = 0;
+  std::string encoded = test::encodeDracoTriangles(corners, 16, 12, &positionId, &texcoordId);
+  ASSERT_FALSE(encoded.empty());
+  std::string bin = encoded;
+  bin.append((4 - bin.size() % 4) % 4, '\0');
+  json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"extensionsUsed", {"KHR_draco_mesh_compression"}},
+      {"extensionsRequired", {"KHR_draco_mesh_compression"}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes",
+       {{{"primitives",
+          {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}},
+            {"indices", 2},
+            {"extensions",
+             {{"KHR_draco_mesh_compression",
+               {{"bufferView", 0}, {"attributes", {{"POSITION", positionId}, {"TEXCOORD_0", texcoordId}}}}}}}}}}}}},
+      {"buffers", {{{"byteLength", bin.size()}}}},
+      {"bufferViews", {{{"buffer", 0}, {"byteLength", encoded.size()}}}},
+      {"accessors",
+       {{{"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+        {{"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+        {{"componentType", 5125}, {"count", 6}, {"type", "SCALAR"}}}},
+  };
+  test::write(dir / "quad.glb", test::makeGlb(doc, bin));
+  Scene scene = loadGltf(dir / "quad.glb");
+  ASSERT_EQ(scene.indices.size(), 6u);
+  const float step = 1.0f / 65535.0f, uvStep = 1.0f / 4095.0f;  // the quantization steps over the unit range
+  for (size_t f = 0; f < 2; ++f) {
+    bool matched = false;
+    for (size_t g = 0; g < 2 && !matched; ++g)
+      for (size_t rotation = 0; rotation < 3 && !matched; ++rotation) {
+        bool same = true;
+        for (size_t k = 0; k < 3; ++k) {
+          const Vertex& v = scene.vertices[scene.indices[3 * f + k]];
+          const float* want = &kPositions[3 * kIndices[3 * g + (k + rotation) % 3]];
+          for (int c = 0; c < 3; ++c) same = same && std::abs(v.position[c] - want[c]) <= step;
+          same = same && std::abs(v.texcoord.x - want[0]) <= uvStep && std::abs(v.texcoord.y - (1.0f - want[1])) <= uvStep;
+        }
+        matched = same;
+      }
+    EXPECT_TRUE(matched) << "decoded triangle " << f;
+  }
+
+  json damaged = doc;  // the mesh cut in half
+  damaged["bufferViews"][0]["byteLength"] = encoded.size() / 2;
+  test::write(dir / "damaged.glb", test::makeGlb(damaged, bin));
+  try {
+    loadGltf(dir / "damaged.glb");
+    ADD_FAILURE() << "a damaged Draco mesh loaded";
+  } catch (const Error& e) {
+    std::string message = e.what();
+    EXPECT_NE(message.find("damaged.glb: mesh 0 primitive 0 KHR_draco_mesh_compression"), std::string::npos)
+        << message;
+  }
+  json missing = doc;
+  missing["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]["POSITION"] = 99;
+  test::write(dir / "missing.glb", test::makeGlb(missing, bin));
+  EXPECT_THROW(loadGltf(dir / "missing.glb"), Error);  // no Draco attribute 99
 }
 
 }  // namespace

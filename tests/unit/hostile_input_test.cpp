@@ -320,7 +320,8 @@ TEST(HostileInput, ACorruptPngGivesLucentsOneLineAndNothingFromLibpng) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
-TEST(HostileInput, CompressedGeometryIsRefusedByItsExtensionsName) {
+// A Draco extension over bytes that are not a Draco mesh (the triangle's plain positions and indices).
+TEST(HostileInput, CompressedGeometryThatDoesNotDecodeIsRefused) {
   auto dir = test::scratchDir("draco");
   json doc = test::TriangleFile().json();
   doc["extensionsUsed"] = json::array({"KHR_draco_mesh_compression"});
@@ -329,8 +330,11 @@ TEST(HostileInput, CompressedGeometryIsRefusedByItsExtensionsName) {
   doc["meshes"][0]["primitives"][0]["extensions"] = {
       {"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}};
   test::write(dir / "draco.gltf", doc.dump());
-  EXPECT_NE(loadError(dir / "draco.gltf").find("requires unsupported extension KHR_draco_mesh_compression"),
-            std::string::npos);
+  std::string message = loadError(dir / "draco.gltf");
+  EXPECT_NE(message.find("draco.gltf: mesh 0 primitive 0 KHR_draco_mesh_compression: the mesh does not decode"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
 TEST(HostileInput, CamerasAndLightsThatMeanNothingAreRefusedOrRepaired) {
