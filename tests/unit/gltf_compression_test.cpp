@@ -92,7 +92,7 @@ json meshoptDocument(MeshoptFile& file) {
 }
 
 TEST(GltfCompression, MeshoptBufferViewsDecodeToTheGeometryTheyCompress) {
-  auto dir = test::scratchDir("meshopt");
+  auto dir = test::scratchDir("meshopt_quad");
   MeshoptFile file;
   json doc = meshoptDocument(file);
   test::write(dir / "quad.glb", test::makeGlb(doc, file.bin));
@@ -143,7 +143,7 @@ TEST(GltfCompression, MeshoptBufferViewsDecodeToTheGeometryTheyCompress) {
 // Draco: the quad's positions (quantized to 16 bits) and texcoords (12 bits), edgebreaker-coded. Draco may reorder
 // points and faces, so each decoded triangle must match one of the quad's, corners in the same cyclic order.
 TEST(GltfCompression, DracoPrimitivesDecodeToTheGeometryTheyCompress) {
-  auto dir = test::scratchDir("draco");
+  auto dir = test::scratchDir("draco_quad");
   std::vector<std::array<float, 5>> corners;
   for (uint32_t index : kIndices) {
     const float* p = &kPositions[3 * index];
