@@ -11,13 +11,13 @@ layout(early_fragment_tests) in;
 layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
-in vec4 texcoord;
+in vec2 texcoord;  // the base colour's set (the vertex stage chose it)
 in float oneMinusAlpha;
 
 void main() {
 #ifdef LUCENT_ALPHA_MASKED
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  float alpha = (1.0 - oneMinusAlpha) * material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord)).a;
+  float alpha = (1.0 - oneMinusAlpha) * material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord.xyxy)).a;
   if (alpha < material.emissive.w) discard;
 #endif
 }

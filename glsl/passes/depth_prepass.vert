@@ -9,12 +9,12 @@ layout(location = LUCENT_ATTR_TEXCOORD1) in vec2 inTexcoord1;
 layout(location = LUCENT_ATTR_COLOR) in vec4 inColor;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
-out vec4 texcoord;  // xy TEXCOORD_0, zw TEXCOORD_1
+out vec2 texcoord;  // the set the base colour reads (its alpha test's only texture)
 out float oneMinusAlpha;  // 1 - COLOR_0's alpha, which multiplies the base colour's (lib/vertex_color.glsl)
 invariant gl_Position;
 
 void main() {
-  texcoord = vec4(inTexcoord, inTexcoord1);
+  texcoord = materialUvSet(materials[draws[drawIndex].indices.x], LUCENT_TEX_BASE_COLOR, vec4(inTexcoord, inTexcoord1));
   oneMinusAlpha = 1.0 - inColor.a;
   gl_Position = frame.viewProjection * (draws[drawIndex].model * vec4(inPosition, 1.0));
 }

@@ -5,13 +5,13 @@
 layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 
-in vec4 texcoord;
+in vec2 texcoord;  // the base colour's set (the vertex stage chose it)
 in float oneMinusAlpha;
 
 void main() {
   GpuMaterial material = materials[draws[drawIndex].indices.x];
   if (material.flags.x == LUCENT_ALPHA_MASK) {
-    float alpha = (1.0 - oneMinusAlpha) * material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord)).a;
+    float alpha = (1.0 - oneMinusAlpha) * material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord.xyxy)).a;
     if (alpha < material.emissive.w) discard;
   }
 }

@@ -10,11 +10,11 @@ layout(location = LUCENT_ATTR_COLOR) in vec4 inColor;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 layout(location = LUCENT_LOC_SHADOW_LAYER) uniform uint shadowLayer;
 
-out vec4 texcoord;  // xy TEXCOORD_0, zw TEXCOORD_1
+out vec2 texcoord;  // the set the base colour reads (its alpha test's only texture)
 out float oneMinusAlpha;  // 1 - COLOR_0's alpha, which multiplies the base colour's (lib/vertex_color.glsl)
 
 void main() {
-  texcoord = vec4(inTexcoord, inTexcoord1);
+  texcoord = materialUvSet(materials[draws[drawIndex].indices.x], LUCENT_TEX_BASE_COLOR, vec4(inTexcoord, inTexcoord1));
   oneMinusAlpha = 1.0 - inColor.a;
   gl_Position = shadowViews[shadowLayer].viewProjection * (draws[drawIndex].model * vec4(inPosition, 1.0));
 }

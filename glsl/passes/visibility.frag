@@ -15,14 +15,14 @@ layout(binding = LUCENT_TEX_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(location = LUCENT_LOC_DRAW_INDEX) uniform uint drawIndex;
 layout(location = LUCENT_LOC_TRIANGLE_OFFSET) uniform uint triangleOffset;  // the chunk's first (render/draw_chunks.h)
 
-in vec4 texcoord;
+in vec2 texcoord;  // the base colour's set (the vertex stage chose it)
 in float oneMinusAlpha;
 layout(location = LUCENT_OUT_COLOR) out uvec2 outVisibility;
 
 void main() {
 #ifdef LUCENT_ALPHA_MASKED
   GpuMaterial material = materials[draws[drawIndex].indices.x];
-  float alpha = (1.0 - oneMinusAlpha) * material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord)).a;
+  float alpha = (1.0 - oneMinusAlpha) * material.baseColorFactor.a * texture(baseColorTexture, materialUv(material, LUCENT_TEX_BASE_COLOR, texcoord.xyxy)).a;
   if (alpha < material.emissive.w) discard;
 #endif
   outVisibility = encodeVisibility(drawIndex, triangleOffset + uint(gl_PrimitiveID));  // an R32UI target keeps x only

@@ -271,14 +271,15 @@ TEST_F(LightingTest, ATextureTransformMovesWhereTheTextureIsRead) {
 // values reach the same arithmetic: equal to the bit), both voxelizers store the same voxels, and the reference tracer
 // renders them alike.
 TEST_F(LightingTest, EachTextureReadsTheTexcoordSetItsMaterialNames) {
-  auto sceneWithSets = [](bool swapped) {
+  auto sceneWithSets = [](bool swapped, bool masked = false) {
     test::SceneBuilder b = planeScene(1.0f);
     SamplerDesc nearest;
     nearest.magFilter = nearest.minFilter = Filter::nearest;
     nearest.mipmaps = false;
     nearest.maxAnisotropy = 1.0f;
     b.scene.samplers.push_back(nearest);
-    b.scene.images.push_back(Image{"red, green", 2, 1, {255, 0, 0, 255, 0, 255, 0, 255}});
+    b.scene.images.push_back(
+        Image{"red, green", 2, 1, {255, 0, 0, 255, 0, 255, 0, masked ? uint8_t{0} : uint8_t{255}}});
     b.scene.images.push_back(Image{"blue, black", 2, 1, {0, 0, 255, 255, 0, 0, 0, 255}});
     Material& m = b.scene.materials[0];
     m.baseColor = TextureRef{0, 0};
@@ -286,6 +287,10 @@ TEST_F(LightingTest, EachTextureReadsTheTexcoordSetItsMaterialNames) {
     m.emissiveFactor = glm::vec3(0.5f);
     m.baseColor.texCoord = swapped ? 0 : 1;
     m.emissive.texCoord = swapped ? 1 : 0;
+    if (masked) {  // the green half cut away, over a white floor that the rest shadows
+      m.alphaMode = AlphaMode::mask;
+      b.addQuad({0, 0, -0.5f}, {2, 0, 0}, {0, 2, 0}, b.addMaterial(Material{}));
+    }
     Light sun;
     sun.type = LightType::directional;
     sun.intensity = 2.0f;
@@ -324,6 +329,22 @@ TEST_F(LightingTest, EachTextureReadsTheTexcoordSetItsMaterialNames) {
     const float* right = &ia.pixels[(static_cast<size_t>(kSize / 4) * kSize + 3 * kSize / 4) * 4];
     EXPECT_NEAR(left[2] - right[2], 0.5f, 0.01f);  // the emission's blue on the left only (both red above)
     EXPECT_EQ(ia.pixels, ib.pixels);
+  }
+  // Alpha-masked, the cut follows the base colour's set in every pass that tests alpha: the visibility buffer
+  // (compute and hardware rasterizers), the depth pre-pass (forward), the G-buffer and the shadow map (the floor seen
+  // through the cut is lit or shadowed by what is left).
+  Scene maskedA = sceneWithSets(false, true), maskedB = sceneWithSets(true, true);
+  for (const char* path :
+       {"render.gbuffer=visibility", "render.rasterizer=hardware", "render.gbuffer=raster", "render.shading=forward"}) {
+    SCOPED_TRACE(std::string("masked, ") + path);
+    Settings settings;
+    applySetting(settings, path);
+    ImageRGBA32F ia = render(maskedA, settings), ib = render(maskedB, settings);
+    EXPECT_EQ(ia.pixels, ib.pixels);
+    const float* top = &ia.pixels[(static_cast<size_t>(kSize / 4) * kSize + kSize / 2) * 4];
+    const float* bottom = &ia.pixels[(static_cast<size_t>(3 * kSize / 4) * kSize + kSize / 2) * 4];
+    EXPECT_LT(top[1], 0.1f * top[0]);                              // the red half stays
+    EXPECT_NEAR(bottom[0], bottom[1], 0.02f * bottom[0] + 1e-4f);  // the white floor shows through the cut
   }
   for (const char* voxelizer : {"rasterizer", "compute"}) {
     SCOPED_TRACE(voxelizer);
