@@ -83,6 +83,11 @@ void compare(const ImageRGBA32F& image, Expected expected, Check check, double r
   EXPECT_EQ(bad, 0);
 }
 
+// The paths that read a material: the visibility buffer (compute and hardware rasterizers), the raster G-buffer and
+// forward shading.
+constexpr const char* kMaterialPaths[] = {"render.gbuffer=visibility", "render.rasterizer=hardware",
+                                          "render.gbuffer=raster", "render.shading=forward"};
+
 // Tolerance: the HDR target is RGBA16F (relative rounding 2^-11 = 0.05%), the normal is stored as two 16-bit
 // octahedral coordinates (< 1e-4 rad); 0.3% covers both with margin.
 constexpr double kRelative = 3e-3, kAbsolute = 1e-5;
@@ -304,8 +309,7 @@ TEST_F(LightingTest, EachTextureReadsTheTexcoordSetItsMaterialNames) {
     return scene;
   };
   Scene a = sceneWithSets(false), b = sceneWithSets(true);
-  for (const char* path :
-       {"render.gbuffer=visibility", "render.rasterizer=hardware", "render.gbuffer=raster", "render.shading=forward"}) {
+  for (const char* path : kMaterialPaths) {
     SCOPED_TRACE(path);
     Settings settings;
     applySetting(settings, path);
@@ -334,8 +338,7 @@ TEST_F(LightingTest, EachTextureReadsTheTexcoordSetItsMaterialNames) {
   // (compute and hardware rasterizers), the depth pre-pass (forward), the G-buffer and the shadow map (the floor seen
   // through the cut is lit or shadowed by what is left).
   Scene maskedA = sceneWithSets(false, true), maskedB = sceneWithSets(true, true);
-  for (const char* path :
-       {"render.gbuffer=visibility", "render.rasterizer=hardware", "render.gbuffer=raster", "render.shading=forward"}) {
+  for (const char* path : kMaterialPaths) {
     SCOPED_TRACE(std::string("masked, ") + path);
     Settings settings;
     applySetting(settings, path);
@@ -419,8 +422,7 @@ TEST_F(LightingTest, VertexColoursMultiplyTheBaseColourInEveryPathAndInTheRefere
     for (int k = 0; k < 3; ++k) packed |= static_cast<uint32_t>(std::lround(c[k] * 255.0)) << (8 * k);
     scene.colors.push_back(packed);
   }
-  for (const char* path :
-       {"render.gbuffer=visibility", "render.rasterizer=hardware", "render.gbuffer=raster", "render.shading=forward"}) {
+  for (const char* path : kMaterialPaths) {
     SCOPED_TRACE(path);
     Settings settings;
     applySetting(settings, path);
