@@ -46,10 +46,10 @@ std::string shortened(const std::string& text) {
 }
 
 // Extensions Lucent implements; a file that requires any other is refused (glTF 2.0, 3.12).
-const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual",   "KHR_materials_emissive_strength",
-                                                    "KHR_materials_unlit",   "KHR_materials_pbrSpecularGlossiness",
-                                                    "KHR_mesh_quantization", "EXT_mesh_gpu_instancing",
-                                                    "KHR_texture_transform", "EXT_meshopt_compression",
+const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual",       "KHR_materials_emissive_strength",
+                                                    "KHR_materials_unlit",       "KHR_materials_pbrSpecularGlossiness",
+                                                    "KHR_mesh_quantization",     "EXT_mesh_gpu_instancing",
+                                                    "KHR_texture_transform",     "EXT_meshopt_compression",
                                                     "KHR_draco_mesh_compression"};
 
 // KHR_materials_pbrSpecularGlossiness's diffuse colour, specular F0 and glossiness as the metallic-roughness model's

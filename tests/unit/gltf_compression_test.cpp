@@ -188,7 +188,8 @@ TEST(GltfCompression, DracoPrimitivesDecodeToTheGeometryTheyCompress) {
           const Vertex& v = scene.vertices[scene.indices[3 * f + k]];
           const float* want = &kPositions[3 * kIndices[3 * g + (k + rotation) % 3]];
           for (int c = 0; c < 3; ++c) same = same && std::abs(v.position[c] - want[c]) <= step;
-          same = same && std::abs(v.texcoord.x - want[0]) <= uvStep && std::abs(v.texcoord.y - (1.0f - want[1])) <= uvStep;
+          same =
+              same && std::abs(v.texcoord.x - want[0]) <= uvStep && std::abs(v.texcoord.y - (1.0f - want[1])) <= uvStep;
         }
         matched = same;
       }
@@ -203,8 +204,7 @@ TEST(GltfCompression, DracoPrimitivesDecodeToTheGeometryTheyCompress) {
     ADD_FAILURE() << "a damaged Draco mesh loaded";
   } catch (const Error& e) {
     std::string message = e.what();
-    EXPECT_NE(message.find("damaged.glb: mesh 0 primitive 0 KHR_draco_mesh_compression"), std::string::npos)
-        << message;
+    EXPECT_NE(message.find("damaged.glb: mesh 0 primitive 0 KHR_draco_mesh_compression"), std::string::npos) << message;
   }
   json missing = doc;
   missing["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]["POSITION"] = 99;
