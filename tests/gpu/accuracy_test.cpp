@@ -1,6 +1,8 @@
 // The regression guard of GI's accuracy: every built-in scene with the default settings (bounce feedback converged),
 // against its path-traced reference (tests/references/<scene>_96x54.exr: `lucent reference --spp 8192`, two seeds
-// 0.3 % or less apart in mean luminance). What is checked, per scene:
+// 0.3 % or less apart in mean luminance), and the sunlit courtyard under an environment map as well (the map's
+// light through the cones and the sky pixels against the tracer's escaping rays: `lucent reference
+// assets/sunlit_courtyard.gltf --environment assets/gradient_sky.hdr`). What is checked, per scene:
 //   - the image's mean luminance within the stated bias of the reference's;
 //   - the region check: every material covering 1 % of the image or more within +-20 % of the reference's mean
 //     luminance over that material's pixels (masks from the visibility buffer's draw ids), except the materials
@@ -19,6 +21,7 @@
 #include "gpu_test.h"
 #include "metrics/image_metrics.h"
 #include "render/renderer.h"
+#include "scene/environment.h"
 #include "scene/gltf_loader.h"
 
 namespace lucent {
@@ -36,9 +39,14 @@ struct AccuracyCase {
   double biasLow, biasHigh;  // relative bias bounds (test - reference) / reference
   double hdrFlip;            // upper bound
   std::vector<OpenRegion> open;
+  std::string environment;  // an environment map in assets/ around the scene, or none; the reference is
+                            // tests/references/<scene>_<map's stem>_96x54.exr, rendered under the same map
+  std::string name() const {
+    return environment.empty() ? scene : scene + "_" + std::filesystem::path(environment).stem().string();
+  }
 };
 
-void PrintTo(const AccuracyCase& c, std::ostream* os) { *os << c.scene; }
+void PrintTo(const AccuracyCase& c, std::ostream* os) { *os << c.name(); }
 
 double luminance(const ImageRGBA32F& image, size_t pixel) {
   const float* p = &image.pixels[pixel * 4];
@@ -47,11 +55,14 @@ double luminance(const ImageRGBA32F& image, size_t pixel) {
 
 // Measured at 96x54 on llvmpipe (bias, HDR-FLIP): the bounds leave a point or two of bias and 0.03 of HDR-FLIP.
 const std::vector<AccuracyCase> kCases = {
-    {"cornell_box", -0.05, 0.05, 0.24, {{"red", 1.1, 1.35}}},
-    {"furnace_box", -0.03, 0.03, 0.04, {}},
-    {"sunlit_courtyard", -0.05, 0.05, 0.31, {}},
-    {"glossy_floor_cubes", -0.05, 0.05, 0.56, {{"glossy_floor", 0.53, 0.8}, {"white", 1.2, 1.75}}},
-    {"open_plane_dome", -0.25, -0.18, 0.24, {{"ground", 0.55, 0.8}}},
+    {"cornell_box", -0.05, 0.05, 0.24, {{"red", 1.1, 1.35}}, ""},
+    {"furnace_box", -0.03, 0.03, 0.04, {}, ""},
+    {"sunlit_courtyard", -0.05, 0.05, 0.31, {}, ""},
+    {"glossy_floor_cubes", -0.05, 0.05, 0.56, {{"glossy_floor", 0.53, 0.8}, {"white", 1.2, 1.75}}, ""},
+    {"open_plane_dome", -0.25, -0.18, 0.24, {{"ground", 0.55, 0.8}}, ""},
+    // The sky's light, the same in both renderers (issue 20): the courtyard under assets/gradient_sky.hdr, its sun
+    // kept, so the open half's sky and the cones that leave the volume for it are checked beside the sun's bounces.
+    {"sunlit_courtyard", -0.05, 0.05, 0.28, {}, "gradient_sky.hdr"},
 };
 
 class DefaultsAgainstReference : public AccuracyTest, public ::testing::WithParamInterface<AccuracyCase> {};
@@ -60,7 +71,8 @@ TEST_P(DefaultsAgainstReference, MeanRegionsAndFlipStayWithinTheirBounds) {
   const AccuracyCase& c = GetParam();
   auto root = std::filesystem::path(LUCENT_SOURCE_DIR);
   Scene scene = loadGltf(root / "assets" / (c.scene + ".gltf"));
-  ImageRGBA32F reference = readExr(root / "tests/references" / (c.scene + "_96x54.exr"));
+  if (!c.environment.empty()) setEnvironment(scene, loadEnvironment(root / "assets" / c.environment));
+  ImageRGBA32F reference = readExr(root / "tests/references" / (c.name() + "_96x54.exr"));
   ASSERT_EQ(reference.width, 96);
   Renderer renderer(scene, Settings{});
   CameraView view = sceneCamera(scene, 0, 96.0f / 54.0f);
@@ -69,7 +81,7 @@ TEST_P(DefaultsAgainstReference, MeanRegionsAndFlipStayWithinTheirBounds) {
   ImageRGBA32F image = renderer.readHdr();
   ImageComparison m = compareImages(image, reference, c.scene, "reference");
   double flip = m.hdrFlip ? m.hdrFlip->map.mean : 1.0;
-  std::printf("%s: bias %+.2f %%, HDR-FLIP %.3f, relMSE %.3f after %d frames\n", c.scene.c_str(), 100 * m.bias, flip,
+  std::printf("%s: bias %+.2f %%, HDR-FLIP %.3f, relMSE %.3f after %d frames\n", c.name().c_str(), 100 * m.bias, flip,
               m.relMse, frames);
   EXPECT_GE(m.bias, c.biasLow);
   EXPECT_LE(m.bias, c.biasHigh);
@@ -103,7 +115,7 @@ TEST_P(DefaultsAgainstReference, MeanRegionsAndFlipStayWithinTheirBounds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltInScenes, DefaultsAgainstReference, ::testing::ValuesIn(kCases),
-                         [](const auto& param) { return param.param.scene; });
+                         [](const auto& param) { return param.param.name(); });
 
 }  // namespace
 }  // namespace lucent
