@@ -14,8 +14,8 @@
 // not the targets: docs/ACCURACY.md has the targets and where each scene stands. Not there yet: the Cornell box's red
 // wall (126 %: the rooms' first bounce is too bright), the glossy floor's floor (55 % of the reference: the surface
 // lift bends its cones away from the emissive cubes on its horizon, cause 4) and white cubes (175 %), whose errors
-// cancel in the image's mean, and the open-plane dome's ground (61 %: cones pass through its shell, the whole image 22
-// % dark). (Until the masks followed the visibility buffer's draw index to its draw, Renderer::readMaterials named the
+// cancel in the image's mean, and the open-plane dome's ground (61 %: cones pass through its shell; the image
+// -22 %). (Until the masks followed the visibility buffer's draw index to its draw, Renderer::readMaterials named the
 // Cornell box's materials wrongly: its red wall read 169 % before cause 0 of docs/ACCURACY.md was fixed, unchecked.)
 #include <cmath>
 #include <map>
